@@ -1,0 +1,12 @@
+# Catch2 tests mirroring the source tree, one executable per area.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+file(GLOB GREENCAGE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(core_tests ${GREENCAGE_CORE_TESTS})
+target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(core_tests PRIVATE
+  GREENCAGE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+  GREENCAGE_EXECUTABLE="$<TARGET_FILE:greencage>")
+target_link_libraries(core_tests PRIVATE greencage_core Catch2::Catch2WithMain)
+add_dependencies(core_tests greencage)
+catch_discover_tests(core_tests)
