@@ -1,6 +1,8 @@
 // The per-point contract shared by every coordinate kind (Green, Mean Value; 2D and 3D).
 #pragma once
 
+#include <cstddef>
+
 #include "core/cage.h"
 
 namespace gc {
@@ -24,6 +26,13 @@ class CoordinateKernel {
   /// then the coefficients are the principal value (Green) or the boundary interpolant (MVC) and the
   /// gradients are finite but not meaningful. Never writes NaN or inf for finite eta.
   virtual bool evaluate(const Vec& eta, double* coeffs, double* grads) const = 0;
+
+  /// Coefficients only, for count points at once (a kernel may vectorise across points):
+  /// coeffs is count x numCoefficients() row-major; onCage[i] as evaluate() returns.
+  virtual void evaluateMany(const Vec* etas, int count, double* coeffs, bool* onCage) const {
+    const int nc = numCoefficients();
+    for (int i = 0; i < count; ++i) onCage[i] = evaluate(etas[i], coeffs + std::size_t(i) * nc, nullptr);
+  }
 };
 
 }  // namespace gc
