@@ -1,0 +1,72 @@
+// Tile-wise, vectorisable accumulation of weights times cage coefficients.
+#include "core/linear_combination.h"
+
+#include <algorithm>
+
+#include <glm/glm.hpp>
+
+#include "core/parallel_for.h"
+
+namespace gc {
+namespace {
+
+constexpr std::size_t kT = CoordinateMatrix<float>::kTile;
+constexpr std::size_t kTilesPerChunk = 256;
+
+template <typename Real, int D>
+void accumulateTile(const CoordinateMatrix<Real>& W, std::size_t t, const std::size_t* columns,
+                    std::size_t numColumns, const glm::vec<D, double>* coeffs, double (*acc)[kT]) {
+  for (std::size_t k = 0; k < numColumns; ++k) {
+    const Real* w = W.tileColumn(t, columns ? columns[k] : k);
+    const glm::vec<D, double> c = coeffs[k];
+    for (int d = 0; d < D; ++d) {
+      const double cd = c[d];
+      double* a = acc[d];
+#pragma GCC ivdep
+      for (std::size_t l = 0; l < kT; ++l) a[l] += static_cast<double>(w[l]) * cd;
+    }
+  }
+}
+
+template <typename Real, int D>
+void combine(const CoordinateMatrix<Real>& W, const std::size_t* columns, std::size_t numColumns,
+             const glm::vec<D, double>* coeffs, glm::vec<D, double>* out, bool add, int threads) {
+  const std::size_t rows = W.rows();
+  parallelFor(W.numTiles(), kTilesPerChunk, threads, [&](std::size_t t0, std::size_t t1) {
+    for (std::size_t t = t0; t < t1; ++t) {
+      alignas(64) double acc[D][kT] = {};
+      accumulateTile<Real, D>(W, t, columns, numColumns, coeffs, acc);
+      const std::size_t p0 = t * kT, n = std::min(kT, rows - p0);
+      for (std::size_t l = 0; l < n; ++l)
+        for (int d = 0; d < D; ++d) out[p0 + l][d] = (add ? out[p0 + l][d] : 0.0) + acc[d][l];
+    }
+  });
+}
+
+}  // namespace
+
+template <typename Real, typename Vec>
+void combineAll(const CoordinateMatrix<Real>& W, const std::vector<Vec>& C, Vec* out, int threads) {
+  combine<Real, Vec::length()>(W, nullptr, W.cols(), C.data(), out, false, threads);
+}
+
+template <typename Real, typename Vec>
+void combineColumns(const CoordinateMatrix<Real>& W, const std::vector<std::size_t>& columns,
+                    const std::vector<Vec>& deltas, Vec* out, int threads) {
+  if (columns.empty()) return;
+  combine<Real, Vec::length()>(W, columns.data(), columns.size(), deltas.data(), out, true, threads);
+}
+
+#define GC_INSTANTIATE(Real, Vec)                                                           \
+  template void combineAll<Real, Vec>(const CoordinateMatrix<Real>&, const std::vector<Vec>&, \
+                                      Vec*, int);                                          \
+  template void combineColumns<Real, Vec>(const CoordinateMatrix<Real>&,                   \
+                                          const std::vector<std::size_t>&,                 \
+                                          const std::vector<Vec>&, Vec*, int);
+GC_INSTANTIATE(float, glm::dvec2)
+GC_INSTANTIATE(float, glm::dvec3)
+GC_INSTANTIATE(double, glm::dvec2)
+GC_INSTANTIATE(double, glm::dvec3)
+#undef GC_INSTANTIATE
+
+}  // namespace gc
