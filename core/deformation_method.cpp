@@ -22,15 +22,10 @@ Entry entry() {
           [](const MethodOptions& o) { return std::make_unique<M<3>>(o); }};
 }
 
-template <int D>
-struct MeanValueWithOptions : MeanValueMethod<D> {
-  explicit MeanValueWithOptions(const MethodOptions&) {}
-};
-
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
       entry<GreenMethod>(),
-      entry<MeanValueWithOptions>(),
+      entry<MeanValueMethod>(),
   };
   return entries;
 }

@@ -11,6 +11,8 @@ class MeanValueMethod final : public DeformationMethod<D> {
  public:
   using Vec = typename DeformationMethod<D>::Vec;
   static const MethodInfo& staticInfo();
+  /// MVC has no parameters; the registry rejects options it does not support before this.
+  explicit MeanValueMethod(const MethodOptions&) {}
   const MethodInfo& info() const override { return staticInfo(); }
   std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest) const override;
   void cageCoefficients(const Cage<D>& rest, const Cage<D>& deformed,

@@ -1,0 +1,79 @@
+// Command-line input helpers.
+#include "app/cli_inputs.h"
+
+#include <charconv>
+#include <cstdio>
+
+#include "core/errors.h"
+#include "core/mesh.h"
+#include "core/points_io.h"
+
+namespace gc {
+
+std::vector<glm::dvec3> loadModelPoints(const std::string& path) {
+  try {
+    meshFileFormatOf(path);
+  } catch (const InvalidInput&) {
+    return readPointsFile(path, 3);
+  }
+  return readMesh(path).points();
+}
+
+std::vector<glm::dvec2> toPlanar(const std::vector<glm::dvec3>& points) {
+  std::vector<glm::dvec2> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.emplace_back(p.x, p.y);
+  return out;
+}
+
+std::vector<int> parseExitFaces(const std::string& list) {
+  std::vector<int> out;
+  if (list.empty()) return out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string item = list.substr(start, comma - start);
+    int value = -1;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), value);
+    if (item.empty() || ec != std::errc() || end != item.data() + item.size() || value < 0)
+      throw InvalidInput("--exit-faces: '" + item + "' is not a zero-based face index (expected "
+                         "a list like 3,7)");
+    out.push_back(value);
+    start = comma + 1;
+  }
+  return out;
+}
+
+void printWarnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::fprintf(stderr, "greencage: warning: %s\n", w.c_str());
+}
+
+template <int D>
+void reportBindWarnings(const CageDeformer<D>& deformer, const MethodOptions& options) {
+  const std::size_t onCage = deformer.stats().pointsOnCage;
+  if (onCage > 0)
+    std::fprintf(stderr,
+                 "greencage: warning: %zu point(s) lie on the cage; they get the principal value "
+                 "(the boundary rule)\n",
+                 onCage);
+  if (deformer.method().info().name != "green" || !options.exitFaces.empty()) return;
+  const std::size_t nv = deformer.restCage().numVertices();
+  std::vector<double> row(deformer.numCoefficients());
+  std::size_t outside = 0;
+  for (std::size_t p = 0; p < deformer.numPoints(); ++p) {
+    deformer.coordinateRow(p, row.data());
+    double winding = 0;
+    for (std::size_t i = 0; i < nv; ++i) winding += row[i];
+    outside += winding < 0.5 - 1e-9 ? 1 : 0;
+  }
+  if (outside > onCage)
+    std::fprintf(stderr,
+                 "greencage: warning: %zu point(s) lie outside the cage; without --exit-faces "
+                 "they get the plain formula, which maps them to 0 at rest\n",
+                 outside - onCage);
+}
+
+template void reportBindWarnings<2>(const CageDeformer<2>&, const MethodOptions&);
+template void reportBindWarnings<3>(const CageDeformer<3>&, const MethodOptions&);
+
+}  // namespace gc

@@ -1,0 +1,20 @@
+// A command-line subcommand: its CLI11 parser and what running it does.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace gc {
+
+struct Command {
+  CLI::App* parser = nullptr;
+  std::function<int()> run;  ///< returns the exit status; throws gc::Error for bad input
+};
+
+Command addCoordsCommand(CLI::App& app);
+Command addDeformCommand(CLI::App& app);
+Command addBenchCommand(CLI::App& app);
+Command addExampleCommand(CLI::App& app);
+
+}  // namespace gc

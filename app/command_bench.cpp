@@ -1,0 +1,140 @@
+// `greencage bench`: binding, deformation, partial-update and Jacobian timings (medians).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli_inputs.h"
+#include "app/command.h"
+#include "app/machine_info.h"
+#include "core/cage_deformer.h"
+#include "core/errors.h"
+#include "core/parallel_for.h"
+#include "core/procedural_shapes.h"
+
+namespace gc {
+namespace {
+
+struct BenchOptions {
+  std::string cage, mesh, method = "green";
+  int runs = 3;
+  int threads = 0;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+template <typename F>
+double timeSeconds(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void print(const std::string& prefix, const char* name, double value) {
+  std::printf("%s%s: %.6g\n", prefix.c_str(), name, value);
+}
+
+/// Times one model/cage pair and prints its figures, each name prefixed by `prefix`.
+template <int D>
+void benchCase(const std::string& prefix, const Cage<D>& cage,
+               const std::vector<typename Cage<D>::Vec>& points, const BenchOptions& opt) {
+  using Vec = typename Cage<D>::Vec;
+  CageDeformer<D> deformer(makeDeformationMethod<D>(opt.method, {}));
+  BindOptions bind;
+  bind.threads = opt.threads;
+  bind.precision = Precision::Single;
+  std::vector<double> bindTimes, gradientTimes;
+  for (int r = 0; r < opt.runs; ++r) {
+    deformer.bind(cage, points, bind);
+    bindTimes.push_back(deformer.stats().coordinateSeconds);
+  }
+  bind.gradients = true;
+  for (int r = 0; r < opt.runs; ++r) {
+    deformer.bind(cage, points, bind);
+    gradientTimes.push_back(deformer.stats().gradientSeconds);
+  }
+  // A moderate edit, then one cage vertex moved for the partial update.
+  Cage<D> edited = cage;
+  const double diam = cageDiameter(cage);
+  for (std::size_t i = 0; i < edited.vertices.size(); ++i) edited.vertices[i][0] += 0.02 * diam * std::sin(double(i));
+  std::vector<Vec> out(points.size());
+  std::vector<typename CageDeformer<D>::Mat> jac(points.size());
+  const int deformRuns = std::max(5, opt.runs * 5);
+  std::vector<double> deformTimes, partialTimes, jacobianTimes;
+  for (int r = 0; r < deformRuns; ++r) {
+    deformTimes.push_back(timeSeconds([&] { deformer.deform(edited, out.data()); }));
+    Cage<D> moved = edited;
+    moved.vertices[r % moved.vertices.size()][0] += 0.01 * diam;
+    partialTimes.push_back(timeSeconds([&] { deformer.deformPartial(moved, out.data()); }));
+    jacobianTimes.push_back(timeSeconds([&] { deformer.jacobians(edited, jac.data()); }));
+  }
+  const double pairs = double(points.size()) * double(cage.numFaces());
+  std::printf("%smethod: %s\n", prefix.c_str(), opt.method.c_str());
+  print(prefix, "points", double(points.size()));
+  print(prefix, "cage_vertices", double(cage.numVertices()));
+  print(prefix, "cage_faces", double(cage.numFaces()));
+  print(prefix, "coefficients", double(deformer.numCoefficients()));
+  print(prefix, "bind_seconds", median(bindTimes));
+  print(prefix, "bind_pairs_per_second", pairs / median(bindTimes));
+  print(prefix, "gradient_seconds", median(gradientTimes));
+  print(prefix, "deform_seconds", median(deformTimes));
+  print(prefix, "partial_deform_seconds", median(partialTimes));
+  print(prefix, "jacobian_seconds", median(jacobianTimes));
+  print(prefix, "coordinate_bytes", double(deformer.coordinateBytes()));
+  print(prefix, "gradient_bytes", double(deformer.gradientBytes()));
+  print(prefix, "bytes_per_coefficient", 4);
+  std::fflush(stdout);
+}
+
+int runBench(const BenchOptions& opt) {
+  if (opt.runs < 1) throw InvalidInput("--runs must be at least 1");
+  if (opt.cage.empty() != opt.mesh.empty())
+    throw InvalidInput("bench needs both --cage and --mesh, or neither");
+  std::printf("cpu_model: %s\n", cpuModel().c_str());
+  std::printf("cores: %d\n", hardwareThreads());
+  std::printf("threads: %d\n", resolveThreads(opt.threads));
+  std::printf("runs: %d\n", opt.runs);
+  if (!opt.cage.empty()) {
+    std::vector<std::string> warnings;
+    const LoadedCage cage = loadCage(opt.cage, warnings);
+    const std::vector<glm::dvec3> points = loadModelPoints(opt.mesh);
+    printWarnings(warnings);
+    if (cage.dim == 2)
+      benchCase<2>("", cage.cage2, toPlanar(points), opt);
+    else
+      benchCase<3>("", cage.cage3, points, opt);
+    return 0;
+  }
+  // The paper's Table 1 sizes: Armadillo (173K points, cage 110 / 216), Raptor (1M, 16 / 28).
+  const glm::dvec3 radii(1.0, 0.7, 1.6);
+  const Cage3 armadillo = makeUvSphereCage(9, 12, radii);
+  benchCase<3>("armadillo173k.", armadillo, samplePointsInEllipsoid(173000, radii * 0.8, 1), opt);
+  const Cage3 raptor = makeUvSphereCage(2, 7, radii);
+  benchCase<3>("raptor1m.", raptor, samplePointsInEllipsoid(1000000, radii * 0.6, 2), opt);
+  return 0;
+}
+
+}  // namespace
+
+Command addBenchCommand(CLI::App& app) {
+  auto opt = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench",
+      "Measure binding, deformation, partial update and Jacobian times (medians). Without files: "
+      "generated cases of the paper's Table 1 sizes (173K points in a 110/216 cage, 1M points in "
+      "a 16/28 cage). Prints one 'name: value' line per figure.");
+  cmd->add_option("--cage", opt->cage, "Rest cage (OBJ, .cage2)");
+  cmd->add_option("--mesh", opt->mesh, "Model whose vertices are bound (OBJ, glTF) or points file");
+  cmd->add_option("--method", opt->method, "green or mvc")->capture_default_str();
+  cmd->add_option("--runs", opt->runs, "Runs per figure (medians)")->capture_default_str();
+  cmd->add_option("--threads", opt->threads, "Threads (0: all)")->capture_default_str();
+  return {cmd, [opt] { return runBench(*opt); }};
+}
+
+}  // namespace gc

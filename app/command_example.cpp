@@ -1,0 +1,90 @@
+// `greencage example`: the paper's twisted bar (figure 8) as a batch job, Green beside MVC, with
+// distortion statistics and every input and output written as files.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/command.h"
+#include "core/atomic_file.h"
+#include "core/cage_deformer.h"
+#include "core/distortion.h"
+#include "core/errors.h"
+#include "core/obj_io.h"
+#include "core/points_io.h"
+#include "core/procedural_shapes.h"
+
+namespace gc {
+namespace {
+
+struct ExampleOptions {
+  std::string out = "greencage-example";
+  int threads = 0;
+};
+
+void writeObj(const std::string& path, const Cage3& mesh, const std::vector<glm::dvec3>& positions) {
+  writeFileAtomically(path, encodePlainObj(positions, mesh.faces));
+}
+
+int runExample(const ExampleOptions& opt) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(opt.out, ec);
+  if (ec) throw IoError(opt.out + ": cannot create the folder: " + ec.message());
+  const double length = 8.0;
+  const Cage3 bar = makeBoxCage({0, -0.5, -0.5}, {length, 0.5, 0.5}, {64, 8, 8});
+  const Cage3 cage = makeBoxCage({-0.1, -0.6, -0.6}, {length + 0.1, 0.6, 0.6}, {4, 1, 1});
+  Cage3 twisted = cage;
+  twistAboutX(twisted.vertices, -0.1, length + 0.1, 1.0);  // 2 pi in four quarter turns
+  const std::string dir = fs::path(opt.out).string() + "/";
+  writeObj(dir + "bar.obj", bar, bar.vertices);
+  writeObj(dir + "cage.obj", cage, cage.vertices);
+  writeObj(dir + "cage_twisted.obj", twisted, twisted.vertices);
+  std::printf("The twisted bar of Lipman et al. 2008, figure 8: a %zu-vertex bar in a %zu-vertex "
+              "cage, twisted by 2 pi in four quarter turns.\n",
+              bar.numVertices(), cage.numVertices());
+  for (const std::string method : {"green", "mvc"}) {
+    CageDeformer<3> deformer(makeDeformationMethod<3>(method, {}));
+    BindOptions bind;
+    bind.threads = opt.threads;
+    bind.gradients = true;
+    deformer.bind(cage, bar.vertices, bind);
+    std::vector<glm::dvec3> out(bar.numVertices());
+    std::vector<glm::dmat3> J(bar.numVertices());
+    deformer.deform(twisted, out.data());
+    deformer.jacobians(twisted, J.data());
+    std::vector<double> ratios(J.size());
+    for (std::size_t i = 0; i < J.size(); ++i) ratios[i] = distortionRatio(J[i]);
+    writeObj(dir + "bar_" + method + ".obj", bar, out);
+    writeTableFile(dir + "distortion_" + method + ".txt", ratios.data(), ratios.size(), 1, ' ');
+    std::vector<double> sorted = ratios;
+    std::sort(sorted.begin(), sorted.end());
+    std::printf("  %-5s bind %.3f s, sigma_max/sigma_min median %.3f, max %.3f -> %sbar_%s.obj\n",
+                method.c_str(), deformer.stats().coordinateSeconds + deformer.stats().gradientSeconds,
+                sorted[sorted.size() / 2], sorted.back(), dir.c_str(), method.c_str());
+  }
+  std::printf("Inputs: %sbar.obj, %scage.obj, %scage_twisted.obj; distortion per vertex in "
+              "%sdistortion_{green,mvc}.txt.\nThe same job by hand:\n  greencage deform --cage "
+              "%scage.obj --deformed-cage %scage_twisted.obj --mesh %sbar.obj --method green "
+              "--distortion-out d.txt --out bar_green.obj\n",
+              dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(),
+              dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command addExampleCommand(CLI::App& app) {
+  auto opt = std::make_shared<ExampleOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "example",
+      "Run a built-in batch job (the paper's twisted bar, figure 8) with both methods and write "
+      "every input and output to a folder.");
+  cmd->add_option("--out", opt->out, "Output folder")->capture_default_str();
+  cmd->add_option("--threads", opt->threads, "Threads (0: all)")->capture_default_str();
+  return {cmd, [opt] { return runExample(*opt); }};
+}
+
+}  // namespace gc
