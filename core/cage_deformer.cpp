@@ -144,14 +144,10 @@ void CageDeformer<D>::jacobians(const Cage<D>& deformed, Mat* out) const {
   if (!hasGradients_) throw InvalidInput("jacobians() needs a bind with gradients");
   std::vector<Vec> C;
   method_->cageCoefficients(rest_, deformed, C);
-  std::vector<Vec> column(numPoints_);
-  for (int k = 0; k < D; ++k) {
-    if (precision_ == Precision::Double)
-      combineAll(double_.gradients[k], C, column.data(), resolveThreads(threads_));
-    else
-      combineAll(single_.gradients[k], C, column.data(), resolveThreads(threads_));
-    for (std::size_t p = 0; p < numPoints_; ++p) out[p][k] = column[p];
-  }
+  if (precision_ == Precision::Double)
+    combineJacobians(double_.gradients, C, out, resolveThreads(threads_));
+  else
+    combineJacobians(single_.gradients, C, out, resolveThreads(threads_));
 }
 
 template <int D>

@@ -1,5 +1,5 @@
-// Dense point x coefficient matrix stored in tiles of 16 points (column-major inside a tile), so
-// that full deformations stream it once and partial updates read whole cache lines per column.
+// Dense point x coefficient matrix stored in tiles of 256 points (column-major inside a tile), so
+// that full deformations stream it once and partial updates read contiguous 1-2 KB runs per column.
 #pragma once
 
 #include <cstddef>
@@ -12,7 +12,7 @@ namespace gc {
 template <typename Real>
 class CoordinateMatrix {
  public:
-  static constexpr std::size_t kTile = 16;
+  static constexpr std::size_t kTile = 256;
 
   CoordinateMatrix() = default;
   CoordinateMatrix(std::size_t rows, std::size_t cols)

@@ -11,7 +11,7 @@ namespace gc {
 namespace {
 
 constexpr std::size_t kT = CoordinateMatrix<float>::kTile;
-constexpr std::size_t kTilesPerChunk = 256;
+constexpr std::size_t kTilesPerChunk = 16;
 
 template <typename Real, int D>
 void accumulateTile(const CoordinateMatrix<Real>& W, std::size_t t, const std::size_t* columns,
@@ -45,6 +45,33 @@ void combine(const CoordinateMatrix<Real>& W, const std::size_t* columns, std::s
 
 }  // namespace
 
+template <typename Real, typename Vec, typename Mat, std::size_t D>
+void combineJacobians(const std::array<CoordinateMatrix<Real>, D>& G, const std::vector<Vec>& C,
+                      Mat* out, int threads) {
+  const std::size_t rows = G[0].rows(), cols = G[0].cols();
+  parallelFor(G[0].numTiles(), kTilesPerChunk, threads, [&](std::size_t t0, std::size_t t1) {
+    for (std::size_t t = t0; t < t1; ++t) {
+      alignas(64) double acc[D][D][kT] = {};
+      for (std::size_t c = 0; c < cols; ++c) {
+        const Vec cc = C[c];
+        for (std::size_t k = 0; k < D; ++k) {
+          const Real* w = G[k].tileColumn(t, c);
+          for (std::size_t d = 0; d < D; ++d) {
+            const double cd = cc[d];
+            double* a = acc[k][d];
+#pragma GCC ivdep
+            for (std::size_t l = 0; l < kT; ++l) a[l] += static_cast<double>(w[l]) * cd;
+          }
+        }
+      }
+      const std::size_t p0 = t * kT, n = std::min(kT, rows - p0);
+      for (std::size_t l = 0; l < n; ++l)
+        for (std::size_t k = 0; k < D; ++k)
+          for (std::size_t d = 0; d < D; ++d) out[p0 + l][k][d] = acc[k][d][l];
+    }
+  });
+}
+
 template <typename Real, typename Vec>
 void combineAll(const CoordinateMatrix<Real>& W, const std::vector<Vec>& C, Vec* out, int threads) {
   combine<Real, Vec::length()>(W, nullptr, W.cols(), C.data(), out, false, threads);
@@ -63,6 +90,16 @@ void combineColumns(const CoordinateMatrix<Real>& W, const std::vector<std::size
   template void combineColumns<Real, Vec>(const CoordinateMatrix<Real>&,                   \
                                           const std::vector<std::size_t>&,                 \
                                           const std::vector<Vec>&, Vec*, int);
+template void combineJacobians<float, glm::dvec2, glm::dmat2, 2>(
+    const std::array<CoordinateMatrix<float>, 2>&, const std::vector<glm::dvec2>&, glm::dmat2*, int);
+template void combineJacobians<float, glm::dvec3, glm::dmat3, 3>(
+    const std::array<CoordinateMatrix<float>, 3>&, const std::vector<glm::dvec3>&, glm::dmat3*, int);
+template void combineJacobians<double, glm::dvec2, glm::dmat2, 2>(
+    const std::array<CoordinateMatrix<double>, 2>&, const std::vector<glm::dvec2>&, glm::dmat2*,
+    int);
+template void combineJacobians<double, glm::dvec3, glm::dmat3, 3>(
+    const std::array<CoordinateMatrix<double>, 3>&, const std::vector<glm::dvec3>&, glm::dmat3*,
+    int);
 GC_INSTANTIATE(float, glm::dvec2)
 GC_INSTANTIATE(float, glm::dvec3)
 GC_INSTANTIATE(double, glm::dvec2)

@@ -2,6 +2,7 @@
 // restricted to a few columns (the partial update of paper section 5).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -17,5 +18,11 @@ void combineAll(const CoordinateMatrix<Real>& W, const std::vector<Vec>& C, Vec*
 template <typename Real, typename Vec>
 void combineColumns(const CoordinateMatrix<Real>& W, const std::vector<std::size_t>& columns,
                     const std::vector<Vec>& deltas, Vec* out, int threads);
+
+/// out[p][k] = sum_c G[k](p, c) * C[c] for k < D: the Jacobian J = sum_c C_c grad(coeff_c)^T when
+/// G[k] holds d coeff / d eta_k (column k of J is the derivative along eta_k).
+template <typename Real, typename Vec, typename Mat, std::size_t D>
+void combineJacobians(const std::array<CoordinateMatrix<Real>, D>& G, const std::vector<Vec>& C,
+                      Mat* out, int threads);
 
 }  // namespace gc
