@@ -1,0 +1,329 @@
+// The command-line contract of DESIGN.md, exercised by running build/greencage as a user would.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out, err;
+};
+
+/// A fresh folder per test case.
+struct Workspace {
+  fs::path dir;
+  Workspace() {
+    static int counter = 0;
+    dir = fs::temp_directory_path() /
+          ("greencage-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Workspace() { fs::remove_all(dir); }
+  std::string path(const std::string& name) const { return (dir / name).string(); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name), std::ios::binary) << text;
+    return path(name);
+  }
+  std::string read(const std::string& name) const {
+    std::ifstream in(path(name), std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  bool exists(const std::string& name) const { return fs::exists(path(name)); }
+  /// Files in the folder, to check that nothing (no temporary) was left behind.
+  std::size_t fileCount() const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+  }
+
+  Result run(const std::string& args) const {
+    const std::string out = path(".stdout"), err = path(".stderr");
+    const std::string cmd = std::string("cd '") + dir.string() + "' && '" GREENCAGE_EXECUTABLE "' " +
+                            args + " > '" + out + "' 2> '" + err + "' < /dev/null";
+    const int raw = std::system(cmd.c_str());
+    Result r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read(".stdout"), read(".stderr")};
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+};
+
+const char* kCube =
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n"
+    "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\n"
+    "f 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n";
+
+std::vector<std::vector<double>> parseRows(const std::string& text, char sep) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream ls(line);
+    std::string item;
+    while (std::getline(ls, item, sep))
+      if (!item.empty()) row.push_back(std::strtod(item.c_str(), nullptr));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+int countLines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST_CASE("--version and --help on every command", "[cli]") {
+  Workspace w;
+  const Result v = w.run("--version");
+  CHECK(v.status == 0);
+  CHECK_THAT(v.out, Contains("greencage"));
+  for (const std::string cmd : {"", "coords ", "deform ", "bench ", "example "}) {
+    const Result h = w.run(cmd + "--help");
+    INFO(cmd);
+    CHECK(h.status == 0);
+    CHECK_THAT(h.out, Contains("Usage"));
+  }
+}
+
+TEST_CASE("coords: Green on the cube reproduces the points", "[cli]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("p.txt", "# inside\n0.5 0.5 0.5\n0.3,0.2,0.7\n0.25 0.25 0.25\n0.5 0.5 0.999\n");
+  const Result r = w.run("coords --cage cube.obj --points p.txt --method green --out c.csv");
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());
+  const auto rows = parseRows(w.read("c.csv"), ',');
+  REQUIRE(rows.size() == 4);
+  const double pts[4][3] = {{0.5, 0.5, 0.5}, {0.3, 0.2, 0.7}, {0.25, 0.25, 0.25}, {0.5, 0.5, 0.999}};
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    REQUIRE(rows[i].size() == 20);
+    double sum = 0;
+    for (int k = 0; k < 8; ++k) sum += rows[i][k];
+    CHECK(sum == Approx(1.0).margin(1e-12));
+  }
+  // Reproduction: sum phi v + sum psi n = eta (normals of the 12 faces, per the file's order).
+  const double v[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+  const double n[12][3] = {{0, 0, -1}, {0, 0, -1}, {0, 0, 1}, {0, 0, 1}, {0, -1, 0}, {0, -1, 0},
+                           {0, 1, 0},  {0, 1, 0},  {-1, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {1, 0, 0}};
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      double x = 0;
+      for (int a = 0; a < 8; ++a) x += rows[i][a] * v[a][k];
+      for (int j = 0; j < 12; ++j) x += rows[i][8 + j] * n[j][k];
+      CHECK(x == Approx(pts[i][k]).margin(1e-10));
+    }
+  // Without --out the CSV goes to standard output, identical.
+  const Result s = w.run("coords --cage cube.obj --points p.txt --method green");
+  CHECK(s.status == 0);
+  CHECK(s.out == w.read("c.csv"));
+}
+
+TEST_CASE("coords: MVC on a .cage2 polygon with a hole", "[cli]") {
+  Workspace w;
+  w.write("h.cage2", "0 0\n4 0\n4 4\n0 4\n\n1 1\n1 3\n3 3\n3 1\n");
+  w.write("p.txt", "0.5 0.5\n3.5 2\n2 0.5\n");
+  const Result r = w.run("coords --cage h.cage2 --points p.txt --method mvc");
+  REQUIRE(r.status == 0);
+  const auto rows = parseRows(r.out, ',');
+  REQUIRE(rows.size() == 3);
+  for (const auto& row : rows) {
+    REQUIRE(row.size() == 8);
+    double sum = 0;
+    for (double x : row) sum += x;
+    CHECK(sum == Approx(1.0));
+  }
+}
+
+TEST_CASE("deform: points, meshes and distortion", "[cli]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  // The deformed cage: the cube scaled by 2 (same faces).
+  w.write("cube2.obj",
+          "v 0 0 0\nv 2 0 0\nv 0 2 0\nv 2 2 0\nv 0 0 2\nv 2 0 2\nv 0 2 2\nv 2 2 2\n" +
+              std::string(kCube).substr(std::string(kCube).find("f ")));
+  w.write("p.txt", "0.5 0.5 0.5\n0.1 0.2 0.3\n");
+  Result r = w.run("deform --cage cube.obj --deformed-cage cube2.obj --points p.txt --method green "
+                   "--distortion-out d.txt --out o.txt");
+  REQUIRE(r.status == 0);
+  auto rows = parseRows(w.read("o.txt"), ' ');
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0][0] == Approx(1.0));
+  CHECK(rows[1][2] == Approx(0.6));
+  auto dist = parseRows(w.read("d.txt"), ' ');
+  REQUIRE(dist.size() == 2);
+  CHECK(dist[0].size() == 1);
+  CHECK(dist[0][0] == Approx(1.0).margin(1e-9));
+
+  // A mesh with normals and texture coordinates keeps every element.
+  w.write("tri.obj", "# a model\nv 0.2 0.2 0.2\nv 0.8 0.2 0.2\nv 0.2 0.8 0.2\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                     "vn 0 0 1\nusemtl skin\nf 1/1/1 2/2/1 3/3/1\n");
+  r = w.run("deform --cage cube.obj --deformed-cage cube2.obj --mesh tri.obj --method mvc --out t2.obj");
+  REQUIRE(r.status == 0);
+  const std::string t2 = w.read("t2.obj");
+  CHECK_THAT(t2, Contains("# a model") && Contains("vt 1 0") && Contains("usemtl skin") &&
+                     Contains("f 1/1/1 2/2/1 3/3/1"));
+  CHECK_THAT(t2, Contains("v 1.6000000000000001 0.40000000000000002 0.40000000000000002") ||
+                     Contains("v 1.6 0.4 0.4") || Contains("v 1.6000000000000001 0.4"));
+
+  // glTF output by extension.
+  r = w.run("deform --cage cube.obj --deformed-cage cube2.obj --mesh tri.obj --method green --out t2.glb");
+  CHECK(r.status == 0);
+  CHECK(w.exists("t2.glb"));
+}
+
+TEST_CASE("deform 2D: distortion has the conformality residual, Green conformal", "[cli]") {
+  Workspace w;
+  w.write("l.cage2", "0 0\n2 0\n2 1\n1 1\n1 2\n0 2\n");
+  w.write("l2.cage2", "0 0\n2.2 0.1\n2 1.2\n1 1\n1.1 2\n-0.1 2\n");
+  w.write("p.txt", "0.5 0.5\n1.5 0.5\n0.5 1.5\n");
+  const Result r = w.run("deform --cage l.cage2 --deformed-cage l2.cage2 --points p.txt "
+                         "--method green --distortion-out d.txt --out o.txt");
+  REQUIRE(r.status == 0);
+  const auto d = parseRows(w.read("d.txt"), ' ');
+  REQUIRE(d.size() == 3);
+  for (const auto& row : d) {
+    REQUIRE(row.size() == 2);
+    CHECK(row[0] == Approx(1.0).margin(1e-8));
+    CHECK(row[1] < 1e-8);
+  }
+  const auto o = parseRows(w.read("o.txt"), ' ');
+  REQUIRE(o.size() == 3);
+  CHECK(o[0].size() == 2);
+}
+
+TEST_CASE("points on the cage are valid input: a warning with their count", "[cli]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("p.txt", "0.5 0.5 0\n1 1 1\n0.5 0.5 0.5\n");
+  const Result r = w.run("coords --cage cube.obj --points p.txt --method green --out c.csv");
+  CHECK(r.status == 0);
+  CHECK_THAT(r.err, Contains("2 point(s) lie on the cage"));
+  const auto rows = parseRows(w.read("c.csv"), ',');
+  REQUIRE(rows.size() == 3);
+  double s0 = 0, s1 = 0;
+  for (int k = 0; k < 8; ++k) {
+    s0 += rows[0][k];
+    s1 += rows[1][k];
+  }
+  CHECK(s0 == Approx(0.5).margin(1e-12));   // on a face
+  CHECK(s1 == Approx(0.125).margin(1e-12)); // at a corner: the solid-angle fraction
+}
+
+TEST_CASE("inverted cages are flipped with a warning", "[cli]") {
+  Workspace w;
+  // Reverse every face: "f a b c" -> "f a c b".
+  std::istringstream in(kCube);
+  std::string line, text;
+  while (std::getline(in, line)) {
+    if (line[0] == 'f') {
+      std::istringstream ls(line.substr(2));
+      std::string a, b, c;
+      ls >> a >> b >> c;
+      line = "f " + a + " " + c + " " + b;
+    }
+    text += line + "\n";
+  }
+  w.write("inv.obj", text);
+  w.write("p.txt", "0.5 0.5 0.5\n");
+  const Result r = w.run("coords --cage inv.obj --points p.txt --method green");
+  CHECK(r.status == 0);
+  CHECK_THAT(r.err, Contains("inward"));
+  const auto rows = parseRows(r.out, ',');
+  double s = 0;
+  for (int k = 0; k < 8; ++k) s += rows.at(0).at(k);
+  CHECK(s == Approx(1.0));
+}
+
+TEST_CASE("bad input: exit status 2, one line on stderr, no output left behind", "[cli]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("p.txt", "0.5 0.5 0.5\n");
+  w.write("p2.txt", "0.5 0.5\n");
+  w.write("pnan.txt", "0.5 nan 0.5\n");
+  w.write("empty.txt", "");
+  w.write("open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n");
+  w.write("garbage.obj", std::string("\x7f" "ELF\x02\x01\x01\0\0\0\0\0", 12));
+  w.write("trunc.obj", "v 0 0 0\nv 1 0");
+  w.write("seven.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\n");
+  const std::size_t before = w.fileCount();
+  struct Case {
+    std::string args, mention;
+  };
+  const std::vector<Case> cases = {
+      {"coords --cage missing.obj --points p.txt --method green --out o.csv", "missing.obj"},
+      {"coords --cage open.obj --points p.txt --method green --out o.csv", "open"},
+      {"coords --cage garbage.obj --points p.txt --method green --out o.csv", "garbage.obj"},
+      {"coords --cage trunc.obj --points p.txt --method green --out o.csv", "trunc.obj:2"},
+      {"coords --cage cube.obj --points p2.txt --method green --out o.csv", "p2.txt:1"},
+      {"coords --cage cube.obj --points pnan.txt --method green --out o.csv", "pnan.txt:1"},
+      {"coords --cage cube.obj --points empty.txt --method green --out o.csv", "empty.txt"},
+      {"coords --cage cube.obj --points p.txt --method harmonic --out o.csv", "harmonic"},
+      {"coords --cage cube.obj --points p.txt --method mvc --exit-faces 1 --out o.csv", "green only"},
+      {"coords --cage cube.obj --points p.txt --method green --exit-faces 1,x --out o.csv", "exit-faces"},
+      {"coords --cage cube.obj --points p.txt --method green --exit-faces 12 --out o.csv", "exit face 12"},
+      {"coords --cage cube.obj --points p.txt --method green --bogus --out o.csv", "bogus"},
+      {"deform --cage cube.obj --deformed-cage seven.obj --points p.txt --method green --out o.txt",
+       "seven.obj"},
+      {"deform --cage cube.obj --deformed-cage cube.obj --points p.txt --method mvc --scale-blend 0.5 "
+       "--out o.txt",
+       "green only"},
+      {"deform --cage cube.obj --deformed-cage cube.obj --points p.txt --method green --scale-blend 1.5 "
+       "--out o.txt",
+       "scale-blend"},
+      {"deform --cage cube.obj --deformed-cage cube.obj --method green --out o.txt", "--points"},
+      {"deform --cage cube.obj --deformed-cage cube.obj --mesh p.txt --method green --out o.obj",
+       "p.txt"},
+      {"bench --cage cube.obj --runs 1", "--mesh"},
+  };
+  for (const auto& c : cases) {
+    const Result r = w.run(c.args);
+    INFO(c.args << "\nstderr: " << r.err);
+    CHECK(r.status == 2);
+    CHECK(countLines(r.err) == 1);
+    CHECK_THAT(r.err, Contains(c.mention));
+    CHECK(w.fileCount() == before);
+  }
+}
+
+TEST_CASE("a failed run leaves an existing output file untouched", "[cli]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("pnan.txt", "0.5 0.5 inf\n");
+  w.write("o.csv", "precious\n");
+  const Result r = w.run("coords --cage cube.obj --points pnan.txt --method green --out o.csv");
+  CHECK(r.status == 2);
+  CHECK(w.read("o.csv") == "precious\n");
+}
+
+TEST_CASE("example writes the twisted bar for both methods", "[cli]") {
+  Workspace w;
+  const Result r = w.run("example --out ex");
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("bar_green.obj"));
+  for (const std::string f : {"bar.obj", "cage.obj", "cage_twisted.obj", "bar_green.obj", "bar_mvc.obj",
+                              "distortion_green.txt", "distortion_mvc.txt"})
+    CHECK(w.exists("ex/" + f));
+  // The twisted bar keeps its shape better under Green: lower median distortion than MVC.
+  auto median = [&](const std::string& f) {
+    auto rows = parseRows(w.read(f), ' ');
+    std::vector<double> v;
+    for (auto& row : rows) v.push_back(row.at(0));
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  CHECK(median("ex/distortion_green.txt") < median("ex/distortion_mvc.txt"));
+}

@@ -1,0 +1,325 @@
+// Tests of 2D Mean Value Coordinates: precision, interpolation, reference values, gradients, edge cases.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/mean_value_coordinates_2d.h"
+#include "support/cage_family.h"
+
+using namespace gc;
+
+namespace {
+
+struct NamedCage {
+  std::string name;
+  Cage2 cage;
+};
+
+std::vector<NamedCage> cageFamily() {
+  std::vector<NamedCage> out;
+  for (unsigned seed : {1u, 2u, 3u, 17u, 99u}) {
+    const int n = seed == 17u ? 40 : seed == 99u ? 5 : 12;
+    out.push_back({"star " + std::to_string(seed), test::starPolygonCage(seed, n)});
+  }
+  out.push_back({"L", test::lPolygonCage()});
+  out.push_back({"square with hole", test::squareWithHoleCage()});
+  return out;
+}
+
+struct Eval {
+  std::vector<double> c, g;
+  bool onCage = false;
+};
+
+Eval evalMvc(const MeanValueCoordinates2D& k, const glm::dvec2& p, bool withGrads = false) {
+  Eval e;
+  e.c.assign(k.numCoefficients(), -12345.0);
+  if (withGrads) e.g.assign(2 * k.numCoefficients(), -12345.0);
+  e.onCage = k.evaluate(p, e.c.data(), withGrads ? e.g.data() : nullptr);
+  return e;
+}
+
+double sum(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return s;
+}
+
+glm::dvec2 combine(const Cage2& c, const std::vector<double>& lambda) {
+  glm::dvec2 r(0.0);
+  for (std::size_t i = 0; i < c.numVertices(); ++i) r += lambda[i] * c.vertices[i];
+  return r;
+}
+
+bool allFinite(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+double distanceToCage(const Cage2& c, const glm::dvec2& p) {
+  double best = 1e300;
+  for (const auto& f : c.faces) {
+    const glm::dvec2 a = c.vertices[f[0]], ab = c.vertices[f[1]] - a;
+    const double s = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
+    best = std::min(best, glm::length(a + s * ab - p));
+  }
+  return best;
+}
+
+std::vector<glm::dvec2> randomPoints(const Cage2& c, unsigned seed, int count, double grow = 0.5) {
+  glm::dvec2 lo = c.vertices[0], hi = lo;
+  for (const auto& v : c.vertices) {
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  }
+  const glm::dvec2 pad = grow * (hi - lo);
+  return test::randomPointsInBox<2>(seed, count, lo - pad, hi + pad);
+}
+
+/// An independent reference: per vertex, its neighbours found by searching the edge list, signed
+/// angles from atan2 and tan(alpha / 2) from tan, all in long double (Hormann & Floater eq. 11).
+std::vector<double> referenceMvc(const Cage2& c, const glm::dvec2& p) {
+  using LD = long double;
+  const std::size_t nv = c.numVertices();
+  auto angle = [&](int i, int k) {  // signed angle at p from v_i to v_k
+    const LD ax = LD(c.vertices[i].x) - p.x, ay = LD(c.vertices[i].y) - p.y;
+    const LD bx = LD(c.vertices[k].x) - p.x, by = LD(c.vertices[k].y) - p.y;
+    return std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+  };
+  std::vector<LD> w(nv, 0);
+  LD total = 0;
+  for (std::size_t i = 0; i < nv; ++i) {
+    int prev = -1, next = -1;
+    for (const auto& f : c.faces) {
+      if (f[1] == int(i)) prev = f[0];
+      if (f[0] == int(i)) next = f[1];
+    }
+    const LD r = std::hypot(LD(c.vertices[i].x) - p.x, LD(c.vertices[i].y) - p.y);
+    w[i] = (std::tan(angle(prev, int(i)) / 2) + std::tan(angle(int(i), next) / 2)) / r;
+    total += w[i];
+  }
+  std::vector<double> out(nv);
+  for (std::size_t i = 0; i < nv; ++i) out[i] = double(w[i] / total);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("MVC 2D: partition of unity and linear precision everywhere off the cage", "[mvc2d]") {
+  for (const auto& [name, cage] : cageFamily()) {
+    INFO(name);
+    const MeanValueCoordinates2D k(cage);
+    REQUIRE(k.numCoefficients() == int(cage.numVertices()));
+    const double diam = cageDiameter(cage);
+    for (const glm::dvec2& p : randomPoints(cage, 7, 400, 1.0)) {
+      INFO("p = " << p.x << ", " << p.y);
+      const Eval e = evalMvc(k, p);
+      CHECK_FALSE(e.onCage);
+      CHECK(std::fabs(sum(e.c) - 1) < 1e-12);
+      CHECK(glm::length(combine(cage, e.c) - p) < 1e-10 * diam);
+    }
+  }
+}
+
+TEST_CASE("MVC 2D: agrees with an independent long-double reference", "[mvc2d]") {
+  for (const auto& [name, cage] : cageFamily()) {
+    INFO(name);
+    const MeanValueCoordinates2D k(cage);
+    const double diam = cageDiameter(cage);
+    std::vector<glm::dvec2> pts = randomPoints(cage, 11, 60, 1.0);
+    for (std::size_t j = 0; j < cage.numFaces(); ++j) {
+      const glm::dvec2 a = cage.vertices[cage.faces[j][0]], b = cage.vertices[cage.faces[j][1]];
+      const glm::dvec2 n = faceNormal(cage, j), m = a + 0.37 * (b - a);
+      for (double off : {1e-3, 1e-5, 1e-9, -1e-3, -1e-5, -1e-9}) pts.push_back(m + off * diam * n);
+      for (double off : {1e-5, 1e-7, 1e-9})  // near a vertex, in several directions
+        for (const glm::dvec2& dir : {glm::normalize(a - b + n), glm::normalize(b - a + n), glm::normalize(b - a - 0.3 * n)})
+          pts.push_back(a + off * diam * dir);
+      pts.push_back(b + 0.5 * (b - a));                           // on the edge's line
+    }
+    for (const glm::dvec2& p : pts) {
+      if (distanceToCage(cage, p) < 1e-10 * diam) continue;  // a line that meets another edge
+      INFO("p = " << p.x << ", " << p.y);
+      const Eval e = evalMvc(k, p);
+      const std::vector<double> ref = referenceMvc(cage, p);
+      const double tol = 1e-12;  // required: 1e-8 far, 1e-6 near; reached: ~1e-15
+      for (std::size_t i = 0; i < ref.size(); ++i) CHECK(std::fabs(e.c[i] - ref[i]) < tol);
+    }
+  }
+}
+
+TEST_CASE("MVC 2D: interpolates linearly on edges and is the Kronecker delta at vertices", "[mvc2d]") {
+  for (const auto& [name, cage] : cageFamily()) {
+    INFO(name);
+    const MeanValueCoordinates2D k(cage);
+    const double diam = cageDiameter(cage);
+    for (std::size_t j = 0; j < cage.numFaces(); ++j) {
+      const int ia = cage.faces[j][0], ib = cage.faces[j][1];
+      const glm::dvec2 a = cage.vertices[ia], b = cage.vertices[ib], n = faceNormal(cage, j);
+      for (double s : {0.5, 0.13, 0.999}) {
+        const glm::dvec2 p = a + s * (b - a);
+        INFO("edge " << j << " at " << s);
+        const Eval e = evalMvc(k, p, true);
+        CHECK(e.onCage);
+        CHECK(allFinite(e.g));
+        for (std::size_t i = 0; i < cage.numVertices(); ++i) {
+          const double expected = int(i) == ia ? 1 - s : int(i) == ib ? s : 0.0;
+          CHECK(std::fabs(e.c[i] - expected) < 1e-12);
+        }
+        // Continuity: just off the edge on both sides (1e-9 of the diameter) within 1e-6.
+        for (int side : {-1, 1}) {
+          const Eval off = evalMvc(k, p + double(side) * 1e-9 * diam * n, true);
+          CHECK_FALSE(off.onCage);
+          CHECK(allFinite(off.g));
+          for (std::size_t i = 0; i < cage.numVertices(); ++i) CHECK(std::fabs(off.c[i] - e.c[i]) < 1e-6);
+        }
+      }
+    }
+    for (std::size_t i = 0; i < cage.numVertices(); ++i) {
+      for (const glm::dvec2 off : {glm::dvec2(0.0), 1e-13 * diam * glm::dvec2(0.6, -0.8)}) {
+        const Eval e = evalMvc(k, cage.vertices[i] + off, true);
+        CHECK(e.onCage);
+        CHECK(allFinite(e.g));
+        for (std::size_t m = 0; m < cage.numVertices(); ++m) CHECK(e.c[m] == (m == i ? 1.0 : 0.0));
+      }
+    }
+  }
+}
+
+TEST_CASE("MVC 2D: the polygon with a hole", "[mvc2d]") {
+  const Cage2 cage = test::squareWithHoleCage();
+  const MeanValueCoordinates2D k(cage);
+  // Inside the hole (off the domain) the signed-angle coordinates are still an affine combination.
+  for (const glm::dvec2& p : test::randomPointsInBox<2>(3, 100, {1.001, 1.001}, {2.999, 2.999})) {
+    const Eval e = evalMvc(k, p);
+    CHECK_FALSE(e.onCage);
+    CHECK(std::fabs(sum(e.c) - 1) < 1e-12);
+    CHECK(glm::length(combine(cage, e.c) - p) < 1e-10);
+  }
+  // In the domain near the hole, the hole's vertices take part; a point near the middle of a hole
+  // edge interpolates that edge.
+  const Eval e = evalMvc(k, {2.0, 1.0 - 1e-9});
+  CHECK(e.c[4] == Approx(0.5).margin(1e-6));
+  CHECK(e.c[7] == Approx(0.5).margin(1e-6));
+  const Eval mid = evalMvc(k, {0.5, 2.0});
+  for (int i = 4; i < 8; ++i) CHECK(std::fabs(mid.c[i]) > 1e-3);
+}
+
+TEST_CASE("MVC 2D: non-negative inside a convex polygon", "[mvc2d]") {
+  Cage2 hexagon;
+  for (int i = 0; i < 6; ++i) hexagon.vertices.push_back({std::cos(i * 1.0471975511965976), std::sin(i * 1.0471975511965976)});
+  test::closeLoops(hexagon, {6});
+  const MeanValueCoordinates2D k(hexagon);
+  for (const glm::dvec2& p : test::randomPointsInBox<2>(5, 200, {-0.8, -0.8}, {0.8, 0.8})) {
+    if (std::fabs(p.y) > 0.85 || std::fabs(p.y) > std::sqrt(3.0) * (1 - std::fabs(p.x))) continue;
+    const Eval e = evalMvc(k, p);
+    for (double x : e.c) CHECK(x >= 0);
+  }
+}
+
+TEST_CASE("MVC 2D: gradients match central differences", "[mvc2d]") {
+  for (const auto& [name, cage] : cageFamily()) {
+    INFO(name);
+    const MeanValueCoordinates2D k(cage);
+    const double diam = cageDiameter(cage), h = 1e-5 * diam;
+    int checked = 0;
+    for (const glm::dvec2& p : randomPoints(cage, 5, 60)) {
+      if (distanceToCage(cage, p) < 0.02 * diam) continue;
+      ++checked;
+      const Eval e = evalMvc(k, p, true);
+      CHECK(e.c == evalMvc(k, p).c);
+      double gsx = 0, gsy = 0;
+      for (int axis = 0; axis < 2; ++axis) {
+        glm::dvec2 dp(0.0);
+        dp[axis] = h;
+        const Eval plus = evalMvc(k, p + dp), minus = evalMvc(k, p - dp);
+        for (int c = 0; c < k.numCoefficients(); ++c) {
+          const double fd = (plus.c[c] - minus.c[c]) / (2 * h);
+          INFO("p = " << p.x << ", " << p.y << " coefficient " << c << " axis " << axis);
+          CHECK(std::fabs(e.g[2 * c + axis] - fd) < 1e-6 * (1 + std::fabs(fd)) / diam);
+        }
+      }
+      // Derivatives of the identities: sum grad = 0, sum v_i grad^T = I.
+      glm::dmat2 jac(0.0);
+      for (int c = 0; c < k.numCoefficients(); ++c) {
+        gsx += e.g[2 * c];
+        gsy += e.g[2 * c + 1];
+        for (int r = 0; r < 2; ++r)
+          for (int col = 0; col < 2; ++col) jac[col][r] += cage.vertices[c][r] * e.g[2 * c + col];
+      }
+      CHECK(std::fabs(gsx) + std::fabs(gsy) < 1e-9 / diam);
+      CHECK(std::fabs(jac[0][0] - 1) + std::fabs(jac[1][1] - 1) + std::fabs(jac[0][1]) + std::fabs(jac[1][0]) < 1e-9);
+    }
+    CHECK(checked > 20);
+  }
+}
+
+TEST_CASE("MVC 2D: invariant under rotation, uniform scale and translation", "[mvc2d]") {
+  const double scale = 0.3, angle = -2.1;
+  const glm::dvec2 shift(7.0, -1.5);
+  const glm::dmat2 rot(std::cos(angle), std::sin(angle), -std::sin(angle), std::cos(angle));
+  auto map = [&](const glm::dvec2& p) { return scale * (rot * p) + shift; };
+  for (const auto& [name, cage] : cageFamily()) {
+    INFO(name);
+    Cage2 moved = cage;
+    for (auto& v : moved.vertices) v = map(v);
+    const MeanValueCoordinates2D k(cage), km(moved);
+    for (const glm::dvec2& p : randomPoints(cage, 21, 40)) {
+      const Eval e = evalMvc(k, p, true), em = evalMvc(km, map(p), true);
+      for (std::size_t i = 0; i < cage.numVertices(); ++i) {
+        CHECK(std::fabs(e.c[i] - em.c[i]) < 1e-11);
+        const glm::dvec2 g = rot * glm::dvec2(e.g[2 * i], e.g[2 * i + 1]) / scale;
+        CHECK(glm::length(g - glm::dvec2(em.g[2 * i], em.g[2 * i + 1])) < 1e-8 * (1 + glm::length(g)));
+      }
+    }
+  }
+}
+
+TEST_CASE("MVC 2D: far away and extreme inputs stay finite", "[mvc2d]") {
+  for (const auto& [name, cage] : cageFamily()) {
+    INFO(name);
+    const MeanValueCoordinates2D k(cage);
+    const double diam = cageDiameter(cage);
+    for (double far : {10.0, 1e3, 1e6, 1e12, 1e40, 1e200})
+      for (const glm::dvec2 dir : {glm::dvec2(1, 0), glm::dvec2(-0.6, 0.8), glm::dvec2(0, -1)}) {
+        const glm::dvec2 p = far * diam * dir;
+        INFO("distance " << far << " diameters");
+        const Eval e = evalMvc(k, p, true);
+        CHECK_FALSE(e.onCage);
+        CHECK(allFinite(e.c));
+        CHECK(allFinite(e.g));
+        // The coordinates grow like the distance; their rounding is ~ 1e-16 of that (the weight sum
+        // is taken without cancellation far away; summed naively the error grows like far^3).
+        if (far <= 1e6) {
+          CHECK(std::fabs(sum(e.c) - 1) < 1e-14 * far);
+          CHECK(glm::length(combine(cage, e.c) - p) < 1e-14 * far * diam);
+        }
+        if (far <= 10) {
+          const std::vector<double> ref = referenceMvc(cage, p);  // long double is enough up to here
+          for (std::size_t i = 0; i < ref.size(); ++i) CHECK(std::fabs(e.c[i] - ref[i]) < 1e-12);
+        }
+      }
+  }
+  for (double scale : {1e-150, 1e150}) {
+    Cage2 cage = test::starPolygonCage(4);
+    for (auto& v : cage.vertices) v *= scale;
+    const MeanValueCoordinates2D k(cage);
+    for (const glm::dvec2 p : {glm::dvec2(0.01, 0.02) * scale, glm::dvec2(3.0, 1.0) * scale}) {
+      const Eval e = evalMvc(k, p, true);
+      CHECK(allFinite(e.c));
+      CHECK(allFinite(e.g));
+      CHECK(std::fabs(sum(e.c) - 1) < 1e-9);
+      CHECK(glm::length(combine(cage, e.c) - p) < 1e-9 * scale);
+    }
+  }
+}
+
+TEST_CASE("MVC 2D: rejects faces that refer to missing vertices", "[mvc2d]") {
+  Cage2 cage = test::lPolygonCage();
+  cage.faces.push_back({-1, 0});
+  CHECK_THROWS(MeanValueCoordinates2D(cage));
+}
