@@ -230,8 +230,9 @@ TEST_CASE("Green 2D: gradients match central differences", "[green2d]") {
           CHECK(std::fabs(e.g[2 * c + axis] - fd) < 1e-6 * (1 + std::fabs(fd)) / diam);
         }
       }
-      // Values with and without gradients agree exactly.
-      CHECK(e.c == evalGreen(k, p).c);
+      // Values with and without gradients (different code paths) agree.
+      const Eval valuesOnly = evalGreen(k, p);
+      for (int c = 0; c < k.numCoefficients(); ++c) CHECK(std::fabs(valuesOnly.c[c] - e.c[c]) < 1e-14);
     }
     CHECK(checked > 20);
   }

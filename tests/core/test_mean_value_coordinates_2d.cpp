@@ -231,7 +231,8 @@ TEST_CASE("MVC 2D: gradients match central differences", "[mvc2d]") {
       if (distanceToCage(cage, p) < 0.02 * diam) continue;
       ++checked;
       const Eval e = evalMvc(k, p, true);
-      CHECK(e.c == evalMvc(k, p).c);
+      const Eval valuesOnly = evalMvc(k, p);
+      for (int c = 0; c < k.numCoefficients(); ++c) CHECK(std::fabs(valuesOnly.c[c] - e.c[c]) < 1e-14);
       double gsx = 0, gsy = 0;
       for (int axis = 0; axis < 2; ++axis) {
         glm::dvec2 dp(0.0);

@@ -1,7 +1,6 @@
-// Tests of 3D Mean Value Coordinates: properties, boundary behaviour, gradients, independent references.
-#include <catch2/catch.hpp>
-
+// Tests of 3D Mean Value Coordinates: properties, boundary cases, gradients, reference values.
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 #include <string>
@@ -29,8 +28,8 @@ std::vector<NamedCage> family() {
           {"torus", test::torusCage()}};
 }
 
-std::vector<double> lambdas(const MeanValueCoordinates3D& k, const glm::dvec3& p, bool* onCage = nullptr,
-                            std::vector<double>* grads = nullptr) {
+std::vector<double> lambdas(const MeanValueCoordinates3D& k, const glm::dvec3& p,
+                            bool* onCage = nullptr, std::vector<double>* grads = nullptr) {
   std::vector<double> l(k.numCoefficients());
   if (grads) grads->assign(3 * l.size(), 0.0);
   const bool on = k.evaluate(p, l.data(), grads ? grads->data() : nullptr);
@@ -53,17 +52,21 @@ double windingNumber(const Cage3& c, const glm::dvec3& p) {
     const glm::dvec3 a = c.vertices[f[0]] - p, b = c.vertices[f[1]] - p, d = c.vertices[f[2]] - p;
     const double la = glm::length(a), lb = glm::length(b), ld = glm::length(d);
     const double num = glm::dot(a, glm::cross(b, d));
-    const double den = la * lb * ld + glm::dot(a, b) * ld + glm::dot(a, d) * lb + glm::dot(b, d) * la;
+    const double den =
+        la * lb * ld + glm::dot(a, b) * ld + glm::dot(a, d) * lb + glm::dot(b, d) * la;
     sum += 2 * std::atan2(num, den);
   }
   return sum / (4 * kPi);
 }
 
-/// Distance from p to the triangle (a, b, c): the plane if the projection is inside, else the edges.
-double triangleDistance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+/// Distance from p to the triangle (a, b, c): the plane if the projection is inside, else the
+/// edges.
+double triangleDistance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
+                        const glm::dvec3& c) {
   const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
   const glm::dvec3 q = p - glm::dot(p - a, n) * n;
-  const bool inside = glm::dot(glm::cross(b - a, q - a), n) >= 0 && glm::dot(glm::cross(c - b, q - b), n) >= 0 &&
+  const bool inside = glm::dot(glm::cross(b - a, q - a), n) >= 0 &&
+                      glm::dot(glm::cross(c - b, q - b), n) >= 0 &&
                       glm::dot(glm::cross(a - c, q - c), n) >= 0;
   if (inside) return std::abs(glm::dot(p - a, n));
   auto seg = [&](const glm::dvec3& u, const glm::dvec3& v) {
@@ -80,16 +83,17 @@ double cageDistance(const Cage3& c, const glm::dvec3& p) {
   return d;
 }
 
-/// Independent reference 1: Ju, Schaefer & Warren's scalar form (their figure 4: edge angles theta_i,
-/// dihedral cosines c_i, sines s_i) in long double. Valid away from the face planes (|s_i| not tiny);
-/// sets ok = false when a face is too close to coplanar for it.
+/// Independent reference 1: Ju, Schaefer & Warren's scalar form (their pseudocode: edge angles
+/// theta_i, dihedral cosines c_i, sines s_i) in long double. Valid away from the face planes (|s_i|
+/// not tiny); sets ok = false when a face is too close to coplanar for it.
 std::vector<double> juScalarForm(const Cage3& c, const glm::dvec3& p, bool& ok) {
   using L = long double;
   const int nv = int(c.vertices.size());
   std::vector<L> w(nv, 0), d(nv);
   std::vector<std::array<L, 3>> u(nv);
   for (int i = 0; i < nv; ++i) {
-    const L r[3] = {L(c.vertices[i].x) - L(p.x), L(c.vertices[i].y) - L(p.y), L(c.vertices[i].z) - L(p.z)};
+    const L r[3] = {L(c.vertices[i].x) - L(p.x), L(c.vertices[i].y) - L(p.y),
+                    L(c.vertices[i].z) - L(p.z)};
     d[i] = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
     for (int k = 0; k < 3; ++k) u[i][k] = r[k] / d[i];
   }
@@ -98,21 +102,25 @@ std::vector<double> juScalarForm(const Cage3& c, const glm::dvec3& p, bool& ok) 
     L theta[3], cs[3], sn[3];
     for (int i = 0; i < 3; ++i) {
       const auto &a = u[f[(i + 1) % 3]], &b = u[f[(i + 2) % 3]];
-      const L l = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      const L l = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                            (a[2] - b[2]) * (a[2] - b[2]));
       theta[i] = 2 * std::asin(l / 2);
     }
     const L h = (theta[0] + theta[1] + theta[2]) / 2;
     const auto &u0 = u[f[0]], &u1 = u[f[1]], &u2 = u[f[2]];
-    const L det = u0[0] * (u1[1] * u2[2] - u1[2] * u2[1]) - u0[1] * (u1[0] * u2[2] - u1[2] * u2[0]) +
-                  u0[2] * (u1[0] * u2[1] - u1[1] * u2[0]);
+    const L det = u0[0] * (u1[1] * u2[2] - u1[2] * u2[1]) -
+                  u0[1] * (u1[0] * u2[2] - u1[2] * u2[0]) + u0[2] * (u1[0] * u2[1] - u1[1] * u2[0]);
     for (int i = 0; i < 3; ++i) {
-      cs[i] = 2 * std::sin(h) * std::sin(h - theta[i]) / (std::sin(theta[(i + 1) % 3]) * std::sin(theta[(i + 2) % 3])) - 1;
+      cs[i] = 2 * std::sin(h) * std::sin(h - theta[i]) /
+                  (std::sin(theta[(i + 1) % 3]) * std::sin(theta[(i + 2) % 3])) -
+              1;
       sn[i] = (det < 0 ? -1 : 1) * std::sqrt(std::max(L(0), 1 - cs[i] * cs[i]));
       if (std::abs(sn[i]) < 1e-4L) ok = false;
     }
     for (int i = 0; i < 3; ++i) {
       const int ip = (i + 1) % 3, im = (i + 2) % 3;
-      w[f[i]] += (theta[i] - cs[ip] * theta[im] - cs[im] * theta[ip]) / (d[f[i]] * std::sin(theta[ip]) * sn[im]);
+      w[f[i]] += (theta[i] - cs[ip] * theta[im] - cs[im] * theta[ip]) /
+                 (d[f[i]] * std::sin(theta[ip]) * sn[im]);
     }
   }
   L sum = 0;
@@ -122,13 +130,15 @@ std::vector<double> juScalarForm(const Cage3& c, const glm::dvec3& p, bool& ok) 
   return l;
 }
 
-/// Independent reference 2: the definition itself, w_i = integral over the cage of Gamma_i(xi) / |xi - eta|
-/// against the signed solid angle, i.e. sum over faces of integral_t Gamma_i (n . (xi - eta)) / |xi - eta|^4 dA,
-/// by Gauss-Legendre quadrature (5 x 5, collapsed square) on each face split 4^levels times.
+/// Independent reference 2: the definition itself, w_i = integral over the cage of Gamma_i(xi) /
+/// |xi - eta| against the signed solid angle, i.e. sum over faces of integral_t Gamma_i (n . (xi -
+/// eta)) / |xi - eta|^4 dA, by Gauss-Legendre quadrature (5 x 5, collapsed square) on each face
+/// split 4^levels times.
 std::vector<double> quadratureReference(const Cage3& c, const glm::dvec3& p, int levels) {
-  const double x5[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
-  const double w5[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
-                        0.2369268850561891};
+  const double x5[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                        0.9061798459386640};
+  const double w5[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                        0.4786286704993665, 0.2369268850561891};
   std::vector<double> w(c.vertices.size(), 0.0);
   struct Sub {
     glm::dvec3 b[3];  // corners in the face's barycentric coordinates
@@ -140,7 +150,8 @@ std::vector<double> quadratureReference(const Cage3& c, const glm::dvec3& p, int
     for (int l = 0; l < levels; ++l) {
       std::vector<Sub> next;
       for (const Sub& s : subs) {
-        const glm::dvec3 m01 = 0.5 * (s.b[0] + s.b[1]), m12 = 0.5 * (s.b[1] + s.b[2]), m20 = 0.5 * (s.b[2] + s.b[0]);
+        const glm::dvec3 m01 = 0.5 * (s.b[0] + s.b[1]), m12 = 0.5 * (s.b[1] + s.b[2]),
+                         m20 = 0.5 * (s.b[2] + s.b[0]);
         next.push_back({{s.b[0], m01, m20}});
         next.push_back({{m01, s.b[1], m12}});
         next.push_back({{m20, m12, s.b[2]}});
@@ -156,7 +167,8 @@ std::vector<double> quadratureReference(const Cage3& c, const glm::dvec3& p, int
           const glm::dvec3 bc = (1 - xi) * s.b[0] + xi * (1 - et) * s.b[1] + xi * et * s.b[2];
           const glm::dvec3 q = bc.x * a + bc.y * b + bc.z * d;
           const double r = glm::length(q - p);
-          const double weight = 0.25 * w5[i] * w5[j] * 2 * area * xi * glm::dot(n, q - p) / (r * r * r * r);
+          const double weight =
+              0.25 * w5[i] * w5[j] * 2 * area * xi * glm::dot(n, q - p) / (r * r * r * r);
           w[f[0]] += weight * bc.x, w[f[1]] += weight * bc.y, w[f[2]] += weight * bc.z;
         }
   }
@@ -183,7 +195,8 @@ bool allFinite(const std::vector<double>& a) {
 }
 
 /// |sum lambda - 1| and |sum lambda_i v_i - p| / diameter.
-void reproduction(const Cage3& c, const std::vector<double>& l, const glm::dvec3& p, double& unity, double& linear) {
+void reproduction(const Cage3& c, const std::vector<double>& l, const glm::dvec3& p, double& unity,
+                  double& linear) {
   double s = 0;
   glm::dvec3 q(0.0);
   for (std::size_t i = 0; i < l.size(); ++i) {
@@ -195,7 +208,8 @@ void reproduction(const Cage3& c, const std::vector<double>& l, const glm::dvec3
 }
 
 /// The coefficient vector of the face f's barycentric coordinates (b0, b1, b2).
-std::vector<double> barycentricVector(int nv, const Cage3::Face& f, double b0, double b1, double b2) {
+std::vector<double> barycentricVector(int nv, const Cage3::Face& f, double b0, double b1,
+                                      double b2) {
   std::vector<double> e(nv, 0.0);
   e[f[0]] += b0, e[f[1]] += b1, e[f[2]] += b2;
   return e;
@@ -276,7 +290,8 @@ TEST_CASE("MVC 3D: interpolation on faces, edges and vertices", "[mvc3d]") {
   }
 }
 
-TEST_CASE("MVC 3D: near a face the values tend to its barycentric coordinates and stay accurate", "[mvc3d]") {
+TEST_CASE("MVC 3D: near a face the values tend to its barycentric coordinates and stay accurate",
+          "[mvc3d]") {
   std::mt19937 rng(14);
   std::uniform_real_distribution<double> u(0.05, 0.9);
   for (const auto& [name, c] : family()) {
@@ -317,11 +332,13 @@ TEST_CASE("MVC 3D: near a face the values tend to its barycentric coordinates an
 }
 
 TEST_CASE("MVC 3D: near a face's plane outside the face (inside a concave cage)", "[mvc3d]") {
-  // The L-prism's faces on x = 1 (y in [1, 2]) and y = 1 (x in [1, 2]) have planes crossing the interior.
+  // The L-prism's faces on x = 1 (y in [1, 2]) and y = 1 (x in [1, 2]) have planes crossing the
+  // interior.
   const Cage3 c = test::lPrismCage();
   const MeanValueCoordinates3D k(c);
   const double diameter = cageDiameter(c);
-  for (const glm::dvec3& base : {glm::dvec3(1, 0.4, 0.3), glm::dvec3(0.3, 1, 0.7), glm::dvec3(1, 0.8, 0.5)}) {
+  for (const glm::dvec3& base :
+       {glm::dvec3(1, 0.4, 0.3), glm::dvec3(0.3, 1, 0.7), glm::dvec3(1, 0.8, 0.5)}) {
     const glm::dvec3 dir = base.x == 1 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     std::vector<double> g;
     const auto atPlane = lambdas(k, base, nullptr, &g);
@@ -341,7 +358,8 @@ TEST_CASE("MVC 3D: near a face's plane outside the face (inside a concave cage)"
         worst = std::max(worst, std::abs(plus[i] - minus[i] - 2 * t * slope));
       }
       CHECK(worst < 1e-11 + 10 * offset * offset);
-      // Against the independent long-double form where that one is valid (not too close to coplanar).
+      // Against the independent long-double form where that one is valid (not too close to
+      // coplanar).
       bool ok = false;
       const auto ref = juScalarForm(c, base + t * dir, ok);
       if (ok) CHECK(maxAbsDiff(plus, ref) < 1e-11);
@@ -366,14 +384,16 @@ TEST_CASE("MVC 3D: invariant under rotation, uniform scale and translation", "[m
     glm::dvec3 lo, hi;
     bounds(c, lo, hi);
     const glm::dvec3 centre = 0.5 * (lo + hi), span = hi - lo;
-    for (const glm::dvec3& p : test::randomPointsInBox<3>(rng(), 100, centre - span, centre + span)) {
+    for (const glm::dvec3& p :
+         test::randomPointsInBox<3>(rng(), 100, centre - span, centre + span)) {
       const auto l = lambdas(k, p), lm = lambdas(km, map(p));
       CHECK(maxAbsDiff(l, lm) < 1e-10 * std::max(1.0, maxAbs(l)));
     }
   }
 }
 
-TEST_CASE("MVC 3D: outside the cage finite, with partition of unity and linear precision", "[mvc3d]") {
+TEST_CASE("MVC 3D: outside the cage finite, with partition of unity and linear precision",
+          "[mvc3d]") {
   std::mt19937 rng(16);
   std::normal_distribution<double> gauss(0.0, 1.0);
   for (const auto& [name, c] : family()) {
@@ -385,7 +405,9 @@ TEST_CASE("MVC 3D: outside the cage finite, with partition of unity and linear p
     const double diameter = cageDiameter(c);
     for (double radius : {0.8, 1.5, 3.0, 10.0}) {
       for (int t = 0; t < 60; ++t) {
-        const glm::dvec3 p = centre + radius * diameter * glm::normalize(glm::dvec3(gauss(rng), gauss(rng), gauss(rng)));
+        const glm::dvec3 p =
+            centre +
+            radius * diameter * glm::normalize(glm::dvec3(gauss(rng), gauss(rng), gauss(rng)));
         if (windingNumber(c, p) > 0.5 || cageDistance(c, p) < 1e-3 * diameter) continue;
         bool on = true;
         const auto l = lambdas(k, p, &on);
@@ -412,12 +434,14 @@ TEST_CASE("MVC 3D: no NaN on faces, edges, vertices, face planes and edge lines"
   const MeanValueCoordinates3D k(cube);
   // Coplanar with faces but outside them, on the extension of edges, and on the cage.
   const std::vector<glm::dvec3> points = {
-      {1.5, 0.5, 0.0}, {2.0, 2.0, 0.0}, {-1.0, 0.5, 1.0}, {2.0, 0.0, 0.0}, {0.0, 0.0, -3.0}, {3.0, 3.0, 3.0},
-      {0.5, 0.5, 0.0}, {0.5, 0.0, 0.0}, {1.0, 1.0, 1.0}, {0.5, 0.5, 1.5}, {0.5, 0.5, 1.0 + 1e-13},
-      {0.5, 0.5, 1.0 + 3e-12}, {1.0 + 1e-13, 0.5, 0.5}, {0.5, 0.5, 0.5}};
+      {1.5, 0.5, 0.0},         {2.0, 2.0, 0.0}, {-1.0, 0.5, 1.0},        {2.0, 0.0, 0.0},
+      {0.0, 0.0, -3.0},        {3.0, 3.0, 3.0}, {0.5, 0.5, 0.0},         {0.5, 0.0, 0.0},
+      {1.0, 1.0, 1.0},         {0.5, 0.5, 1.5}, {0.5, 0.5, 1.0 + 1e-13}, {0.5, 0.5, 1.0 + 3e-12},
+      {1.0 + 1e-13, 0.5, 0.5}, {0.5, 0.5, 0.5}};
   std::vector<double> many(points.size() * 8);
   std::vector<char> onMany(points.size());
-  k.evaluateMany(points.data(), int(points.size()), many.data(), reinterpret_cast<bool*>(onMany.data()));
+  k.evaluateMany(points.data(), int(points.size()), many.data(),
+                 reinterpret_cast<bool*>(onMany.data()));
   CHECK(allFinite(many));
   for (std::size_t i = 0; i < points.size(); ++i) {
     INFO("point " << i);
@@ -444,7 +468,8 @@ TEST_CASE("MVC 3D: gradients match central differences inside and outside", "[mv
     const glm::dvec3 centre = 0.5 * (lo + hi), span = hi - lo;
     const double diameter = cageDiameter(c);
     int tested = 0;
-    for (const glm::dvec3& p : test::randomPointsInBox<3>(rng(), 40, centre - span, centre + span)) {
+    for (const glm::dvec3& p :
+         test::randomPointsInBox<3>(rng(), 40, centre - span, centre + span)) {
       if (cageDistance(c, p) < 0.05 * diameter) continue;
       ++tested;
       std::vector<double> g;
@@ -479,7 +504,8 @@ TEST_CASE("MVC 3D: evaluateMany agrees with evaluate", "[mvc3d]") {
     glm::dvec3 lo, hi;
     bounds(c, lo, hi);
     const glm::dvec3 centre = 0.5 * (lo + hi), span = hi - lo;
-    std::vector<glm::dvec3> points = test::randomPointsInBox<3>(rng(), 61, centre - 2.0 * span, centre + 2.0 * span);
+    std::vector<glm::dvec3> points =
+        test::randomPointsInBox<3>(rng(), 61, centre - 2.0 * span, centre + 2.0 * span);
     for (int t = 0; t < 40; ++t) {  // on faces, near faces, in face planes
       const auto& f = c.faces[rng() % c.numFaces()];
       const glm::dvec3 a = c.vertices[f[0]], b = c.vertices[f[1]], d = c.vertices[f[2]];
@@ -492,7 +518,8 @@ TEST_CASE("MVC 3D: evaluateMany agrees with evaluate", "[mvc3d]") {
     }
     std::vector<double> many(points.size() * nv);
     std::vector<char> onMany(points.size());
-    k.evaluateMany(points.data(), int(points.size()), many.data(), reinterpret_cast<bool*>(onMany.data()));
+    k.evaluateMany(points.data(), int(points.size()), many.data(),
+                   reinterpret_cast<bool*>(onMany.data()));
     for (std::size_t i = 0; i < points.size(); ++i) {
       bool on = false;
       const auto l = lambdas(k, points[i], &on);
@@ -515,7 +542,8 @@ TEST_CASE("MVC 3D: agrees with Ju et al.'s scalar form (long double)", "[mvc3d]"
     bounds(c, lo, hi);
     const glm::dvec3 centre = 0.5 * (lo + hi), span = hi - lo;
     int compared = 0;
-    for (const glm::dvec3& p : test::randomPointsInBox<3>(rng(), 150, centre - span, centre + span)) {
+    for (const glm::dvec3& p :
+         test::randomPointsInBox<3>(rng(), 150, centre - span, centre + span)) {
       bool ok = false;
       const auto ref = juScalarForm(c, p, ok);
       if (!ok || cageDistance(c, p) < 1e-3 * cageDiameter(c)) continue;
@@ -533,12 +561,12 @@ TEST_CASE("MVC 3D: agrees with quadrature of the definition", "[mvc3d]") {
     glm::dvec3 p;
   };
   const std::vector<Probe> probes = {
-      {test::cubeCage(), {0.5, 0.5, 0.5}},     {test::cubeCage(), {0.3, 0.4, 0.7}},
-      {test::cubeCage(), {1.8, 0.3, 0.4}},     {test::tetrahedronCage(), {0.2, 0.25, 0.2}},
+      {test::cubeCage(), {0.5, 0.5, 0.5}},         {test::cubeCage(), {0.3, 0.4, 0.7}},
+      {test::cubeCage(), {1.8, 0.3, 0.4}},         {test::tetrahedronCage(), {0.2, 0.25, 0.2}},
       {test::tetrahedronCage(), {-0.7, 0.6, 0.5}}, {test::lPrismCage(), {0.5, 1.5, 0.5}},
-      {test::lPrismCage(), {1.5, 0.5, 0.4}},   {test::lPrismCage(), {0.5, 0.5, 0.5}},
-      {test::lPrismCage(), {1.7, 1.7, 0.5}},   {test::torusCage(), {2.0, 0.0, 0.0}},
-      {test::torusCage(), {0.0, 0.0, 0.0}},    {test::torusCage(), {-1.0, 1.2, 1.3}}};
+      {test::lPrismCage(), {1.5, 0.5, 0.4}},       {test::lPrismCage(), {0.5, 0.5, 0.5}},
+      {test::lPrismCage(), {1.7, 1.7, 0.5}},       {test::torusCage(), {2.0, 0.0, 0.0}},
+      {test::torusCage(), {0.0, 0.0, 0.0}},        {test::torusCage(), {-1.0, 1.2, 1.3}}};
   for (const Probe& probe : probes) {
     INFO("point " << probe.p.x << " " << probe.p.y << " " << probe.p.z);
     const MeanValueCoordinates3D k(probe.cage);

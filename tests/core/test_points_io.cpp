@@ -196,3 +196,19 @@ TEST_CASE("a large points output is written completely", "[points_io]") {
   REQUIRE(back.size() == pts.size());
   CHECK(back.back() == pts.back());
 }
+
+TEST_CASE("a large table formats the same on one thread and on several", "[points_io]") {
+  const std::size_t rows = 700, cols = 300;  // above the threshold for parallel formatting
+  std::vector<double> table(rows * cols);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  for (double& v : table) v = u(rng);
+  std::ostringstream one, three;
+  writeCsv(one, table.data(), rows, cols, 1);
+  writeCsv(three, table.data(), rows, cols, 3);
+  CHECK(one.str() == three.str());
+  std::string expected;
+  appendRow(expected, table.data() + (rows - 1) * cols, cols, ',');
+  CHECK(one.str().size() > expected.size());
+  CHECK(one.str().substr(one.str().size() - expected.size()) == expected);
+}
