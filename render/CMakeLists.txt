@@ -1,4 +1,30 @@
-# render: the OpenGL renderer; links core only, never knows about windows.
+# render: the OpenGL 3.3 core renderer; links core only, never knows about windows.
+
+# GL entry points come from a glad loader generated at configure time (Debian python3-glad).
+find_program(GLAD_EXECUTABLE glad PATHS /usr/bin)
+if(NOT GLAD_EXECUTABLE)
+  message(FATAL_ERROR "glad (the GL loader generator) was not found: apt-get install python3-glad")
+endif()
+set(GLAD_OUT ${CMAKE_BINARY_DIR}/glad)
+if(NOT EXISTS ${GLAD_OUT}/src/gl.c)
+  execute_process(COMMAND ${GLAD_EXECUTABLE} --api gl:core=3.3 --out-path ${GLAD_OUT} --reproducible c
+                  RESULT_VARIABLE GLAD_RESULT OUTPUT_QUIET ERROR_QUIET)
+  if(NOT GLAD_RESULT EQUAL 0 OR NOT EXISTS ${GLAD_OUT}/src/gl.c)
+    message(FATAL_ERROR "glad failed to generate the GL 3.3 core loader in ${GLAD_OUT}")
+  endif()
+endif()
+add_library(greencage_glad STATIC ${GLAD_OUT}/src/gl.c)
+target_include_directories(greencage_glad SYSTEM PUBLIC ${GLAD_OUT}/include)
+set_target_properties(greencage_glad PROPERTIES C_STANDARD 99)
+
+find_path(EGL_INCLUDE_DIR EGL/egl.h)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
+if(NOT EGL_INCLUDE_DIR OR NOT OSMESA_INCLUDE_DIR)
+  message(FATAL_ERROR "EGL or OSMesa headers missing: apt-get install libegl-dev libosmesa6-dev")
+endif()
+
 file(GLOB GREENCAGE_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(greencage_render STATIC ${GREENCAGE_RENDER_SOURCES})
-target_link_libraries(greencage_render PUBLIC greencage_core)
+target_include_directories(greencage_render PRIVATE ${EGL_INCLUDE_DIR} ${OSMESA_INCLUDE_DIR})
+# OSMesa and EGL are opened at run time (dlopen), so windowed runs never load LLVM.
+target_link_libraries(greencage_render PUBLIC greencage_core greencage_glad ${CMAKE_DL_LIBS})

@@ -19,3 +19,10 @@ target_compile_definitions(app_tests PRIVATE GREENCAGE_EXECUTABLE="$<TARGET_FILE
 target_link_libraries(app_tests PRIVATE greencage_core Catch2::Catch2WithMain)
 add_dependencies(app_tests greencage)
 catch_discover_tests(app_tests)
+
+# The renderer, headless (OSMesa / EGL); a backend that cannot open is reported and skipped.
+file(GLOB GREENCAGE_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+add_executable(render_tests ${GREENCAGE_RENDER_TESTS})
+target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(render_tests PRIVATE greencage_render Catch2::Catch2WithMain)
+catch_discover_tests(render_tests)

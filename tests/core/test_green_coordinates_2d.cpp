@@ -200,7 +200,7 @@ TEST_CASE("Green 2D: agrees with an independent quadrature of the integrals", "[
     pts.push_back(glm::dvec2(10 * diam, -3 * diam));
     for (const glm::dvec2& p : pts) {
       const Eval e = evalGreen(k, p);
-      const std::vector<double> ref = test::greenByQuadrature(cage, p);
+      const std::vector<double> ref = test::greenByQuadrature2D(cage, p);
       INFO("p = " << p.x << ", " << p.y);
       for (std::size_t c = 0; c < ref.size(); ++c) {
         INFO("coefficient " << c);
@@ -280,6 +280,33 @@ TEST_CASE("Green 2D: deformations are conformal (paper eq. 4 with s_j of eq. 13)
   }
 }
 
+TEST_CASE("Green 2D: gradients match central differences near edges", "[green2d]") {
+  for (const auto& [name, cage] : cageFamily()) {
+    INFO(name);
+    const GreenCoordinates2D k(cage);
+    const double diam = cageDiameter(cage);
+    for (std::size_t j = 0; j < cage.numFaces(); ++j) {
+      const glm::dvec2 a = cage.vertices[cage.faces[j][0]], b = cage.vertices[cage.faces[j][1]];
+      const glm::dvec2 n = faceNormal(cage, j);
+      for (double off : {1e-3, -1e-3, 1e-5, -1e-5}) {
+        const glm::dvec2 p = a + 0.4 * (b - a) + off * diam * n;
+        const double h = 1e-3 * std::fabs(off) * diam;
+        const Eval e = evalGreen(k, p, true);
+        for (int axis = 0; axis < 2; ++axis) {
+          glm::dvec2 dp(0.0);
+          dp[axis] = h;
+          const Eval plus = evalGreen(k, p + dp), minus = evalGreen(k, p - dp);
+          for (int c = 0; c < k.numCoefficients(); ++c) {
+            const double fd = (plus.c[c] - minus.c[c]) / (2 * h);
+            INFO("edge " << j << " offset " << off << " coefficient " << c << " axis " << axis);
+            CHECK(std::fabs(e.g[2 * c + axis] - fd) < 1e-6 * (1 + std::fabs(fd)));
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("Green 2D: invariant under rotation, uniform scale and translation", "[green2d]") {
   const double scale = 3.7, angle = 0.8;
   const glm::dvec2 shift(-5.0, 2.5);
@@ -351,7 +378,7 @@ TEST_CASE("Green 2D: points on edge supporting lines inside a concave cage", "[g
       CHECK(allFinite(e.g));
       CHECK(std::fabs(sumPhi(cage, e.c) - w) < 1e-12);
       CHECK(glm::length(reproduce(cage, e.c) - w * p) < 1e-12);
-      const std::vector<double> ref = test::greenByQuadrature(cage, p);
+      const std::vector<double> ref = test::greenByQuadrature2D(cage, p);
       for (std::size_t c = 0; c < ref.size(); ++c) CHECK(std::fabs(e.c[c] - ref[c]) < 1e-12);
     }
 }
@@ -429,7 +456,7 @@ TEST_CASE("Green 2D: far away and extreme inputs stay finite", "[green2d]") {
         CHECK(std::fabs(sumPhi(cage, e.c)) < 1e-12);
         if (far <= 1e12) CHECK(glm::length(reproduce(cage, e.c)) < 1e-12 * diam);
         if (far <= 1e6) {
-          const std::vector<double> ref = test::greenByQuadrature(cage, p);
+          const std::vector<double> ref = test::greenByQuadrature2D(cage, p);
           for (std::size_t c = 0; c < ref.size(); ++c) CHECK(std::fabs(e.c[c] - ref[c]) < 1e-12 * std::max(1.0, std::fabs(ref[c])));
         }
       }

@@ -259,6 +259,33 @@ TEST_CASE("MVC 2D: gradients match central differences", "[mvc2d]") {
   }
 }
 
+TEST_CASE("MVC 2D: gradients match central differences near edges", "[mvc2d]") {
+  for (const auto& [name, cage] : cageFamily()) {
+    INFO(name);
+    const MeanValueCoordinates2D k(cage);
+    const double diam = cageDiameter(cage);
+    for (std::size_t j = 0; j < cage.numFaces(); ++j) {
+      const glm::dvec2 a = cage.vertices[cage.faces[j][0]], b = cage.vertices[cage.faces[j][1]];
+      const glm::dvec2 n = faceNormal(cage, j);
+      for (double off : {1e-3, -1e-3, 1e-5, -1e-5}) {
+        const glm::dvec2 p = a + 0.4 * (b - a) + off * diam * n;
+        const double h = 1e-3 * std::fabs(off) * diam;
+        const Eval e = evalMvc(k, p, true);
+        for (int axis = 0; axis < 2; ++axis) {
+          glm::dvec2 dp(0.0);
+          dp[axis] = h;
+          const Eval plus = evalMvc(k, p + dp), minus = evalMvc(k, p - dp);
+          for (int c = 0; c < k.numCoefficients(); ++c) {
+            const double fd = (plus.c[c] - minus.c[c]) / (2 * h);
+            INFO("edge " << j << " offset " << off << " coefficient " << c << " axis " << axis);
+            CHECK(std::fabs(e.g[2 * c + axis] - fd) < 1e-6 * (1 + std::fabs(fd)));
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("MVC 2D: invariant under rotation, uniform scale and translation", "[mvc2d]") {
   const double scale = 0.3, angle = -2.1;
   const glm::dvec2 shift(7.0, -1.5);

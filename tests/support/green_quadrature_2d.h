@@ -9,6 +9,8 @@
 
 namespace gc::test {
 
+namespace quadrature2d {
+
 /// Gauss-Legendre nodes and weights on [-1, 1] (Newton iteration on the Legendre recurrence).
 struct GaussLegendreRule {
   std::vector<double> nodes, weights;
@@ -39,16 +41,18 @@ inline GaussLegendreRule gaussLegendre(int n) {
   return rule;
 }
 
+}  // namespace quadrature2d
+
 /// phi_0..phi_{nv-1}, psi_0..psi_{nf-1} at eta, by integrating
 ///   phi_i = sum_edges int Gamma_i dG/dn ds,  psi_j = -int_{t_j} G ds,  G = log r / (2 pi)
 /// with a Gauss-Legendre rule on sub-intervals graded geometrically (ratio 2) toward the foot point
 /// of eta on each edge, so near-singular integrands (eta close to an edge) are resolved. An edge
 /// within onEdgeRelative of its length from eta contributes no double layer (principal value).
-inline std::vector<double> greenByQuadrature(const Cage2& cage, const glm::dvec2& eta, int order = 20,
-                                             double onEdgeRelative = 1e-13) {
+inline std::vector<double> greenByQuadrature2D(const Cage2& cage, const glm::dvec2& eta, int order = 20,
+                                               double onEdgeRelative = 1e-13) {
   const double kPi = 3.14159265358979323846;
-  static const GaussLegendreRule rule = gaussLegendre(20);
-  const GaussLegendreRule local = order == 20 ? rule : gaussLegendre(order);
+  static const quadrature2d::GaussLegendreRule rule = quadrature2d::gaussLegendre(20);
+  const quadrature2d::GaussLegendreRule local = order == 20 ? rule : quadrature2d::gaussLegendre(order);
   const std::size_t nv = cage.numVertices();
   std::vector<double> out(nv + cage.numFaces(), 0.0);
   for (std::size_t j = 0; j < cage.numFaces(); ++j) {

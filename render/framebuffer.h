@@ -1,0 +1,29 @@
+// An offscreen framebuffer object (RGBA8 colour + 24-bit depth) that every frame is drawn into.
+#pragma once
+
+#include "core/image.h"
+
+namespace gc {
+
+class Framebuffer {
+ public:
+  /// Creates a width x height target; throws InvalidInput for a size of 0 or over the GL limit,
+  /// GlError when incomplete. Needs a current context with GL loaded.
+  Framebuffer(int width, int height);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  void bind() const;
+  int width() const { return width_; }
+  int height() const { return height_; }
+  unsigned handle() const { return fbo_; }
+  /// The pixels, top row first.
+  Image read() const;
+
+ private:
+  int width_, height_;
+  unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
+};
+
+}  // namespace gc
