@@ -13,7 +13,8 @@ namespace gc {
 /// the same folder, which is flushed, fsync'ed and renamed over `path`. On any failure (the
 /// temporary cannot be created, a write fails, the rename fails, or `writer` throws) the temporary
 /// is removed and `path` is left as it was: an IoError is thrown for IO failures, and an exception
-/// thrown by `writer` propagates unchanged. An existing file's permission bits are kept.
+/// thrown by `writer` propagates unchanged. An existing file's permission bits are kept; a symbolic
+/// link at `path` is replaced by the new file (not followed).
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& writer);
 
 /// Writes `bytes` to `path` atomically (see the stream overload).

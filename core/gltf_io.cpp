@@ -372,6 +372,7 @@ void buildPoints(GltfDocument& doc, GltfMesh& out) {
         if (a.type != TINYGLTF_TYPE_VEC3 || a.count != m.accessors[pos->second].count)
           fail(name, what + " NORMAL (accessor " + std::to_string(normal->second) +
                          ") must be VEC3 with one normal per position");
+        readAccessor(m, name, normal->second, 3, what + " NORMAL");  // checks its bounds now
         out.hasNormals = true;
       }
       auto found = rangeOfAccessor.find(pos->second);
@@ -460,11 +461,18 @@ int addIndexAccessor(tinygltf::Model& m, const std::vector<std::uint32_t>& idx) 
   return static_cast<int>(m.accessors.size() - 1);
 }
 
-/// Whether accessor `a` can be overwritten in place with float VEC3 data.
+/// Whether accessor `a` can be overwritten in place with float VEC3 data (dense, in bounds).
 bool isDenseFloatVec3(const tinygltf::Model& m, int a) {
   const tinygltf::Accessor& acc = m.accessors[a];
-  return acc.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && acc.type == TINYGLTF_TYPE_VEC3 &&
-         !acc.sparse.isSparse && acc.bufferView >= 0 && !acc.normalized;
+  if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || acc.type != TINYGLTF_TYPE_VEC3 ||
+      acc.sparse.isSparse || acc.normalized || acc.count == 0 || acc.bufferView < 0 ||
+      static_cast<std::size_t>(acc.bufferView) >= m.bufferViews.size())
+    return false;
+  const tinygltf::BufferView& view = m.bufferViews[acc.bufferView];
+  if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= m.buffers.size()) return false;
+  const std::size_t stride = view.byteStride ? view.byteStride : 12;
+  return stride >= 12 && view.byteOffset + view.byteLength <= m.buffers[view.buffer].data.size() &&
+         acc.byteOffset + (acc.count - 1) * stride + 12 <= view.byteLength;
 }
 
 void overwriteVec3(tinygltf::Model& m, int a, const std::vector<float>& xyz, bool minMax) {
@@ -628,7 +636,7 @@ std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& p
     if (!inPlace) {
       m.meshes.push_back(m.meshes[inst.mesh]);
       meshIndex = static_cast<int>(m.meshes.size() - 1);
-      m.nodes[inst.node].mesh = meshIndex;
+      if (inst.node >= 0) m.nodes[inst.node].mesh = meshIndex;
     }
     // The primitives of this instance, grouped by range.
     std::map<int, std::vector<const GltfDocument::PrimitiveRef*>> byRange;
@@ -668,9 +676,7 @@ std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& p
           }
         // Fallback for vertices on no triangle: the old normal, transformed to world space.
         const int oldNormals = *normalAccessors.begin();
-        std::vector<double> old;
-        if (m.accessors[oldNormals].count == range.count)
-          old = readAccessor(m, doc.name, oldNormals, 3, "NORMAL");
+        const std::vector<double> old = readAccessor(doc.model, doc.name, oldNormals, 3, "NORMAL");
         glm::dmat3 normalMatrix = glm::dmat3(inst.world);
         if (std::abs(glm::determinant(normalMatrix)) > 0) normalMatrix = glm::transpose(glm::inverse(normalMatrix));
         std::vector<glm::dvec3> normals(range.count);
@@ -681,7 +687,8 @@ std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& p
             continue;
           }
           glm::dvec3 n(0.0);
-          if (!old.empty()) n = normalMatrix * glm::dvec3(old[3 * k], old[3 * k + 1], old[3 * k + 2]);
+          if (old.size() == 3 * range.count)
+            n = normalMatrix * glm::dvec3(old[3 * k], old[3 * k + 1], old[3 * k + 2]);
           len = glm::length(n);
           normals[k] = (len > 0 && std::isfinite(len)) ? n / len : glm::dvec3(0, 0, 1);
         }
