@@ -1,0 +1,63 @@
+// Binding and evaluating a scene's model for one method.
+#include "core/scene_deformation.h"
+
+#include "core/distortion.h"
+#include "core/errors.h"
+
+namespace gc {
+
+MethodOptions methodOptionsFor(const Scene& scene, const std::string& method) {
+  MethodOptions options;
+  for (const auto& info : deformationMethods()) {
+    if (info.name != method) continue;
+    if (info.supportsScaleBlend && scene.scaleBlend != 1.0) options.scaleBlend = scene.scaleBlend;
+    if (info.supportsExitFaces) options.exitFaces = scene.exitFaces;
+  }
+  return options;
+}
+
+SceneDeformation::SceneDeformation(const Scene& scene, const std::string& method,
+                                   bool withDistortion, const BindOptions& options)
+    : method_(method), withDistortion_(withDistortion) {
+  BindOptions bind = options;
+  bind.gradients = withDistortion;
+  const MethodOptions mopt = methodOptionsFor(scene, method);
+  if (scene.dim == 2) {
+    std::vector<glm::dvec2> pts;
+    pts.reserve(scene.model.positions.size());
+    for (const auto& p : scene.model.positions) pts.emplace_back(p.x, p.y);
+    d2_ = std::make_unique<CageDeformer<2>>(makeDeformationMethod<2>(method, mopt));
+    d2_->bind(scene.restCage2, pts, bind);
+  } else {
+    d3_ = std::make_unique<CageDeformer<3>>(makeDeformationMethod<3>(method, mopt));
+    d3_->bind(scene.restCage3, scene.model.positions, bind);
+  }
+}
+
+DeformedModel SceneDeformation::evaluate(const Scene& scene) {
+  DeformedModel out;
+  out.positions = scene.model.positions;
+  const std::size_t n = out.positions.size();
+  if (d2_) {
+    std::vector<glm::dvec2> p(n);
+    d2_->deform(scene.deformedCage2, p.data());
+    for (std::size_t i = 0; i < n; ++i) out.positions[i] = {p[i].x, p[i].y, out.positions[i].z};
+    if (withDistortion_) {
+      std::vector<glm::dmat2> J(n);
+      d2_->jacobians(scene.deformedCage2, J.data());
+      out.distortion.resize(n);
+      for (std::size_t i = 0; i < n; ++i) out.distortion[i] = float(distortionRatio(J[i]));
+    }
+  } else {
+    d3_->deform(scene.deformedCage3, out.positions.data());
+    if (withDistortion_) {
+      std::vector<glm::dmat3> J(n);
+      d3_->jacobians(scene.deformedCage3, J.data());
+      out.distortion.resize(n);
+      for (std::size_t i = 0; i < n; ++i) out.distortion[i] = float(distortionRatio(J[i]));
+    }
+  }
+  return out;
+}
+
+}  // namespace gc
