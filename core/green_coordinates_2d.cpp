@@ -1,4 +1,4 @@
-// 2D Green Coordinates: per-edge closed-form integrals of the double and single layer, and gradients.
+// 2D Green Coordinates: closed-form edge integrals of the double and single layer, and gradients.
 #include "core/green_coordinates_2d.h"
 
 #include <algorithm>
@@ -20,15 +20,15 @@ constexpr double kWideCageMin = 1e-100;
 // Beyond this many diameters from the bounding-box centre, log(r_b / r_a) is taken from log1p.
 constexpr double kFarDiameters = 4;
 
-/// atan2 to within 1 ulp of pi, branch-free and about 3x faster than the C library's: reduction to
-/// |w| <= tan(pi/16) around 0, tan(pi/8) or 1, then the Taylor series of atan to w^23 (truncation
-/// below 1e-19), evaluated by Estrin's scheme. atan2(0, 0) = 0, and atan2(+-0, x < 0) = +-pi.
 #if defined(__GNUC__)
 #define GC_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
 #define GC_ALWAYS_INLINE inline
 #endif
 
+/// atan2(y, x) to within 1 ulp of pi, branch-free and vectorisable: reduction to |w| <= tan(pi/16)
+/// around 0, tan(pi/8) or 1, then the Taylor series of atan to w^23 (truncation below 1e-19),
+/// evaluated by Estrin's scheme. atan2(0, 0) = 0, and atan2(+-0, x < 0) = +-pi.
 GC_ALWAYS_INLINE double signedAngle(double y, double x) {
   constexpr double kPi = 3.141592653589793, kHalfPi = 1.5707963267948966;
   constexpr double kQuarterPi = 0.7853981633974483;
@@ -55,10 +55,13 @@ GC_ALWAYS_INLINE double signedAngle(double y, double x) {
   r += (x < 0 ? 1.0 : 0.0) * (kPi - 2 * r);
   return std::copysign(r, y);
 }
-inline long double signedAngle(long double y, long double x) { return std::atan2(y, x); }
+inline long double signedAngle(long double y, long double x) {
+  return std::atan2(y, x);
+}
+#undef GC_ALWAYS_INLINE
 
 /// Orders the faces into runs along their loops: each run follows the unique outgoing edge of each
-/// end vertex, so consecutive entries share a vertex. Works for any face list (broken runs restart).
+/// end vertex, so consecutive entries share a vertex. Any face list works (broken runs restart).
 std::vector<int> chainOrder(const Cage2& cage) {
   const std::size_t nv = cage.numVertices(), nf = cage.numFaces();
   std::vector<int> firstOut(nv, -1), outCount(nv, 0), order;
@@ -84,12 +87,15 @@ std::vector<int> chainOrder(const Cage2& cage) {
 }  // namespace
 
 GreenCoordinates2D::GreenCoordinates2D(const Cage2& cage)
-    : vertices_(cage.vertices), numVertices_(int(cage.numVertices())), numFaces_(int(cage.numFaces())) {
+    : vertices_(cage.vertices),
+      numVertices_(int(cage.numVertices())),
+      numFaces_(int(cage.numFaces())) {
   for (std::size_t j = 0; j < cage.numFaces(); ++j)
     for (int k = 0; k < 2; ++k)
       if (cage.faces[j][k] < 0 || cage.faces[j][k] >= numVertices_)
         throw InvalidInput("GreenCoordinates2D: face " + std::to_string(j) + " refers to vertex " +
-                           std::to_string(cage.faces[j][k]) + " of " + std::to_string(numVertices_));
+                           std::to_string(cage.faces[j][k]) + " of " +
+                           std::to_string(numVertices_));
   const std::vector<int> order = chainOrder(cage);
   edges_.reserve(order.size());
   for (const int j : order) {
@@ -110,8 +116,8 @@ GreenCoordinates2D::GreenCoordinates2D(const Cage2& cage)
     edges_.push_back(e);
   }
   const std::size_t padded = (edges_.size() + kBlock - 1) / kBlock * kBlock;
-  for (std::vector<double>* a : {&soa_.ax, &soa_.ay, &soa_.bx, &soa_.by, &soa_.tx, &soa_.ty, &soa_.dx,
-                                 &soa_.dy, &soa_.len})
+  for (std::vector<double>* a :
+       {&soa_.ax, &soa_.ay, &soa_.bx, &soa_.by, &soa_.tx, &soa_.ty, &soa_.dx, &soa_.dy, &soa_.len})
     a->assign(padded, 0.0);
   for (std::size_t i = 0; i < edges_.size(); ++i) {
     const Edge& e = edges_[i];
@@ -142,7 +148,9 @@ GreenCoordinates2D::GreenCoordinates2D(const Cage2& cage)
   wideLimit_ = kWideEta;
 }
 
-int GreenCoordinates2D::numCoefficients() const { return numVertices_ + numFaces_; }
+int GreenCoordinates2D::numCoefficients() const {
+  return numVertices_ + numFaces_;
+}
 
 template <typename Real, bool kOnCage, bool kGrad, bool kFar>
 bool GreenCoordinates2D::accumulate_(const Vec& eta, double* coeffs, double* grads) const {
@@ -170,8 +178,8 @@ bool GreenCoordinates2D::accumulate_(const Vec& eta, double* coeffs, double* gra
       const Real tx = e.tx, ty = e.ty, l = e.len;
       const Real u = -(pax * tx + pay * ty);  // foot point along the edge, 0 at a, l at b
       Real d = pax * ty - pay * tx;           // p_a . n: distance, positive on the inner side
-      // p_a x p_b = p_a x (v_b - v_a) = p_b x (v_b - v_a): with the shorter of p_a, p_b the rounding
-      // is at most twice that of the direct product near the edge, and no cancellation far away.
+      // p_a x p_b = p_a x (v_b - v_a) = p_b x (v_b - v_a): with the shorter of p_a, p_b the
+      // rounding is at most twice that of p_a x p_b near the edge, and nothing cancels far away.
       const bool aNearer = r2a <= r2b;
       const Real qx = aNearer ? pax : pbx, qy = aNearer ? pay : pby;
       Real theta = signedAngle(qx * Real(e.dy) - qy * Real(e.dx), pax * pbx + pay * pby);
@@ -187,9 +195,10 @@ bool GreenCoordinates2D::accumulate_(const Vec& eta, double* coeffs, double* gra
         if (r2a <= tol2) la = ia = 0;
         if (r2b <= tol2) lb = ib = 0;
       }
-      // log r_b - log r_a; far away from log(r_b^2 / r_a^2) with r_b^2 - r_a^2 = (v_b - v_a).(p_a + p_b).
-      const Real lba = kFar ? Real(0.5) * log1p((Real(e.dx) * (pax + pbx) + Real(e.dy) * (pay + pby)) / r2a)
-                            : lb - la;
+      // L = log r_b - log r_a; far away from log1p, with r_b^2 - r_a^2 = (v_b - v_a).(p_a + p_b).
+      const Real lba =
+          kFar ? Real(0.5) * log1p((Real(e.dx) * (pax + pbx) + Real(e.dy) * (pay + pby)) / r2a)
+               : lb - la;
       const Real c = inv2Pi * Real(e.invLen);
       const Real phiB = c * (u * theta + d * lba);
       coeffs[e.b] += double(phiB);
@@ -199,7 +208,8 @@ bool GreenCoordinates2D::accumulate_(const Vec& eta, double* coeffs, double* gra
       if (kGrad) {
         const Real nx = ty, ny = -tx;
         const Real gtx = pby * ib - pay * ia, gty = pax * ia - pbx * ib;  // grad theta
-        const Real glx = pax * ia - pbx * ib, gly = pay * ia - pby * ib;  // grad (log r_b - log r_a)
+        const Real glx = pax * ia - pbx * ib,
+                   gly = pay * ia - pby * ib;  // grad (log r_b - log r_a)
         const Real gbx = c * (tx * theta + u * gtx - nx * lba + d * glx);
         const Real gby = c * (ty * theta + u * gty - ny * lba + d * gly);
         grads[2 * e.b] += double(gbx);

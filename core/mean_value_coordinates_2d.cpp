@@ -1,4 +1,4 @@
-// 2D Mean Value Coordinates: signed-angle weights with the stable half-angle tangent, and gradients.
+// 2D Mean Value Coordinates: signed-angle weights with a stable half-angle tangent, and gradients.
 #include "core/mean_value_coordinates_2d.h"
 
 #include <algorithm>
@@ -33,7 +33,7 @@ inline Real halfAngleTangent(Real cross, Real dot, Real rr) {
 }
 
 /// Orders the faces into runs along their loops: each run follows the unique outgoing edge of each
-/// end vertex, so consecutive entries share a vertex. Works for any face list (broken runs restart).
+/// end vertex, so consecutive entries share a vertex. Any face list works (broken runs restart).
 std::vector<int> chainOrder(const Cage2& cage) {
   const std::size_t nv = cage.numVertices(), nf = cage.numFaces();
   std::vector<int> firstOut(nv, -1), outCount(nv, 0), order;
@@ -63,8 +63,9 @@ MeanValueCoordinates2D::MeanValueCoordinates2D(const Cage2& cage)
   for (std::size_t j = 0; j < cage.numFaces(); ++j)
     for (int k = 0; k < 2; ++k)
       if (cage.faces[j][k] < 0 || cage.faces[j][k] >= numVertices_)
-        throw InvalidInput("MeanValueCoordinates2D: face " + std::to_string(j) + " refers to vertex " +
-                           std::to_string(cage.faces[j][k]) + " of " + std::to_string(numVertices_));
+        throw InvalidInput("MeanValueCoordinates2D: face " + std::to_string(j) +
+                           " refers to vertex " + std::to_string(cage.faces[j][k]) + " of " +
+                           std::to_string(numVertices_));
   const double diameter = cageDiameter(cage);
   diameter_ = diameter;
   tol_ = kOnCageRelativeTolerance * diameter;
@@ -93,7 +94,9 @@ MeanValueCoordinates2D::MeanValueCoordinates2D(const Cage2& cage)
   wideLimit_ = std::min(kWideEta, maxAbs + kWideRelative * diameter);
 }
 
-int MeanValueCoordinates2D::numCoefficients() const { return numVertices_; }
+int MeanValueCoordinates2D::numCoefficients() const {
+  return numVertices_;
+}
 
 template <typename Real, bool kGrad>
 bool MeanValueCoordinates2D::weights_(const Vec& eta, Real* w, Real* g) const {
@@ -199,15 +202,15 @@ bool MeanValueCoordinates2D::normalised_(const Vec& eta, double* coeffs, double*
   if (onCage) return true;
   Real sum = 0;
   const glm::dvec2 fromCenter = eta - center_;
-  const bool far = diameter_ > 0 && glm::dot(fromCenter, fromCenter) > kFarDiameters * kFarDiameters * diameter_ * diameter_;
+  const double farDistance = kFarDiameters * diameter_;
+  const bool far = diameter_ > 0 && glm::dot(fromCenter, fromCenter) > farDistance * farDistance;
   if (far) {
     sum = farWeightSum_<Real>(eta);
   } else {
     for (int i = 0; i < nv; ++i) sum += w[i];
   }
-  if (!(std::fabs(sum) > 0) || !std::isfinite(double(sum)) || !std::isfinite(double(Real(1) / sum)))
-    return false;
   const Real inv = Real(1) / sum;
+  if (!(std::fabs(sum) > 0) || !std::isfinite(sum) || !std::isfinite(inv)) return false;
   Real gsx = 0, gsy = 0;
   if (grads) {
     for (int i = 0; i < nv; ++i) {

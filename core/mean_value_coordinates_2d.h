@@ -11,12 +11,17 @@ namespace gc {
 /// 2D Mean Value Coordinates for arbitrary polygons with any number of loops (holes included),
 /// using signed angles (Hormann & Floater 2006, eq. 11):
 ///   w_i = (tan(alpha_{i-1} / 2) + tan(alpha_i / 2)) / r_i,   lambda_i = w_i / sum_k w_k,
-/// where alpha_{i-1}, alpha_i are the signed angles at eta of the incoming and outgoing edges of v_i
-/// (taken from the edge list, so each loop closes on itself) and r_i = |v_i - eta|. tan(alpha / 2) is
+/// where alpha_{i-1}, alpha_i are the signed angles at eta of the incoming and outgoing edges of
+/// v_i (from the edge list, so each loop closes on itself) and r_i = |v_i - eta|. tan(alpha/2) is
 /// cross / (r_a r_b + dot) when dot >= 0 and (r_a r_b - dot) / cross otherwise (both exact, each
-/// stable on its side). Defined everywhere off the cage (sum w_k is never 0 there): inside, outside
-/// and in holes, with sum lambda = 1 and sum lambda_i v_i = eta. On an edge: linear interpolation of
-/// its end points; at a vertex: the Kronecker delta.
+/// stable on its side; the cross product is taken with v_b - v_a).
+/// Defined everywhere off the cage (sum w_k is never 0 there): inside, outside and in holes, with
+/// sum lambda = 1 and sum lambda_i v_i = eta. On an edge: linear interpolation of its end points;
+/// at a vertex: the Kronecker delta. Beyond 4 diameters the weight sum, which cancels to
+/// ~ area / distance^3, is taken in a cancellation-free form (farWeightSum_), so lambda keeps a
+/// relative accuracy of a few ulps far away (absolute ~1e-10 at 1e6 diameters, |lambda| ~ 1e6).
+/// Gradients: grad tan(alpha/2) = (1 + tan^2) / 2 grad alpha, grad(1/r) = p / r^3, then the
+/// quotient rule on lambda = w / sum w.
 class MeanValueCoordinates2D final : public CoordinateKernel<2> {
  public:
   /// Precomputes the edge loops. Throws InvalidInput when a face refers to a missing vertex.
@@ -25,10 +30,11 @@ class MeanValueCoordinates2D final : public CoordinateKernel<2> {
   /// nv.
   int numCoefficients() const override;
 
-  /// coeffs: nv values lambda_i; grads (optional): 2 nv values, grads[i * 2 + k] = d lambda_i / d eta_k
-  /// (exact derivative of the formula). Returns true when eta lies within
-  /// kOnCageRelativeTolerance * diameter of an edge or vertex; the coefficients are then the boundary
-  /// interpolant and the gradients its derivative along the edge (zero at a vertex).
+  /// coeffs: nv values lambda_i; grads (optional): 2 nv values,
+  /// grads[i * 2 + k] = d lambda_i / d eta_k (exact derivative of the formula). Returns true when
+  /// eta lies within kOnCageRelativeTolerance * diameter of an edge or vertex; the coefficients are
+  /// then the boundary interpolant and the gradients its derivative along the edge (zero at a
+  /// vertex).
   bool evaluate(const Vec& eta, double* coeffs, double* grads) const override;
 
  private:
@@ -54,11 +60,11 @@ class MeanValueCoordinates2D final : public CoordinateKernel<2> {
   std::vector<Vec> vertices_;
   std::vector<Edge> edges_;  // in loop order (chained runs)
   int numVertices_ = 0;
-  Vec center_{0.0};          // bounding-box centre
+  Vec center_{0.0};  // bounding-box centre
   double diameter_ = 0;
-  double tol_ = 0;           // on-cage distance
-  double wideLimit_ = 0;     // |eta| beyond which the extended-range path is used
-  bool wideCage_ = false;    // cage coordinates need the extended-range path
+  double tol_ = 0;         // on-cage distance
+  double wideLimit_ = 0;   // |eta| beyond which the extended-range path is used
+  bool wideCage_ = false;  // cage coordinates need the extended-range path
 };
 
 }  // namespace gc

@@ -1,7 +1,6 @@
-// Tests of 2D Green Coordinates: identities, quadrature reference, gradients, conformality, edge cases.
-#include <catch2/catch.hpp>
-
+// Tests of 2D Green Coordinates: identities, quadrature reference, gradients, conformality, limits.
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 #include <string>
@@ -120,7 +119,8 @@ std::vector<double> notesClosedForm(const Cage2& c, const glm::dvec2& eta) {
   std::vector<double> out(nv + c.numFaces(), 0.0);
   for (std::size_t j = 0; j < c.numFaces(); ++j) {
     const int ia = c.faces[j][0], ib = c.faces[j][1];
-    const glm::dvec2 a = c.vertices[ib] - c.vertices[ia], b = c.vertices[ia] - eta, n = faceNormal(c, j);
+    const glm::dvec2 a = c.vertices[ib] - c.vertices[ia], b = c.vertices[ia] - eta,
+                     n = faceNormal(c, j);
     const double q = glm::dot(a, a), s = glm::dot(b, b), r = 2 * glm::dot(a, b), len = std::sqrt(q);
     const double ba = len * glm::dot(b, n), srt = 2 * std::fabs(a.x * b.y - a.y * b.x);
     const double l0 = std::log(s), l1 = std::log(s + q + r);
@@ -137,7 +137,8 @@ std::vector<double> notesClosedForm(const Cage2& c, const glm::dvec2& eta) {
 
 TEST_CASE("Green 2D: matches the MATH_NOTES closed form away from edge lines", "[green2d]") {
   for (const auto& [name, cage] : cageFamily()) {
-    if (name == "L" || name == "square with hole") continue;  // axis-aligned: points near edge lines
+    if (name == "L" || name == "square with hole")
+      continue;  // axis-aligned: points near edge lines
     INFO(name);
     const GreenCoordinates2D k(cage);
     for (const glm::dvec2& p : randomPoints(cage, 31, 50)) {
@@ -149,7 +150,8 @@ TEST_CASE("Green 2D: matches the MATH_NOTES closed form away from edge lines", "
   }
 }
 
-TEST_CASE("Green 2D: linear reproduction inside, zero identity outside, winding number", "[green2d]") {
+TEST_CASE("Green 2D: linear reproduction inside, zero identity outside, winding number",
+          "[green2d]") {
   for (const auto& [name, cage] : cageFamily()) {
     INFO(name);
     const GreenCoordinates2D k(cage);
@@ -192,10 +194,10 @@ TEST_CASE("Green 2D: agrees with an independent quadrature of the integrals", "[
       const glm::dvec2 a = cage.vertices[cage.faces[j][0]], b = cage.vertices[cage.faces[j][1]];
       const glm::dvec2 n = faceNormal(cage, j), m = a + 0.37 * (b - a);
       for (double off : {1e-3, 1e-5, 1e-9, -1e-3, -1e-5, -1e-9}) pts.push_back(m + off * diam * n);
-      pts.push_back(a + 0.61 * (b - a));          // on the edge
-      pts.push_back(a);                           // at a vertex
-      pts.push_back(a + 1e-7 * diam * (a - b));   // near a vertex on the edge's line
-      pts.push_back(b + 0.5 * (b - a));           // on the edge's line, beyond b
+      pts.push_back(a + 0.61 * (b - a));         // on the edge
+      pts.push_back(a);                          // at a vertex
+      pts.push_back(a + 1e-7 * diam * (a - b));  // near a vertex on the edge's line
+      pts.push_back(b + 0.5 * (b - a));          // on the edge's line, beyond b
     }
     pts.push_back(glm::dvec2(10 * diam, -3 * diam));
     for (const glm::dvec2& p : pts) {
@@ -232,7 +234,8 @@ TEST_CASE("Green 2D: gradients match central differences", "[green2d]") {
       }
       // Values with and without gradients (different code paths) agree.
       const Eval valuesOnly = evalGreen(k, p);
-      for (int c = 0; c < k.numCoefficients(); ++c) CHECK(std::fabs(valuesOnly.c[c] - e.c[c]) < 1e-14);
+      for (int c = 0; c < k.numCoefficients(); ++c)
+        CHECK(std::fabs(valuesOnly.c[c] - e.c[c]) < 1e-14);
     }
     CHECK(checked > 20);
   }
@@ -250,9 +253,11 @@ TEST_CASE("Green 2D: deformations are conformal (paper eq. 4 with s_j of eq. 13)
       Cage2 deformed = cage;
       const double angle = noise(rng), scale = 1.5 + 0.3 * noise(rng);
       const glm::dmat2 rot(std::cos(angle), std::sin(angle), -std::sin(angle), std::cos(angle));
-      for (auto& v : deformed.vertices) v = scale * (rot * (v + 0.06 * diam * glm::dvec2(noise(rng), noise(rng))));
+      for (auto& v : deformed.vertices)
+        v = scale * (rot * (v + 0.06 * diam * glm::dvec2(noise(rng), noise(rng))));
       std::vector<double> s(cage.numFaces());
-      for (std::size_t j = 0; j < cage.numFaces(); ++j) s[j] = faceMeasure(deformed, j) / faceMeasure(cage, j);
+      for (std::size_t j = 0; j < cage.numFaces(); ++j)
+        s[j] = faceMeasure(deformed, j) / faceMeasure(cage, j);
       int checked = 0;
       for (const glm::dvec2& p : randomPoints(cage, 13 + trial, 60, 0.0)) {
         if (windingNumber(cage, p) != 1) continue;
@@ -262,7 +267,8 @@ TEST_CASE("Green 2D: deformations are conformal (paper eq. 4 with s_j of eq. 13)
         const std::size_t nv = cage.numVertices();
         for (std::size_t i = 0; i < nv; ++i)
           for (int r = 0; r < 2; ++r)
-            for (int col = 0; col < 2; ++col) jac[col][r] += deformed.vertices[i][r] * e.g[2 * i + col];
+            for (int col = 0; col < 2; ++col)
+              jac[col][r] += deformed.vertices[i][r] * e.g[2 * i + col];
         for (std::size_t j = 0; j < cage.numFaces(); ++j) {
           const glm::dvec2 n = s[j] * faceNormal(deformed, j);
           for (int r = 0; r < 2; ++r)
@@ -328,7 +334,8 @@ TEST_CASE("Green 2D: invariant under rotation, uniform scale and translation", "
       }
       // psi' = scale psi - scale l log(scale) / (2 pi): log r picks up log(scale).
       for (std::size_t j = 0; j < cage.numFaces(); ++j) {
-        const double expected = scale * e.c[nv + j] - scale * faceMeasure(cage, j) * std::log(scale) / (2 * kPi);
+        const double expected =
+            scale * e.c[nv + j] - scale * faceMeasure(cage, j) * std::log(scale) / (2 * kPi);
         CHECK(std::fabs(em.c[nv + j] - expected) < 1e-11);
       }
     }
@@ -366,8 +373,10 @@ TEST_CASE("Green 2D: points on edge supporting lines inside a concave cage", "[g
   const Cage2 cage = test::lPolygonCage();
   const GreenCoordinates2D k(cage);
   // Lines y = 1 and x = 1 carry edges (2,1)-(1,1) and (1,1)-(1,2).
-  const std::vector<glm::dvec2> inside = {{0.5, 1.0}, {0.2, 1.0}, {1e-6, 1.0}, {1.0, 0.5}, {1.0, 0.999999}};
-  const std::vector<glm::dvec2> outside = {{2.5, 1.0}, {1.0, 2.7}, {-1.0, 1.0}, {1.0, -0.5}, {1.5, 1.0 + 1e-9}};
+  const std::vector<glm::dvec2> inside = {
+      {0.5, 1.0}, {0.2, 1.0}, {1e-6, 1.0}, {1.0, 0.5}, {1.0, 0.999999}};
+  const std::vector<glm::dvec2> outside = {
+      {2.5, 1.0}, {1.0, 2.7}, {-1.0, 1.0}, {1.0, -0.5}, {1.5, 1.0 + 1e-9}};
   for (int set = 0; set < 2; ++set)
     for (const glm::dvec2& p : set == 0 ? inside : outside) {
       const double w = set == 0 ? 1.0 : 0.0;
@@ -401,9 +410,11 @@ TEST_CASE("Green 2D: on an edge the principal value holds (sum phi = 1/2)", "[gr
         CHECK(glm::length(reproduce(cage, e.c) - 0.5 * p) < 1e-10 * diam);
         // The principal value is the mean of the two one-sided limits.
         const glm::dvec2 n = faceNormal(cage, j);
-        const Eval in = evalGreen(k, p - 1e-10 * diam * n), out = evalGreen(k, p + 1e-10 * diam * n);
+        const Eval in = evalGreen(k, p - 1e-10 * diam * n),
+                   out = evalGreen(k, p + 1e-10 * diam * n);
         CHECK_FALSE(in.onCage);
-        for (int c = 0; c < k.numCoefficients(); ++c) CHECK(std::fabs(e.c[c] - 0.5 * (in.c[c] + out.c[c])) < 1e-7);
+        for (int c = 0; c < k.numCoefficients(); ++c)
+          CHECK(std::fabs(e.c[c] - 0.5 * (in.c[c] + out.c[c])) < 1e-7);
       }
     }
   }
@@ -454,10 +465,11 @@ TEST_CASE("Green 2D: far away and extreme inputs stay finite", "[green2d]") {
         CHECK(allFinite(e.c));
         CHECK(allFinite(e.g));
         CHECK(std::fabs(sumPhi(cage, e.c)) < 1e-12);
-        if (far <= 1e12) CHECK(glm::length(reproduce(cage, e.c)) < 1e-12 * diam);
+        CHECK(glm::length(reproduce(cage, e.c)) < 1e-12 * diam);
         if (far <= 1e6) {
           const std::vector<double> ref = test::greenByQuadrature2D(cage, p);
-          for (std::size_t c = 0; c < ref.size(); ++c) CHECK(std::fabs(e.c[c] - ref[c]) < 1e-12 * std::max(1.0, std::fabs(ref[c])));
+          for (std::size_t c = 0; c < ref.size(); ++c)
+            CHECK(std::fabs(e.c[c] - ref[c]) < 1e-12 * std::max(1.0, std::fabs(ref[c])));
         }
       }
   }

@@ -1,7 +1,6 @@
-// Tests of 2D Mean Value Coordinates: precision, interpolation, reference values, gradients, edge cases.
-#include <catch2/catch.hpp>
-
+// Tests of 2D Mean Value Coordinates: precision, interpolation, reference, gradients, limits.
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 #include <string>
@@ -137,9 +136,10 @@ TEST_CASE("MVC 2D: agrees with an independent long-double reference", "[mvc2d]")
       const glm::dvec2 n = faceNormal(cage, j), m = a + 0.37 * (b - a);
       for (double off : {1e-3, 1e-5, 1e-9, -1e-3, -1e-5, -1e-9}) pts.push_back(m + off * diam * n);
       for (double off : {1e-5, 1e-7, 1e-9})  // near a vertex, in several directions
-        for (const glm::dvec2& dir : {glm::normalize(a - b + n), glm::normalize(b - a + n), glm::normalize(b - a - 0.3 * n)})
+        for (const glm::dvec2& dir : {glm::normalize(a - b + n), glm::normalize(b - a + n),
+                                      glm::normalize(b - a - 0.3 * n)})
           pts.push_back(a + off * diam * dir);
-      pts.push_back(b + 0.5 * (b - a));                           // on the edge's line
+      pts.push_back(b + 0.5 * (b - a));  // on the edge's line
     }
     for (const glm::dvec2& p : pts) {
       if (distanceToCage(cage, p) < 1e-10 * diam) continue;  // a line that meets another edge
@@ -152,7 +152,8 @@ TEST_CASE("MVC 2D: agrees with an independent long-double reference", "[mvc2d]")
   }
 }
 
-TEST_CASE("MVC 2D: interpolates linearly on edges and is the Kronecker delta at vertices", "[mvc2d]") {
+TEST_CASE("MVC 2D: interpolates linearly on edges and is the Kronecker delta at vertices",
+          "[mvc2d]") {
   for (const auto& [name, cage] : cageFamily()) {
     INFO(name);
     const MeanValueCoordinates2D k(cage);
@@ -175,7 +176,8 @@ TEST_CASE("MVC 2D: interpolates linearly on edges and is the Kronecker delta at 
           const Eval off = evalMvc(k, p + double(side) * 1e-9 * diam * n, true);
           CHECK_FALSE(off.onCage);
           CHECK(allFinite(off.g));
-          for (std::size_t i = 0; i < cage.numVertices(); ++i) CHECK(std::fabs(off.c[i] - e.c[i]) < 1e-6);
+          for (std::size_t i = 0; i < cage.numVertices(); ++i)
+            CHECK(std::fabs(off.c[i] - e.c[i]) < 1e-6);
         }
       }
     }
@@ -211,7 +213,9 @@ TEST_CASE("MVC 2D: the polygon with a hole", "[mvc2d]") {
 
 TEST_CASE("MVC 2D: non-negative inside a convex polygon", "[mvc2d]") {
   Cage2 hexagon;
-  for (int i = 0; i < 6; ++i) hexagon.vertices.push_back({std::cos(i * 1.0471975511965976), std::sin(i * 1.0471975511965976)});
+  for (int i = 0; i < 6; ++i)
+    hexagon.vertices.push_back(
+        {std::cos(i * 1.0471975511965976), std::sin(i * 1.0471975511965976)});
   test::closeLoops(hexagon, {6});
   const MeanValueCoordinates2D k(hexagon);
   for (const glm::dvec2& p : test::randomPointsInBox<2>(5, 200, {-0.8, -0.8}, {0.8, 0.8})) {
@@ -232,7 +236,8 @@ TEST_CASE("MVC 2D: gradients match central differences", "[mvc2d]") {
       ++checked;
       const Eval e = evalMvc(k, p, true);
       const Eval valuesOnly = evalMvc(k, p);
-      for (int c = 0; c < k.numCoefficients(); ++c) CHECK(std::fabs(valuesOnly.c[c] - e.c[c]) < 1e-14);
+      for (int c = 0; c < k.numCoefficients(); ++c)
+        CHECK(std::fabs(valuesOnly.c[c] - e.c[c]) < 1e-14);
       double gsx = 0, gsy = 0;
       for (int axis = 0; axis < 2; ++axis) {
         glm::dvec2 dp(0.0);
@@ -253,7 +258,9 @@ TEST_CASE("MVC 2D: gradients match central differences", "[mvc2d]") {
           for (int col = 0; col < 2; ++col) jac[col][r] += cage.vertices[c][r] * e.g[2 * c + col];
       }
       CHECK(std::fabs(gsx) + std::fabs(gsy) < 1e-9 / diam);
-      CHECK(std::fabs(jac[0][0] - 1) + std::fabs(jac[1][1] - 1) + std::fabs(jac[0][1]) + std::fabs(jac[1][0]) < 1e-9);
+      CHECK(std::fabs(jac[0][0] - 1) + std::fabs(jac[1][1] - 1) + std::fabs(jac[0][1]) +
+                std::fabs(jac[1][0]) <
+            1e-9);
     }
     CHECK(checked > 20);
   }
@@ -301,7 +308,8 @@ TEST_CASE("MVC 2D: invariant under rotation, uniform scale and translation", "[m
       for (std::size_t i = 0; i < cage.numVertices(); ++i) {
         CHECK(std::fabs(e.c[i] - em.c[i]) < 1e-11);
         const glm::dvec2 g = rot * glm::dvec2(e.g[2 * i], e.g[2 * i + 1]) / scale;
-        CHECK(glm::length(g - glm::dvec2(em.g[2 * i], em.g[2 * i + 1])) < 1e-8 * (1 + glm::length(g)));
+        CHECK(glm::length(g - glm::dvec2(em.g[2 * i], em.g[2 * i + 1])) <
+              1e-8 * (1 + glm::length(g)));
       }
     }
   }
@@ -326,8 +334,10 @@ TEST_CASE("MVC 2D: far away and extreme inputs stay finite", "[mvc2d]") {
           CHECK(std::fabs(sum(e.c) - 1) < 1e-14 * far);
           CHECK(glm::length(combine(cage, e.c) - p) < 1e-14 * far * diam);
         }
-        if (far <= 10) {
-          const std::vector<double> ref = referenceMvc(cage, p);  // long double is enough up to here
+        // Relative linear precision at any distance (extended range beyond ~1e30 diameters).
+        CHECK(glm::length(combine(cage, e.c) / far - p / far) < 1e-13 * diam);
+        if (far <= 10) {  // the long-double reference is accurate enough up to here
+          const std::vector<double> ref = referenceMvc(cage, p);
           for (std::size_t i = 0; i < ref.size(); ++i) CHECK(std::fabs(e.c[i] - ref[i]) < 1e-12);
         }
       }

@@ -1,4 +1,4 @@
-// Independent reference for 2D Green Coordinates: graded Gauss-Legendre quadrature of the integrals.
+// Independent reference for 2D Green Coordinates: graded Gauss-Legendre quadrature.
 #pragma once
 
 #include <algorithm>
@@ -48,11 +48,12 @@ inline GaussLegendreRule gaussLegendre(int n) {
 /// with a Gauss-Legendre rule on sub-intervals graded geometrically (ratio 2) toward the foot point
 /// of eta on each edge, so near-singular integrands (eta close to an edge) are resolved. An edge
 /// within onEdgeRelative of its length from eta contributes no double layer (principal value).
-inline std::vector<double> greenByQuadrature2D(const Cage2& cage, const glm::dvec2& eta, int order = 20,
-                                               double onEdgeRelative = 1e-13) {
+inline std::vector<double> greenByQuadrature2D(const Cage2& cage, const glm::dvec2& eta,
+                                               int order = 20, double onEdgeRelative = 1e-13) {
   const double kPi = 3.14159265358979323846;
   static const quadrature2d::GaussLegendreRule rule = quadrature2d::gaussLegendre(20);
-  const quadrature2d::GaussLegendreRule local = order == 20 ? rule : quadrature2d::gaussLegendre(order);
+  const quadrature2d::GaussLegendreRule local =
+      order == 20 ? rule : quadrature2d::gaussLegendre(order);
   const std::size_t nv = cage.numVertices();
   std::vector<double> out(nv + cage.numFaces(), 0.0);
   for (std::size_t j = 0; j < cage.numFaces(); ++j) {
@@ -83,7 +84,7 @@ inline std::vector<double> greenByQuadrature2D(const Cage2& cage, const glm::dve
       for (std::size_t i = 0; i < local.nodes.size(); ++i) {
         const double sigma = mid + half * local.nodes[i], w = half * local.weights[i];
         const double tau = foot + sigma, s = fromA ? tau : len - tau;  // s: arc length from va
-        const double tangential = (foot - along) + sigma;            // (xi - eta) . dir
+        const double tangential = (foot - along) + sigma;              // (xi - eta) . dir
         const double r2 = tangential * tangential + d * d;
         const double kernel = kernelD / (2 * kPi * r2);  // dG/dn = (xi - eta).n / (2 pi r^2)
         out[ia] += w * (1 - s / len) * kernel;
