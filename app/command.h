@@ -16,5 +16,6 @@ Command addCoordsCommand(CLI::App& app);
 Command addDeformCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addExampleCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
 
 }  // namespace gc

@@ -1,4 +1,4 @@
-// greencage: the command line (coords, deform, bench, example); exit statuses as in DESIGN.md.
+// greencage: the command line (coords, deform, render, bench, example); exit statuses as in DESIGN.md.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -6,6 +6,7 @@
 
 #include "app/command.h"
 #include "core/errors.h"
+#include "render/gl_context.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -14,9 +15,9 @@ int main(int argc, char** argv) {
       "greencage"};
   app.set_version_flag("--version", std::string("greencage ") + GREENCAGE_VERSION);
   app.require_subcommand(0, 1);
-  app.footer("Exit status: 0 success, 1 internal error, 2 bad input or usage.");
+  app.footer("Exit status: 0 success, 1 internal error, 2 bad input or usage, 3 no OpenGL context.");
   const std::vector<gc::Command> commands = {gc::addCoordsCommand(app), gc::addDeformCommand(app),
-                                             gc::addBenchCommand(app),
+                                             gc::addRenderCommand(app), gc::addBenchCommand(app),
                                              gc::addExampleCommand(app)};
   try {
     app.parse(argc, argv);
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
       if (c.parser->parsed()) return c.run();
     std::fputs(app.help().c_str(), stdout);
     return 0;
+  } catch (const gc::GlUnavailable& e) {
+    std::fprintf(stderr, "greencage: %s\n", e.what());
+    return 3;
   } catch (const gc::Error& e) {
     std::fprintf(stderr, "greencage: %s\n", e.what());
     return 2;
