@@ -51,7 +51,9 @@ struct SceneModel {
   std::vector<glm::dvec3> positions;
   std::vector<std::array<int, 3>> triangles;
   std::vector<glm::vec3> colours;   ///< per vertex, optional (empty: a neutral material)
-  std::vector<glm::vec2> texcoords; ///< per vertex, when `texture` is set
+  /// Per vertex, when `texture` is set; top-down: v = 0 is the image's first (top) row, so a
+  /// picture vertex at (x, y) has u = x / width, v = 1 - y / height.
+  std::vector<glm::vec2> texcoords;
   std::shared_ptr<const Image> texture;
 };
 

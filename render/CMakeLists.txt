@@ -27,4 +27,5 @@ file(GLOB GREENCAGE_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(greencage_render STATIC ${GREENCAGE_RENDER_SOURCES})
 target_include_directories(greencage_render PRIVATE ${EGL_INCLUDE_DIR} ${OSMESA_INCLUDE_DIR})
 # OSMesa and EGL are opened at run time (dlopen), so windowed runs never load LLVM.
-target_link_libraries(greencage_render PUBLIC greencage_core greencage_glad ${CMAKE_DL_LIBS})
+target_link_libraries(greencage_render PUBLIC greencage_core greencage_glad ${CMAKE_DL_LIBS}
+  PRIVATE PkgConfig::STB)

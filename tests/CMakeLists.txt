@@ -24,5 +24,7 @@ catch_discover_tests(app_tests)
 file(GLOB GREENCAGE_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 add_executable(render_tests ${GREENCAGE_RENDER_TESTS})
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(render_tests PRIVATE
+  GREENCAGE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 target_link_libraries(render_tests PRIVATE greencage_render Catch2::Catch2WithMain)
 catch_discover_tests(render_tests)

@@ -70,16 +70,17 @@ QuadValue<N, Real> gaussKronrod15(const QuadIntegrand<N, Real>& f, Real a, Real 
 
 /// Adaptive bisection with the 7-15 rule until the error estimate on each piece is below its share
 /// of tol (proportional to its length), or below `floor` times the piece's integral of |f| (the
-/// rounding noise of the integrand), or at depth 50.
+/// rounding noise of the integrand), or at depth 50, or once `budget` rule applications are spent.
 template <int N, class Real>
 QuadValue<N, Real> adaptiveGaussKronrod(const QuadIntegrand<N, Real>& f, Real a, Real b, Real tol, Real floor,
-                                        int depth = 0) {
+                                        long& budget, int depth = 0) {
   Real err = 0, size = 0;
   const QuadValue<N, Real> whole = gaussKronrod15<N, Real>(f, a, b, &err, &size);
-  if (err <= tol || err <= floor * size || depth >= 50) return whole;
+  --budget;
+  if (err <= tol || err <= floor * size || depth >= 50 || budget <= 0) return whole;
   const Real m = (a + b) / 2;
-  const QuadValue<N, Real> left = adaptiveGaussKronrod<N, Real>(f, a, m, tol / 2, floor, depth + 1);
-  const QuadValue<N, Real> right = adaptiveGaussKronrod<N, Real>(f, m, b, tol / 2, floor, depth + 1);
+  const QuadValue<N, Real> left = adaptiveGaussKronrod<N, Real>(f, a, m, tol / 2, floor, budget, depth + 1);
+  const QuadValue<N, Real> right = adaptiveGaussKronrod<N, Real>(f, m, b, tol / 2, floor, budget, depth + 1);
   QuadValue<N, Real> sum;
   for (int n = 0; n < N; ++n) sum[n] = left[n] + right[n];
   return sum;
@@ -90,7 +91,8 @@ QuadValue<N, Real> adaptiveGaussKronrod(const QuadIntegrand<N, Real>& f, Real a,
 /// over the triangle (r = |xi - eta|, Gamma_k the barycentric coordinates), by quadrature alone. The
 /// triangle is split into three signed sub-triangles with apex at the projection eta' of eta; each
 /// is the image of the unit square under xi = eta' + tau (x(s) - eta'), x(s) on the opposite edge
-/// (a Duffy map); the s integral is adaptive Gauss-Kronrod, split at the foot of the perpendicular;
+/// (a Duffy map); the s integral is adaptive Gauss-Kronrod in s - s0, split at the foot s0 of the
+/// perpendicular;
 /// the tau integral is composite Kronrod in u, tau = |h| sinh(u) / |x - eta'|, which resolves the
 /// peak of width |h| at the apex. A height |h| <= planarTol counts as 0: the principal value (the
 /// double layer of the own plane vanishes).
@@ -112,9 +114,9 @@ QuadValue<4, Real> triangleIntegralsByQuadrature(const glm::dvec3& q0, const glm
   };
   // xi - eta is formed as h n + tau (x - eta'), not as xi - eta, which would lose the digits of r near
   // the apex when |h| is tiny.
-  auto kernel = [&](Real tau, const V& x) {
-    const V xi = foot + tau * (x - foot);
-    const V w = h * n + tau * (x - foot);
+  auto kernel = [&](Real tau, const V& xRel) {  // xRel = x - eta'
+    const V xi = foot + tau * xRel;
+    const V w = h * n + tau * xRel;
     const Real r = std::sqrt(glm::dot(w, w));
     const Real dl = h / (r * r * r);
     return QuadValue<4, Real>{bary(xi, 0) * dl, bary(xi, 1) * dl, bary(xi, 2) * dl, 1 / r};
@@ -122,21 +124,26 @@ QuadValue<4, Real> triangleIntegralsByQuadrature(const glm::dvec3& q0, const glm
   QuadValue<4, Real> total{};
   for (int e = 0; e < 3; ++e) {
     const V a = p[e], b = p[(e + 1) % 3];
-    const Real signedTwoArea = glm::dot(n, glm::cross(a - foot, b - foot));
+    // x(t) - eta' = perp + t (b - a), t = s - s0 measured from the foot of the perpendicular, so that
+    // the peak at t = 0 is resolved without cancellation in x - eta'.
+    const V ed = b - a;
+    const Real s0 = glm::dot(foot - a, ed) / glm::dot(ed, ed);
+    const V perp = (a - foot) + s0 * ed;
+    const Real signedTwoArea = glm::dot(n, glm::cross(perp, ed));
     if (signedTwoArea == 0) continue;
     const Real rMax = std::max(glm::length(a - foot), glm::length(b - foot));
-    // A panel count fixed per sub-triangle (unit width in u at most) keeps the s integrand smooth.
+    // A panel count fixed per sub-triangle (unit width in u at most) keeps the t integrand smooth.
     const int panels = h == 0 ? 1 : std::max(1, int(std::ceil(std::asinh(rMax / std::abs(h)))));
-    const QuadIntegrand<4, Real> outer = [&](Real s) {
-      const V x = a + s * (b - a);
-      const Real len = glm::length(x - foot);
+    const QuadIntegrand<4, Real> outer = [&](Real t) {
+      const V xRel = perp + t * ed;
+      const Real len = glm::length(xRel);
       QuadValue<4, Real> acc{};
       QuadIntegrand<4, Real> g;
       const Real ah = std::abs(h);
       Real uMax = 1;
       if (h == 0) {
         g = [&](Real tau) {
-          QuadValue<4, Real> v = kernel(tau, x);
+          QuadValue<4, Real> v = kernel(tau, xRel);
           for (auto& c : v) c *= tau;
           return v;
         };
@@ -144,7 +151,7 @@ QuadValue<4, Real> triangleIntegralsByQuadrature(const glm::dvec3& q0, const glm
         uMax = std::asinh(len / ah);
         g = [&](Real u) {
           const Real tau = ah * std::sinh(u) / len, dTau = ah * std::cosh(u) / len;
-          QuadValue<4, Real> v = kernel(tau, x);
+          QuadValue<4, Real> v = kernel(tau, xRel);
           for (auto& c : v) c *= tau * dTau;
           return v;
         };
@@ -157,14 +164,13 @@ QuadValue<4, Real> triangleIntegralsByQuadrature(const glm::dvec3& q0, const glm
       for (auto& c : acc) c *= signedTwoArea;
       return acc;
     };
-    const V ed = b - a;
-    const Real s0 = glm::dot(foot - a, ed) / glm::dot(ed, ed);
-    std::vector<Real> cuts = {0};
-    if (s0 > Real(1e-3) && s0 < 1 - Real(1e-3)) cuts.push_back(s0);
-    cuts.push_back(1);
+    std::vector<Real> cuts = {-s0};
+    if (s0 > 0 && s0 < 1) cuts.push_back(0);
+    cuts.push_back(1 - s0);
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-      const QuadValue<4, Real> v =
-          adaptiveGaussKronrod<4, Real>(outer, cuts[i], cuts[i + 1], Real(tol) * (cuts[i + 1] - cuts[i]), floor);
+      long budget = 20000;
+      const QuadValue<4, Real> v = adaptiveGaussKronrod<4, Real>(outer, cuts[i], cuts[i + 1],
+                                                                 Real(tol) * (cuts[i + 1] - cuts[i]), floor, budget);
       for (int k = 0; k < 4; ++k) total[k] += v[k];
     }
   }

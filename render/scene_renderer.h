@@ -1,0 +1,164 @@
+// Draws a Scene (model, cages, exit faces, distortion colours, labels, histogram) into a
+// framebuffer.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+#include "render/camera.h"
+#include "render/framebuffer.h"
+#include "render/model_buffers.h"
+#include "render/shader_program.h"
+#include "render/text_renderer.h"
+
+namespace gc {
+
+/// The deformed model of one method for this frame.
+struct ModelFrame {
+  /// Deformed model points, one per SceneModel::positions (null: the rest positions).
+  const std::vector<glm::dvec3>* positions = nullptr;
+  /// sigma_max/sigma_min per model point (null: none; the model then keeps its own colours).
+  const std::vector<float>* distortion = nullptr;
+};
+
+/// What render() draws. A single view (ViewMode::Green or ::Mvc) reads only that method's
+/// ModelFrame; side-by-side reads both. The histogram overlays every non-null distortion.
+struct FrameInput {
+  const Scene* scene = nullptr;
+  ModelFrame green, mvc;
+  /// Indices of deformed-cage vertices drawn in the selection colour (out-of-range ones skipped).
+  std::vector<int> selectedVertices;
+  /// GPU positions: the model positions are already in modelBuffers(...).positionBuffer() (filled
+  /// by a GPU deformation pass after prepare()), so ModelFrame::positions is not read; autoFrame
+  /// reads the buffer back (a GPU-to-CPU copy: interactive callers keep autoFrame off); and 3D
+  /// normals come from screen-space derivatives of the view-space position in the fragment shader
+  /// (normalize(cross(dFdx(p), dFdy(p))): flat per pixel, turned to face the viewer) instead of the
+  /// per-vertex normals recomputed on the CPU from ModelFrame::positions.
+  bool gpuPositions = false;
+};
+
+/// One view of a frame as render() lays it out: the method, its rectangle, and the camera after
+/// autoFrame (a UI can copy it into the scene and turn autoFrame off to keep the view still).
+struct ViewLayout {
+  ViewMode method = ViewMode::Green;  ///< Green or Mvc
+  Viewport viewport;
+  Camera camera;
+  ViewMatrices matrices;
+};
+
+/// The renderer's colours (RGB in [0, 1]), for tests and for UI elements that should match.
+namespace palette {
+inline const glm::vec3 kBackgroundTop{0.965f, 0.968f, 0.975f};
+inline const glm::vec3 kBackgroundBottom{0.855f, 0.870f, 0.895f};
+inline const glm::vec3 kMaterial{0.66f, 0.72f, 0.80f};  ///< neutral grey-blue
+inline const glm::vec3 kCageEdge{0.10f, 0.24f, 0.50f};
+inline const glm::vec3 kCageVertex{0.16f, 0.42f, 0.85f};
+inline const glm::vec3 kSelectedVertex{0.95f, 0.18f, 0.12f};
+inline const glm::vec3 kExitFace{1.00f, 0.55f, 0.10f};  ///< drawn translucent
+inline const glm::vec3 kRestCage{0.35f, 0.37f, 0.42f};  ///< drawn faint
+inline const glm::vec3 kGreenMethod{0.10f, 0.58f, 0.30f};
+inline const glm::vec3 kMvcMethod{0.62f, 0.25f, 0.75f};
+inline const glm::vec3 kText{0.10f, 0.11f, 0.14f};
+}  // namespace palette
+
+/// Draws scenes with OpenGL 3.3 core. Create and use it with one current context (GL loaded).
+///
+/// 3D: the model lit by a headlight and a weaker fill light (two-sided), with per-vertex normals
+/// recomputed from the deformed positions each frame; an optional wireframe overlay; the deformed
+/// cage as anti-aliased screen-space lines (quads from a geometry shader) and round point sprites,
+/// the parts hidden by the model drawn faint. 2D: the model unlit, textured (texcoords in image
+/// order: (0, 0) is the top-left pixel of the picture, v down, i.e. v = 1 - y / height for a
+/// picture spanning [0, height] with y up; alpha blended over the background) or coloured.
+/// Distortion colours: viridis of log(ratio) / log(distortionMax), interpolated per pixel, with a
+/// legend bar (ticks 1, 3, 10, ...). Selected vertices are drawn on top of everything.
+/// Side-by-side: Green left, MVC right, one camera, each labelled. Histogram: a corner panel (paper
+/// figure 13). No multisampling; the same input gives the same pixels.
+class SceneRenderer {
+ public:
+  /// Compiles the shaders and loads the label font. Without the font it still draws, only no text
+  /// (textWarning() says why). Throws GlError when a shader fails.
+  explicit SceneRenderer(const std::string& fontPath = TextRenderer::kDefaultFontPath);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// Draws one frame into `target` (its whole area). Throws InvalidInput for a null scene, a
+  /// dimension other than 2 or 3, positions or distortion not one per model point, model colours or
+  /// texcoords of the wrong count, or a triangle / cage face index out of range; GlError when GL
+  /// reports an error. Leaves `target` bound.
+  void render(const FrameInput& in, const Framebuffer& target);
+
+  /// The same into framebuffer object `framebuffer` (0: the default one) of width x height pixels
+  /// (InvalidInput when not positive).
+  void render(const FrameInput& in, unsigned framebuffer, int width, int height);
+
+  /// The views of a width x height frame of `in` (one, or two side by side), cameras framed when
+  /// scene->camera.autoFrame: the box around the shown models, the deformed cage when shown and the
+  /// rest cage when shown, with a 15% margin.
+  std::vector<ViewLayout> layout(const FrameInput& in, int width, int height) const;
+
+  /// Makes the model buffers of both methods match scene.model (re-created when the model's
+  /// vertex/triangle arrays, counts or texture changed; positions reset to the rest pose).
+  /// render() calls it; a GPU deformation pass calls it first and then fills positionBuffer().
+  void prepare(const Scene& scene);
+
+  /// The buffers of the Green or Mvc model (InvalidInput for SideBySide).
+  ModelBuffers& modelBuffers(ViewMode method);
+
+  /// Forces prepare() to rebuild the model buffers (after editing the model's arrays in place).
+  void invalidateModel();
+
+  /// Whether labels can be drawn, and if not, why.
+  bool hasText() const { return text_ != nullptr; }
+  const std::string& textWarning() const { return textWarning_; }
+
+ private:
+  struct ModelKey {
+    const void* positions = nullptr;
+    const void* triangles = nullptr;
+    const void* texture = nullptr;
+    std::size_t numPositions = 0, numTriangles = 0, numColours = 0, numTexcoords = 0;
+    int dim = 0;
+    bool operator==(const ModelKey& o) const;
+  };
+  struct CageGeometry;
+  struct FlatBatch;
+
+  void drawBackground(int width, int height);
+  void drawModel(const FrameInput& in, const ViewLayout& view);
+  void drawCages(const FrameInput& in, const ViewLayout& view, const CageGeometry& rest,
+                 const CageGeometry& deformed);
+  void drawLabel(const std::string& label, const glm::vec3& colour, const Viewport& viewport,
+                 glm::ivec2 frame);
+  void drawLegend(double distortionMax, glm::ivec2 frame);
+  void drawHistogram(const FrameInput& in, glm::ivec2 frame);
+
+  void stream(const std::vector<glm::vec3>& points, const std::vector<glm::vec4>* colours,
+              const std::vector<unsigned>& indices);
+  static void blendStraight();
+  void drawRects(const FlatBatch& batch, glm::ivec2 frame);
+  void drawFlat(const std::vector<glm::vec3>& points, const std::vector<glm::vec4>* colours,
+                const std::vector<unsigned>& indices, const glm::mat4& matrix,
+                const glm::vec4& tint, unsigned mode);
+  void drawLines(const std::vector<glm::vec3>& points, const std::vector<unsigned>& indices,
+                 const glm::mat4& matrix, glm::vec2 viewportSize, float halfWidth,
+                 const glm::vec4& colour);
+  void drawPoints(const std::vector<glm::vec3>& points, const std::vector<unsigned>& indices,
+                  const glm::mat4& matrix, float size, const glm::vec4& fill,
+                  const glm::vec4& outline);
+  void uploadTexture(const Image& image);
+
+  ShaderProgram modelProgram_, flatProgram_, lineProgram_, pointProgram_;
+  std::unique_ptr<TextRenderer> text_;
+  std::string textWarning_;
+  ModelBuffers green_, mvc_;
+  ModelKey modelKey_;
+  bool modelValid_ = false;
+  unsigned texture_ = 0;
+  unsigned streamVao_ = 0, streamVertices_ = 0, streamColours_ = 0, streamIndices_ = 0;
+};
+
+}  // namespace gc

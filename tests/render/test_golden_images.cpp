@@ -1,0 +1,88 @@
+// Golden images: every built-in scene x {green, mvc, side-by-side with distortion} rendered
+// headless at 320x240 and compared per pixel. On failure the actual frame and a diff image are
+// written to golden-failures/ in the build folder. Refresh: GREENCAGE_UPDATE_GOLDEN=1 ctest -R golden
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/demo_scenes.h"
+#include "core/scene_file.h"
+#include "render/gl_context.h"
+#include "render/offscreen_render.h"
+
+using namespace gc;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kTolerance = 8;                 ///< per channel, 0..255
+constexpr double kMaxDifferingFraction = 0.002;  ///< pixels beyond the tolerance (edge rasterisation)
+
+struct Comparison {
+  std::size_t differing = 0;
+  int worst = 0;
+  Image diff;
+};
+
+Comparison compare(const Image& a, const Image& b) {
+  Comparison c;
+  c.diff = Image(a.width, a.height);
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      int d = 0;
+      for (int k = 0; k < 4; ++k) d = std::max(d, std::abs(int(a.pixel(x, y)[k]) - int(b.pixel(x, y)[k])));
+      c.worst = std::max(c.worst, d);
+      if (d > kTolerance) ++c.differing;
+      std::uint8_t* p = c.diff.pixel(x, y);
+      p[0] = std::uint8_t(std::min(255, d * 4));
+      p[1] = p[2] = std::uint8_t(d > kTolerance ? 0 : 255 - std::min(255, d * 4));
+      p[3] = 255;
+    }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("golden images of every built-in scene", "[render][golden]") {
+  std::unique_ptr<GlContext> ctx;
+  try {
+    ctx = createHeadlessContext("auto");
+  } catch (const GlUnavailable& e) {
+    WARN("skipped: no GL context can be created: " << e.what());
+    return;
+  }
+  const std::string rendererString = loadGl(*ctx);
+  SceneRenderer renderer;
+  const bool update = std::getenv("GREENCAGE_UPDATE_GOLDEN") != nullptr;
+  const fs::path goldenDir = GREENCAGE_GOLDEN_DIR;
+  const fs::path failDir = fs::current_path() / "golden-failures";
+  for (const std::string& name : demoSceneNames())
+    for (const std::string view : {"green", "mvc", "side-by-side"}) {
+      Scene scene = loadScene("demo:" + name);
+      scene.view = parseViewMode(view);
+      if (view == "side-by-side") scene.display.distortion = true;
+      const Image actual =
+          renderOffscreen(scene, renderer, rendererString, {320, 240}, DeformOn::Cpu).image;
+      const std::string file = name + "-" + view + ".png";
+      INFO(file << " (" << rendererString << ")");
+      if (update) {
+        writePngFile((goldenDir / file).string(), actual);
+        continue;
+      }
+      REQUIRE(fs::exists(goldenDir / file));
+      const Image golden = readImageFile((goldenDir / file).string());
+      REQUIRE(golden.width == actual.width);
+      REQUIRE(golden.height == actual.height);
+      const Comparison c = compare(golden, actual);
+      const bool ok = double(c.differing) <= kMaxDifferingFraction * actual.width * actual.height;
+      if (!ok) {
+        fs::create_directories(failDir);
+        writePngFile((failDir / (name + "-" + view + "-actual.png")).string(), actual);
+        writePngFile((failDir / (name + "-" + view + "-diff.png")).string(), c.diff);
+      }
+      INFO(c.differing << " pixels differ by more than " << kTolerance << " (worst " << c.worst
+                       << "); actual and diff in " << failDir.string());
+      CHECK(ok);
+    }
+}

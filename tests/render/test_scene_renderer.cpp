@@ -1,0 +1,589 @@
+// Scene renderer: real pixels of small headless frames (coverage, colours, cage, labels,
+// histogram).
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "core/scene.h"
+#include "render/camera.h"
+#include "render/colour_map.h"
+#include "render/framebuffer.h"
+#include "render/gl.h"
+#include "render/gl_context.h"
+#include "render/scene_renderer.h"
+
+using namespace gc;
+
+namespace {
+
+constexpr int kW = 160, kH = 120;
+
+/// A current headless context with GL loaded, or null (with a WARN) when none can be created.
+std::unique_ptr<GlContext> openContext() {
+  try {
+    auto ctx = createHeadlessContext("auto");
+    loadGl(*ctx);
+    return ctx;
+  } catch (const GlUnavailable& e) {
+    WARN("skipped: no GL context: " << e.what());
+    return nullptr;
+  }
+}
+
+/// Writes the frame to $GREENCAGE_RENDER_PNG_DIR/name.png when that variable is set.
+void keep(const Image& image, const std::string& name) {
+  if (const char* dir = std::getenv("GREENCAGE_RENDER_PNG_DIR"))
+    writePngFile(std::string(dir) + "/" + name + ".png", image);
+}
+
+glm::vec3 colourAt(const Image& img, int x, int y) {
+  const std::uint8_t* p = img.pixel(x, y);
+  return glm::vec3(p[0], p[1], p[2]) / 255.0f;
+}
+
+float distance(const glm::vec3& a, const glm::vec3& b) {
+  const glm::vec3 d = glm::abs(a - b);
+  return std::max(d.x, std::max(d.y, d.z));
+}
+
+/// The background at row y (vertical gradient from the top colour to the bottom colour).
+glm::vec3 background(int y) {
+  const float t = (y + 0.5f) / kH;
+  return palette::kBackgroundTop * (1.0f - t) + palette::kBackgroundBottom * t;
+}
+
+bool isBackground(const Image& img, int x, int y) {
+  return distance(colourAt(img, x, y), background(y)) < 3.0f / 255.0f;
+}
+
+/// Whether any pixel in [x0, x1) x [y0, y1) is within `tol` of `colour`.
+bool anyPixelNear(const Image& img, int x0, int y0, int x1, int y1, const glm::vec3& colour,
+                  float tol) {
+  for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x)
+      if (distance(colourAt(img, x, y), colour) < tol) return true;
+  return false;
+}
+
+int countDifferent(const Image& a, const Image& b, int x0, int y0, int x1, int y1) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      if (distance(colourAt(a, x, y), colourAt(b, x, y)) > 2.0f / 255.0f) ++n;
+  return n;
+}
+
+/// A box [lo, hi]^3 as a closed, outward-oriented triangle mesh (8 vertices, 12 triangles).
+Cage3 box(double lo, double hi) {
+  Cage3 c;
+  for (int i = 0; i < 8; ++i)
+    c.vertices.push_back({i & 1 ? hi : lo, i & 2 ? hi : lo, i & 4 ? hi : lo});
+  c.faces = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+             {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return c;
+}
+
+/// A unit cube model [-0.5, 0.5]^3 in the box cage [-1, 1]^3.
+Scene cubeScene() {
+  Scene s;
+  s.dim = 3;
+  s.name = "test:cube";
+  const Cage3 cube = box(-0.5, 0.5);
+  s.model.positions = cube.vertices;
+  s.model.triangles = cube.faces;
+  s.restCage3 = box(-1.0, 1.0);
+  s.deformedCage3 = s.restCage3;
+  return s;
+}
+
+/// An n x n vertex grid over [0, 1]^2 (the whole picture, its top row at y = 1) in the square cage
+/// [-0.25, 1.25]^2.
+Scene squareScene(int n = 5) {
+  Scene s;
+  s.dim = 2;
+  s.name = "test:square";
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = double(i) / (n - 1), y = double(j) / (n - 1);
+      s.model.positions.push_back({x, y, 0.0});
+      s.model.texcoords.push_back({float(x), float(1.0 - y)});  // v down: image row order
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i;
+      s.model.triangles.push_back({a, a + 1, a + n + 1});
+      s.model.triangles.push_back({a, a + n + 1, a + n});
+    }
+  s.restCage2.vertices = {{-0.25, -0.25}, {1.25, -0.25}, {1.25, 1.25}, {-0.25, 1.25}};
+  s.restCage2.faces = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  s.deformedCage2 = s.restCage2;
+  return s;
+}
+
+/// A 4x4 picture: top-left red, top-right green, bottom-left blue, bottom-right transparent.
+std::shared_ptr<Image> quadrantPicture() {
+  auto img = std::make_shared<Image>(4, 4);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x) {
+      std::uint8_t* p = img->pixel(x, y);
+      const bool top = y < 2, left = x < 2;
+      p[0] = top && left ? 255 : 0;
+      p[1] = top && !left ? 255 : 0;
+      p[2] = !top && left ? 255 : 0;
+      p[3] = (!top && !left) ? 0 : 255;
+    }
+  return img;
+}
+
+/// Pixel (x, y) of world point p in the first (or given) view of a frame of `in`.
+glm::ivec2 pixelOf(const SceneRenderer& r, const FrameInput& in, const glm::dvec3& p,
+                   int view = 0) {
+  const std::vector<ViewLayout> views = r.layout(in, kW, kH);
+  const glm::dvec3 q = projectToPixel(views[view].matrices, views[view].viewport, p);
+  return glm::ivec2(int(std::floor(q.x)), int(std::floor(q.y)));
+}
+
+}  // namespace
+
+TEST_CASE("camera: 2D framing and projection, 3D orbit framing", "[render][camera]") {
+  Camera c;
+  c = frameBounds(c, 2, {0, 0, 0}, {4, 2, 0}, 2.0, 1.0);
+  CHECK(c.center.x == Approx(2.0));
+  CHECK(c.center.y == Approx(1.0));
+  CHECK(c.viewHeight == Approx(2.0));
+  const ViewMatrices m = viewMatrices(c, 2, 2.0);
+  const Viewport vp{10, 20, 200, 100};
+  const glm::dvec3 corner = projectToPixel(m, vp, {0, 2, 0});
+  CHECK(corner.x == Approx(10.0));
+  CHECK(corner.y == Approx(20.0));
+  const glm::dvec3 centre = projectToPixel(m, vp, {2, 1, 0});
+  CHECK(centre.x == Approx(110.0));
+  CHECK(centre.y == Approx(70.0));
+
+  Camera o;
+  o.yaw = 0.3;
+  o.pitch = 0.4;
+  o = frameBounds(o, 3, {-1, -1, -1}, {1, 1, 1}, 0.5, 1.0);
+  CHECK(glm::length(o.target) == Approx(0.0).margin(1e-12));
+  const ViewMatrices p = viewMatrices(o, 3, 0.5);
+  CHECK(glm::length(p.eye - o.target) == Approx(o.distance));
+  // Every box corner lands inside the (narrow) viewport, and the box fills it (margin 1).
+  double widest = 0.0;
+  for (int i = 0; i < 8; ++i) {
+    const glm::dvec3 q = projectToPixel(
+        p, {0, 0, 50, 100}, {i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
+    CHECK(q.x >= 0.0);
+    CHECK(q.x <= 50.0);
+    CHECK(q.y >= 0.0);
+    CHECK(q.y <= 100.0);
+    CHECK(q.z > 0.0);
+    CHECK(q.z < 1.0);
+    widest = std::max({widest, std::abs(q.x - 25.0) / 25.0, std::abs(q.y - 50.0) / 50.0});
+  }
+  CHECK(widest == Approx(1.0));
+  CHECK_THROWS_AS(viewMatrices(o, 4, 1.0), InvalidInput);
+}
+
+TEST_CASE("3D cube: model in the centre, background in the corners, cage vertices drawn",
+          "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(kW, kH);
+  Scene scene = cubeScene();
+  FrameInput in;
+  in.scene = &scene;
+  renderer.render(in, fb);
+  const Image img = fb.read();
+  keep(img, "cube");
+  CHECK_FALSE(isBackground(img, kW / 2, kH / 2));
+  const glm::vec3 centre = colourAt(img, kW / 2, kH / 2);
+  CHECK(centre.z > centre.x);  // the grey-blue material
+  for (auto [x, y] : {std::pair{0, 0}, {kW - 1, 0}, {0, kH - 1}, {kW - 1, kH - 1}})
+    CHECK(isBackground(img, x, y));
+  // The cage corner nearest to the eye is drawn as a vertex disc.
+  const std::vector<ViewLayout> views = renderer.layout(in, kW, kH);
+  const glm::dvec3 eye = views[0].matrices.eye;
+  glm::dvec3 nearest = scene.deformedCage3.vertices[0];
+  for (const auto& v : scene.deformedCage3.vertices)
+    if (glm::length(v - eye) < glm::length(nearest - eye)) nearest = v;
+  const glm::ivec2 px = pixelOf(renderer, in, nearest);
+  CHECK(distance(colourAt(img, px.x, px.y), palette::kCageVertex) < 0.05f);
+
+  // Wireframe and rest-cage ghost change the picture; hiding the cage removes the vertex disc.
+  scene.display.wireframe = true;
+  renderer.render(in, fb);
+  const Image wire = fb.read();
+  keep(wire, "cube_wireframe");
+  CHECK(countDifferent(img, wire, 0, 0, kW, kH) > 20);
+  scene.display.wireframe = false;
+  scene.display.showCage = false;
+  scene.camera.autoFrame = false;
+  scene.camera = views[0].camera;
+  renderer.render(in, fb);
+  const Image bare = fb.read();
+  CHECK(distance(colourAt(bare, px.x, px.y), palette::kCageVertex) > 0.1f);
+}
+
+TEST_CASE("3D exit faces and the rest cage ghost are drawn", "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(kW, kH);
+  Scene scene = cubeScene();
+  FrameInput in;
+  in.scene = &scene;
+  // Move one cage corner far out so that the rest and deformed cages differ.
+  scene.deformedCage3.vertices[7] = {1.6, 1.6, 1.6};
+  renderer.render(in, fb);
+  const Image plain = fb.read();
+  scene.exitFaces = {2, 3};  // the +z face (towards the default camera)
+  scene.display.showRestCage = true;
+  renderer.render(in, fb);
+  const Image marked = fb.read();
+  keep(marked, "cube_exit_rest");
+  // Inside the +z exit triangle (4, 5, 7) the colour turns orange-ish: red up, blue down.
+  const auto& v = scene.deformedCage3.vertices;
+  const glm::ivec2 c = pixelOf(renderer, in, 0.5 * v[4] + 0.25 * v[5] + 0.25 * v[7]);
+  const glm::vec3 before = colourAt(plain, c.x, c.y), after = colourAt(marked, c.x, c.y);
+  CHECK(after.x - after.z > before.x - before.z + 0.1f);
+  // The ghost of the rest corner (1, 1, 1) is drawn where nothing was.
+  const glm::ivec2 r = pixelOf(renderer, in, {1.0, 1.0, 1.0});
+  CHECK(distance(colourAt(plain, r.x, r.y), colourAt(marked, r.x, r.y)) > 0.05f);
+}
+
+TEST_CASE("2D textured square: picture upright, alpha blended, cage around it", "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(kW, kH);
+  Scene scene = squareScene();
+  scene.model.texture = quadrantPicture();
+  FrameInput in;
+  in.scene = &scene;
+  renderer.render(in, fb);
+  const Image img = fb.read();
+  keep(img, "square_textured");
+  auto at = [&](double x, double y) {
+    const glm::ivec2 p = pixelOf(renderer, in, {x, y, 0.0});
+    return colourAt(img, p.x, p.y);
+  };
+  CHECK(distance(at(0.25, 0.75), {1, 0, 0}) < 0.02f);  // top-left red (image row 0 at the top)
+  CHECK(distance(at(0.75, 0.75), {0, 1, 0}) < 0.02f);
+  CHECK(distance(at(0.25, 0.25), {0, 0, 1}) < 0.02f);
+  const glm::ivec2 clear = pixelOf(renderer, in, {0.8, 0.2, 0.0});
+  CHECK(isBackground(img, clear.x, clear.y));  // transparent quadrant shows the background
+  for (auto [x, y] : {std::pair{0, 0}, {kW - 1, 0}, {0, kH - 1}, {kW - 1, kH - 1}})
+    CHECK(isBackground(img, x, y));
+  const glm::ivec2 v = pixelOf(renderer, in, {-0.25, -0.25, 0.0});
+  CHECK(distance(colourAt(img, v.x, v.y), palette::kCageVertex) < 0.05f);
+
+  // A 2D exit edge (edge 0, the bottom) is highlighted beside the cage line.
+  scene.exitFaces = {0};
+  renderer.render(in, fb);
+  const Image exit = fb.read();
+  keep(exit, "square_exit_edge");
+  const glm::ivec2 e = pixelOf(renderer, in, {0.5, -0.25, 0.0});
+  const glm::vec3 beside = colourAt(exit, e.x, e.y + 3);
+  CHECK(beside.x - beside.z > 0.2f);
+}
+
+TEST_CASE("distortion colours: ratio 1 is the bottom of the map, 10 the top; legend drawn",
+          "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(kW, kH);
+  Scene scene = squareScene();
+  scene.display.distortion = true;
+  scene.display.distortionMax = 10.0;
+  std::vector<float> ratios(scene.model.positions.size(), 1.0f);
+  FrameInput in;
+  in.scene = &scene;
+  in.green.distortion = &ratios;
+  const glm::ivec2 c = pixelOf(renderer, in, {0.5, 0.5, 0.0});
+
+  renderer.render(in, fb);
+  const Image low = fb.read();
+  CHECK(distance(colourAt(low, c.x, c.y), viridis(0.0)) < 1.5f / 255.0f);
+  // The legend bar (right edge of the frame) shows the top colour, which the model does not (the
+  // bar's gradient is linear between the map's stops, so a pixel row holds the top to ~0.06).
+  CHECK(anyPixelNear(low, kW * 3 / 4, 0, kW, kH, viridis(1.0), 0.07f));
+  CHECK(anyPixelNear(low, kW * 3 / 4, 0, kW, kH, viridis(0.0), 0.07f));
+  CHECK_FALSE(anyPixelNear(low, 0, 0, kW / 2, kH, viridis(1.0), 0.1f));
+
+  std::fill(ratios.begin(), ratios.end(), 10.0f);
+  renderer.render(in, fb);
+  CHECK(distance(colourAt(fb.read(), c.x, c.y), viridis(1.0)) < 1.5f / 255.0f);
+
+  // Left column ratio 1, right column 10: the colour runs along the map between them. The camera
+  // puts the square left of the legend.
+  scene.camera.autoFrame = false;
+  scene.camera.center = {0.9, 0.5};
+  scene.camera.viewHeight = 1.65;
+  for (std::size_t i = 0; i < ratios.size(); ++i)
+    ratios[i] = scene.model.positions[i].x < 0.5
+                    ? 1.0f
+                    : (scene.model.positions[i].x > 0.5 ? 10.0f : 3.1622777f);
+  renderer.render(in, fb);
+  const Image ramp = fb.read();
+  keep(ramp, "square_distortion");
+  const glm::ivec2 l = pixelOf(renderer, in, {0.02, 0.5, 0.0});
+  const glm::ivec2 r = pixelOf(renderer, in, {0.98, 0.5, 0.0});
+  CHECK(distance(colourAt(ramp, l.x, l.y), viridis(0.0)) < 0.06f);
+  CHECK(distance(colourAt(ramp, r.x, r.y), viridis(1.0)) < 0.06f);
+  const glm::ivec2 m = pixelOf(renderer, in, {0.5, 0.5, 0.0});
+  CHECK(distance(colourAt(ramp, m.x, m.y), viridis(0.5)) < 0.03f);
+
+  // Distortion off: the picture's own texture again, no legend.
+  scene.display.distortion = false;
+  renderer.render(in, fb);
+  CHECK_FALSE(anyPixelNear(fb.read(), 0, 0, kW, kH, viridis(1.0), 0.05f));
+}
+
+TEST_CASE("selected cage vertices are drawn in the highlight colour where they project",
+          "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(kW, kH);
+  for (int dim : {2, 3}) {
+    Scene scene = dim == 2 ? squareScene() : cubeScene();
+    FrameInput in;
+    in.scene = &scene;
+    in.selectedVertices = {1, 99};  // 99 is out of range and skipped
+    renderer.render(in, fb);
+    const Image img = fb.read();
+    keep(img, dim == 2 ? "square_selected" : "cube_selected");
+    for (int v = 0; v < 4; ++v) {
+      const glm::dvec3 p = dim == 2 ? glm::dvec3(scene.deformedCage2.vertices[v], 0.0)
+                                    : scene.deformedCage3.vertices[v];
+      const glm::ivec2 px = pixelOf(renderer, in, p);
+      INFO("dim " << dim << " vertex " << v << " at " << px.x << "," << px.y);
+      const bool selected = distance(colourAt(img, px.x, px.y), palette::kSelectedVertex) < 0.05f;
+      CHECK(selected == (v == 1));
+    }
+  }
+}
+
+TEST_CASE("side by side: Green left, MVC right, one camera, labelled", "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(kW, kH);
+  Scene scene = cubeScene();
+  scene.view = ViewMode::SideBySide;
+  std::vector<glm::dvec3> same = scene.model.positions, moved = scene.model.positions;
+  for (auto& p : moved) p = glm::dvec3(p.x * 1.6, p.y * 0.5, p.z);
+  FrameInput in;
+  in.scene = &scene;
+  in.green.positions = &same;
+  in.mvc.positions = &same;
+  const std::vector<ViewLayout> views = renderer.layout(in, kW, kH);
+  REQUIRE(views.size() == 2);
+  CHECK(views[0].method == ViewMode::Green);
+  CHECK(views[1].method == ViewMode::Mvc);
+  CHECK(views[0].viewport.width + views[1].viewport.width == kW);
+  CHECK(views[0].camera.distance == Approx(views[1].camera.distance));
+
+  renderer.render(in, fb);
+  const Image equal = fb.read();
+  in.mvc.positions = &moved;
+  renderer.render(in, fb);
+  const Image differ = fb.read();
+  keep(differ, "cube_side_by_side");
+
+  // Below the labels and away from the separator, the halves match pixel for pixel only when the
+  // two methods agree.
+  const int half = kW / 2, top = 28;
+  auto halvesDiffer = [&](const Image& img) {
+    int n = 0;
+    for (int y = top; y < kH; ++y)
+      for (int x = 2; x < half - 2; ++x)  // not the separator line between the halves
+        if (distance(colourAt(img, x, y), colourAt(img, x + half, y)) > 2.0f / 255.0f) ++n;
+    return n;
+  };
+  CHECK(halvesDiffer(equal) == 0);
+  CHECK(halvesDiffer(differ) > 50);
+  // The label boxes at the top of each half hold dark text pixels and the method swatches.
+  CHECK(anyPixelNear(equal, 0, 0, half, top, palette::kText, 0.2f));
+  CHECK(anyPixelNear(equal, half, 0, kW, top, palette::kText, 0.2f));
+  CHECK(anyPixelNear(equal, 0, 0, half, top, palette::kGreenMethod, 0.03f));
+  CHECK(anyPixelNear(equal, half, 0, kW, top, palette::kMvcMethod, 0.03f));
+  CHECK(countDifferent(equal, differ, 0, 0, half, kH) == 0);  // Green untouched
+}
+
+TEST_CASE("distortion histogram panel appears when enabled", "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(kW, kH);
+  Scene scene = squareScene(11);
+  std::vector<float> green(scene.model.positions.size()), mvc(green.size());
+  for (std::size_t i = 0; i < green.size(); ++i) {
+    green[i] = 1.0f + 0.2f * float(i % 7);
+    mvc[i] = 1.0f + 1.1f * float(i % 9);
+  }
+  FrameInput in;
+  in.scene = &scene;
+  in.green.distortion = &green;
+  in.mvc.distortion = &mvc;
+  renderer.render(in, fb);
+  const Image off = fb.read();
+  scene.display.histogram = true;
+  renderer.render(in, fb);
+  const Image on = fb.read();
+  keep(on, "square_histogram");
+  // Bottom-left panel: changed pixels and both method colours (legend swatches, outlines).
+  CHECK(countDifferent(off, on, 0, kH / 2, kW / 2, kH) > 500);
+  CHECK(countDifferent(off, on, kW * 3 / 4, 0, kW, kH / 3) == 0);
+  CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, palette::kGreenMethod, 0.03f));
+  CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, palette::kMvcMethod, 0.03f));
+  CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, palette::kText, 0.2f));
+
+  // A larger frame with the side-by-side view, for a look at the full layout.
+  scene.view = ViewMode::SideBySide;
+  scene.display.distortion = true;
+  scene.display.showRestCage = true;
+  scene.deformedCage2.vertices[2] = {1.6, 1.5};
+  std::vector<glm::dvec3> bent = scene.model.positions;
+  for (auto& p : bent) p += glm::dvec3(0.3 * p.x * p.y, 0.2 * p.x * p.y, 0.0);
+  in.green.positions = &bent;
+  in.mvc.positions = &bent;
+  Framebuffer big(640, 400);
+  renderer.render(in, big);
+  keep(big.read(), "square_side_by_side_histogram");
+}
+
+TEST_CASE("identical input gives identical pixels", "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  Scene scene = cubeScene();
+  scene.view = ViewMode::SideBySide;
+  scene.display.distortion = true;
+  scene.display.histogram = true;
+  scene.display.wireframe = true;
+  std::vector<float> ratios(scene.model.positions.size());
+  for (std::size_t i = 0; i < ratios.size(); ++i) ratios[i] = 1.0f + float(i);
+  FrameInput in;
+  in.scene = &scene;
+  in.green.distortion = &ratios;
+  in.mvc.distortion = &ratios;
+  in.selectedVertices = {0, 5};
+  Image first;
+  {
+    SceneRenderer renderer;
+    Framebuffer fb(kW, kH);
+    renderer.render(in, fb);
+    first = fb.read();
+    renderer.render(in, fb);
+    CHECK(fb.read().rgba == first.rgba);
+  }
+  SceneRenderer fresh;
+  Framebuffer fb(kW, kH);
+  fresh.render(in, fb);
+  CHECK(fb.read().rgba == first.rgba);
+  keep(first, "cube_everything");
+}
+
+TEST_CASE("GPU positions: the position buffer is drawn as is, normals from derivatives",
+          "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(kW, kH);
+  Scene scene = cubeScene();
+  scene.display.showCage = false;
+  FrameInput in;
+  in.scene = &scene;
+  renderer.render(in, fb);
+  const Image cpu = fb.read();
+  scene.camera = renderer.layout(in, kW, kH)[0].camera;
+  scene.camera.autoFrame = false;
+
+  // A "GPU pass": the cube moved by +0.6 in x, written straight into the buffer.
+  renderer.prepare(scene);
+  ModelBuffers& buffers = renderer.modelBuffers(ViewMode::Green);
+  REQUIRE(buffers.numVertices() == 8);
+  std::vector<float> moved;
+  for (const auto& p : scene.model.positions)
+    moved.insert(moved.end(), {float(p.x + 0.6), float(p.y), float(p.z)});
+  glBindBuffer(GL_ARRAY_BUFFER, buffers.positionBuffer());
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(moved.size() * sizeof(float)), moved.data());
+  const std::vector<glm::dvec3> ignored(3);  // wrong size, but not read
+  in.gpuPositions = true;
+  in.green.positions = &ignored;
+  renderer.render(in, fb);
+  const Image gpu = fb.read();
+  keep(gpu, "cube_gpu_positions");
+  const glm::ivec2 shifted = pixelOf(renderer, in, {1.1, 0.0, 0.0});
+  CHECK(isBackground(cpu, shifted.x, shifted.y));
+  CHECK_FALSE(isBackground(gpu, shifted.x, shifted.y));
+  // Flat normals: across the front (+z) face the colour varies less than with the CPU path's
+  // smooth vertex normals (only the headlight direction changes), with a clear step to the +x face.
+  const glm::ivec2 a = pixelOf(renderer, in, {0.3, -0.2, 0.5});
+  const glm::ivec2 b = pixelOf(renderer, in, {0.9, 0.2, 0.5});
+  const glm::ivec2 side = pixelOf(renderer, in, {1.1, 0.0, 0.0});
+  const glm::vec3 ca = colourAt(gpu, a.x, a.y), cb = colourAt(gpu, b.x, b.y);
+  CHECK(distance(ca, colourAt(gpu, side.x, side.y)) > 0.08f);
+  CHECK(ca.z > 0.3f);
+  std::vector<glm::dvec3> movedOnCpu;
+  for (const auto& p : scene.model.positions) movedOnCpu.push_back(p + glm::dvec3(0.6, 0.0, 0.0));
+  in.gpuPositions = false;
+  in.green.positions = &movedOnCpu;
+  renderer.render(in, fb);
+  const Image smooth = fb.read();
+  CHECK_FALSE(isBackground(smooth, shifted.x, shifted.y));
+  CHECK(distance(ca, cb) < 0.5f * distance(colourAt(smooth, a.x, a.y), colourAt(smooth, b.x, b.y)));
+
+  // autoFrame frames what the buffer holds, as the CPU path frames its positions.
+  scene.camera.autoFrame = true;
+  const Camera onCpu = renderer.layout(in, kW, kH)[0].camera;
+  in.gpuPositions = true;
+  const Camera onGpu = renderer.layout(in, kW, kH)[0].camera;
+  CHECK(onGpu.target.x == Approx(onCpu.target.x).margin(1e-6));
+  CHECK(onGpu.target.x == Approx(0.6).margin(1e-6));
+  CHECK(onGpu.distance == Approx(onCpu.distance).epsilon(1e-6));
+  CHECK_THROWS_AS(renderer.modelBuffers(ViewMode::SideBySide), InvalidInput);
+}
+
+TEST_CASE("bad sizes and indices are rejected", "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(16, 12);
+  Scene scene = cubeScene();
+  FrameInput in;
+  CHECK_THROWS_AS(renderer.render(in, fb), InvalidInput);  // no scene
+  in.scene = &scene;
+  const std::vector<glm::dvec3> shortPositions(5);
+  in.green.positions = &shortPositions;
+  CHECK_THROWS_AS(renderer.render(in, fb), InvalidInput);
+  in.green.positions = nullptr;
+  const std::vector<float> shortRatios(3, 1.0f);
+  in.mvc.distortion = &shortRatios;
+  CHECK_THROWS_AS(renderer.render(in, fb), InvalidInput);
+  in.mvc.distortion = nullptr;
+  CHECK_THROWS_AS(renderer.render(in, fb.handle(), 0, 12), InvalidInput);
+  CHECK_THROWS_AS(Framebuffer(0, 12), InvalidInput);
+  Scene bad = scene;
+  bad.dim = 4;
+  in.scene = &bad;
+  CHECK_THROWS_AS(renderer.render(in, fb), InvalidInput);
+  bad = scene;
+  bad.deformedCage3.faces[0][1] = 42;
+  CHECK_THROWS_AS(renderer.render(in, fb), InvalidInput);
+  bad = scene;
+  bad.model.triangles[3][2] = -1;
+  CHECK_THROWS_AS(renderer.render(in, fb), InvalidInput);
+  bad = scene;
+  bad.model.colours.resize(2);
+  CHECK_THROWS_AS(renderer.render(in, fb), InvalidInput);
+  // And the renderer still draws afterwards.
+  in.scene = &scene;
+  CHECK_NOTHROW(renderer.render(in, fb));
+  CHECK_NOTHROW(renderer.render(in, fb.handle(), 1, 1));
+}
