@@ -11,8 +11,7 @@ target_link_libraries(core_tests PRIVATE greencage_core Catch2::Catch2WithMain)
 catch_discover_tests(core_tests)
 
 # The command line, run as a user runs it (exit statuses, files, messages).
-file(GLOB GREENCAGE_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-add_executable(app_tests ${GREENCAGE_APP_TESTS})
+add_executable(app_tests app/test_command_line.cpp)
 target_include_directories(app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(app_tests PRIVATE GREENCAGE_EXECUTABLE="$<TARGET_FILE:greencage>"
   GREENCAGE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
@@ -28,3 +27,16 @@ target_compile_definitions(render_tests PRIVATE
   GREENCAGE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 target_link_libraries(render_tests PRIVATE greencage_render Catch2::Catch2WithMain)
 catch_discover_tests(render_tests)
+
+# A real GLFW window under Xvfb, compared with the headless frame.
+add_executable(window_tests app/test_window_render.cpp)
+target_include_directories(window_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(window_tests PRIVATE greencage_window Catch2::Catch2WithMain)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME window_matches_headless
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:window_tests>)
+else()
+  message(WARNING "xvfb-run not found (apt-get install xvfb): the window test runs only with a DISPLAY")
+  add_test(NAME window_matches_headless COMMAND window_tests)
+endif()

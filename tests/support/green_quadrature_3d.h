@@ -177,7 +177,10 @@ QuadValue<4, Real> triangleIntegralsByQuadrature(const glm::dvec3& q0, const glm
   return total;
 }
 
-/// Green Coordinates of eta by quadrature, computed in precision Real and returned as doubles:
+/// Green Coordinates of eta by quadrature, computed in precision Real and returned as doubles.
+/// Meant for points near the cage: far away the signed sub-triangles cancel, so the absolute error
+/// stays ~1e-16 but the relative error of the (small) phi grows (~1e-9 in double at 100 diameters).
+///
 /// phi_0..phi_{nv-1}, psi_0..psi_{nf-1} (nv + nf values), phi_i = sum_{t around v_i} (1/4pi) int_t
 /// Gamma_i n.(xi-eta)/r^3, psi_j = (1/4pi) int_{t_j} 1/r. Points within kOnCageRelativeTolerance *
 /// diameter of a face plane get that face's principal value. tol: absolute target per sub-triangle.
