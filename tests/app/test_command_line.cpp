@@ -86,7 +86,7 @@ int countLines(const std::string& s) { return static_cast<int>(std::count(s.begi
 
 }  // namespace
 
-TEST_CASE("--version and --help on every command", "[cli]") {
+TEST_CASE("version and help flags on every command", "[cli]") {
   Workspace w;
   const Result v = w.run("--version");
   CHECK(v.status == 0);
