@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 
 #if defined(__x86_64__) && defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__)
 #if __GLIBC_PREREQ(2, 35)
@@ -20,18 +21,12 @@ namespace {
 constexpr double kInv4Pi = 0.079577471545947667884;  // 1 / (4 pi)
 /// I_e is set to 0 (its multipliers d_e and h vanish there) when L (s + L) / q would exceed 1e300.
 constexpr double kTinyRatio = 1e-300;
-/// Beyond this many diameters from the cage centre the multipole expansion replaces the exact form.
-constexpr double kFarFieldDiameters = 1e7;
-
-/// Squared distance from p to the segment [a, b].
-double segmentDistance2(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
-  const glm::dvec3 e = b - a, w = p - a;
-  const double ee = glm::dot(e, e);
-  double t = ee > 0.0 ? glm::dot(w, e) / ee : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  const glm::dvec3 d = w - t * e;
-  return glm::dot(d, d);
-}
+/// Beyond this many diameters from the cage centre a 7-point face quadrature replaces the closed form.
+constexpr double kFarFieldDiameters = 1e3;
+/// An edge counts as near eta when q = |A||B| + A.B < kNearEdge |A||B| (angle AB within ~1.4e-3 of pi):
+/// then the solid angles of its faces take the stable near-edge form (the plain form loses about
+/// eps / sqrt(kNearEdge) there, 1e-13).
+constexpr double kNearEdge = 1e-6;
 
 /// Euclidean length without overflow for any finite w.
 double safeLength(const glm::dvec3& w) {
@@ -42,8 +37,10 @@ double safeLength(const glm::dvec3& w) {
 
 /// Per-point scratch of the scalar path (one per thread; evaluate() stays const and thread-safe).
 struct Scratch {
-  std::vector<glm::dvec3> a, unitA, gradI, gradOmega;
-  std::vector<double> len, integral, dot;
+  std::vector<glm::dvec3> a, unitA;                   // per vertex: A = v - eta, A / |A|
+  std::vector<double> len;                            // per vertex: |A|
+  std::vector<double> integral, dot, nearness;        // per edge: I_e, A.B, q / (|A||B|)
+  std::vector<glm::dvec3> cross, gradI, gradOmega;    // per edge: A x B, grad I_e, Biot-Savart term
 };
 
 }  // namespace
@@ -114,62 +111,134 @@ GreenCoordinates3D::GreenCoordinates3D(const Cage3& cage)
   }
 }
 
-bool GreenCoordinates3D::onCageExact(const Vec& eta, int face) const {
+double GreenCoordinates3D::faceDistance2(const Vec& eta, int face, Vec* closest) const {
   const FaceData& f = faces_[face];
-  const glm::dvec3 &p0 = verts_[f.corner[0]], &p1 = verts_[f.corner[1]], &p2 = verts_[f.corner[2]];
-  const double tol2 = onCageTol_ * onCageTol_;
   if (f.twoArea > 0.0) {
-    const double h = glm::dot(f.n, eta - p0);
-    if (std::abs(h) > onCageTol_) return false;
-    // Projection inside the closed triangle: the distance is |h|.
+    const double h = glm::dot(f.n, eta - verts_[f.corner[0]]);
     const glm::dvec3 q = eta - h * f.n;
     bool inside = true;
-    for (int k = 0; k < 3 && inside; ++k)
-      inside = glm::dot(f.m[k], q - verts_[f.corner[k]]) <= 0.0;
-    if (inside) return true;
+    for (int k = 0; k < 3 && inside; ++k) inside = glm::dot(f.m[k], q - verts_[f.corner[k]]) <= 0.0;
+    if (inside) {
+      if (closest) *closest = q;
+      return h * h;
+    }
   }
-  return segmentDistance2(eta, p0, p1) <= tol2 || segmentDistance2(eta, p1, p2) <= tol2 ||
-         segmentDistance2(eta, p2, p0) <= tol2;
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec3& a = verts_[f.corner[k]];
+    const glm::dvec3 e = verts_[f.corner[(k + 1) % 3]] - a;
+    const double ee = glm::dot(e, e);
+    const double t = ee > 0.0 ? std::clamp(glm::dot(eta - a, e) / ee, 0.0, 1.0) : 0.0;
+    const glm::dvec3 c = a + t * e;
+    const double d2 = glm::dot(eta - c, eta - c);
+    if (d2 < best) {
+      best = d2;
+      if (closest) *closest = c;
+    }
+  }
+  return best;
+}
+
+bool GreenCoordinates3D::snapToCage(const Vec& eta, Vec* snapped) const {
+  double best = onCageTol_ * onCageTol_;
+  bool found = false;
+  for (int j = 0; j < nf_; ++j) {
+    const FaceData& f = faces_[j];
+    if (std::abs(glm::dot(f.n, eta - verts_[f.corner[0]])) > onCageTol_) continue;
+    Vec c;
+    const double d2 = faceDistance2(eta, j, &c);
+    if (d2 <= best) {
+      best = d2;
+      *snapped = c;
+      found = true;
+    }
+  }
+  return found;
+}
+
+double GreenCoordinates3D::solidAngleNearEdge(const FaceData& f, int k, const glm::dvec3& x, const Vec& eta) const {
+  // A = alpha_a u + W, B = alpha_b u + W (u the unit edge direction, W perpendicular, |W| = rho), so
+  // |A||B| + A.B = |x|^2 / (|A||B| - A.B), |B| A + |A| B = (|B| alpha_a + |A| alpha_b) u + (|A| + |B|) W
+  // and h = n.W: every small quantity of the denominator comes from W, itself from x.
+  const glm::dvec3& pa = verts_[f.corner[k]];
+  const glm::dvec3& pb = verts_[f.corner[(k + 1) % 3]];
+  const glm::dvec3& pc = verts_[f.corner[(k + 2) % 3]];
+  const glm::dvec3 a = pa - eta, b = pb - eta, c = pc - eta;
+  const glm::dvec3 e = pb - pa;
+  const double len2 = glm::dot(e, e);
+  const glm::dvec3 u = e / std::sqrt(len2);
+  const glm::dvec3 w = glm::cross(e, x) / len2;
+  const double alphaA = glm::dot(a, u), alphaB = glm::dot(b, u);
+  const double la = glm::length(a), lb = glm::length(b), lc = glm::length(c);
+  const double mix = alphaA < 0.0 && alphaB > 0.0
+                         ? glm::dot(w, w) * (alphaB - alphaA) * (alphaB + alphaA) / (la * alphaB - lb * alphaA)
+                         : lb * alphaA + la * alphaB;
+  const double q = glm::dot(x, x) / (la * lb - glm::dot(a, b));
+  const double den = lc * q + mix * glm::dot(u, c) + (la + lb) * glm::dot(w, c);
+  return 2.0 * std::atan2(f.twoArea * glm::dot(f.n, w), den);
 }
 
 bool GreenCoordinates3D::evaluateFarField(const Vec& eta, double* coeffs, double* grads) const {
-  // Leading terms about each face centroid c: psi_j = area / (4 pi r), phi_i += (area / 3) n . (c -
-  // eta) / (4 pi r^3) per face around v_i. Relative error O(diameter / r) <= 1e-7 of quantities that
-  // are themselves below 1e-14 of the cage size.
+  // Radon's 7-point degree-5 rule on each face (the integrands are smooth this far away: relative
+  // error ~0.3 (size / distance)^6 <= 1e-18 beyond 1e3 diameters, where the closed form's own
+  // cancellation is ~1e-8 relative). Lengths come from 1 / r so nothing overflows for finite eta.
+  static const double kA = (6.0 - std::sqrt(15.0)) / 21.0, kB = (6.0 + std::sqrt(15.0)) / 21.0;
+  static const double kWa = (155.0 - std::sqrt(15.0)) / 1200.0, kWb = (155.0 + std::sqrt(15.0)) / 1200.0;
+  static const double kBary[7][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {kA, kA, 1 - 2 * kA}, {kA, 1 - 2 * kA, kA},
+                                     {1 - 2 * kA, kA, kA},         {kB, kB, 1 - 2 * kB}, {kB, 1 - 2 * kB, kB},
+                                     {1 - 2 * kB, kB, kB}};
+  static const double kWeight[7] = {0.225, kWa, kWa, kWa, kWb, kWb, kWb};
   const int nc = nv_ + nf_;
   std::fill(coeffs, coeffs + nv_, 0.0);
   if (grads) std::fill(grads, grads + 3 * std::size_t(nc), 0.0);
   for (int j = 0; j < nf_; ++j) {
     const FaceData& f = faces_[j];
-    const glm::dvec3 w = f.centroid - eta;
-    const double r = safeLength(w);
-    const double invR = 1.0 / r;
-    const glm::dvec3 u = w * invR;
-    const double nu = glm::dot(f.n, u);
-    const double inv2 = invR * invR;
-    coeffs[nv_ + j] = kInv4Pi * f.area * invR;
-    const double phiTerm = kInv4Pi * (f.area / 3.0) * nu * inv2;
-    for (int k = 0; k < 3; ++k) coeffs[f.corner[k]] += phiTerm;
+    const glm::dvec3& p0 = verts_[f.corner[0]];
+    const glm::dvec3& p1 = verts_[f.corner[1]];
+    const glm::dvec3& p2 = verts_[f.corner[2]];
+    double psi = 0.0, phi[3] = {0.0, 0.0, 0.0};
+    glm::dvec3 gPsi(0.0), gPhi[3] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+    for (int q = 0; q < 7; ++q) {
+      const double* b = kBary[q];
+      const glm::dvec3 w = (b[0] * p0 + b[1] * p1 + b[2] * p2) - eta;  // xi - eta
+      const double invR = 1.0 / safeLength(w);
+      const glm::dvec3 u = w * invR;
+      const double nu = glm::dot(f.n, u);
+      const double wq = kWeight[q] * f.area * kInv4Pi;
+      psi += wq * invR;
+      const double dl = wq * nu * invR * invR;  // n.(xi - eta) / r^3
+      for (int k = 0; k < 3; ++k) phi[k] += b[k] * dl;
+      if (grads) {
+        gPsi += (wq * invR * invR) * u;                                  // grad_eta 1/r
+        const glm::dvec3 gDl = (wq * invR * invR * invR) * (3.0 * nu * u - f.n);  // grad_eta n.w/r^3
+        for (int k = 0; k < 3; ++k) gPhi[k] += b[k] * gDl;
+      }
+    }
+    coeffs[nv_ + j] = psi;
+    for (int k = 0; k < 3; ++k) coeffs[f.corner[k]] += phi[k];
     if (grads) {
-      const glm::dvec3 gPsi = (kInv4Pi * f.area * inv2) * u;
-      const glm::dvec3 gPhi = (kInv4Pi * (f.area / 3.0) * inv2 * invR) * (3.0 * nu * u - f.n);
       for (int d = 0; d < 3; ++d) grads[(std::size_t(nv_) + j) * 3 + d] = gPsi[d];
       for (int k = 0; k < 3; ++k)
-        for (int d = 0; d < 3; ++d) grads[std::size_t(f.corner[k]) * 3 + d] += gPhi[d];
+        for (int d = 0; d < 3; ++d) grads[std::size_t(f.corner[k]) * 3 + d] += gPhi[k][d];
     }
   }
   return false;
 }
 
-bool GreenCoordinates3D::evaluate(const Vec& eta, double* coeffs, double* grads) const {
-  const glm::dvec3 off = eta - center_;
-  if (!(glm::dot(off, off) <= farRadius_ * farRadius_)) return evaluateFarField(eta, coeffs, grads);
+bool GreenCoordinates3D::evaluate(const Vec& etaIn, double* coeffs, double* grads) const {
+  const glm::dvec3 off = etaIn - center_;
+  if (!(glm::dot(off, off) <= farRadius_ * farRadius_)) return evaluateFarField(etaIn, coeffs, grads);
+  // On the cage: the principal value at the closest cage point.
+  Vec eta = etaIn;
+  const bool onCage = snapToCage(etaIn, &eta);
 
   thread_local Scratch s;
   s.a.resize(nv_);
   s.len.resize(nv_);
   s.integral.resize(ne_);
   s.dot.resize(ne_);
+  s.cross.resize(ne_);
+  s.nearness.resize(ne_);
   if (grads) {
     s.unitA.resize(nv_);
     s.gradI.resize(ne_);
@@ -189,6 +258,8 @@ bool GreenCoordinates3D::evaluate(const Vec& eta, double* coeffs, double* grads)
     const glm::dvec3 axb = glm::cross(a, edgeVec_[e]);  // = a x b
     // q = |a||b| + a.b, without cancellation when a and b point apart (eta near the segment).
     const double q = dot < 0.0 ? glm::dot(axb, axb) / (ll - dot) : ll + dot;
+    s.nearness[e] = ll > 0.0 ? q / ll : 1.0;
+    s.cross[e] = axb;
     const double t = len * (la + lb + len);
     const bool ok = q > kTinyRatio * t;
     s.dot[e] = dot;
@@ -204,20 +275,28 @@ bool GreenCoordinates3D::evaluate(const Vec& eta, double* coeffs, double* grads)
   const int nc = nv_ + nf_;
   std::fill(coeffs, coeffs + nv_, 0.0);
   if (grads) std::fill(grads, grads + 3 * std::size_t(nc), 0.0);
-  bool onCage = false;
   for (int j = 0; j < nf_; ++j) {
     const FaceData& f = faces_[j];
     const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
     const glm::dvec3 &a0 = s.a[i0], &a1 = s.a[i1], &a2 = s.a[i2];
     const double l0 = s.len[i0], l1 = s.len[i1], l2 = s.len[i2];
-    const double h = glm::dot(f.n, a0);
+    // h from the nearest corner: its error is eps times that corner's distance, not the face's size.
+    const double h = glm::dot(f.n, l0 <= l1 && l0 <= l2 ? a0 : l1 <= l2 ? a1 : a2);
+    // The principal value drops the face's own solid angle only when eta lies on the face (within
+    // the tolerance); a point merely close to its plane keeps it.
     double omega = 0.0;
-    if (std::abs(h) > onCageTol_) {
-      // van Oosterom-Strackee: det[a0 a1 a2] = twoArea * h.
-      const double den = l0 * l1 * l2 + s.dot[f.edge[0]] * l2 + s.dot[f.edge[1]] * l0 + s.dot[f.edge[2]] * l1;
-      omega = 2.0 * std::atan2(f.twoArea * h, den);
-    } else if (!onCage) {
-      onCage = onCageExact(eta, j);
+    const bool onFace = onCage && std::abs(h) <= onCageTol_ && faceDistance2(eta, j) <= onCageTol_ * onCageTol_;
+    if (!onFace) {
+      int nearest = 0;
+      for (int k = 1; k < 3; ++k)
+        if (s.nearness[f.edge[k]] < s.nearness[f.edge[nearest]]) nearest = k;
+      if (s.nearness[f.edge[nearest]] < kNearEdge) {
+        omega = solidAngleNearEdge(f, nearest, f.edgeDir[nearest] * s.cross[f.edge[nearest]], eta);
+      } else {
+        // van Oosterom-Strackee: det[a0 a1 a2] = twoArea * h.
+        const double den = l0 * l1 * l2 + s.dot[f.edge[0]] * l2 + s.dot[f.edge[1]] * l0 + s.dot[f.edge[2]] * l1;
+        omega = 2.0 * std::atan2(f.twoArea * h, den);
+      }
     }
     const double ie[3] = {s.integral[f.edge[0]], s.integral[f.edge[1]], s.integral[f.edge[2]]};
     const double d[3] = {glm::dot(f.m[0], a0), glm::dot(f.m[1], a1), glm::dot(f.m[2], a2)};
@@ -308,6 +387,7 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
       }
     }
     const __m512d ex = _mm512_load_pd(px), ey = _mm512_load_pd(py), ez = _mm512_load_pd(pz);
+    unsigned redoMask = 0;  // lanes close to an edge or on the cage: redone by the scalar path
     for (int v = 0; v < nv_; ++v) {
       const __m512d x = _mm512_set1_pd(verts_[v].x) - ex;
       const __m512d y = _mm512_set1_pd(verts_[v].y) - ey;
@@ -335,22 +415,32 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
       const __m512d ratio = _mm512_maskz_div_pd(ok, t, _mm512_mask_mov_pd(_mm512_set1_pd(1.0), ok, q));
       ie[e] = _mm512_maskz_mov_pd(ok, _ZGVeN8v_log1p(ratio));
       de[e] = dot;
+      redoMask |= _mm512_cmp_pd_mask(q, _mm512_set1_pd(kNearEdge) * ll, _CMP_LT_OQ);
     }
     for (int j = 0; j < nf_; ++j) {
       const FaceData& f = faces_[j];
       const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
       const __m512d nx = _mm512_set1_pd(f.n.x), ny = _mm512_set1_pd(f.n.y), nz = _mm512_set1_pd(f.n.z);
-      const __m512d h = nx * ax[i0] + ny * ay[i0] + nz * az[i0];
       const __m512d l0 = al[i0], l1 = al[i1], l2 = al[i2];
+      // h from the nearest corner (see evaluate()).
+      const __mmask8 near1 = _mm512_cmp_pd_mask(l1, l0, _CMP_LT_OQ);
+      const __m512d l01 = _mm512_mask_mov_pd(l0, near1, l1);
+      const __mmask8 near2 = _mm512_cmp_pd_mask(l2, l01, _CMP_LT_OQ);
+      __m512d hx = _mm512_mask_mov_pd(ax[i0], near1, ax[i1]), hy = _mm512_mask_mov_pd(ay[i0], near1, ay[i1]),
+              hz = _mm512_mask_mov_pd(az[i0], near1, az[i1]);
+      hx = _mm512_mask_mov_pd(hx, near2, ax[i2]);
+      hy = _mm512_mask_mov_pd(hy, near2, ay[i2]);
+      hz = _mm512_mask_mov_pd(hz, near2, az[i2]);
+      const __m512d h = nx * hx + ny * hy + nz * hz;
       const __m512d den = l0 * l1 * l2 + de[f.edge[0]] * l2 + de[f.edge[1]] * l0 + de[f.edge[2]] * l1;
       const __m512d num = _mm512_set1_pd(f.twoArea) * h;
       const __mmask8 offPlane = _mm512_cmp_pd_mask(_mm512_abs_pd(h), tol, _CMP_GT_OQ);
-      const __m512d omega = _mm512_maskz_mov_pd(offPlane, _ZGVeN8vv_atan2(num, den) * _mm512_set1_pd(2.0));
-      const unsigned planar = ~unsigned(offPlane) & 0xFFu;
+      // Lanes on this face (on the cage) are redone by the scalar path, which snaps them.
+      const unsigned planar = ~unsigned(offPlane) & ((1u << lanes) - 1u) & ~(farMask | redoMask);
       if (planar)
         for (int l = 0; l < lanes; ++l)
-          if (((planar >> l) & 1u) && !onCage[first + l] && !((farMask >> l) & 1u))
-            onCage[first + l] = onCageExact(etas[first + l], j);
+          if (((planar >> l) & 1u) && faceDistance2(etas[first + l], j) <= onCageTol_ * onCageTol_) redoMask |= 1u << l;
+      const __m512d omega = _ZGVeN8vv_atan2(num, den) * _mm512_set1_pd(2.0);
       const __m512d i[3] = {ie[f.edge[0]], ie[f.edge[1]], ie[f.edge[2]]};
       const int ic[3] = {i0, i1, i2};
       __m512d psi = -h * omega;
@@ -376,7 +466,8 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
       for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + v] = lane[l];
     }
     for (int l = 0; l < lanes; ++l)
-      if ((farMask >> l) & 1u) onCage[first + l] = evaluateFarField(etas[first + l], coeffs + std::size_t(first + l) * nc, nullptr);
+      if (((farMask | redoMask) >> l) & 1u)
+        onCage[first + l] = evaluate(etas[first + l], coeffs + std::size_t(first + l) * nc, nullptr);
   }
 }
 

@@ -31,9 +31,10 @@ class GreenCoordinates3D final : public CoordinateKernel<3> {
 
   /// coeffs: nv + nf values; grads (optional): 3 (nv + nf) values, grads[c * 3 + k] = d coeff_c /
   /// d eta_k (closed form). Returns true when eta is within kOnCageRelativeTolerance * diameter of
-  /// the cage (then the principal value; gradients finite). Far away (beyond 1e7 diameters) the
-  /// leading multipole terms are used, which agree with the exact values far below double precision
-  /// of the coefficients' own size.
+  /// the cage: then the principal value at the closest cage point (own faces' solid angles dropped:
+  /// sum phi = 1/2 on a face, the interior solid-angle fraction on an edge or vertex; gradients
+  /// finite). Beyond 1e3 diameters from the cage centre a 7-point rule per face (exact to rounding
+  /// there) replaces the closed form, whose phi loses ~1e-8 relative to cancellation that far out.
   bool evaluate(const Vec& eta, double* coeffs, double* grads) const override;
 
   /// Coefficients only for count points: coeffs is count x (nv + nf) row-major, onCage[i] as
@@ -41,38 +42,42 @@ class GreenCoordinates3D final : public CoordinateKernel<3> {
   /// values as evaluate() to about 1e-14).
   void evaluateMany(const Vec* etas, int count, double* coeffs, bool* onCage) const override;
 
-  /// Undirected cage edges (vertex index pairs, lower index first), in the kernel's numbering.
-  const std::vector<std::array<int, 2>>& edges() const { return edgeVerts_; }
-
  private:
   /// Per-face constants, corners k = 0, 1, 2; face edge k runs from corner k to corner k + 1.
   struct FaceData {
     std::array<int, 3> corner;     // vertex indices
     std::array<int, 3> edge;       // undirected edge index of face edge k
-    std::array<double, 3> edgeDir; // +1 when face edge k runs as the stored edge (lower -> higher)
+    std::array<double, 3> edgeDir;  // +1 when face edge k runs as the stored edge (lower -> higher)
     glm::dvec3 n;                  // unit outward normal (zero when degenerate)
     double twoArea;                // |cross|, 0 when degenerate
     std::array<glm::dvec3, 3> m;   // in-plane outward normal of face edge k
-    std::array<glm::dvec3, 3> beta;// in-plane gradient of the hat of corner k
+    std::array<glm::dvec3, 3> beta;  // in-plane gradient of the hat of corner k
     double c[3][3];                // c[k][e] = beta_k . m_e
     glm::dvec3 centroid;
     double area;
   };
 
   bool evaluateFarField(const Vec& eta, double* coeffs, double* grads) const;
-  bool onCageExact(const Vec& eta, int face) const;
+  /// Squared distance from eta to face `face`, and its closest point (optional).
+  double faceDistance2(const Vec& eta, int face, Vec* closest = nullptr) const;
+  /// True when eta is within onCageTol_ of the cage; snapped: the closest cage point.
+  bool snapToCage(const Vec& eta, Vec* snapped) const;
+  /// Solid angle of face f for eta close to its edge k (corner k -> k + 1), from the perpendicular
+  /// offset W = A - (A.u) u derived from x = A x B (face orientation), without the cancellation of
+  /// the van Oosterom-Strackee denominator there.
+  double solidAngleNearEdge(const FaceData& f, int k, const glm::dvec3& x, const Vec& eta) const;
   void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, bool* onCage) const;
 
   int nv_ = 0, nf_ = 0, ne_ = 0;
   std::vector<glm::dvec3> verts_;
-  std::vector<std::array<int, 2>> edgeVerts_;
+  std::vector<std::array<int, 2>> edgeVerts_;  // undirected edges, lower vertex index first
   std::vector<double> edgeLen_;
   std::vector<glm::dvec3> edgeVec_;  // verts_[b] - verts_[a]
   std::vector<FaceData> faces_;
   glm::dvec3 center_{0.0};
   double diameter_ = 0.0;
   double onCageTol_ = 0.0;  // kOnCageRelativeTolerance * diameter
-  double farRadius_ = 0.0;  // beyond it: multipole expansion
+  double farRadius_ = 0.0;  // beyond it: face quadrature
 };
 
 }  // namespace gc
