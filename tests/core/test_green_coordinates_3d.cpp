@@ -130,9 +130,9 @@ std::pair<glm::dvec3, glm::dvec3> grownBox(const Cage3& cage, double margin) {
 glm::dvec3 pointInFace(const Cage3& cage, std::size_t j, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.1, 0.8);
   double b0 = u(rng), b1 = u(rng);
-  if (b0 + b1 > 0.9) {
-    b0 = 0.9 - b0 * 0.5;
-    b1 = 0.9 - b0 - 0.05;
+  while (b0 + b1 > 0.9) {
+    b0 = u(rng);
+    b1 = u(rng);
   }
   const auto& f = cage.faces[j];
   return b0 * cage.vertices[f[0]] + b1 * cage.vertices[f[1]] + (1 - b0 - b1) * cage.vertices[f[2]];
