@@ -55,7 +55,7 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
   stats.coordinateSeconds = secondsSince(t0);
   stats.pointsOnCage = onCage.load();
   if (!options.gradients) return;
-  for (auto& g : storage.gradients) g = CoordinateMatrix<Real>(n, nc);
+  for (auto& g : storage.gradients) g = GradientMatrix<Real>(n, nc);
   t0 = std::chrono::steady_clock::now();
   parallelFor(
       n, kPointsPerChunk, threads,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/coordinate_matrix.h"
+#include "core/linear_combination.h"
 #include "core/deformation_method.h"
 
 namespace gc {
@@ -80,7 +81,7 @@ class CageDeformer {
   template <typename Real>
   struct Storage {
     CoordinateMatrix<Real> weights;
-    std::array<CoordinateMatrix<Real>, D> gradients;  ///< gradients[k](p, c) = d coeff_c / d eta_k
+    std::array<GradientMatrix<Real>, D> gradients;  ///< gradients[k](p, c) = d coeff_c / d eta_k
   };
   template <typename Real>
   void bindInto(Storage<Real>& storage, const CoordinateKernel<D>& kernel,

@@ -8,11 +8,13 @@
 namespace gc {
 
 /// rows = points, cols = coefficients. Element (p, c) lives at
-/// data[((p / kTile) * cols + c) * kTile + p % kTile]; the last tile is zero-padded.
-template <typename Real>
+/// data[((p / kTile) * cols + c) * kTile + p % kTile]; the last tile is zero-padded. Weights use
+/// 256-point tiles (partial updates read 1 KB runs per column); gradients, which are only ever
+/// combined in full, use 16-point tiles so the Jacobian accumulators stay in registers.
+template <typename Real, std::size_t Tile = 256>
 class CoordinateMatrix {
  public:
-  static constexpr std::size_t kTile = 256;
+  static constexpr std::size_t kTile = Tile;
 
   CoordinateMatrix() = default;
   CoordinateMatrix(std::size_t rows, std::size_t cols)

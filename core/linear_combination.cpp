@@ -2,6 +2,11 @@
 #include "core/linear_combination.h"
 
 #include <algorithm>
+#include <type_traits>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include <glm/glm.hpp>
 
@@ -45,26 +50,61 @@ void combine(const CoordinateMatrix<Real>& W, const std::size_t* columns, std::s
 
 }  // namespace
 
+#if defined(__AVX512F__)
+/// out[k][d][l] = sum_c g_k[c][l] * C[c][d] for one 16-point tile of float gradients, with the nine
+/// 16-lane accumulators held in registers.
+void jacobianTile16(const float* g0, const float* g1, const float* g2, std::size_t cols,
+                    const glm::dvec3* C, double (*out)[3][16]) {
+  __m512d acc[3][3][2];
+  for (auto& k : acc)
+    for (auto& d : k) d[0] = d[1] = _mm512_setzero_pd();
+  const float* g[3] = {g0, g1, g2};
+  for (std::size_t c = 0; c < cols; ++c) {
+    const __m512d cd[3] = {_mm512_set1_pd(C[c].x), _mm512_set1_pd(C[c].y), _mm512_set1_pd(C[c].z)};
+#pragma GCC unroll 3
+    for (int k = 0; k < 3; ++k) {
+      const __m512d lo = _mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(g[k] + c * 16));
+      const __m512d hi = _mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(g[k] + c * 16 + 8));
+#pragma GCC unroll 3
+      for (int d = 0; d < 3; ++d) {
+        acc[k][d][0] = _mm512_fmadd_pd(lo, cd[d], acc[k][d][0]);
+        acc[k][d][1] = _mm512_fmadd_pd(hi, cd[d], acc[k][d][1]);
+      }
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+    for (int d = 0; d < 3; ++d) {
+      _mm512_storeu_pd(out[k][d], acc[k][d][0]);
+      _mm512_storeu_pd(out[k][d] + 8, acc[k][d][1]);
+    }
+}
+#endif
+
 template <typename Real, typename Vec, typename Mat, std::size_t D>
-void combineJacobians(const std::array<CoordinateMatrix<Real>, D>& G, const std::vector<Vec>& C,
+void combineJacobians(const std::array<GradientMatrix<Real>, D>& G, const std::vector<Vec>& C,
                       Mat* out, int threads) {
+  constexpr std::size_t kG = GradientMatrix<Real>::kTile;
   const std::size_t rows = G[0].rows(), cols = G[0].cols();
-  parallelFor(G[0].numTiles(), kTilesPerChunk, threads, [&](std::size_t t0, std::size_t t1) {
+  parallelFor(G[0].numTiles(), 256, threads, [&](std::size_t t0, std::size_t t1) {
     for (std::size_t t = t0; t < t1; ++t) {
-      alignas(64) double acc[D][D][kT] = {};
-      for (std::size_t c = 0; c < cols; ++c) {
-        const Vec cc = C[c];
-        for (std::size_t k = 0; k < D; ++k) {
-          const Real* w = G[k].tileColumn(t, c);
-          for (std::size_t d = 0; d < D; ++d) {
-            const double cd = cc[d];
-            double* a = acc[k][d];
-#pragma GCC ivdep
-            for (std::size_t l = 0; l < kT; ++l) a[l] += static_cast<double>(w[l]) * cd;
+      alignas(64) double acc[D][D][kG] = {};
+#if defined(__AVX512F__)
+      if constexpr (std::is_same_v<Real, float> && D == 3) {
+        jacobianTile16(G[0].tileColumn(t, 0), G[1].tileColumn(t, 0), G[2].tileColumn(t, 0), cols,
+                       C.data(), acc);
+      } else
+#endif
+      {
+        for (std::size_t c = 0; c < cols; ++c) {
+          const Vec cc = C[c];
+          for (std::size_t k = 0; k < D; ++k) {
+            const Real* w = G[k].tileColumn(t, c);
+            for (std::size_t d = 0; d < D; ++d)
+              for (std::size_t l = 0; l < kG; ++l) acc[k][d][l] += static_cast<double>(w[l]) * cc[d];
           }
         }
       }
-      const std::size_t p0 = t * kT, n = std::min(kT, rows - p0);
+      const std::size_t p0 = t * kG, n = std::min(kG, rows - p0);
       for (std::size_t l = 0; l < n; ++l)
         for (std::size_t k = 0; k < D; ++k)
           for (std::size_t d = 0; d < D; ++d) out[p0 + l][k][d] = acc[k][d][l];
@@ -91,14 +131,14 @@ void combineColumns(const CoordinateMatrix<Real>& W, const std::vector<std::size
                                           const std::vector<std::size_t>&,                 \
                                           const std::vector<Vec>&, Vec*, int);
 template void combineJacobians<float, glm::dvec2, glm::dmat2, 2>(
-    const std::array<CoordinateMatrix<float>, 2>&, const std::vector<glm::dvec2>&, glm::dmat2*, int);
+    const std::array<GradientMatrix<float>, 2>&, const std::vector<glm::dvec2>&, glm::dmat2*, int);
 template void combineJacobians<float, glm::dvec3, glm::dmat3, 3>(
-    const std::array<CoordinateMatrix<float>, 3>&, const std::vector<glm::dvec3>&, glm::dmat3*, int);
+    const std::array<GradientMatrix<float>, 3>&, const std::vector<glm::dvec3>&, glm::dmat3*, int);
 template void combineJacobians<double, glm::dvec2, glm::dmat2, 2>(
-    const std::array<CoordinateMatrix<double>, 2>&, const std::vector<glm::dvec2>&, glm::dmat2*,
+    const std::array<GradientMatrix<double>, 2>&, const std::vector<glm::dvec2>&, glm::dmat2*,
     int);
 template void combineJacobians<double, glm::dvec3, glm::dmat3, 3>(
-    const std::array<CoordinateMatrix<double>, 3>&, const std::vector<glm::dvec3>&, glm::dmat3*,
+    const std::array<GradientMatrix<double>, 3>&, const std::vector<glm::dvec3>&, glm::dmat3*,
     int);
 GC_INSTANTIATE(float, glm::dvec2)
 GC_INSTANTIATE(float, glm::dvec3)

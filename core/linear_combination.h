@@ -10,6 +10,10 @@
 
 namespace gc {
 
+/// Gradient storage: 16-point tiles (see CoordinateMatrix).
+template <typename Real>
+using GradientMatrix = CoordinateMatrix<Real, 16>;
+
 /// out[p] = sum_c W(p, c) * C[c], accumulated in double; out has W.rows() entries, C W.cols().
 template <typename Real, typename Vec>
 void combineAll(const CoordinateMatrix<Real>& W, const std::vector<Vec>& C, Vec* out, int threads);
@@ -22,7 +26,7 @@ void combineColumns(const CoordinateMatrix<Real>& W, const std::vector<std::size
 /// out[p][k] = sum_c G[k](p, c) * C[c] for k < D: the Jacobian J = sum_c C_c grad(coeff_c)^T when
 /// G[k] holds d coeff / d eta_k (column k of J is the derivative along eta_k).
 template <typename Real, typename Vec, typename Mat, std::size_t D>
-void combineJacobians(const std::array<CoordinateMatrix<Real>, D>& G, const std::vector<Vec>& C,
+void combineJacobians(const std::array<GradientMatrix<Real>, D>& G, const std::vector<Vec>& C,
                       Mat* out, int threads);
 
 }  // namespace gc

@@ -209,6 +209,30 @@ TEMPLATE_TEST_CASE_SIG("Jacobians match central differences of the deformation",
     }
 }
 
+TEMPLATE_TEST_CASE_SIG("single-precision Jacobians agree with double ones", "[deformer][distortion]",
+                       ((int D), D), 2, 3) {
+  std::vector<Cage<D>> cages;
+  if constexpr (D == 2) cages = cages2(); else cages = cages3();
+  for (const auto& cage : cages)
+    for (const std::string method : {"green", "mvc"}) {
+      const auto pts = insidePoints(cage, 31, 100);  // not a multiple of the 16-point tiles
+      BindOptions dbl, sgl;
+      dbl.gradients = sgl.gradients = true;
+      sgl.precision = Precision::Single;
+      auto a = bound(method, cage, pts, dbl), b = bound(method, cage, pts, sgl);
+      const Cage<D> edited = jiggled(cage, 8, 0.1);
+      std::vector<typename CageDeformer<D>::Mat> ja(pts.size()), jb(pts.size());
+      a.jacobians(edited, ja.data());
+      b.jacobians(edited, jb.data());
+      double worst = 0;
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        for (int k = 0; k < D; ++k)
+          worst = std::max(worst, glm::length(ja[i][k] - jb[i][k]) / (1.0 + glm::length(ja[i][k])));
+      INFO(method);
+      CHECK(worst < 1e-5);
+    }
+}
+
 TEST_CASE("2D Green deformations are conformal", "[deformer][distortion]") {
   for (const auto& cage : cages2()) {
     const auto pts = insidePoints(cage, 13, 200);
