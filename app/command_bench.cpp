@@ -9,6 +9,7 @@
 #include "app/cli_inputs.h"
 #include "app/command.h"
 #include "app/machine_info.h"
+#include "app/render_bench.h"
 #include "core/cage_deformer.h"
 #include "core/errors.h"
 #include "core/parallel_for.h"
@@ -21,6 +22,7 @@ struct BenchOptions {
   std::string cage, mesh, method = "green";
   int runs = 3;
   int threads = 0;
+  bool render = false;
 };
 
 double median(std::vector<double> v) {
@@ -117,6 +119,18 @@ int runBench(const BenchOptions& opt) {
   benchCase<3>("armadillo173k.", armadillo, samplePointsInEllipsoid(173000, radii * 0.8, 1), opt);
   const Cage3 raptor = makeUvSphereCage(2, 7, radii);
   benchCase<3>("raptor1m.", raptor, samplePointsInEllipsoid(1000000, radii * 0.6, 2), opt);
+  if (opt.render) {
+    // Frame times need triangle meshes: ellipsoid surfaces of 173K and 1M vertices in the cages.
+    printRendererLine();
+    auto twisted = [](Cage3 c) {
+      twistAboutX(c.vertices, -1.0, 1.0, 0.15);
+      return c;
+    };
+    benchFrames("armadillo173k.", armadillo, twisted(armadillo),
+                makeUvSphereCage(294, 588, radii * 0.8), opt.method, opt.runs, opt.threads);
+    benchFrames("raptor1m.", raptor, twisted(raptor), makeUvSphereCage(707, 1414, radii * 0.6),
+                opt.method, opt.runs, opt.threads);
+  }
   return 0;
 }
 
@@ -134,6 +148,9 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--method", opt->method, "green or mvc")->capture_default_str();
   cmd->add_option("--runs", opt->runs, "Runs per figure (medians)")->capture_default_str();
   cmd->add_option("--threads", opt->threads, "Threads (0: all)")->capture_default_str();
+  cmd->add_flag("--render", opt->render,
+                "Also time 1280x720 frames of the generated cases (CPU deformation + upload + draw, "
+                "and GPU deformation + draw) on the headless GL");
   return {cmd, [opt] { return runBench(*opt); }};
 }
 
