@@ -44,11 +44,24 @@ double cageDiameter(const Cage<D>& cage) {
   return glm::length(hi - lo);
 }
 
+template <int D>
+typename Cage<D>::Vec cageCenter(const Cage<D>& cage) {
+  if (cage.vertices.empty()) return typename Cage<D>::Vec(0.0);
+  typename Cage<D>::Vec lo = cage.vertices[0], hi = cage.vertices[0];
+  for (const auto& v : cage.vertices) {
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  }
+  return 0.5 * (lo + hi);
+}
+
 template glm::dvec2 faceNormal<2>(const Cage2&, std::size_t);
 template glm::dvec3 faceNormal<3>(const Cage3&, std::size_t);
 template double faceMeasure<2>(const Cage2&, std::size_t);
 template double faceMeasure<3>(const Cage3&, std::size_t);
 template double cageDiameter<2>(const Cage2&);
 template double cageDiameter<3>(const Cage3&);
+template glm::dvec2 cageCenter<2>(const Cage2&);
+template glm::dvec3 cageCenter<3>(const Cage3&);
 
 }  // namespace gc

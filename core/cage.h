@@ -45,6 +45,10 @@ double faceMeasure(const Cage<D>& cage, std::size_t j);
 template <int D>
 double cageDiameter(const Cage<D>& cage);
 
+/// Centre of the axis-aligned bounding box of the cage vertices (the origin for an empty cage).
+template <int D>
+typename Cage<D>::Vec cageCenter(const Cage<D>& cage);
+
 /// Relative tolerance under which a point counts as lying on the cage: 1e-12 of the diameter.
 constexpr double kOnCageRelativeTolerance = 1e-12;
 

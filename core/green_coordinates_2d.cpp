@@ -3,10 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <type_traits>
 
-#include "core/errors.h"
+#include "core/cage_2d_topology.h"
 
 namespace gc {
 
@@ -60,42 +59,13 @@ inline long double signedAngle(long double y, long double x) {
 }
 #undef GC_ALWAYS_INLINE
 
-/// Orders the faces into runs along their loops: each run follows the unique outgoing edge of each
-/// end vertex, so consecutive entries share a vertex. Any face list works (broken runs restart).
-std::vector<int> chainOrder(const Cage2& cage) {
-  const std::size_t nv = cage.numVertices(), nf = cage.numFaces();
-  std::vector<int> firstOut(nv, -1), outCount(nv, 0), order;
-  order.reserve(nf);
-  for (std::size_t j = 0; j < nf; ++j) {
-    const int a = cage.faces[j][0];
-    if (firstOut[a] < 0) firstOut[a] = int(j);
-    ++outCount[a];
-  }
-  std::vector<char> used(nf, 0);
-  for (std::size_t j = 0; j < nf; ++j) {
-    int k = int(j);
-    while (k >= 0 && !used[k]) {
-      used[k] = 1;
-      order.push_back(k);
-      const int b = cage.faces[k][1];
-      k = outCount[b] == 1 ? firstOut[b] : -1;
-    }
-  }
-  return order;
-}
-
 }  // namespace
 
 GreenCoordinates2D::GreenCoordinates2D(const Cage2& cage)
     : vertices_(cage.vertices),
       numVertices_(int(cage.numVertices())),
       numFaces_(int(cage.numFaces())) {
-  for (std::size_t j = 0; j < cage.numFaces(); ++j)
-    for (int k = 0; k < 2; ++k)
-      if (cage.faces[j][k] < 0 || cage.faces[j][k] >= numVertices_)
-        throw InvalidInput("GreenCoordinates2D: face " + std::to_string(j) + " refers to vertex " +
-                           std::to_string(cage.faces[j][k]) + " of " +
-                           std::to_string(numVertices_));
+  checkFaceIndices(cage, "GreenCoordinates2D");
   const std::vector<int> order = chainOrder(cage);
   edges_.reserve(order.size());
   for (const int j : order) {
@@ -134,14 +104,7 @@ GreenCoordinates2D::GreenCoordinates2D(const Cage2& cage)
   const double diameter = cageDiameter(cage);
   diameter_ = diameter;
   tol_ = kOnCageRelativeTolerance * diameter;
-  if (!vertices_.empty()) {
-    glm::dvec2 lo = vertices_[0], hi = lo;
-    for (const Vec& v : vertices_) {
-      lo = glm::min(lo, v);
-      hi = glm::max(hi, v);
-    }
-    center_ = 0.5 * (lo + hi);
-  }
+  center_ = cageCenter(cage);
   double maxAbs = 0;
   for (const Vec& v : vertices_) maxAbs = std::max({maxAbs, std::fabs(v.x), std::fabs(v.y)});
   wideCage_ = maxAbs > kWideCageMax || (diameter > 0 && diameter < kWideCageMin);

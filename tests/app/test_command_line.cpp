@@ -10,7 +10,8 @@
 #include <vector>
 
 #include <sys/wait.h>
-#include <unistd.h>
+
+#include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -22,21 +23,13 @@ struct Result {
   std::string out, err;
 };
 
-/// A fresh folder per test case.
+/// A fresh folder per test case, where the command runs.
 struct Workspace {
-  fs::path dir;
-  Workspace() {
-    static int counter = 0;
-    dir = fs::temp_directory_path() /
-          ("greencage-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Workspace() { fs::remove_all(dir); }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
+  gc::test::TempFolder folder{"cli"};
+  const fs::path& dir = folder.path;
+  std::string path(const std::string& name) const { return folder.file(name); }
   std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name), std::ios::binary) << text;
-    return path(name);
+    return folder.write(name, text);
   }
   std::string read(const std::string& name) const {
     std::ifstream in(path(name), std::ios::binary);

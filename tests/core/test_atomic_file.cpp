@@ -2,9 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
-#include <unistd.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -13,34 +11,13 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using namespace gc;
+using gc::test::TempFolder;
 
 namespace {
-
-/// A fresh folder under the system temporary folder, removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("greencage_atomic_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-};
 
 std::string slurp(const std::string& p) {
   std::ifstream in(p, std::ios::binary);
@@ -50,7 +27,7 @@ std::string slurp(const std::string& p) {
 }  // namespace
 
 TEST_CASE("atomic write creates and replaces a file, leaving no temporary", "[atomic_file]") {
-  TempDir dir;
+  TempFolder dir("atomic");
   const std::string p = dir.file("out.txt");
   writeFileAtomically(p, std::string_view("first\n"));
   CHECK(slurp(p) == "first\n");
@@ -64,7 +41,7 @@ TEST_CASE("atomic write creates and replaces a file, leaving no temporary", "[at
 }
 
 TEST_CASE("atomic write: a throwing writer leaves no file and no temporary", "[atomic_file]") {
-  TempDir dir;
+  TempFolder dir("atomic");
   const std::string p = dir.file("new.txt");
   CHECK_THROWS_AS(writeFileAtomically(p,
                                       [](std::ostream& out) {
@@ -76,7 +53,7 @@ TEST_CASE("atomic write: a throwing writer leaves no file and no temporary", "[a
 }
 
 TEST_CASE("atomic write: a failure keeps the old file intact", "[atomic_file]") {
-  TempDir dir;
+  TempFolder dir("atomic");
   const std::string p = dir.file("keep.txt");
   writeFileAtomically(p, std::string_view("precious"));
   CHECK_THROWS_AS(writeFileAtomically(p,
@@ -90,7 +67,7 @@ TEST_CASE("atomic write: a failure keeps the old file intact", "[atomic_file]") 
 }
 
 TEST_CASE("atomic write into a missing folder is an IoError and creates nothing", "[atomic_file]") {
-  TempDir dir;
+  TempFolder dir("atomic");
   const std::string p = dir.file("no/such/folder/out.txt");
   CHECK_THROWS_AS(writeFileAtomically(p, std::string_view("x")), IoError);
   CHECK_THROWS_WITH(writeFileAtomically(p, std::string_view("x")), Catch::Contains(p));
@@ -98,7 +75,7 @@ TEST_CASE("atomic write into a missing folder is an IoError and creates nothing"
 }
 
 TEST_CASE("atomic write over a folder fails and removes its temporary", "[atomic_file]") {
-  TempDir dir;
+  TempFolder dir("atomic");
   fs::create_directories(dir.path / "sub");
   fs::create_directories(dir.path / "sub" / "inner");  // a non-empty folder cannot be replaced
   CHECK_THROWS_AS(writeFileAtomically(dir.file("sub"), std::string_view("x")), IoError);
@@ -107,7 +84,7 @@ TEST_CASE("atomic write over a folder fails and removes its temporary", "[atomic
 }
 
 TEST_CASE("atomic write keeps the permission bits of the file it replaces", "[atomic_file]") {
-  TempDir dir;
+  TempFolder dir("atomic");
   const std::string p = dir.file("mode.txt");
   writeFileAtomically(p, std::string_view("a"));
   REQUIRE(::chmod(p.c_str(), 0640) == 0);
@@ -119,7 +96,7 @@ TEST_CASE("atomic write keeps the permission bits of the file it replaces", "[at
 }
 
 TEST_CASE("atomic write of a bare file name uses the current folder", "[atomic_file]") {
-  TempDir dir;
+  TempFolder dir("atomic");
   const fs::path old = fs::current_path();
   fs::current_path(dir.path);
   writeFileAtomically("bare.txt", std::string_view("here"));
@@ -129,7 +106,7 @@ TEST_CASE("atomic write of a bare file name uses the current folder", "[atomic_f
 }
 
 TEST_CASE("readFileBytes reads binary content and reports missing files and folders", "[atomic_file]") {
-  TempDir dir;
+  TempFolder dir("atomic");
   const std::string p = dir.file("bin.dat");
   std::string bytes;
   for (int i = 0; i < 70000; ++i) bytes += static_cast<char>(i * 7);

@@ -1,10 +1,7 @@
 // Tests of cage file reading (.cage2, 2D/3D OBJ, glTF) into CageFile, and cage writing.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -12,32 +9,13 @@
 #include "core/cage_io.h"
 #include "core/errors.h"
 #include "support/cage_family.h"
+#include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using namespace gc;
+using gc::test::TempFolder;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("greencage_cage_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = file(name);
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-};
 
 template <class F>
 std::string invalidInputMessage(F&& f) {
@@ -60,7 +38,7 @@ CageFile objCage(const std::string& text, const std::string& name = "c.obj") {
 }  // namespace
 
 TEST_CASE("cage2: loops, comments, blank lines, closing vertex dropped", "[cage_io]") {
-  TempDir dir;
+  TempFolder dir("cage");
   const std::string p = dir.write("sq.cage2",
                                   "# outer square, counter-clockwise\n"
                                   "\n"
@@ -162,7 +140,7 @@ TEST_CASE("3D OBJ: polygons triangulated in place, unreferenced vertices kept", 
 }
 
 TEST_CASE("3D OBJ cage: bad input names file and line", "[cage_io]") {
-  TempDir dir;
+  TempFolder dir("cage");
   const std::string p = dir.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 9\n");
   CHECK(invalidInputMessage([&] { readCageFile(p); }) == p + ":6: face index 9 out of range (4 vertices)");
   const std::string q = dir.write("nan.obj", "v 0 0 0\nv 1 0 nan\n");
@@ -185,7 +163,7 @@ TEST_CASE("glTF cage: primitives merged in world space, duplicates welded", "[ca
       "\"buffers\":[{\"byteLength\":72,\"uri\":\"data:application/octet-stream;base64,"
       // (0,0,0) (1,0,0) (0,1,0) | (1,0,0) (1,1,0) (0,1,0) as little-endian floats
       "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAACAPwAAAAAAAAAAAACAPwAAgD8AAAAAAAAAAAAAgD8AAAAA\"}]}";
-  TempDir dir;
+  TempFolder dir("cage");
   const CageFile c = readCageFile(dir.write("c.gltf", json));
   CHECK(c.dim == 3);
   REQUIRE(c.vertices.size() == 4);
@@ -197,7 +175,7 @@ TEST_CASE("glTF cage: primitives merged in world space, duplicates welded", "[ca
 }
 
 TEST_CASE("cage writing round trips: 3D OBJ, 2D .cage2 and 2D OBJ", "[cage_io]") {
-  TempDir dir;
+  TempFolder dir("cage");
   const Cage3 cube = test::cubeCage();
   writeCageFile(dir.file("cube.obj"), cube);
   const CageFile c3 = readCageFile(dir.file("cube.obj"));
@@ -225,7 +203,7 @@ TEST_CASE("cage writing round trips: 3D OBJ, 2D .cage2 and 2D OBJ", "[cage_io]")
 }
 
 TEST_CASE("cage writing: .cage2 refuses a numbering it cannot keep; OBJ keeps it", "[cage_io]") {
-  TempDir dir;
+  TempFolder dir("cage");
   Cage2 c;
   c.vertices = {{0, 0}, {1, 1}, {1, 0}};
   c.faces = {{0, 2}, {2, 1}, {1, 0}};  // loop 0 -> 2 -> 1

@@ -2,7 +2,6 @@
 #include <catch2/catch.hpp>
 
 #include <tiny_gltf.h>
-#include <unistd.h>
 
 #include <cstdint>
 #include <cstring>
@@ -15,32 +14,13 @@
 #include "core/errors.h"
 #include "core/gltf_io.h"
 #include "core/mesh.h"
+#include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using namespace gc;
+using gc::test::TempFolder;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("greencage_gltf_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = file(name);
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-};
 
 template <class F>
 std::string invalidInputMessage(F&& f) {
@@ -167,7 +147,7 @@ TEST_CASE("glTF: hierarchical node transforms (TRS) are applied to positions", "
   const std::string nodes =
       "[{\"translation\":[1,2,3],\"scale\":[2,2,2],\"children\":[1]},"
       "{\"mesh\":0,\"translation\":[0,0,1],\"rotation\":[0,0,0.70710678118654757,0.70710678118654757]}]";
-  TempDir dir;
+  TempFolder dir("gltf");
   const std::string p = dir.write("trs.gltf", b.json(meshes, nodes, "[{\"nodes\":[0]}]"));
   const Mesh mesh = readMesh(p);
   REQUIRE(mesh.numPoints() == 3);
@@ -185,7 +165,7 @@ TEST_CASE("glTF: matrix transforms, a mesh instanced twice, deformed write", "[g
   const std::string nodes =
       "[{\"mesh\":0,\"translation\":[10,0,0]},"
       "{\"mesh\":0,\"matrix\":[2,0,0,0, 0,2,0,0, 0,0,2,0, 0,5,0,1]}]";
-  TempDir dir;
+  TempFolder dir("gltf");
   const Mesh mesh = readMesh(dir.write("twice.gltf", b.json(meshes, nodes, "[{\"nodes\":[0,1]}]")));
   REQUIRE(mesh.numPoints() == 6);
   CHECK(mesh.points()[1] == glm::dvec3(11, 0, 0));
@@ -243,7 +223,7 @@ TEST_CASE("glTF: .glb round trip, and .gltf with an external buffer", "[gltf_io]
   GltfBuilder b;
   const std::string meshes = triangleMesh(b);
   const std::string nodes = "[{\"mesh\":0,\"translation\":[0.5,0,0],\"scale\":[1,3,1]}]";
-  TempDir dir;
+  TempFolder dir("gltf");
   std::ofstream(dir.file("model.bin"), std::ios::binary) << b.bin;
   const std::string in = dir.write("ext.gltf", b.json(meshes, nodes, "[{\"nodes\":[0]}]", "model.bin"));
   const Mesh mesh = readMesh(in);
@@ -278,7 +258,7 @@ TEST_CASE("glTF: strips, fans, non-indexed triangles and lines", "[gltf_io]") {
                              "{\"attributes\":{\"POSITION\":" + q + "},\"mode\":6}," +
                              "{\"attributes\":{\"POSITION\":" + t + "}}," +
                              "{\"attributes\":{\"POSITION\":" + t + "},\"mode\":1}]}]";
-  TempDir dir;
+  TempFolder dir("gltf");
   const Mesh mesh = readMesh(dir.write("modes.gltf", b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]}]")));
   // Two distinct POSITION accessors: 4 + 3 points; shared ones are not duplicated.
   REQUIRE(mesh.numPoints() == 7);
@@ -295,7 +275,7 @@ TEST_CASE("glTF: strips, fans, non-indexed triangles and lines", "[gltf_io]") {
 TEST_CASE("glTF: a mirroring transform flips triangles in world space and in the output", "[gltf_io]") {
   GltfBuilder b;
   const std::string meshes = triangleMesh(b);
-  TempDir dir;
+  TempFolder dir("gltf");
   const Mesh mesh =
       readMesh(dir.write("mirror.gltf", b.json(meshes, "[{\"mesh\":0,\"scale\":[-1,1,1]}]", "[{\"nodes\":[0]}]")));
   REQUIRE(mesh.triangles().size() == 1);
@@ -312,7 +292,7 @@ TEST_CASE("glTF: a mirroring transform flips triangles in world space and in the
 TEST_CASE("glTF: cross-format output as OBJ", "[gltf_io]") {
   GltfBuilder b;
   const std::string meshes = triangleMesh(b);
-  TempDir dir;
+  TempFolder dir("gltf");
   const Mesh mesh = readMesh(dir.write("x.gltf", b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]}]")));
   mesh.write(dir.file("x.obj"), mesh.points());
   const ObjModel obj = readObjFile(dir.file("x.obj"));
@@ -323,7 +303,7 @@ TEST_CASE("glTF: cross-format output as OBJ", "[gltf_io]") {
 }
 
 TEST_CASE("glTF: bad input is InvalidInput naming the file", "[gltf_io]") {
-  TempDir dir;
+  TempFolder dir("gltf");
   auto msg = [&](const std::string& name, const std::string& text) {
     const std::string p = dir.write(name, text);
     return invalidInputMessage([&] { readMesh(p); });
@@ -368,7 +348,7 @@ TEST_CASE("glTF: images, textures and materials are kept (embedded in the output
           "\"}],\"textures\":[{\"source\":0}],\"materials\":[{\"name\":\"skin\",\"pbrMetallicRoughness\":"
           "{\"baseColorTexture\":{\"index\":0}}}]}";
   json.replace(json.find("\"primitives\":[{"), 15, "\"primitives\":[{\"material\":0,");
-  TempDir dir;
+  TempFolder dir("gltf");
   const Mesh mesh = readMesh(dir.write("tex.gltf", json));
   for (const char* out : {"tex.glb", "tex_out.gltf"}) {
     INFO(out);
@@ -400,7 +380,7 @@ TEST_CASE("glTF: sparse accessors are applied to positions", "[gltf_io]") {
   b.accessors[pos] += ",\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":" + std::to_string(iv) +
                       ",\"componentType\":5123},\"values\":{\"bufferView\":" + std::to_string(vv) + "}}}";
   const std::string meshes = "[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) + "}}]}]";
-  TempDir dir;
+  TempFolder dir("gltf");
   const Mesh mesh = readMesh(dir.write("sparse.gltf", b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]}]")));
   REQUIRE(mesh.numPoints() == 3);
   CHECK(mesh.points()[0] == glm::dvec3(0, 0, 0));

@@ -9,28 +9,14 @@
 #include "core/green_coordinates_2d.h"
 #include "support/cage_family.h"
 #include "support/green_quadrature_2d.h"
+#include "support/polygon_kernel_testing.h"
 
 using namespace gc;
+using namespace gc::test;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-struct NamedCage {
-  std::string name;
-  Cage2 cage;
-};
-
-std::vector<NamedCage> cageFamily() {
-  std::vector<NamedCage> out;
-  for (unsigned seed : {1u, 2u, 3u, 17u, 99u}) {
-    const int n = seed == 17u ? 40 : seed == 99u ? 5 : 12;
-    out.push_back({"star " + std::to_string(seed), test::starPolygonCage(seed, n)});
-  }
-  out.push_back({"L", test::lPolygonCage()});
-  out.push_back({"square with hole", test::squareWithHoleCage()});
-  return out;
-}
 
 /// Winding number of the cage loops around p (independent crossing count of a ray toward +x).
 int windingNumber(const Cage2& c, const glm::dvec2& p) {
@@ -42,29 +28,6 @@ int windingNumber(const Cage2& c, const glm::dvec2& p) {
     if (a.y > p.y && b.y <= p.y && side < 0) --w;
   }
   return w;
-}
-
-double distanceToCage(const Cage2& c, const glm::dvec2& p) {
-  double best = 1e300;
-  for (const auto& f : c.faces) {
-    const glm::dvec2 a = c.vertices[f[0]], ab = c.vertices[f[1]] - a;
-    const double s = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
-    best = std::min(best, glm::length(a + s * ab - p));
-  }
-  return best;
-}
-
-struct Eval {
-  std::vector<double> c, g;
-  bool onCage = false;
-};
-
-Eval evalGreen(const GreenCoordinates2D& k, const glm::dvec2& p, bool withGrads = false) {
-  Eval e;
-  e.c.assign(k.numCoefficients(), -12345.0);
-  if (withGrads) e.g.assign(2 * k.numCoefficients(), -12345.0);
-  e.onCage = k.evaluate(p, e.c.data(), withGrads ? e.g.data() : nullptr);
-  return e;
 }
 
 double sumPhi(const Cage2& c, const std::vector<double>& coeffs) {
@@ -80,23 +43,6 @@ glm::dvec2 reproduce(const Cage2& c, const std::vector<double>& coeffs) {
   for (std::size_t i = 0; i < nv; ++i) r += coeffs[i] * c.vertices[i];
   for (std::size_t j = 0; j < c.numFaces(); ++j) r += coeffs[nv + j] * faceNormal(c, j);
   return r;
-}
-
-bool allFinite(const std::vector<double>& v) {
-  for (double x : v)
-    if (!std::isfinite(x)) return false;
-  return true;
-}
-
-/// Random points in the cage's bounding box grown by `grow` of its size on every side.
-std::vector<glm::dvec2> randomPoints(const Cage2& c, unsigned seed, int count, double grow = 0.5) {
-  glm::dvec2 lo = c.vertices[0], hi = lo;
-  for (const auto& v : c.vertices) {
-    lo = glm::min(lo, v);
-    hi = glm::max(hi, v);
-  }
-  const glm::dvec2 pad = grow * (hi - lo);
-  return test::randomPointsInBox<2>(seed, count, lo - pad, hi + pad);
 }
 
 /// Interior angle of the domain at vertex i (between its outgoing and reversed incoming edge).
@@ -136,14 +82,14 @@ std::vector<double> notesClosedForm(const Cage2& c, const glm::dvec2& eta) {
 }  // namespace
 
 TEST_CASE("Green 2D: matches the MATH_NOTES closed form away from edge lines", "[green2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     if (name == "L" || name == "square with hole")
       continue;  // axis-aligned: points near edge lines
     INFO(name);
     const GreenCoordinates2D k(cage);
     for (const glm::dvec2& p : randomPoints(cage, 31, 50)) {
       if (distanceToCage(cage, p) < 0.01 * cageDiameter(cage)) continue;
-      const Eval e = evalGreen(k, p);
+      const Eval e = evalKernel(k, p);
       const std::vector<double> ref = notesClosedForm(cage, p);
       for (std::size_t c = 0; c < ref.size(); ++c) CHECK(std::fabs(e.c[c] - ref[c]) < 1e-11);
     }
@@ -152,7 +98,7 @@ TEST_CASE("Green 2D: matches the MATH_NOTES closed form away from edge lines", "
 
 TEST_CASE("Green 2D: linear reproduction inside, zero identity outside, winding number",
           "[green2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const GreenCoordinates2D k(cage);
     REQUIRE(k.numCoefficients() == int(cage.numVertices() + cage.numFaces()));
@@ -160,7 +106,7 @@ TEST_CASE("Green 2D: linear reproduction inside, zero identity outside, winding 
     int inside = 0, outside = 0;
     for (const glm::dvec2& p : randomPoints(cage, 7, 400)) {
       const int w = windingNumber(cage, p);
-      const Eval e = evalGreen(k, p);
+      const Eval e = evalKernel(k, p);
       INFO("p = " << p.x << ", " << p.y << ", winding " << w);
       CHECK_FALSE(e.onCage);
       // (The required 1e-10 relative; the closed form reaches ~1e-15, so test tighter.)
@@ -177,14 +123,14 @@ TEST_CASE("Green 2D: sum phi is 0 inside the hole", "[green2d]") {
   const Cage2 cage = test::squareWithHoleCage();
   const GreenCoordinates2D k(cage);
   for (const glm::dvec2& p : test::randomPointsInBox<2>(3, 100, {1.01, 1.01}, {2.99, 2.99})) {
-    const Eval e = evalGreen(k, p);
+    const Eval e = evalKernel(k, p);
     CHECK(std::fabs(sumPhi(cage, e.c)) < 1e-12);
     CHECK(glm::length(reproduce(cage, e.c)) < 1e-10 * cageDiameter(cage));
   }
 }
 
 TEST_CASE("Green 2D: agrees with an independent quadrature of the integrals", "[green2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const GreenCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -201,7 +147,7 @@ TEST_CASE("Green 2D: agrees with an independent quadrature of the integrals", "[
     }
     pts.push_back(glm::dvec2(10 * diam, -3 * diam));
     for (const glm::dvec2& p : pts) {
-      const Eval e = evalGreen(k, p);
+      const Eval e = evalKernel(k, p);
       const std::vector<double> ref = test::greenByQuadrature2D(cage, p);
       INFO("p = " << p.x << ", " << p.y);
       for (std::size_t c = 0; c < ref.size(); ++c) {
@@ -213,7 +159,7 @@ TEST_CASE("Green 2D: agrees with an independent quadrature of the integrals", "[
 }
 
 TEST_CASE("Green 2D: gradients match central differences", "[green2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const GreenCoordinates2D k(cage);
     const double diam = cageDiameter(cage), h = 1e-5 * diam;
@@ -221,11 +167,11 @@ TEST_CASE("Green 2D: gradients match central differences", "[green2d]") {
     for (const glm::dvec2& p : randomPoints(cage, 5, 60)) {
       if (distanceToCage(cage, p) < 0.02 * diam) continue;
       ++checked;
-      const Eval e = evalGreen(k, p, true);
+      const Eval e = evalKernel(k, p, true);
       for (int axis = 0; axis < 2; ++axis) {
         glm::dvec2 dp(0.0);
         dp[axis] = h;
-        const Eval plus = evalGreen(k, p + dp), minus = evalGreen(k, p - dp);
+        const Eval plus = evalKernel(k, p + dp), minus = evalKernel(k, p - dp);
         for (int c = 0; c < k.numCoefficients(); ++c) {
           const double fd = (plus.c[c] - minus.c[c]) / (2 * h);
           INFO("p = " << p.x << ", " << p.y << " coefficient " << c << " axis " << axis);
@@ -233,7 +179,7 @@ TEST_CASE("Green 2D: gradients match central differences", "[green2d]") {
         }
       }
       // Values with and without gradients (different code paths) agree.
-      const Eval valuesOnly = evalGreen(k, p);
+      const Eval valuesOnly = evalKernel(k, p);
       for (int c = 0; c < k.numCoefficients(); ++c)
         CHECK(std::fabs(valuesOnly.c[c] - e.c[c]) < 1e-14);
     }
@@ -244,7 +190,7 @@ TEST_CASE("Green 2D: gradients match central differences", "[green2d]") {
 TEST_CASE("Green 2D: deformations are conformal (paper eq. 4 with s_j of eq. 13)", "[green2d]") {
   std::mt19937 rng(2024);
   std::normal_distribution<double> noise(0.0, 1.0);
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const GreenCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -262,7 +208,7 @@ TEST_CASE("Green 2D: deformations are conformal (paper eq. 4 with s_j of eq. 13)
       for (const glm::dvec2& p : randomPoints(cage, 13 + trial, 60, 0.0)) {
         if (windingNumber(cage, p) != 1) continue;
         ++checked;
-        const Eval e = evalGreen(k, p, true);
+        const Eval e = evalKernel(k, p, true);
         glm::dmat2 jac(0.0);  // column-major: jac[col][row]
         const std::size_t nv = cage.numVertices();
         for (std::size_t i = 0; i < nv; ++i)
@@ -287,7 +233,7 @@ TEST_CASE("Green 2D: deformations are conformal (paper eq. 4 with s_j of eq. 13)
 }
 
 TEST_CASE("Green 2D: gradients match central differences near edges", "[green2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const GreenCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -297,11 +243,11 @@ TEST_CASE("Green 2D: gradients match central differences near edges", "[green2d]
       for (double off : {1e-3, -1e-3, 1e-5, -1e-5}) {
         const glm::dvec2 p = a + 0.4 * (b - a) + off * diam * n;
         const double h = 1e-3 * std::fabs(off) * diam;
-        const Eval e = evalGreen(k, p, true);
+        const Eval e = evalKernel(k, p, true);
         for (int axis = 0; axis < 2; ++axis) {
           glm::dvec2 dp(0.0);
           dp[axis] = h;
-          const Eval plus = evalGreen(k, p + dp), minus = evalGreen(k, p - dp);
+          const Eval plus = evalKernel(k, p + dp), minus = evalKernel(k, p - dp);
           for (int c = 0; c < k.numCoefficients(); ++c) {
             const double fd = (plus.c[c] - minus.c[c]) / (2 * h);
             INFO("edge " << j << " offset " << off << " coefficient " << c << " axis " << axis);
@@ -318,14 +264,14 @@ TEST_CASE("Green 2D: invariant under rotation, uniform scale and translation", "
   const glm::dvec2 shift(-5.0, 2.5);
   const glm::dmat2 rot(std::cos(angle), std::sin(angle), -std::sin(angle), std::cos(angle));
   auto map = [&](const glm::dvec2& p) { return scale * (rot * p) + shift; };
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     Cage2 moved = cage;
     for (auto& v : moved.vertices) v = map(v);
     const GreenCoordinates2D k(cage), km(moved);
     const std::size_t nv = cage.numVertices();
     for (const glm::dvec2& p : randomPoints(cage, 21, 40)) {
-      const Eval e = evalGreen(k, p, true), em = evalGreen(km, map(p), true);
+      const Eval e = evalKernel(k, p, true), em = evalKernel(km, map(p), true);
       for (std::size_t i = 0; i < nv; ++i) {
         CHECK(std::fabs(e.c[i] - em.c[i]) < 1e-12);
         // grad phi transforms as a covector: grad' = rot grad / scale.
@@ -343,7 +289,7 @@ TEST_CASE("Green 2D: invariant under rotation, uniform scale and translation", "
 }
 
 TEST_CASE("Green 2D: points very near an edge, on both sides", "[green2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const GreenCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -356,7 +302,7 @@ TEST_CASE("Green 2D: points very near an edge, on both sides", "[green2d]") {
           for (int side : {-1, 1}) {  // -1: against the outward normal, into the domain
             const glm::dvec2 p = m + double(side) * dist * diam * n;
             const double w = side < 0 ? 1.0 : 0.0;
-            const Eval e = evalGreen(k, p, true);
+            const Eval e = evalKernel(k, p, true);
             INFO("edge " << j << " along " << along << " distance " << dist << " side " << side);
             CHECK_FALSE(e.onCage);
             CHECK(allFinite(e.c));
@@ -381,7 +327,7 @@ TEST_CASE("Green 2D: points on edge supporting lines inside a concave cage", "[g
     for (const glm::dvec2& p : set == 0 ? inside : outside) {
       const double w = set == 0 ? 1.0 : 0.0;
       INFO("p = " << p.x << ", " << p.y);
-      const Eval e = evalGreen(k, p, true);
+      const Eval e = evalKernel(k, p, true);
       CHECK_FALSE(e.onCage);
       CHECK(allFinite(e.c));
       CHECK(allFinite(e.g));
@@ -393,7 +339,7 @@ TEST_CASE("Green 2D: points on edge supporting lines inside a concave cage", "[g
 }
 
 TEST_CASE("Green 2D: on an edge the principal value holds (sum phi = 1/2)", "[green2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const GreenCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -402,7 +348,7 @@ TEST_CASE("Green 2D: on an edge the principal value holds (sum phi = 1/2)", "[gr
       for (double along : {0.5, 0.21, 0.999}) {
         const glm::dvec2 p = a + along * (b - a);
         INFO("edge " << j << " along " << along);
-        const Eval e = evalGreen(k, p, true);
+        const Eval e = evalKernel(k, p, true);
         CHECK(e.onCage);
         CHECK(allFinite(e.c));
         CHECK(allFinite(e.g));
@@ -410,8 +356,8 @@ TEST_CASE("Green 2D: on an edge the principal value holds (sum phi = 1/2)", "[gr
         CHECK(glm::length(reproduce(cage, e.c) - 0.5 * p) < 1e-10 * diam);
         // The principal value is the mean of the two one-sided limits.
         const glm::dvec2 n = faceNormal(cage, j);
-        const Eval in = evalGreen(k, p - 1e-10 * diam * n),
-                   out = evalGreen(k, p + 1e-10 * diam * n);
+        const Eval in = evalKernel(k, p - 1e-10 * diam * n),
+                   out = evalKernel(k, p + 1e-10 * diam * n);
         CHECK_FALSE(in.onCage);
         for (int c = 0; c < k.numCoefficients(); ++c)
           CHECK(std::fabs(e.c[c] - 0.5 * (in.c[c] + out.c[c])) < 1e-7);
@@ -423,13 +369,13 @@ TEST_CASE("Green 2D: on an edge the principal value holds (sum phi = 1/2)", "[gr
 TEST_CASE("Green 2D: at a vertex sum phi is the interior angle fraction", "[green2d]") {
   const Cage2 hole = test::squareWithHoleCage();
   const GreenCoordinates2D kh(hole);
-  CHECK(sumPhi(hole, evalGreen(kh, {0.0, 0.0}).c) == Approx(0.25).margin(1e-12));
-  CHECK(sumPhi(hole, evalGreen(kh, {4.0, 4.0}).c) == Approx(0.25).margin(1e-12));
-  CHECK(sumPhi(hole, evalGreen(kh, {1.0, 3.0}).c) == Approx(0.75).margin(1e-12));  // hole corner
+  CHECK(sumPhi(hole, evalKernel(kh, {0.0, 0.0}).c) == Approx(0.25).margin(1e-12));
+  CHECK(sumPhi(hole, evalKernel(kh, {4.0, 4.0}).c) == Approx(0.25).margin(1e-12));
+  CHECK(sumPhi(hole, evalKernel(kh, {1.0, 3.0}).c) == Approx(0.75).margin(1e-12));  // hole corner
   const Cage2 ell = test::lPolygonCage();
   const GreenCoordinates2D kl(ell);
-  CHECK(sumPhi(ell, evalGreen(kl, {1.0, 1.0}).c) == Approx(0.75).margin(1e-12));  // reflex corner
-  for (const auto& [name, cage] : cageFamily()) {
+  CHECK(sumPhi(ell, evalKernel(kl, {1.0, 1.0}).c) == Approx(0.75).margin(1e-12));  // reflex corner
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const GreenCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -437,14 +383,14 @@ TEST_CASE("Green 2D: at a vertex sum phi is the interior angle fraction", "[gree
       const glm::dvec2 p = cage.vertices[i];
       const double fraction = interiorAngle(cage, int(i)) / (2 * kPi);
       INFO("vertex " << i << " fraction " << fraction);
-      const Eval e = evalGreen(k, p, true);
+      const Eval e = evalKernel(k, p, true);
       CHECK(e.onCage);
       CHECK(allFinite(e.c));
       CHECK(allFinite(e.g));
       CHECK(std::fabs(sumPhi(cage, e.c) - fraction) < 1e-12);
       CHECK(glm::length(reproduce(cage, e.c) - fraction * p) < 1e-10 * diam);
       // Just off the vertex (inside the tolerance band) the same principal value.
-      const Eval nearby = evalGreen(k, p + 1e-13 * diam * glm::dvec2(0.6, 0.8));
+      const Eval nearby = evalKernel(k, p + 1e-13 * diam * glm::dvec2(0.6, 0.8));
       CHECK(nearby.onCage);
       CHECK(std::fabs(sumPhi(cage, nearby.c) - fraction) < 1e-10);
     }
@@ -452,7 +398,7 @@ TEST_CASE("Green 2D: at a vertex sum phi is the interior angle fraction", "[gree
 }
 
 TEST_CASE("Green 2D: far away and extreme inputs stay finite", "[green2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const GreenCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -460,7 +406,7 @@ TEST_CASE("Green 2D: far away and extreme inputs stay finite", "[green2d]") {
       for (const glm::dvec2 dir : {glm::dvec2(1, 0), glm::dvec2(-0.6, 0.8), glm::dvec2(0, -1)}) {
         const glm::dvec2 p = far * diam * dir;
         INFO("distance " << far << " diameters");
-        const Eval e = evalGreen(k, p, true);
+        const Eval e = evalKernel(k, p, true);
         CHECK_FALSE(e.onCage);
         CHECK(allFinite(e.c));
         CHECK(allFinite(e.g));
@@ -479,7 +425,7 @@ TEST_CASE("Green 2D: far away and extreme inputs stay finite", "[green2d]") {
     for (auto& v : cage.vertices) v *= scale;
     const GreenCoordinates2D k(cage);
     for (const glm::dvec2 p : {glm::dvec2(0.01, 0.02) * scale, glm::dvec2(3.0, 1.0) * scale}) {
-      const Eval e = evalGreen(k, p, true);
+      const Eval e = evalKernel(k, p, true);
       CHECK(allFinite(e.c));
       CHECK(allFinite(e.g));
       CHECK(std::fabs(sumPhi(cage, e.c) - windingNumber(cage, p)) < 1e-9);

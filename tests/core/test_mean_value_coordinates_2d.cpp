@@ -8,39 +8,12 @@
 
 #include "core/mean_value_coordinates_2d.h"
 #include "support/cage_family.h"
+#include "support/polygon_kernel_testing.h"
 
 using namespace gc;
+using namespace gc::test;
 
 namespace {
-
-struct NamedCage {
-  std::string name;
-  Cage2 cage;
-};
-
-std::vector<NamedCage> cageFamily() {
-  std::vector<NamedCage> out;
-  for (unsigned seed : {1u, 2u, 3u, 17u, 99u}) {
-    const int n = seed == 17u ? 40 : seed == 99u ? 5 : 12;
-    out.push_back({"star " + std::to_string(seed), test::starPolygonCage(seed, n)});
-  }
-  out.push_back({"L", test::lPolygonCage()});
-  out.push_back({"square with hole", test::squareWithHoleCage()});
-  return out;
-}
-
-struct Eval {
-  std::vector<double> c, g;
-  bool onCage = false;
-};
-
-Eval evalMvc(const MeanValueCoordinates2D& k, const glm::dvec2& p, bool withGrads = false) {
-  Eval e;
-  e.c.assign(k.numCoefficients(), -12345.0);
-  if (withGrads) e.g.assign(2 * k.numCoefficients(), -12345.0);
-  e.onCage = k.evaluate(p, e.c.data(), withGrads ? e.g.data() : nullptr);
-  return e;
-}
 
 double sum(const std::vector<double>& v) {
   double s = 0;
@@ -52,32 +25,6 @@ glm::dvec2 combine(const Cage2& c, const std::vector<double>& lambda) {
   glm::dvec2 r(0.0);
   for (std::size_t i = 0; i < c.numVertices(); ++i) r += lambda[i] * c.vertices[i];
   return r;
-}
-
-bool allFinite(const std::vector<double>& v) {
-  for (double x : v)
-    if (!std::isfinite(x)) return false;
-  return true;
-}
-
-double distanceToCage(const Cage2& c, const glm::dvec2& p) {
-  double best = 1e300;
-  for (const auto& f : c.faces) {
-    const glm::dvec2 a = c.vertices[f[0]], ab = c.vertices[f[1]] - a;
-    const double s = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
-    best = std::min(best, glm::length(a + s * ab - p));
-  }
-  return best;
-}
-
-std::vector<glm::dvec2> randomPoints(const Cage2& c, unsigned seed, int count, double grow = 0.5) {
-  glm::dvec2 lo = c.vertices[0], hi = lo;
-  for (const auto& v : c.vertices) {
-    lo = glm::min(lo, v);
-    hi = glm::max(hi, v);
-  }
-  const glm::dvec2 pad = grow * (hi - lo);
-  return test::randomPointsInBox<2>(seed, count, lo - pad, hi + pad);
 }
 
 /// An independent reference: per vertex, its neighbours found by searching the edge list, signed
@@ -110,14 +57,14 @@ std::vector<double> referenceMvc(const Cage2& c, const glm::dvec2& p) {
 }  // namespace
 
 TEST_CASE("MVC 2D: partition of unity and linear precision everywhere off the cage", "[mvc2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const MeanValueCoordinates2D k(cage);
     REQUIRE(k.numCoefficients() == int(cage.numVertices()));
     const double diam = cageDiameter(cage);
     for (const glm::dvec2& p : randomPoints(cage, 7, 400, 1.0)) {
       INFO("p = " << p.x << ", " << p.y);
-      const Eval e = evalMvc(k, p);
+      const Eval e = evalKernel(k, p);
       CHECK_FALSE(e.onCage);
       CHECK(std::fabs(sum(e.c) - 1) < 1e-12);
       CHECK(glm::length(combine(cage, e.c) - p) < 1e-10 * diam);
@@ -126,7 +73,7 @@ TEST_CASE("MVC 2D: partition of unity and linear precision everywhere off the ca
 }
 
 TEST_CASE("MVC 2D: agrees with an independent long-double reference", "[mvc2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const MeanValueCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -144,7 +91,7 @@ TEST_CASE("MVC 2D: agrees with an independent long-double reference", "[mvc2d]")
     for (const glm::dvec2& p : pts) {
       if (distanceToCage(cage, p) < 1e-10 * diam) continue;  // a line that meets another edge
       INFO("p = " << p.x << ", " << p.y);
-      const Eval e = evalMvc(k, p);
+      const Eval e = evalKernel(k, p);
       const std::vector<double> ref = referenceMvc(cage, p);
       const double tol = 1e-12;  // required: 1e-8 far, 1e-6 near; reached: ~1e-15
       for (std::size_t i = 0; i < ref.size(); ++i) CHECK(std::fabs(e.c[i] - ref[i]) < tol);
@@ -154,7 +101,7 @@ TEST_CASE("MVC 2D: agrees with an independent long-double reference", "[mvc2d]")
 
 TEST_CASE("MVC 2D: interpolates linearly on edges and is the Kronecker delta at vertices",
           "[mvc2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const MeanValueCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -164,7 +111,7 @@ TEST_CASE("MVC 2D: interpolates linearly on edges and is the Kronecker delta at 
       for (double s : {0.5, 0.13, 0.999}) {
         const glm::dvec2 p = a + s * (b - a);
         INFO("edge " << j << " at " << s);
-        const Eval e = evalMvc(k, p, true);
+        const Eval e = evalKernel(k, p, true);
         CHECK(e.onCage);
         CHECK(allFinite(e.g));
         for (std::size_t i = 0; i < cage.numVertices(); ++i) {
@@ -173,7 +120,7 @@ TEST_CASE("MVC 2D: interpolates linearly on edges and is the Kronecker delta at 
         }
         // Continuity: just off the edge on both sides (1e-9 of the diameter) within 1e-6.
         for (int side : {-1, 1}) {
-          const Eval off = evalMvc(k, p + double(side) * 1e-9 * diam * n, true);
+          const Eval off = evalKernel(k, p + double(side) * 1e-9 * diam * n, true);
           CHECK_FALSE(off.onCage);
           CHECK(allFinite(off.g));
           for (std::size_t i = 0; i < cage.numVertices(); ++i)
@@ -183,7 +130,7 @@ TEST_CASE("MVC 2D: interpolates linearly on edges and is the Kronecker delta at 
     }
     for (std::size_t i = 0; i < cage.numVertices(); ++i) {
       for (const glm::dvec2 off : {glm::dvec2(0.0), 1e-13 * diam * glm::dvec2(0.6, -0.8)}) {
-        const Eval e = evalMvc(k, cage.vertices[i] + off, true);
+        const Eval e = evalKernel(k, cage.vertices[i] + off, true);
         CHECK(e.onCage);
         CHECK(allFinite(e.g));
         for (std::size_t m = 0; m < cage.numVertices(); ++m) CHECK(e.c[m] == (m == i ? 1.0 : 0.0));
@@ -197,17 +144,17 @@ TEST_CASE("MVC 2D: the polygon with a hole", "[mvc2d]") {
   const MeanValueCoordinates2D k(cage);
   // Inside the hole (off the domain) the signed-angle coordinates are still an affine combination.
   for (const glm::dvec2& p : test::randomPointsInBox<2>(3, 100, {1.001, 1.001}, {2.999, 2.999})) {
-    const Eval e = evalMvc(k, p);
+    const Eval e = evalKernel(k, p);
     CHECK_FALSE(e.onCage);
     CHECK(std::fabs(sum(e.c) - 1) < 1e-12);
     CHECK(glm::length(combine(cage, e.c) - p) < 1e-10);
   }
   // In the domain near the hole, the hole's vertices take part; a point near the middle of a hole
   // edge interpolates that edge.
-  const Eval e = evalMvc(k, {2.0, 1.0 - 1e-9});
+  const Eval e = evalKernel(k, {2.0, 1.0 - 1e-9});
   CHECK(e.c[4] == Approx(0.5).margin(1e-6));
   CHECK(e.c[7] == Approx(0.5).margin(1e-6));
-  const Eval mid = evalMvc(k, {0.5, 2.0});
+  const Eval mid = evalKernel(k, {0.5, 2.0});
   for (int i = 4; i < 8; ++i) CHECK(std::fabs(mid.c[i]) > 1e-3);
 }
 
@@ -220,13 +167,13 @@ TEST_CASE("MVC 2D: non-negative inside a convex polygon", "[mvc2d]") {
   const MeanValueCoordinates2D k(hexagon);
   for (const glm::dvec2& p : test::randomPointsInBox<2>(5, 200, {-0.8, -0.8}, {0.8, 0.8})) {
     if (std::fabs(p.y) > 0.85 || std::fabs(p.y) > std::sqrt(3.0) * (1 - std::fabs(p.x))) continue;
-    const Eval e = evalMvc(k, p);
+    const Eval e = evalKernel(k, p);
     for (double x : e.c) CHECK(x >= 0);
   }
 }
 
 TEST_CASE("MVC 2D: gradients match central differences", "[mvc2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const MeanValueCoordinates2D k(cage);
     const double diam = cageDiameter(cage), h = 1e-5 * diam;
@@ -234,15 +181,15 @@ TEST_CASE("MVC 2D: gradients match central differences", "[mvc2d]") {
     for (const glm::dvec2& p : randomPoints(cage, 5, 60)) {
       if (distanceToCage(cage, p) < 0.02 * diam) continue;
       ++checked;
-      const Eval e = evalMvc(k, p, true);
-      const Eval valuesOnly = evalMvc(k, p);
+      const Eval e = evalKernel(k, p, true);
+      const Eval valuesOnly = evalKernel(k, p);
       for (int c = 0; c < k.numCoefficients(); ++c)
         CHECK(std::fabs(valuesOnly.c[c] - e.c[c]) < 1e-14);
       double gsx = 0, gsy = 0;
       for (int axis = 0; axis < 2; ++axis) {
         glm::dvec2 dp(0.0);
         dp[axis] = h;
-        const Eval plus = evalMvc(k, p + dp), minus = evalMvc(k, p - dp);
+        const Eval plus = evalKernel(k, p + dp), minus = evalKernel(k, p - dp);
         for (int c = 0; c < k.numCoefficients(); ++c) {
           const double fd = (plus.c[c] - minus.c[c]) / (2 * h);
           INFO("p = " << p.x << ", " << p.y << " coefficient " << c << " axis " << axis);
@@ -267,7 +214,7 @@ TEST_CASE("MVC 2D: gradients match central differences", "[mvc2d]") {
 }
 
 TEST_CASE("MVC 2D: gradients match central differences near edges", "[mvc2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const MeanValueCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -277,11 +224,11 @@ TEST_CASE("MVC 2D: gradients match central differences near edges", "[mvc2d]") {
       for (double off : {1e-3, -1e-3, 1e-5, -1e-5}) {
         const glm::dvec2 p = a + 0.4 * (b - a) + off * diam * n;
         const double h = 1e-3 * std::fabs(off) * diam;
-        const Eval e = evalMvc(k, p, true);
+        const Eval e = evalKernel(k, p, true);
         for (int axis = 0; axis < 2; ++axis) {
           glm::dvec2 dp(0.0);
           dp[axis] = h;
-          const Eval plus = evalMvc(k, p + dp), minus = evalMvc(k, p - dp);
+          const Eval plus = evalKernel(k, p + dp), minus = evalKernel(k, p - dp);
           for (int c = 0; c < k.numCoefficients(); ++c) {
             const double fd = (plus.c[c] - minus.c[c]) / (2 * h);
             INFO("edge " << j << " offset " << off << " coefficient " << c << " axis " << axis);
@@ -298,13 +245,13 @@ TEST_CASE("MVC 2D: invariant under rotation, uniform scale and translation", "[m
   const glm::dvec2 shift(7.0, -1.5);
   const glm::dmat2 rot(std::cos(angle), std::sin(angle), -std::sin(angle), std::cos(angle));
   auto map = [&](const glm::dvec2& p) { return scale * (rot * p) + shift; };
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     Cage2 moved = cage;
     for (auto& v : moved.vertices) v = map(v);
     const MeanValueCoordinates2D k(cage), km(moved);
     for (const glm::dvec2& p : randomPoints(cage, 21, 40)) {
-      const Eval e = evalMvc(k, p, true), em = evalMvc(km, map(p), true);
+      const Eval e = evalKernel(k, p, true), em = evalKernel(km, map(p), true);
       for (std::size_t i = 0; i < cage.numVertices(); ++i) {
         CHECK(std::fabs(e.c[i] - em.c[i]) < 1e-11);
         const glm::dvec2 g = rot * glm::dvec2(e.g[2 * i], e.g[2 * i + 1]) / scale;
@@ -316,7 +263,7 @@ TEST_CASE("MVC 2D: invariant under rotation, uniform scale and translation", "[m
 }
 
 TEST_CASE("MVC 2D: far away and extreme inputs stay finite", "[mvc2d]") {
-  for (const auto& [name, cage] : cageFamily()) {
+  for (const auto& [name, cage] : polygonCageFamily()) {
     INFO(name);
     const MeanValueCoordinates2D k(cage);
     const double diam = cageDiameter(cage);
@@ -324,7 +271,7 @@ TEST_CASE("MVC 2D: far away and extreme inputs stay finite", "[mvc2d]") {
       for (const glm::dvec2 dir : {glm::dvec2(1, 0), glm::dvec2(-0.6, 0.8), glm::dvec2(0, -1)}) {
         const glm::dvec2 p = far * diam * dir;
         INFO("distance " << far << " diameters");
-        const Eval e = evalMvc(k, p, true);
+        const Eval e = evalKernel(k, p, true);
         CHECK_FALSE(e.onCage);
         CHECK(allFinite(e.c));
         CHECK(allFinite(e.g));
@@ -347,7 +294,7 @@ TEST_CASE("MVC 2D: far away and extreme inputs stay finite", "[mvc2d]") {
     for (auto& v : cage.vertices) v *= scale;
     const MeanValueCoordinates2D k(cage);
     for (const glm::dvec2 p : {glm::dvec2(0.01, 0.02) * scale, glm::dvec2(3.0, 1.0) * scale}) {
-      const Eval e = evalMvc(k, p, true);
+      const Eval e = evalKernel(k, p, true);
       CHECK(allFinite(e.c));
       CHECK(allFinite(e.g));
       CHECK(std::fabs(sum(e.c) - 1) < 1e-9);

@@ -2,11 +2,8 @@
 // negative indices, polygons, file:line errors, and the shared sample meshes.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,32 +12,13 @@
 #include "core/errors.h"
 #include "core/mesh.h"
 #include "core/obj_io.h"
+#include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using namespace gc;
+using gc::test::TempFolder;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("greencage_obj_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = file(name);
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-};
 
 template <class F>
 std::string invalidInputMessage(F&& f) {
@@ -141,7 +119,7 @@ TEST_CASE("OBJ: forward references are allowed", "[obj_io]") {
 }
 
 TEST_CASE("OBJ: writing the same positions keeps every other byte", "[obj_io]") {
-  TempDir dir;
+  TempFolder dir("obj");
   const std::string in = dir.write("full.obj", kFullObj);
   const Mesh mesh = readMesh(in);
   CHECK(mesh.numPoints() == 5);
@@ -171,7 +149,7 @@ TEST_CASE("OBJ: writing the same positions keeps every other byte", "[obj_io]") 
 }
 
 TEST_CASE("OBJ: deformed positions are written in %.17g and read back exactly", "[obj_io]") {
-  TempDir dir;
+  TempFolder dir("obj");
   const Mesh mesh = readMesh(dir.write("m.obj", kFullObj));
   std::vector<glm::dvec3> moved = mesh.points();
   for (auto& p : moved) p = p * (1.0 / 3.0) + glm::dvec3(0.1, -1e-17, 12345.678901234567);
@@ -192,7 +170,7 @@ TEST_CASE("OBJ: normals are recomputed, area-weighted, from the deformed geometr
       "vn 0 0 1\nvn 0 0 1\nvn 0.6 0.8 0\n"
       "f 1//2 2//1 3//1\n"
       "f 2//1 4//1 3//1\n";
-  TempDir dir;
+  TempFolder dir("obj");
   const Mesh mesh = readMesh(dir.write("tent.obj", text));
   // Lift vertex 4 to z = 1 and stretch the first triangle along x by 2 (area doubles).
   std::vector<glm::dvec3> p = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}, {1, 1, 1}};
@@ -261,7 +239,7 @@ TEST_CASE("OBJ: a missing file is an IoError, a non-mesh extension InvalidInput"
 }
 
 TEST_CASE("OBJ: plain writer and cross-format output to glTF", "[obj_io]") {
-  TempDir dir;
+  TempFolder dir("obj");
   const Mesh mesh = readMesh(dir.write("q.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\n"
                                                "f 1//1 2//1 3//1 4//1\n"));
   CHECK(mesh.isPlanar());
@@ -311,7 +289,7 @@ TEST_CASE("OBJ: every shared sample mesh and cage reads", "[obj_io][shared-data]
     CHECK(bunny.triangles().size() == 69451);
   }
   if (fs::exists(root / "meshes" / "bar.obj")) {
-    TempDir dir;
+    TempFolder dir("obj");
     const Mesh bar = readMesh((root / "meshes" / "bar.obj").string());
     std::vector<glm::dvec3> moved = bar.points();
     for (auto& p : moved) p = glm::dvec3(p.y, -p.x, p.z * 1.5);

@@ -1,13 +1,10 @@
 // Tests of points files, table output and the shared %.17g / number parsing helpers.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstring>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -17,31 +14,12 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/points_io.h"
+#include "support/temp_folder.h"
 
-namespace fs = std::filesystem;
 using namespace gc;
+using gc::test::TempFolder;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("greencage_points_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = (path / name).string();
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-};
 
 /// The message of the InvalidInput that f throws ("" when it throws nothing or something else).
 template <class F>
@@ -65,7 +43,7 @@ std::string printfG17(double v) {
 }  // namespace
 
 TEST_CASE("points: whitespace, commas, comments, blank lines, CRLF", "[points_io]") {
-  TempDir dir;
+  TempFolder dir("points");
   const std::string p = dir.write("pts.txt",
                                   "# header comment\n"
                                   "1 2 3\n"
@@ -172,7 +150,7 @@ TEST_CASE("points and CSV writers: %.17g, separators, no header, round trip", "[
   writeCsv(csv, table, 2, 3);
   CHECK(csv.str() == "1,0.5,-0.25\n2,3,1e+100\n");
 
-  TempDir dir;
+  TempFolder dir("points");
   const std::string p = (dir.path / "out.txt").string();
   writePointsFile(p, pts, 3);
   const auto back = readPointsFile(p, 3);

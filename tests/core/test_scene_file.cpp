@@ -2,10 +2,7 @@
 // reloading (demos and file scenes), and clear errors for bad scene files.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
@@ -17,33 +14,13 @@
 #include "core/gltf_io.h"
 #include "core/procedural_shapes.h"
 #include "core/scene_file.h"
+#include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using namespace gc;
+using gc::test::TempFolder;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("greencage_scene_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = file(name);
-    fs::create_directories(fs::path(p).parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-};
 
 /// The message of the exception of type E that f throws ("<...>" when another or none).
 template <class E, class F>
@@ -69,7 +46,7 @@ const char* kColouredTetra =
 
 /// A folder with a 3D model, a cube cage, a deformed cube and a scene naming them.
 struct ThreeDFiles {
-  TempDir dir;
+  TempFolder dir{"scene"};
   std::string scene;
   ThreeDFiles() {
     dir.write("data/model.obj", kColouredTetra);
@@ -88,7 +65,7 @@ struct ThreeDFiles {
 };
 
 /// Writes a scene with `fields` (JSON object members) into `dir` next to a cube cage and a model.
-std::string sceneWith(const TempDir& dir, const std::string& fields, const std::string& name = "bad.json") {
+std::string sceneWith(const TempFolder& dir, const std::string& fields, const std::string& name = "bad.json") {
   if (!fs::exists(dir.file("cage.obj"))) {
     writeCageFile(dir.file("cage.obj"), cube(1));
     dir.write("model.obj", kColouredTetra);
@@ -180,7 +157,7 @@ TEST_CASE("a 3D scene file gives its model, cages and every option", "[scene]") 
 }
 
 TEST_CASE("optional scene fields take their defaults", "[scene]") {
-  TempDir dir;
+  TempFolder dir("scene");
   const Scene s = loadScene(sceneWith(dir, R"("version": 1, "dim": 3, "model": "model.obj", "cage": "cage.obj", "extra": 1)"));
   CHECK(s.deformedCage3.vertices == s.restCage3.vertices);  // the deformed cage defaults to the rest
   CHECK(s.deformedCage3.faces == s.restCage3.faces);
@@ -196,7 +173,7 @@ TEST_CASE("optional scene fields take their defaults", "[scene]") {
 }
 
 TEST_CASE("an inward cage is re-oriented with a warning, its deformed pose too", "[scene]") {
-  TempDir dir;
+  TempFolder dir("scene");
   Cage3 inward = cube(1);
   for (auto& f : inward.faces) std::swap(f[1], f[2]);
   writeCageFile(dir.file("inward.obj"), inward);
@@ -215,7 +192,7 @@ TEST_CASE("an inward cage is re-oriented with a warning, its deformed pose too",
 }
 
 TEST_CASE("a picture model spans its pixels, y up, keeping the alpha", "[scene]") {
-  TempDir dir;
+  TempFolder dir("scene");
   // 64 x 32: the left half opaque red with a blue top row, the right half fully transparent.
   Image picture(64, 32);
   for (int y = 0; y < 32; ++y)
@@ -256,7 +233,7 @@ TEST_CASE("a picture model spans its pixels, y up, keeping the alpha", "[scene]"
 }
 
 TEST_CASE("checkerboard:NxM is a procedural picture", "[scene]") {
-  TempDir dir;
+  TempFolder dir("scene");
   dir.write("square.cage2", "-1 -1\n129 -1\n129 65\n-1 65\n");
   const Scene s = loadScene(dir.write("c.json", R"({"version": 1, "dim": 2, "model": "checkerboard:4x2", "cage": "square.cage2"})"));
   REQUIRE(s.model.texture);
@@ -282,7 +259,7 @@ TEST_CASE("checkerboard:NxM is a procedural picture", "[scene]") {
 }
 
 TEST_CASE("mesh models: OBJ texture coordinates with a texture, glTF", "[scene]") {
-  TempDir dir;
+  TempFolder dir("scene");
   dir.write("tri.obj", "v 0 0 0\nv 4 0 0\nv 0 4 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n");
   Image texture(2, 2);
   writePngFile(dir.file("tex.png"), texture);
@@ -319,7 +296,7 @@ TEST_CASE("mesh models: OBJ texture coordinates with a texture, glTF", "[scene]"
 }
 
 TEST_CASE("every demo saves and loads back the same", "[scene]") {
-  TempDir dir;
+  TempFolder dir("scene");
   for (const std::string& name : demoSceneNames()) {
     if (name == "text" && !fs::is_regular_file(kDemoTextFont)) continue;
     INFO("demo:" << name);
@@ -365,7 +342,7 @@ TEST_CASE("a loaded scene saved elsewhere keeps its files; edited cages are writ
 }
 
 TEST_CASE("a failed save leaves no file behind", "[scene]") {
-  TempDir dir;
+  TempFolder dir("scene");
   const Scene s = makeDemoScene("bar-twist");
   CHECK(!errorMessage<IoError>([&] { saveScene(s, dir.file("missing/folder/s.json")); }).empty());
   CHECK_FALSE(fs::exists(dir.file("missing")));
@@ -376,7 +353,7 @@ TEST_CASE("a failed save leaves no file behind", "[scene]") {
 }
 
 TEST_CASE("bad scene files give one clear line naming the file and the field", "[scene]") {
-  TempDir dir;
+  TempFolder dir("scene");
   const std::string base = R"("version": 1, "dim": 3, "model": "model.obj", "cage": "cage.obj")";
   struct Case {
     std::string fields;
