@@ -172,6 +172,11 @@ Scene barTwist() {
   twistAboutX(s.deformedCage3.vertices, -4.25, 4.25, 1.0);
   s.view = ViewMode::SideBySide;
   s.display.distortion = true;
+  // From the front and a little above and to the right (the +x end's square section in view), with
+  // a narrow field of view so the bar keeps its width along its length.
+  s.camera.yaw = 0.25;
+  s.camera.pitch = 0.35;
+  s.camera.fovY = 28.0;
   return s;
 }
 
@@ -438,8 +443,10 @@ Scene partialCage() {
   }
   s.method = "green";
   s.view = ViewMode::Green;
-  s.camera.yaw = 0.3;
-  s.camera.pitch = 0.25;
+  // From the front right and a little above: the bend, and the exit face (the cap the tube leaves
+  // the cage through) seen at an angle.
+  s.camera.yaw = 0.7;
+  s.camera.pitch = 0.3;
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 #include <string>
 
 #include "core/errors.h"
@@ -83,6 +84,61 @@ Camera frameBounds(const Camera& camera, int dim, const glm::dvec3& lo, const gl
     distance = std::max(distance, z + margin * std::abs(glm::dot(q, right)) / tanH);
   }
   c.target = centre;
+  c.distance = distance;
+  return c;
+}
+
+Camera framePoints(const Camera& camera, int dim, const std::vector<glm::dvec3>& points,
+                   double aspect, double margin) {
+  if (dim != 2 && dim != 3)
+    throw InvalidInput("camera: dimension " + std::to_string(dim) + " is not 2 or 3");
+  const double inf = std::numeric_limits<double>::infinity();
+  glm::dvec3 lo(inf), hi(-inf);
+  for (const glm::dvec3& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  if (dim == 2) {
+    lo.z = hi.z = 0.0;
+    return frameBounds(camera, 2, lo, hi, aspect, margin);
+  }
+  if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z)) return camera;
+  if (!(aspect > 0.0) || !std::isfinite(aspect)) aspect = 1.0;
+  margin = std::max(1.0, margin);
+  double radius = 0.5 * glm::length(hi - lo);
+  if (!(radius > 0.0)) radius = 0.5;
+  const double tanV = std::tan(0.5 * glm::radians(std::clamp(camera.fovY, 1.0, 170.0)));
+  const double tanH = tanV * aspect;
+  Camera unit = camera;
+  unit.target = glm::dvec3(0.0);
+  unit.distance = 1.0;
+  const glm::dvec3 toEye = orbitEye(unit);
+  const glm::dvec3 right = glm::normalize(glm::cross(-toEye, glm::dvec3(0.0, 1.0, 0.0)));
+  const glm::dvec3 up = glm::cross(right, -toEye);
+  // Across the view: the middle of the extent along right and up.
+  const glm::dvec3 centre = 0.5 * (lo + hi);
+  double rLo = inf, rHi = -inf, uLo = inf, uHi = -inf;
+  for (const glm::dvec3& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const double r = glm::dot(p - centre, right), u = glm::dot(p - centre, up);
+    rLo = std::min(rLo, r);
+    rHi = std::max(rHi, r);
+    uLo = std::min(uLo, u);
+    uHi = std::max(uHi, u);
+  }
+  const glm::dvec3 target = centre + 0.5 * (rLo + rHi) * right + 0.5 * (uLo + uHi) * up;
+  double distance = 0.0;
+  for (const glm::dvec3& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const glm::dvec3 q = p - target;
+    const double z = glm::dot(q, toEye);
+    distance = std::max(distance, z + 0.05 * radius);
+    distance = std::max(distance, z + margin * std::abs(glm::dot(q, up)) / tanV);
+    distance = std::max(distance, z + margin * std::abs(glm::dot(q, right)) / tanH);
+  }
+  Camera c = camera;
+  c.target = target;
   c.distance = distance;
   return c;
 }

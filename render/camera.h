@@ -2,6 +2,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "core/scene.h"
 
@@ -42,6 +43,15 @@ ViewMatrices viewMatrices(const Camera& camera, int dim, double aspect);
 /// the smallest distance at which all eight corners are inside the view (yaw, pitch, fovY kept).
 /// An empty box (lo > hi in any axis) returns the camera unchanged; a flat one is padded.
 Camera frameBounds(const Camera& camera, int dim, const glm::dvec3& lo, const glm::dvec3& hi,
+                   double aspect, double margin = 1.1);
+
+/// A copy of `camera` framing the points themselves (tighter than their box in 3D, whose corners
+/// stick out beyond a rounded or bent shape). 2D: as frameBounds of their box. 3D: the target is
+/// the box centre moved across the view direction to the middle of the points' extent along the
+/// view's right and up axes (so a centrally symmetric set keeps its centre), and the distance the
+/// smallest at which every point is inside the view with `margin` (yaw, pitch, fovY kept).
+/// Non-finite points are skipped; none left returns the camera unchanged.
+Camera framePoints(const Camera& camera, int dim, const std::vector<glm::dvec3>& points,
                    double aspect, double margin = 1.1);
 
 /// Where world point `p` lands in `viewport`: (x, y) in top-down frame pixels (continuous; the

@@ -85,9 +85,10 @@ void main() {
     float head = max(dot(n, toEye), 0.0);
     float fill = max(dot(n, uFillDirection), 0.0);
     float specular = pow(head, 40.0);
-    // Distortion colours keep closer to the legend: more ambient, less contrast.
+    // Distortion colours keep closer to the legend (more ambient, a little less contrast), yet
+    // shaded enough for the shape to read.
     if (uColourMode == 3)
-      base.rgb = base.rgb * (0.50 + 0.45 * head + 0.12 * fill) + vec3(0.05 * specular) * base.a;
+      base.rgb = base.rgb * (0.24 + 0.66 * head + 0.24 * fill) + vec3(0.07 * specular) * base.a;
     else
       base.rgb = base.rgb * (0.26 + 0.62 * head + 0.24 * fill) + vec3(0.12 * specular) * base.a;
   }
@@ -283,9 +284,26 @@ int labelFontSize(int frameHeight) {
 int tickFontSize(int frameHeight) {
   return std::clamp(labelFontSize(frameHeight) - 3, 9, 15);
 }
+/// Size factor of the panels (labels, legend, histogram): 1 up to 720 pixels high, then growing.
 float uiScale(int frameHeight) {
   return std::clamp(float(frameHeight) / 720.0f, 1.0f, 3.0f);
 }
+/// Size factor of the cage's lines: they also shrink in small frames (down to 0.6 at 432
+/// pixels high and below) so that a coarse cage does not bury a small model.
+float cageScale(int frameHeight) {
+  return std::clamp(float(frameHeight) / 720.0f, 0.6f, 3.0f);
+}
+/// Size factor of the cage's vertex discs: in small frames as small as 0.45 for a 3D cage (its
+/// many vertices crowd the model), 0.6 for a 2D one (a sparse outline whose vertices must show).
+float discScale(int frameHeight, bool is3d) {
+  return std::clamp(float(frameHeight) / 720.0f, is3d ? 0.45f : 0.6f, 3.0f);
+}
+/// Space around the panels and between them and the views.
+int panelGap(int frameHeight) {
+  return std::clamp(int(std::lround(frameHeight / 60.0)), 4, 24);
+}
+
+const char* const kLegendTitle = "σmax/σmin";
 
 std::vector<ViewMode> shownMethods(const Scene& scene) {
   if (scene.view == ViewMode::SideBySide) return {ViewMode::Green, ViewMode::Mvc};
@@ -319,12 +337,16 @@ void checkGl(const char* where) {
 struct SceneRenderer::CageGeometry {
   std::vector<glm::vec3> vertices;
   std::vector<unsigned> edges;          // pairs
+  std::vector<unsigned> softEdges;      // pairs: 3D quad diagonals (see from())
   std::vector<unsigned> exitEdges;      // pairs (2D exit faces; 3D exit triangles' edges)
   std::vector<unsigned> exitTriangles;  // triples (3D)
 
+  /// Edges of a 3D cage that only split a flat quad of `reference` (the rest cage, same faces) in
+  /// two triangles go to softEdges: both triangles beside them lie in one plane and the edge is
+  /// the longest side of each (so the lines of a subdivided flat face stay edges).
   template <int D>
   static CageGeometry from(const Cage<D>& cage, const std::vector<int>& exitFaces,
-                           const char* which) {
+                           const char* which, const Cage<D>* reference = nullptr) {
     CageGeometry g;
     const std::size_t n = cage.vertices.size();
     g.vertices.reserve(n);
@@ -348,7 +370,45 @@ struct SceneRenderer::CageGeometry {
       }
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    for (const auto& e : edges) g.edges.insert(g.edges.end(), {e.first, e.second});
+    std::vector<char> soft(edges.size(), 0);
+    if (D == 3 && reference && reference->vertices.size() == n &&
+        reference->faces.size() == cage.faces.size()) {
+      // Per edge: the faces beside it, whether it is the strict longest side of each, the normals.
+      std::vector<int> count(edges.size(), 0), longest(edges.size(), 0);
+      std::vector<glm::dvec3> normal(edges.size(), glm::dvec3(0.0));
+      std::vector<char> flat(edges.size(), 1);
+      for (const auto& face : reference->faces) {
+        glm::dvec3 p[3];
+        for (int k = 0; k < 3; ++k)
+          for (int d = 0; d < D; ++d) p[k][d] = reference->vertices[std::size_t(face[k % D])][d];
+        const glm::dvec3 nf = glm::cross(p[1] - p[0], p[2] - p[0]);
+        const double area = glm::length(nf);
+        for (int k = 0; k < 3; ++k) {
+          const unsigned a = unsigned(face[k % D]), b = unsigned(face[(k + 1) % D]);
+          const auto it = std::lower_bound(edges.begin(), edges.end(),
+                                           std::make_pair(std::min(a, b), std::max(a, b)));
+          if (it == edges.end() || *it != std::make_pair(std::min(a, b), std::max(a, b))) continue;
+          const std::size_t e = std::size_t(it - edges.begin());
+          const double len = glm::length(p[(k + 1) % 3] - p[k]);
+          const double other = std::max(glm::length(p[(k + 2) % 3] - p[(k + 1) % 3]),
+                                        glm::length(p[k] - p[(k + 2) % 3]));
+          if (len > 1.0001 * other) ++longest[e];
+          if (!(area > 0.0)) flat[e] = 0;
+          const glm::dvec3 unit = area > 0.0 ? nf / area : glm::dvec3(0.0);
+          if (count[e] == 1 && glm::dot(normal[e], unit) < 1.0 - 1e-9) flat[e] = 0;
+          normal[e] = unit;
+          ++count[e];
+        }
+      }
+      for (std::size_t e = 0; e < edges.size(); ++e)
+        soft[e] = count[e] == 2 && longest[e] == 2 && flat[e];
+    }
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      (soft[e] ? g.softEdges : g.edges)
+          .insert(soft[e] ? g.softEdges.end() : g.edges.end(), {edges[e].first, edges[e].second});
+    // 3D: the exit triangles, and the outline of the region they cover (edges of one of them only,
+    // so that the fan of a triangulated cap does not show).
+    std::vector<std::pair<unsigned, unsigned>> exitSides;
     for (int f : exitFaces) {
       if (f < 0 || std::size_t(f) >= cage.faces.size()) continue;
       const auto& face = cage.faces[std::size_t(f)];
@@ -357,9 +417,18 @@ struct SceneRenderer::CageGeometry {
       } else {
         for (int k = 0; k < D; ++k) {
           g.exitTriangles.push_back(unsigned(face[k]));
-          g.exitEdges.insert(g.exitEdges.end(), {unsigned(face[k]), unsigned(face[(k + 1) % D])});
+          const unsigned a = unsigned(face[k]), b = unsigned(face[(k + 1) % D]);
+          exitSides.emplace_back(std::min(a, b), std::max(a, b));
         }
       }
+    }
+    std::sort(exitSides.begin(), exitSides.end());
+    for (std::size_t i = 0; i < exitSides.size();) {
+      std::size_t j = i;
+      while (j < exitSides.size() && exitSides[j] == exitSides[i]) ++j;
+      if (j - i == 1)
+        g.exitEdges.insert(g.exitEdges.end(), {exitSides[i].first, exitSides[i].second});
+      i = j;
     }
     return g;
   }
@@ -462,57 +531,281 @@ void SceneRenderer::uploadTexture(const Image& image) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Layout: views, and the panels in margins beside them.
+
+struct SceneRenderer::LegendGeometry {
+  glm::ivec2 size{0};  ///< the panel
+  int fontSize = 0;
+  float pad = 0, ascent = 0, tickLen = 0, titleW = 0;
+  float barX0 = 0, barY0 = 0, barX1 = 0, barY1 = 0;  ///< the colour bar, relative to the panel
+  glm::vec2 title{0.0f};                             ///< the title's baseline start, relative
+  std::vector<double> ticks;
+};
+
+glm::ivec2 SceneRenderer::labelBoxSize(const std::string& label, int frameHeight) const {
+  if (!text_) return glm::ivec2(0);
+  const int fontSize = labelFontSize(frameHeight);
+  const float pad = std::round(fontSize * 0.4f);
+  const float swatch = std::round(fontSize * 0.7f);
+  const float textWidth = std::ceil(text_->measure(label, fontSize));
+  const float ascent = std::ceil(text_->ascent(fontSize));
+  const float descent = std::ceil(text_->descent(fontSize));
+  return glm::ivec2(int(std::ceil(pad + swatch + pad * 0.8f + textWidth + pad)),
+                    int(std::ceil(ascent + descent + pad)));
+}
+
+SceneRenderer::LegendGeometry SceneRenderer::legendGeometry(double maxRatio, glm::ivec2 frame,
+                                                            bool horizontal) const {
+  LegendGeometry g;
+  g.fontSize = tickFontSize(frame.y);
+  const int f = g.fontSize;
+  const float s = uiScale(frame.y);
+  g.ticks = distortionTicks(maxRatio);
+  g.pad = std::round(5.0f * s);
+  g.ascent = text_ ? std::ceil(text_->ascent(f)) : 0.0f;
+  const float descent = text_ ? std::ceil(text_->descent(f)) : 0.0f;
+  g.titleW = text_ ? std::ceil(text_->measure(kLegendTitle, f)) : 0.0f;
+  float labelW = 0.0f;
+  for (double t : g.ticks)
+    labelW = std::max(labelW, text_ ? text_->measure(formatTick(t), f) : 0.0f);
+  const float thickness = std::round(std::max(8.0f, f * 0.9f));
+  g.tickLen = std::round(3.0f * s);
+  const float pad = g.pad;
+  if (!horizontal) {
+    // Title on top, the bar below it on the right, tick labels to its left.
+    const float barH = std::round(std::clamp(0.42f * frame.y, 40.0f, 320.0f));
+    const float titleH = text_ ? g.ascent + pad : 0.0f;
+    const float w = std::ceil(std::max(g.titleW, labelW + g.tickLen + 2.0f + thickness)) + 2 * pad;
+    g.barX1 = w - pad;
+    g.barX0 = g.barX1 - thickness;
+    // Room under the title for the top tick's label, which reaches above the bar's top.
+    g.barY0 = pad + titleH + std::round(0.5f * f);
+    g.barY1 = g.barY0 + barH;
+    const float h = g.barY1 + std::round(0.5f * f) + pad;
+    g.title = {w - pad - g.titleW, pad + g.ascent};
+    g.size = glm::ivec2(int(w), int(h));
+  } else {
+    // The title on the left, the bar right of it, the tick labels under the bar.
+    const float barL = std::round(std::clamp(0.22f * frame.x, 80.0f, 300.0f));
+    const float lastHalf =
+        text_ ? std::ceil(0.5f * text_->measure(formatTick(g.ticks.back()), f)) : 0.0f;
+    const float firstHalf =
+        text_ ? std::ceil(0.5f * text_->measure(formatTick(g.ticks.front()), f)) : 0.0f;
+    g.barX0 = pad + (text_ ? g.titleW + pad : 0.0f) + firstHalf;
+    g.barX1 = g.barX0 + barL;
+    g.barY0 = pad;
+    g.barY1 = pad + thickness;
+    const float below = g.barY1 + 1.0f + g.tickLen + (text_ ? 1.0f + g.ascent + descent : 0.0f);
+    g.title = {pad, std::round(0.5f * (g.barY0 + g.barY1) + 0.36f * g.ascent)};
+    g.size = glm::ivec2(int(std::ceil(g.barX1 + std::max(pad, lastHalf + 2.0f))),
+                        int(std::ceil(below + pad)));
+  }
+  return g;
+}
+
+std::vector<glm::dvec3> SceneRenderer::shownPoints(const FrameInput& in,
+                                                   std::size_t maxModelPoints) const {
+  const Scene& scene = *in.scene;
+  std::vector<glm::dvec3> points;
+  for (ViewMode m : shownMethods(scene)) {
+    const ModelBuffers& buffers = m == ViewMode::Mvc ? mvc_ : green_;
+    // The GPU buffers are read back only for framing (interactive callers keep autoFrame off and
+    // the arrangement then follows the rest positions).
+    if (in.gpuPositions && scene.camera.autoFrame && modelValid_ &&
+        std::size_t(buffers.numVertices()) == scene.model.positions.size()) {
+      for (const glm::vec3& p : buffers.downloadPositions()) points.push_back(glm::dvec3(p));
+    } else {
+      const std::vector<glm::dvec3>& positions = positionsOf(in, m);
+      const std::size_t step =
+          maxModelPoints > 0 ? std::max<std::size_t>(1, positions.size() / maxModelPoints) : 1;
+      for (std::size_t i = 0; i < positions.size(); i += step) points.push_back(positions[i]);
+    }
+  }
+  auto addCage = [&](bool show, const auto& cage2, const auto& cage3) {
+    if (!show) return;
+    if (scene.dim == 2)
+      for (const auto& v : cage2.vertices) points.push_back(glm::dvec3(v, 0.0));
+    else
+      points.insert(points.end(), cage3.vertices.begin(), cage3.vertices.end());
+  };
+  addCage(scene.display.showCage, scene.deformedCage2, scene.deformedCage3);
+  addCage(scene.display.showRestCage, scene.restCage2, scene.restCage3);
+  if (scene.dim == 2)
+    for (glm::dvec3& p : points) p.z = 0.0;
+  // Only the finite ones.
+  points.erase(std::remove_if(points.begin(), points.end(),
+                              [](const glm::dvec3& p) {
+                                return !std::isfinite(p.x) || !std::isfinite(p.y) ||
+                                       !std::isfinite(p.z);
+                              }),
+               points.end());
+  return points;
+}
+
 std::vector<ViewLayout> SceneRenderer::layout(const FrameInput& in, int width, int height) const {
+  return frameLayout(in, width, height).views;
+}
+
+FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int height) const {
   if (!in.scene) throw InvalidInput("render: no scene");
   const Scene& scene = *in.scene;
   if (scene.dim != 2 && scene.dim != 3)
     throw InvalidInput("render: scene dimension " + std::to_string(scene.dim) + " is not 2 or 3");
   const std::vector<ViewMode> methods = shownMethods(scene);
-  std::vector<ViewLayout> views;
-  if (methods.size() == 1) {
-    views.push_back({methods[0], Viewport{0, 0, width, height}, scene.camera, {}});
-  } else {
-    const int left = width / 2;
-    views.push_back({ViewMode::Green, Viewport{0, 0, left, height}, scene.camera, {}});
-    views.push_back({ViewMode::Mvc, Viewport{left, 0, width - left, height}, scene.camera, {}});
+  const bool sideBySide = methods.size() == 2;
+  bool legend = false;
+  if (scene.display.distortion)
+    for (ViewMode m : methods) legend = legend || frameOf(in, m).distortion != nullptr;
+  const bool histogram = scene.display.histogram;
+  const glm::ivec2 frame(width, height);
+  const int gap = panelGap(height);
+  const double maxRatio = sanitisedMax(scene.display.distortionMax);
+
+  // Panel sizes.
+  const glm::ivec2 labelSize[2] = {labelBoxSize("Green", height), labelBoxSize("MVC", height)};
+  const bool labels = sideBySide && text_;
+  const int labelW = std::max(labelSize[0].x, labelSize[1].x);
+  const int labelH = std::max(labelSize[0].y, labelSize[1].y);
+  const int stripH = labels ? labelH + 2 * gap : 0;
+  const glm::ivec2 legendV = legend ? legendGeometry(maxRatio, frame, false).size : glm::ivec2(0);
+  const glm::ivec2 legendH = legend ? legendGeometry(maxRatio, frame, true).size : glm::ivec2(0);
+  const glm::ivec2 histSize =
+      histogram ? glm::ivec2(int(std::round(std::clamp(0.32f * width, 120.0f, 380.0f))),
+                             int(std::round(std::clamp(0.30f * height, 72.0f, 230.0f))))
+                : glm::ivec2(0);
+
+  struct Option {
+    bool stacked, labelColumn, legendInBand;
+  };
+  std::vector<Option> options;
+  for (bool stacked : sideBySide ? std::vector<bool>{false, true} : std::vector<bool>{false})
+    for (bool labelColumn :
+         stacked&& labels ? std::vector<bool>{true, false} : std::vector<bool>{false})
+      for (bool inBand :
+           legend ? (histogram ? std::vector<bool>{true, false} : std::vector<bool>{false, true})
+                  : std::vector<bool>{false})
+        options.push_back({stacked, labelColumn, inBand});
+
+  // The points to frame: all of them for autoFrame; otherwise only to choose the arrangement, and
+  // then a sample of the model's points is enough (and none when there is no choice).
+  std::vector<glm::dvec3> points;
+  if (scene.camera.autoFrame)
+    points = shownPoints(in, 0);
+  else if (options.size() > 1)
+    points = shownPoints(in, 4096);
+  const bool haveBounds = !points.empty();
+  // How large the content appears (pixels per world unit, up to a constant) in a view this size.
+  auto scaleIn = [&](const Viewport& v) {
+    if (!haveBounds) return double(std::min(v.width, v.height));
+    const Camera c = framePoints(scene.camera, scene.dim, points, v.aspect(), 1.15);
+    return scene.dim == 2 ? v.height / c.viewHeight : v.height / c.distance;
+  };
+
+  const int minView = 24;
+  auto build = [&](const Option& o, FrameLayout& out) {
+    out = FrameLayout();
+    out.stacked = o.stacked;
+    const bool band = histogram || (legend && o.legendInBand);
+    const int top = sideBySide && !o.stacked ? stripH : 0;
+    const int left = o.stacked && o.labelColumn ? labelW + 2 * gap : 0;
+    const int right = legend && !o.legendInBand ? legendV.x + 2 * gap : 0;
+    const int bandH =
+        band ? std::max(histSize.y, legend && o.legendInBand ? legendH.y : 0) + 2 * gap : 0;
+    const Viewport area{left, top, width - left - right, height - top - bandH};
+    if (area.width < minView || area.height < minView) return false;
+    if (band && gap + (histogram ? histSize.x + gap : 0) +
+                        (legend && o.legendInBand ? legendH.x + gap : 0) >
+                    width)
+      return false;
+    if (legend && !o.legendInBand && legendV.y + 2 * gap > height - bandH) return false;
+
+    std::vector<Viewport> rows;  // a view's whole rectangle (with its label strip when stacked)
+    if (!sideBySide) {
+      rows = {area};
+    } else if (!o.stacked) {
+      const int w0 = area.width / 2;
+      rows = {{area.x, area.y, w0, area.height},
+              {area.x + w0, area.y, area.width - w0, area.height}};
+    } else {
+      const int h0 = area.height / 2;
+      rows = {{area.x, area.y, area.width, h0},
+              {area.x, area.y + h0, area.width, area.height - h0}};
+    }
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      Viewport v = rows[k];
+      if (o.stacked && !o.labelColumn) {
+        v.y += stripH;
+        v.height -= stripH;
+      }
+      if (v.width < minView || v.height < minView) return false;
+      out.views.push_back({methods[k], v, scene.camera, {}});
+      if (!labels) continue;
+      const glm::ivec2 box = labelSize[k];
+      if (!o.stacked)
+        out.labels.push_back({v.x + (v.width - box.x) / 2, (stripH - box.y) / 2, box.x, box.y});
+      else if (o.labelColumn)
+        out.labels.push_back({gap, v.y + (v.height - box.y) / 2, box.x, box.y});
+      else
+        out.labels.push_back(
+            {v.x + (v.width - box.x) / 2, rows[k].y + (stripH - box.y) / 2, box.x, box.y});
+    }
+    if (histogram)
+      out.histogram = {gap, height - bandH + (bandH - histSize.y) / 2, histSize.x, histSize.y};
+    if (legend && o.legendInBand) {
+      const int x0 = histogram ? 2 * gap + histSize.x : 0;
+      out.legend = {x0 + (width - (histogram ? gap : 0) - x0 - legendH.x) / 2,
+                    height - bandH + (bandH - legendH.y) / 2, legendH.x, legendH.y};
+      out.legendHorizontal = true;
+    } else if (legend) {
+      out.legend = {width - gap - legendV.x, (height - bandH - legendV.y) / 2, legendV.x,
+                    legendV.y};
+    }
+    return true;
+  };
+
+  FrameLayout best;
+  double bestScale = -1.0;
+  for (const Option& o : options) {
+    FrameLayout candidate;
+    if (!build(o, candidate)) continue;
+    double scale = std::numeric_limits<double>::infinity();
+    for (const ViewLayout& v : candidate.views) scale = std::min(scale, scaleIn(v.viewport));
+    // A later arrangement must be clearly better to be taken.
+    if (bestScale < 0.0 || scale > 1.02 * bestScale) {
+      best = std::move(candidate);
+      bestScale = scale;
+    }
+  }
+  if (bestScale < 0.0) {
+    // Too small for margins: the views take the frame and the panels go over them.
+    best = FrameLayout();
+    best.overlapping = true;
+    const int w0 = sideBySide ? width / 2 : width;
+    best.views.push_back({methods[0], Viewport{0, 0, w0, height}, scene.camera, {}});
+    if (sideBySide)
+      best.views.push_back({methods[1], Viewport{w0, 0, width - w0, height}, scene.camera, {}});
+    if (labels)
+      for (std::size_t k = 0; k < best.views.size(); ++k) {
+        const Viewport& v = best.views[k].viewport;
+        best.labels.push_back(
+            {v.x + (v.width - labelSize[k].x) / 2, gap, labelSize[k].x, labelSize[k].y});
+      }
+    if (legend)
+      best.legend = {width - gap - legendV.x, (height - legendV.y) / 2, legendV.x, legendV.y};
+    if (histogram)
+      best.histogram = {gap, height - gap - histSize.y, std::min(histSize.x, width - 2 * gap),
+                        std::min(histSize.y, height - 2 * gap)};
   }
 
-  if (scene.camera.autoFrame) {
-    const double inf = std::numeric_limits<double>::infinity();
-    glm::dvec3 lo(inf), hi(-inf);
-    auto grow = [&](const glm::dvec3& p) {
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    };
-    for (ViewMode m : methods) {
-      const ModelBuffers& buffers = m == ViewMode::Mvc ? mvc_ : green_;
-      if (in.gpuPositions && modelValid_ &&
-          std::size_t(buffers.numVertices()) == scene.model.positions.size()) {
-        for (const glm::vec3& p : buffers.downloadPositions()) grow(glm::dvec3(p));
-      } else {
-        for (const glm::dvec3& p : positionsOf(in, m)) grow(p);
-      }
-    }
-    auto growCage = [&](bool show, const auto& cage2, const auto& cage3) {
-      if (!show) return;
-      if (scene.dim == 2)
-        for (const auto& v : cage2.vertices) grow(glm::dvec3(v, 0.0));
-      else
-        for (const auto& v : cage3.vertices) grow(v);
-    };
-    growCage(scene.display.showCage, scene.deformedCage2, scene.deformedCage3);
-    growCage(scene.display.showRestCage, scene.restCage2, scene.restCage3);
-    if (scene.dim == 2) {
-      lo.z = 0.0;
-      hi.z = 0.0;
-    }
+  if (scene.camera.autoFrame && haveBounds) {
     const Camera framed =
-        frameBounds(scene.camera, scene.dim, lo, hi, views[0].viewport.aspect(), 1.15);
-    for (ViewLayout& v : views) v.camera = framed;
+        framePoints(scene.camera, scene.dim, points, best.views[0].viewport.aspect(), 1.15);
+    for (ViewLayout& v : best.views) v.camera = framed;
   }
-  for (ViewLayout& v : views) v.matrices = viewMatrices(v.camera, scene.dim, v.viewport.aspect());
-  return views;
+  for (ViewLayout& v : best.views)
+    v.matrices = viewMatrices(v.camera, scene.dim, v.viewport.aspect());
+  return best;
 }
 
 void SceneRenderer::render(const FrameInput& in, const Framebuffer& target) {
@@ -541,20 +834,21 @@ void SceneRenderer::render(const FrameInput& in, unsigned framebuffer, int width
                          " distortion values, the scene model " + std::to_string(n) + " points");
   }
   const CageGeometry deformed =
-      scene.dim == 2 ? CageGeometry::from(scene.deformedCage2, scene.exitFaces, "deformed")
-                     : CageGeometry::from(scene.deformedCage3, scene.exitFaces, "deformed");
-  const CageGeometry rest = scene.dim == 2 ? CageGeometry::from(scene.restCage2, {}, "rest")
-                                           : CageGeometry::from(scene.restCage3, {}, "rest");
+      scene.dim == 2
+          ? CageGeometry::from(scene.deformedCage2, scene.exitFaces, "deformed")
+          : CageGeometry::from(scene.deformedCage3, scene.exitFaces, "deformed", &scene.restCage3);
+  const CageGeometry rest = scene.dim == 2
+                                ? CageGeometry::from(scene.restCage2, {}, "rest")
+                                : CageGeometry::from(scene.restCage3, {}, "rest", &scene.restCage3);
 
   prepare(scene);
-  const std::vector<ViewLayout> views = layout(in, width, height);
-  bool anyDistortion = false;
+  const FrameLayout parts = frameLayout(in, width, height);
+  const std::vector<ViewLayout>& views = parts.views;
   for (const ViewLayout& v : views) {
     ModelBuffers& buffers = modelBuffers(v.method);
     if (!in.gpuPositions) buffers.uploadPositions(positionsOf(in, v.method), scene.dim == 3);
     const ModelFrame& f = frameOf(in, v.method);
     buffers.uploadDistortion(scene.display.distortion ? f.distortion : nullptr);
-    anyDistortion = anyDistortion || buffers.hasDistortion();
   }
 
   // A known state: nothing from the caller (ImGui, a GPU pass) leaks into the frame.
@@ -587,20 +881,35 @@ void SceneRenderer::render(const FrameInput& in, unsigned framebuffer, int width
     glDepthMask(GL_TRUE);
     glClear(GL_DEPTH_BUFFER_BIT);
     drawModel(in, v);
-    drawCages(in, v, rest, deformed);
+    drawCages(in, v, rest, deformed, frame);
     glDisable(GL_SCISSOR_TEST);
   }
   glViewport(0, 0, width, height);
   if (views.size() == 2) {
+    // A line between the two views, across their label strip or column too.
     FlatBatch separator;
-    const float x = float(views[1].viewport.x);
-    separator.rect(x - 1.0f, 0.0f, x + 1.0f, float(height), glm::vec4(0.55f, 0.58f, 0.64f, 1.0f));
+    const Viewport& a = views[0].viewport;
+    const Viewport& b = views[1].viewport;
+    const glm::vec4 grey(0.55f, 0.58f, 0.64f, 1.0f);
+    if (!parts.stacked) {
+      const float x = float(b.x);
+      const float bottom = parts.overlapping ? float(height) : float(b.y + b.height);
+      separator.rect(x - 1.0f, 0.0f, x + 1.0f, bottom, grey);
+    } else {
+      const float y = float(a.y + a.height);
+      separator.rect(0.0f, y - 1.0f, float(b.x + b.width), y + 1.0f, grey);
+    }
     drawRects(separator, frame);
-    drawLabel("Green", palette::kGreenMethod, views[0].viewport, frame);
-    drawLabel("MVC", palette::kMvcMethod, views[1].viewport, frame);
   }
-  if (anyDistortion) drawLegend(sanitisedMax(scene.display.distortionMax), frame);
-  if (scene.display.histogram) drawHistogram(in, frame);
+  for (std::size_t k = 0; k < parts.labels.size() && k < views.size(); ++k) {
+    const bool mvc = views[k].method == ViewMode::Mvc;
+    drawLabel(mvc ? "MVC" : "Green", mvc ? palette::kMvcMethod : palette::kGreenMethod,
+              parts.labels[k], frame);
+  }
+  if (parts.legend.width > 0)
+    drawLegend(sanitisedMax(scene.display.distortionMax), parts.legend, parts.legendHorizontal,
+               frame);
+  if (parts.histogram.width > 0) drawHistogram(in, parts.histogram, frame);
   glBindVertexArray(0);
   glUseProgram(0);
   checkGl("SceneRenderer::render");
@@ -766,12 +1075,13 @@ void SceneRenderer::drawModel(const FrameInput& in, const ViewLayout& view) {
 }
 
 void SceneRenderer::drawCages(const FrameInput& in, const ViewLayout& view,
-                              const CageGeometry& rest, const CageGeometry& deformed) {
+                              const CageGeometry& rest, const CageGeometry& deformed,
+                              glm::ivec2 frame) {
   const Scene& scene = *in.scene;
   const bool is3d = scene.dim == 3;
   const glm::mat4 matrix = glm::mat4(view.matrices.projection) * glm::mat4(view.matrices.view);
   const glm::vec2 size(view.viewport.width, view.viewport.height);
-  const float s = uiScale(view.viewport.height);
+  const float s = cageScale(frame.y), d = discScale(frame.y, is3d);
   const glm::vec4 white(1.0f, 1.0f, 1.0f, 1.0f);
   blendStraight();
   glDepthMask(GL_FALSE);
@@ -784,10 +1094,11 @@ void SceneRenderer::drawCages(const FrameInput& in, const ViewLayout& view,
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     drawFlat(deformed.vertices, nullptr, deformed.exitTriangles, matrix,
-             rgba(palette::kExitFace, 0.32f), GL_TRIANGLES);
+             rgba(palette::kExitFace, 0.40f), GL_TRIANGLES);
   } else {
     glDisable(GL_DEPTH_TEST);
-    drawLines(deformed.vertices, deformed.exitEdges, matrix, size, 5.0f * s,
+    // Kept at least 8 pixels wide in small frames: the exit faces are what a partial cage shows.
+    drawLines(deformed.vertices, deformed.exitEdges, matrix, size, std::max(4.0f, 5.0f * s),
               rgba(palette::kExitFace, 0.8f));
   }
 
@@ -796,7 +1107,9 @@ void SceneRenderer::drawCages(const FrameInput& in, const ViewLayout& view,
     std::vector<unsigned> restVertices(rest.vertices.size());
     for (std::size_t i = 0; i < restVertices.size(); ++i) restVertices[i] = unsigned(i);
     drawLines(rest.vertices, rest.edges, matrix, size, 0.6f * s, rgba(palette::kRestCage, 0.5f));
-    drawPoints(rest.vertices, restVertices, matrix, std::round(5.0f * s),
+    drawLines(rest.vertices, rest.softEdges, matrix, size, 0.5f * s,
+              rgba(palette::kRestCage, 0.3f));
+    drawPoints(rest.vertices, restVertices, matrix, std::max(3.0f, std::round(5.0f * d)),
                rgba(palette::kRestCage, 0.45f), rgba(palette::kRestCage, 0.6f));
   }
 
@@ -807,17 +1120,22 @@ void SceneRenderer::drawCages(const FrameInput& in, const ViewLayout& view,
       glDepthFunc(GL_GREATER);
       drawLines(deformed.vertices, deformed.edges, matrix, size, 0.7f * s,
                 rgba(palette::kCageEdge, 0.30f));
-      drawPoints(deformed.vertices, allVertices, matrix, std::round(7.0f * s),
+      drawLines(deformed.vertices, deformed.softEdges, matrix, size, 0.5f * s,
+                rgba(palette::kCageEdge, 0.15f));
+      drawPoints(deformed.vertices, allVertices, matrix, std::max(3.0f, std::round(7.0f * d)),
                  rgba(palette::kCageVertex, 0.30f), rgba(palette::kCageEdge, 0.30f));
       glDepthFunc(GL_LEQUAL);
       drawLines(deformed.vertices, deformed.exitEdges, matrix, size, 1.6f * s,
                 rgba(palette::kExitFace, 0.95f));
     }
+    // Quad diagonals: thin and light, so that the cage reads as its quads.
+    drawLines(deformed.vertices, deformed.softEdges, matrix, size, 0.55f * s,
+              rgba(palette::kCageEdge, 0.45f));
     drawLines(deformed.vertices, deformed.edges, matrix, size, 2.2f * s,
               glm::vec4(1.0f, 1.0f, 1.0f, is3d ? 0.35f : 0.55f));
     drawLines(deformed.vertices, deformed.edges, matrix, size, 1.0f * s,
               rgba(palette::kCageEdge, 1.0f));
-    drawPoints(deformed.vertices, allVertices, matrix, 2.0f * std::round(5.0f * s) + 1.0f,
+    drawPoints(deformed.vertices, allVertices, matrix, 2.0f * std::round(5.0f * d) + 1.0f,
                rgba(palette::kCageVertex, 1.0f), white);
   }
 
@@ -826,7 +1144,8 @@ void SceneRenderer::drawCages(const FrameInput& in, const ViewLayout& view,
     if (v >= 0 && std::size_t(v) < deformed.vertices.size()) selected.push_back(unsigned(v));
   if (!selected.empty()) {
     glDisable(GL_DEPTH_TEST);
-    drawPoints(deformed.vertices, selected, matrix, 2.0f * std::round(6.5f * s) + 1.0f,
+    drawPoints(deformed.vertices, selected, matrix,
+               2.0f * std::round(6.5f * std::max(d, 0.6f)) + 1.0f,
                rgba(palette::kSelectedVertex, 1.0f), white);
   }
   glDisable(GL_DEPTH_TEST);
@@ -834,95 +1153,98 @@ void SceneRenderer::drawCages(const FrameInput& in, const ViewLayout& view,
 }
 
 void SceneRenderer::drawLabel(const std::string& label, const glm::vec3& colour,
-                              const Viewport& viewport, glm::ivec2 frame) {
-  if (!text_) return;
+                              const Viewport& box, glm::ivec2 frame) {
+  if (!text_ || box.width <= 0) return;
   const int fontSize = labelFontSize(frame.y);
   const float pad = std::round(fontSize * 0.4f);
   const float swatch = std::round(fontSize * 0.7f);
-  const float textWidth = std::ceil(text_->measure(label, fontSize));
   const float ascent = std::ceil(text_->ascent(fontSize));
-  const float descent = std::ceil(text_->descent(fontSize));
-  const float boxW = pad + swatch + pad * 0.8f + textWidth + pad;
-  const float boxH = ascent + descent + pad;
-  const float x0 = std::round(viewport.x + 0.5f * (viewport.width - boxW));
-  const float y0 = float(viewport.y) + std::round(pad * 1.5f);
-  FlatBatch box;
-  box.rect(x0, y0, x0 + boxW, y0 + boxH, glm::vec4(1.0f, 1.0f, 1.0f, 0.82f));
-  box.outline(x0, y0, x0 + boxW, y0 + boxH, 1.0f, glm::vec4(0.45f, 0.48f, 0.55f, 0.6f));
+  const float x0 = float(box.x), y0 = float(box.y);
+  const float x1 = float(box.x + box.width), y1 = float(box.y + box.height);
+  FlatBatch panel;
+  panel.rect(x0, y0, x1, y1, glm::vec4(1.0f, 1.0f, 1.0f, 0.82f));
+  panel.outline(x0, y0, x1, y1, 1.0f, glm::vec4(0.45f, 0.48f, 0.55f, 0.6f));
   const float baseline = y0 + std::round(0.5f * pad) + ascent;
   const float sy = std::round(baseline - 0.5f * ascent * 0.75f - 0.5f * swatch);
-  box.rect(x0 + pad, sy, x0 + pad + swatch, sy + swatch, rgba(colour, 1.0f));
-  drawRects(box, frame);
+  panel.rect(x0 + pad, sy, x0 + pad + swatch, sy + swatch, rgba(colour, 1.0f));
+  drawRects(panel, frame);
   text_->draw(label, {x0 + pad + swatch + pad * 0.8f, baseline}, fontSize,
               rgba(palette::kText, 1.0f), frame);
 }
 
-void SceneRenderer::drawLegend(double distortionMax, glm::ivec2 frame) {
-  const int fontSize = tickFontSize(frame.y);
-  const float s = uiScale(frame.y);
-  const std::vector<double> ticks = distortionTicks(distortionMax);
-  const std::string title = "σmax/σmin";
-  float labelW = 0.0f;
-  for (double t : ticks)
-    labelW = std::max(labelW, text_ ? text_->measure(formatTick(t), fontSize) : 0.0f);
-  const float titleW = text_ ? text_->measure(title, fontSize) : 0.0f;
-  const float ascent = text_ ? std::ceil(text_->ascent(fontSize)) : 0.0f;
-  const float pad = std::round(5.0f * s);
-  const float barW = std::round(std::max(8.0f, fontSize * 0.9f));
-  const float barH = std::round(std::clamp(0.42f * frame.y, 40.0f, 320.0f));
-  const float tickLen = std::round(3.0f * s);
-  const float titleH = text_ ? ascent + pad : 0.0f;
-  const float panelW = std::ceil(std::max(titleW, labelW + tickLen + 2.0f + barW)) + 2 * pad;
-  const float panelH = titleH + barH + 2 * pad + std::round(0.5f * fontSize);
-  const float x1 = float(frame.x) - std::round(8.0f * s);
-  const float x0 = x1 - panelW;
-  const float y0 = std::round(0.5f * (frame.y - panelH));
-  const float barX1 = x1 - pad, barX0 = barX1 - barW;
-  const float barY0 = y0 + pad + titleH + std::round(0.25f * fontSize), barY1 = barY0 + barH;
+void SceneRenderer::drawLegend(double distortionMax, const Viewport& where, bool horizontal,
+                               glm::ivec2 frame) {
+  const LegendGeometry g = legendGeometry(distortionMax, frame, horizontal);
+  const float x0 = float(where.x), y0 = float(where.y);
+  const float x1 = x0 + float(g.size.x), y1 = y0 + float(g.size.y);
+  const float barX0 = x0 + g.barX0, barX1 = x0 + g.barX1;
+  const float barY0 = y0 + g.barY0, barY1 = y0 + g.barY1;
+  const glm::vec4 axis(0.25f, 0.27f, 0.32f, 1.0f);
+  const double logMax = std::log(distortionMax);
 
   FlatBatch panel;
-  panel.rect(x0, y0, x1, y0 + panelH, glm::vec4(1.0f, 1.0f, 1.0f, 0.78f));
-  panel.outline(x0, y0, x1, y0 + panelH, 1.0f, glm::vec4(0.45f, 0.48f, 0.55f, 0.5f));
+  panel.rect(x0, y0, x1, y1, glm::vec4(1.0f, 1.0f, 1.0f, 0.78f));
+  panel.outline(x0, y0, x1, y1, 1.0f, glm::vec4(0.45f, 0.48f, 0.55f, 0.5f));
   // The map is linear between its nine stops, so eight gradient quads reproduce it exactly.
   for (int i = 0; i < 8; ++i) {
-    const float ya = barY1 - barH * (i + 1) / 8.0f, yb = barY1 - barH * i / 8.0f;
-    panel.rect(barX0, ya, barX1, yb, rgba(viridis((i + 1) / 8.0), 1.0f),
-               rgba(viridis(i / 8.0), 1.0f));
+    const glm::vec4 a = rgba(viridis(i / 8.0), 1.0f), b = rgba(viridis((i + 1) / 8.0), 1.0f);
+    if (!horizontal) {
+      const float ya = barY1 - (barY1 - barY0) * (i + 1) / 8.0f;
+      const float yb = barY1 - (barY1 - barY0) * i / 8.0f;
+      panel.rect(barX0, ya, barX1, yb, b, a);
+    } else {
+      // Left to right: a quad per stop interval, its left edge colour a and right edge b.
+      const float xa = barX0 + (barX1 - barX0) * i / 8.0f;
+      const float xb = barX0 + (barX1 - barX0) * (i + 1) / 8.0f;
+      const unsigned base = unsigned(panel.points.size());
+      panel.points.insert(panel.points.end(),
+                          {{xa, barY0, 0}, {xb, barY0, 0}, {xb, barY1, 0}, {xa, barY1, 0}});
+      panel.colours.insert(panel.colours.end(), {a, b, b, a});
+      panel.indices.insert(panel.indices.end(),
+                           {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
   }
-  panel.outline(barX0 - 1, barY0 - 1, barX1 + 1, barY1 + 1, 1.0f,
-                glm::vec4(0.25f, 0.27f, 0.32f, 1.0f));
-  const double logMax = std::log(distortionMax);
-  std::vector<float> tickY;
-  for (double t : ticks) {
-    const float y = std::round(barY1 - float(barH * std::log(t) / logMax));
-    tickY.push_back(y);
-    panel.rect(barX0 - 1 - tickLen, y - 0.5f, barX0 - 1, y + 0.5f,
-               glm::vec4(0.25f, 0.27f, 0.32f, 1.0f));
+  panel.outline(barX0 - 1, barY0 - 1, barX1 + 1, barY1 + 1, 1.0f, axis);
+  std::vector<float> tickPos;
+  for (double t : g.ticks) {
+    const float f = float(std::log(t) / logMax);
+    if (!horizontal) {
+      const float y = std::round(barY1 - (barY1 - barY0) * f);
+      tickPos.push_back(y);
+      panel.rect(barX0 - 1 - g.tickLen, y - 0.5f, barX0 - 1, y + 0.5f, axis);
+    } else {
+      const float x = std::round(barX0 + (barX1 - barX0) * f);
+      tickPos.push_back(x);
+      panel.rect(x - 0.5f, barY1 + 1, x + 0.5f, barY1 + 1 + g.tickLen, axis);
+    }
   }
   drawRects(panel, frame);
   if (!text_) return;
   const glm::vec4 ink = rgba(palette::kText, 1.0f);
-  text_->draw(title, {std::round(x1 - pad - titleW), y0 + pad + ascent}, fontSize, ink, frame);
-  for (std::size_t i = 0; i < ticks.size(); ++i) {
-    const std::string label = formatTick(ticks[i]);
-    const float w = text_->measure(label, fontSize);
-    text_->draw(label, {std::round(barX0 - 3 - tickLen - w), tickY[i] + std::round(0.36f * ascent)},
-                fontSize, ink, frame);
+  text_->draw(kLegendTitle, {std::round(x0 + g.title.x), std::round(y0 + g.title.y)}, g.fontSize,
+              ink, frame);
+  for (std::size_t i = 0; i < g.ticks.size(); ++i) {
+    const std::string label = formatTick(g.ticks[i]);
+    const float w = text_->measure(label, g.fontSize);
+    if (!horizontal)
+      text_->draw(
+          label, {std::round(barX0 - 3 - g.tickLen - w), tickPos[i] + std::round(0.36f * g.ascent)},
+          g.fontSize, ink, frame);
+    else
+      text_->draw(label, {std::round(tickPos[i] - 0.5f * w), barY1 + 2.0f + g.tickLen + g.ascent},
+                  g.fontSize, ink, frame);
   }
 }
 
-void SceneRenderer::drawHistogram(const FrameInput& in, glm::ivec2 frame) {
+void SceneRenderer::drawHistogram(const FrameInput& in, const Viewport& where, glm::ivec2 frame) {
   const Scene& scene = *in.scene;
   const double maxRatio = sanitisedMax(scene.display.distortionMax);
   const int fontSize = tickFontSize(frame.y);
   const float s = uiScale(frame.y);
   const float pad = std::round(5.0f * s);
   const float ascent = text_ ? std::ceil(text_->ascent(fontSize)) : 0.0f;
-  const float panelW = std::round(std::clamp(0.32f * frame.x, 120.0f, 380.0f));
-  const float panelH = std::round(std::clamp(0.30f * frame.y, 72.0f, 230.0f));
-  const float margin = std::round(8.0f * s);
-  const float x0 = margin, x1 = std::min(float(frame.x) - margin, x0 + panelW);
-  const float y1 = float(frame.y) - margin, y0 = std::max(margin, y1 - panelH);
+  const float x0 = float(where.x), x1 = float(where.x + where.width);
+  const float y0 = float(where.y), y1 = float(where.y + where.height);
 
   struct Series {
     const std::vector<float>* values;

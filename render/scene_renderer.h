@@ -49,6 +49,23 @@ struct ViewLayout {
   ViewMatrices matrices;
 };
 
+/// Where render() puts the parts of a frame. The views hold the model and the cages; the panels
+/// (method labels, distortion legend, histogram) sit in margins beside them, so that they never
+/// cover the model (unless the frame is too small for margins: then `overlapping` is set and the
+/// panels are drawn over the views, as a last resort). A rectangle of width 0 is not drawn.
+struct FrameLayout {
+  std::vector<ViewLayout> views;
+  /// Side-by-side with Green above MVC (chosen when stacking shows the content larger than placing
+  /// the views left and right, e.g. a long bar).
+  bool stacked = false;
+  /// One method label box per view in side-by-side (none without the font or in a single view).
+  std::vector<Viewport> labels;
+  Viewport legend;  ///< the distortion colour bar's panel
+  bool legendHorizontal = false;
+  Viewport histogram;  ///< the distortion histogram's panel
+  bool overlapping = false;
+};
+
 /// The renderer's colours (RGB in [0, 1]), for tests and for UI elements that should match.
 namespace palette {
 inline const glm::vec3 kBackgroundTop{0.965f, 0.968f, 0.975f};
@@ -69,13 +86,16 @@ inline const glm::vec3 kText{0.10f, 0.11f, 0.14f};
 /// 3D: the model lit by a headlight and a weaker fill light (two-sided), with per-vertex normals
 /// recomputed from the deformed positions each frame; an optional wireframe overlay; the deformed
 /// cage as anti-aliased screen-space lines (quads from a geometry shader) and round point sprites,
-/// the parts hidden by the model drawn faint. 2D: the model unlit, textured (texcoords in image
-/// order: (0, 0) is the top-left pixel of the picture, v down, i.e. v = 1 - y / height for a
-/// picture spanning [0, height] with y up; alpha blended over the background) or coloured.
-/// Distortion colours: viridis of log(ratio) / log(distortionMax), interpolated per pixel, with a
-/// legend bar (ticks 1, 3, 10, ...). Selected vertices are drawn on top of everything.
-/// Side-by-side: Green left, MVC right, one camera, each labelled. Histogram: a corner panel (paper
-/// figure 13). No multisampling; the same input gives the same pixels.
+/// the parts hidden by the model drawn faint, the diagonals that split the rest cage's flat quads
+/// thin and light; exit faces translucent orange with their outline. 2D: the model unlit, textured
+/// (texcoords in image order: (0, 0) is the top-left pixel of the picture, v down, i.e. v = 1 - y /
+/// height for a picture spanning [0, height] with y up; alpha blended over the background) or
+/// coloured. Distortion colours: viridis of log(ratio) / log(distortionMax), interpolated per
+/// pixel, with a legend bar (ticks 1, 3, 10, ...). Selected vertices are drawn on top of
+/// everything. Side-by-side: Green left and MVC right (or Green above MVC when that shows the
+/// content larger), one camera, each labelled. Histogram: a panel below the views (paper figure
+/// 13). Labels, legend and histogram are laid out in margins outside the views (see FrameLayout).
+/// No multisampling; the same input gives the same pixels.
 class SceneRenderer {
  public:
   /// Compiles the shaders and loads the label font. Without the font it still draws, only no text
@@ -96,9 +116,16 @@ class SceneRenderer {
   void render(const FrameInput& in, unsigned framebuffer, int width, int height);
 
   /// The views of a width x height frame of `in` (one, or two side by side), cameras framed when
-  /// scene->camera.autoFrame: the box around the shown models, the deformed cage when shown and the
-  /// rest cage when shown, with a 15% margin.
+  /// scene->camera.autoFrame (framePoints): the points of the shown models, the deformed cage when
+  /// shown and the rest cage when shown, with a 15% margin. The same as frameLayout(...).views.
   std::vector<ViewLayout> layout(const FrameInput& in, int width, int height) const;
+
+  /// The whole frame's layout: the views and the panels beside them. Among the arrangements that
+  /// fit (side-by-side left/right or stacked; the legend in a column on the right or in a band at
+  /// the bottom, where the histogram goes) it takes the one that shows the points above largest
+  /// with the scene camera's orientation (without autoFrame: a sample of them), preferring the
+  /// first listed on (near) ties; deterministic.
+  FrameLayout frameLayout(const FrameInput& in, int width, int height) const;
 
   /// Makes the model buffers of both methods match scene.model (re-created when the model's
   /// vertex/triangle arrays, counts or texture changed; positions reset to the rest pose).
@@ -126,15 +153,22 @@ class SceneRenderer {
   };
   struct CageGeometry;
   struct FlatBatch;
+  struct LegendGeometry;
+
+  glm::ivec2 labelBoxSize(const std::string& label, int frameHeight) const;
+  LegendGeometry legendGeometry(double maxRatio, glm::ivec2 frame, bool horizontal) const;
+  /// The finite points of the shown models (every k-th when maxModelPoints > 0, about that many)
+  /// and the shown cages' vertices.
+  std::vector<glm::dvec3> shownPoints(const FrameInput& in, std::size_t maxModelPoints) const;
 
   void drawBackground(int width, int height);
   void drawModel(const FrameInput& in, const ViewLayout& view);
   void drawCages(const FrameInput& in, const ViewLayout& view, const CageGeometry& rest,
-                 const CageGeometry& deformed);
-  void drawLabel(const std::string& label, const glm::vec3& colour, const Viewport& viewport,
+                 const CageGeometry& deformed, glm::ivec2 frame);
+  void drawLabel(const std::string& label, const glm::vec3& colour, const Viewport& box,
                  glm::ivec2 frame);
-  void drawLegend(double distortionMax, glm::ivec2 frame);
-  void drawHistogram(const FrameInput& in, glm::ivec2 frame);
+  void drawLegend(double distortionMax, const Viewport& panel, bool horizontal, glm::ivec2 frame);
+  void drawHistogram(const FrameInput& in, const Viewport& panel, glm::ivec2 frame);
 
   void stream(const std::vector<glm::vec3>& points, const std::vector<glm::vec4>* colours,
               const std::vector<unsigned>& indices);

@@ -319,11 +319,33 @@ TEST_CASE("distortion colours: ratio 1 is the bottom of the map, 10 the top; leg
   renderer.render(in, fb);
   CHECK(distance(colourAt(fb.read(), c.x, c.y), viridis(1.0)) < 1.5f / 255.0f);
 
-  // Left column ratio 1, right column 10: the colour runs along the map between them. The camera
-  // puts the square left of the legend.
+  // The legend sits beside the view, not over the model: every model point and cage vertex
+  // projects into the view, and the view and the legend panel do not meet.
+  {
+    const FrameLayout parts = renderer.frameLayout(in, kW, kH);
+    REQUIRE(parts.views.size() == 1);
+    REQUIRE(parts.legend.width > 0);
+    CHECK_FALSE(parts.overlapping);
+    const Viewport& v = parts.views[0].viewport;
+    const Viewport& g = parts.legend;
+    CHECK((g.x >= v.x + v.width || g.y >= v.y + v.height || g.x + g.width <= v.x ||
+           g.y + g.height <= v.y));
+    std::vector<glm::dvec3> points = scene.model.positions;
+    for (const auto& c : scene.deformedCage2.vertices) points.push_back({c.x, c.y, 0.0});
+    for (const auto& p : points) {
+      const glm::dvec3 q = projectToPixel(parts.views[0].matrices, v, p);
+      CHECK(q.x >= v.x);
+      CHECK(q.x <= v.x + v.width);
+      CHECK(q.y >= v.y);
+      CHECK(q.y <= v.y + v.height);
+    }
+  }
+
+  // Left column ratio 1, right column 10: the colour runs along the map between them. A fixed
+  // camera this time (the view keeps its place beside the legend).
   scene.camera.autoFrame = false;
-  scene.camera.center = {0.9, 0.5};
-  scene.camera.viewHeight = 1.65;
+  scene.camera.center = {0.5, 0.5};
+  scene.camera.viewHeight = 1.2;
   for (std::size_t i = 0; i < ratios.size(); ++i)
     ratios[i] = scene.model.positions[i].x < 0.5
                     ? 1.0f
@@ -439,7 +461,32 @@ TEST_CASE("distortion histogram panel appears when enabled", "[render][scene]") 
   keep(on, "square_histogram");
   // Bottom-left panel: changed pixels and both method colours (legend swatches, outlines).
   CHECK(countDifferent(off, on, 0, kH / 2, kW / 2, kH) > 500);
-  CHECK(countDifferent(off, on, kW * 3 / 4, 0, kW, kH / 3) == 0);
+  // The panel lies below the view (which shrinks to make room), so it hides none of the model:
+  // every model point and cage vertex projects into the view, above the panel; and beside the
+  // panel, below the view, the frame keeps its background (the panel draws only in its rectangle).
+  {
+    const FrameLayout parts = renderer.frameLayout(in, kW, kH);
+    REQUIRE(parts.views.size() == 1);
+    REQUIRE(parts.histogram.width > 0);
+    CHECK_FALSE(parts.overlapping);
+    const Viewport& v = parts.views[0].viewport;
+    const Viewport& h = parts.histogram;
+    CHECK(v.y + v.height <= h.y);
+    std::vector<glm::dvec3> points = scene.model.positions;
+    for (const auto& c : scene.deformedCage2.vertices) points.push_back({c.x, c.y, 0.0});
+    for (const auto& p : points) {
+      const glm::dvec3 q = projectToPixel(parts.views[0].matrices, v, p);
+      CHECK(q.x >= v.x);
+      CHECK(q.x <= v.x + v.width);
+      CHECK(q.y >= v.y);
+      CHECK(q.y <= v.y + v.height);
+    }
+    REQUIRE(h.x + h.width + 2 < kW);
+    int drawn = 0;
+    for (int y = v.y + v.height; y < kH; ++y)
+      for (int x = h.x + h.width + 2; x < kW; ++x) drawn += !isBackground(on, x, y);
+    CHECK(drawn == 0);
+  }
   CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, palette::kGreenMethod, 0.03f));
   CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, palette::kMvcMethod, 0.03f));
   CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, palette::kText, 0.2f));
@@ -456,6 +503,92 @@ TEST_CASE("distortion histogram panel appears when enabled", "[render][scene]") 
   Framebuffer big(640, 400);
   renderer.render(in, big);
   keep(big.read(), "square_side_by_side_histogram");
+}
+
+TEST_CASE("frame layout: panels beside the views, not over the model, wide content stacked",
+          "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  auto overlap = [](const Viewport& a, const Viewport& b) {
+    if (a.width <= 0 || b.width <= 0) return false;
+    return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height &&
+           b.y < a.y + a.height;
+  };
+  auto inside = [](const Viewport& a, int w, int h) {
+    return a.x >= 0 && a.y >= 0 && a.x + a.width <= w && a.y + a.height <= h;
+  };
+  for (int dim : {2, 3}) {
+    for (double stretch : {1.0, 6.0}) {  // a square-ish model, and one six times as wide
+      Scene scene = dim == 2 ? squareScene(11) : cubeScene();
+      for (auto& p : scene.model.positions) p.x *= stretch;
+      for (auto& v : scene.restCage2.vertices) v.x *= stretch;
+      for (auto& v : scene.restCage3.vertices) v.x *= stretch;
+      scene.deformedCage2 = scene.restCage2;
+      scene.deformedCage3 = scene.restCage3;
+      scene.view = ViewMode::SideBySide;
+      scene.display.distortion = true;
+      scene.camera.yaw = 0.0;  // 3D: seen from the front, so the stretched box looks wide
+      std::vector<float> ratios(scene.model.positions.size(), 2.0f);
+      FrameInput in;
+      in.scene = &scene;
+      in.green.distortion = &ratios;
+      in.mvc.distortion = &ratios;
+      for (bool histogram : {false, true})
+        for (glm::ivec2 size :
+             {glm::ivec2(320, 240), glm::ivec2(640, 480), glm::ivec2(1280, 720)}) {
+          scene.display.histogram = histogram;
+          INFO("dim " << dim << " stretch " << stretch << " histogram " << histogram << " "
+                      << size.x << "x" << size.y);
+          const FrameLayout parts = renderer.frameLayout(in, size.x, size.y);
+          CHECK_FALSE(parts.overlapping);
+          REQUIRE(parts.views.size() == 2);
+          CHECK(parts.views[0].method == ViewMode::Green);
+          CHECK(parts.views[1].method == ViewMode::Mvc);
+          // Wide content goes Green above MVC; the square-ish side by side.
+          CHECK(parts.stacked == (stretch > 1.0));
+          if (parts.stacked)
+            CHECK(parts.views[0].viewport.y + parts.views[0].viewport.height <=
+                  parts.views[1].viewport.y);
+          else
+            CHECK(parts.views[0].viewport.x + parts.views[0].viewport.width <=
+                  parts.views[1].viewport.x);
+          CHECK(parts.views[0].viewport.width == Approx(parts.views[1].viewport.width).margin(1));
+          CHECK(parts.views[0].viewport.height == Approx(parts.views[1].viewport.height).margin(1));
+          CHECK(parts.legend.width > 0);
+          CHECK((parts.histogram.width > 0) == histogram);
+          std::vector<Viewport> panels = parts.labels;
+          panels.push_back(parts.legend);
+          panels.push_back(parts.histogram);
+          if (renderer.hasText()) CHECK(parts.labels.size() == 2);
+          for (const Viewport& p : panels) {
+            if (p.width <= 0) continue;
+            CHECK(inside(p, size.x, size.y));
+            for (const ViewLayout& v : parts.views) CHECK_FALSE(overlap(p, v.viewport));
+          }
+          for (std::size_t i = 0; i < panels.size(); ++i)
+            for (std::size_t j = i + 1; j < panels.size(); ++j)
+              CHECK_FALSE(overlap(panels[i], panels[j]));
+          // Every model point and cage vertex lands inside each view (autoFrame).
+          std::vector<glm::dvec3> points = scene.model.positions;
+          if (dim == 2)
+            for (const auto& c : scene.deformedCage2.vertices) points.push_back({c.x, c.y, 0.0});
+          else
+            points.insert(points.end(), scene.deformedCage3.vertices.begin(),
+                          scene.deformedCage3.vertices.end());
+          for (const ViewLayout& v : parts.views) {
+            CHECK(inside(v.viewport, size.x, size.y));
+            int outside = 0;
+            for (const auto& p : points) {
+              const glm::dvec3 q = projectToPixel(v.matrices, v.viewport, p);
+              outside += q.x < v.viewport.x || q.x > v.viewport.x + v.viewport.width ||
+                         q.y < v.viewport.y || q.y > v.viewport.y + v.viewport.height;
+            }
+            CHECK(outside == 0);
+          }
+        }
+    }
+  }
 }
 
 TEST_CASE("identical input gives identical pixels", "[render][scene]") {
