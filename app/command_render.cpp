@@ -6,6 +6,7 @@
 #include "app/command.h"
 #include "app/image_size.h"
 #include "core/errors.h"
+#include "core/scene_deformation.h"
 #include "core/scene_file.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"
@@ -27,6 +28,14 @@ int runRender(const RenderOptions& opt) {
   if (opt.distortion) scene.display.distortion = true;
   if (opt.histogram) scene.display.histogram = true;
 
+  if (scene.view != ViewMode::Mvc && scene.exitFaces.empty()) {
+    const std::size_t outside = countModelPointsOutsideCage(scene);
+    if (outside > 0)
+      std::fprintf(stderr,
+                   "greencage: warning: %zu of %zu model points lie outside the cage; without exit "
+                   "faces Green sends them towards 0 (set \"exit_faces\" in the scene)\n",
+                   outside, scene.model.positions.size());
+  }
   std::unique_ptr<GlContext> context = createHeadlessContext(opt.glBackend);
   const std::string renderer = loadGl(*context);
   SceneRenderer sceneRenderer;

@@ -3,6 +3,7 @@
 
 #include "core/distortion.h"
 #include "core/errors.h"
+#include "core/winding_number.h"
 
 namespace gc {
 
@@ -14,6 +15,16 @@ MethodOptions methodOptionsFor(const Scene& scene, const std::string& method) {
     if (info.supportsExitFaces) options.exitFaces = scene.exitFaces;
   }
   return options;
+}
+
+std::size_t countModelPointsOutsideCage(const Scene& scene) {
+  std::size_t outside = 0;
+  for (const auto& p : scene.model.positions) {
+    const double w = scene.dim == 2 ? windingNumber(scene.restCage2, glm::dvec2(p.x, p.y))
+                                    : windingNumber(scene.restCage3, p);
+    outside += w < 0.5 ? 1 : 0;
+  }
+  return outside;
 }
 
 SceneDeformation::SceneDeformation(const Scene& scene, const std::string& method,

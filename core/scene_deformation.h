@@ -40,6 +40,10 @@ class SceneDeformation {
   std::unique_ptr<CageDeformer<3>> d3_;
 };
 
+/// Model points outside the rest cage (winding number below 1/2). Green without exit faces sends
+/// them to 0 at rest, so the commands warn about them.
+std::size_t countModelPointsOutsideCage(const Scene& scene);
+
 /// The options of `method` taken from the scene (Green: scale blend and exit faces; MVC: none).
 MethodOptions methodOptionsFor(const Scene& scene, const std::string& method);
 
