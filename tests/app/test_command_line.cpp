@@ -320,3 +320,29 @@ TEST_CASE("example writes the twisted bar for both methods", "[cli]") {
   };
   CHECK(median("ex/distortion_green.txt") < median("ex/distortion_mvc.txt"));
 }
+
+TEST_CASE("render: a PNG for a built-in scene; bad scenes and sizes refused", "[cli][render]") {
+  Workspace w;
+  const Result ok = w.run("render demo:l-checkerboard --out l.png --size 160x120 --view side-by-side");
+  if (ok.status == 3) {
+    WARN("skipped: no GL context: " << ok.err);
+    return;
+  }
+  REQUIRE(ok.status == 0);
+  const std::string png = w.read("l.png");
+  REQUIRE(png.size() > 8);
+  CHECK(png.substr(1, 3) == "PNG");
+  const std::size_t before = w.fileCount();
+  for (const std::string args :
+       {"render demo:nope --out x.png", "render demo:torus --out x.png --size 0x10",
+        "render demo:torus --out x.png --size 100000x10", "render missing.json --out x.png",
+        "render demo:torus --out x.png --view sideways", "render demo:torus --out x.png --deform-on tpu",
+        "render demo:torus --out x.png --gl-backend vulkan"}) {
+    const Result r = w.run(args);
+    INFO(args << "\nstderr: " << r.err);
+    CHECK(r.status == 2);
+    CHECK(countLines(r.err) == 1);
+    CHECK_FALSE(w.exists("x.png"));
+  }
+  CHECK(w.fileCount() == before);
+}
