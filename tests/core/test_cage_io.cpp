@@ -9,25 +9,15 @@
 #include "core/cage_io.h"
 #include "core/errors.h"
 #include "support/cage_family.h"
+#include "support/error_message.h"
 #include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using namespace gc;
+using gc::test::invalidInputMessage;
 using gc::test::TempFolder;
 
 namespace {
-
-template <class F>
-std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  } catch (...) {
-    return "<another exception>";
-  }
-  return "<no exception>";
-}
 
 using Loops = std::vector<std::vector<int>>;
 

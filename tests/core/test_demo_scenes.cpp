@@ -12,22 +12,12 @@
 #include "core/errors.h"
 #include "core/scene_file.h"
 #include "core/winding_number.h"
+#include "support/error_message.h"
 
 using namespace gc;
+using gc::test::invalidInputMessage;
 
 namespace {
-
-template <class F>
-std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  } catch (...) {
-    return "<another exception>";
-  }
-  return "<no exception>";
-}
 
 bool fontInstalled() { return std::filesystem::is_regular_file(kDemoTextFont); }
 

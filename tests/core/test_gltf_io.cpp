@@ -14,25 +14,15 @@
 #include "core/errors.h"
 #include "core/gltf_io.h"
 #include "core/mesh.h"
+#include "support/error_message.h"
 #include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using namespace gc;
+using gc::test::invalidInputMessage;
 using gc::test::TempFolder;
 
 namespace {
-
-template <class F>
-std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  } catch (...) {
-    return "<another exception>";
-  }
-  return "<no exception>";
-}
 
 std::string base64(const std::string& in) {
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

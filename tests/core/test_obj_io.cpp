@@ -12,25 +12,15 @@
 #include "core/errors.h"
 #include "core/mesh.h"
 #include "core/obj_io.h"
+#include "support/error_message.h"
 #include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using namespace gc;
+using gc::test::invalidInputMessage;
 using gc::test::TempFolder;
 
 namespace {
-
-template <class F>
-std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  } catch (...) {
-    return "<another exception>";
-  }
-  return "<no exception>";
-}
 
 std::vector<std::string> splitLines(const std::string& text) {
   std::vector<std::string> lines;

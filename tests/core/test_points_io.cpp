@@ -14,25 +14,14 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/points_io.h"
+#include "support/error_message.h"
 #include "support/temp_folder.h"
 
 using namespace gc;
+using gc::test::invalidInputMessage;
 using gc::test::TempFolder;
 
 namespace {
-
-/// The message of the InvalidInput that f throws ("" when it throws nothing or something else).
-template <class F>
-std::string invalidInputMessage(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  } catch (...) {
-    return "<another exception>";
-  }
-  return "<no exception>";
-}
 
 std::string printfG17(double v) {
   char buf[64];
