@@ -15,6 +15,9 @@
 #include "core/obj_io.h"
 #include "core/points_io.h"
 #include "core/procedural_shapes.h"
+#include "core/scene.h"
+#include "render/gl_context.h"
+#include "render/offscreen_render.h"
 
 namespace gc {
 namespace {
@@ -64,6 +67,30 @@ int runExample(const ExampleOptions& opt) {
     std::printf("  %-5s bind %.3f s, sigma_max/sigma_min median %.3f, max %.3f -> %sbar_%s.obj\n",
                 method.c_str(), deformer.stats().coordinateSeconds + deformer.stats().gradientSeconds,
                 sorted[sorted.size() / 2], sorted.back(), dir.c_str(), method.c_str());
+  }
+  // A picture of both results, when a headless GL context can be opened.
+  try {
+    Scene scene;
+    scene.dim = 3;
+    scene.name = "twisted bar";
+    scene.model.positions = bar.vertices;
+    scene.model.triangles = bar.faces;
+    scene.restCage3 = cage;
+    scene.deformedCage3 = twisted;
+    scene.view = ViewMode::SideBySide;
+    scene.display.distortion = true;
+    scene.camera.yaw = 0.25;
+    scene.camera.pitch = 0.35;
+    scene.camera.fovY = 28.0;
+    std::unique_ptr<GlContext> context = createHeadlessContext("auto");
+    const std::string rendererString = loadGl(*context);
+    SceneRenderer renderer;
+    writePngFile(dir + "bar_side_by_side.png",
+                 renderOffscreen(scene, renderer, rendererString, {1280, 720}, DeformOn::Auto).image);
+    std::printf("  picture: %sbar_side_by_side.png (Green above MVC, coloured by distortion)\n",
+                dir.c_str());
+  } catch (const GlUnavailable& e) {
+    std::printf("  (no picture: %s)\n", e.what());
   }
   std::printf("Inputs: %sbar.obj, %scage.obj, %scage_twisted.obj; distortion per vertex in "
               "%sdistortion_{green,mvc}.txt.\nThe same job by hand:\n  greencage deform --cage "

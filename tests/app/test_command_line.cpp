@@ -310,6 +310,8 @@ TEST_CASE("example writes the twisted bar for both methods", "[cli]") {
   for (const std::string f : {"bar.obj", "cage.obj", "cage_twisted.obj", "bar_green.obj", "bar_mvc.obj",
                               "distortion_green.txt", "distortion_mvc.txt"})
     CHECK(w.exists("ex/" + f));
+  // The picture is written whenever a headless GL context opens; otherwise the output says why.
+  CHECK((w.exists("ex/bar_side_by_side.png") || r.out.find("no picture") != std::string::npos));
   // The twisted bar keeps its shape better under Green: lower median distortion than MVC.
   auto median = [&](const std::string& f) {
     auto rows = parseRows(w.read(f), ' ');
