@@ -3,6 +3,7 @@
 
 #include "render/gl.h"
 #include "render/gl_context.h"
+#include "render/shader_program.h"
 
 namespace gc {
 namespace {
@@ -20,34 +21,6 @@ void main() {
   deformed = p;
 }
 )";
-
-unsigned compileProgram() {
-  const unsigned vs = glCreateShader(GL_VERTEX_SHADER);
-  glShaderSource(vs, 1, &kVertexShader, nullptr);
-  glCompileShader(vs);
-  GLint ok = 0;
-  glGetShaderiv(vs, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(vs, sizeof log, nullptr, log);
-    glDeleteShader(vs);
-    throw GlError(std::string("GPU deformation shader: ") + log);
-  }
-  const unsigned program = glCreateProgram();
-  glAttachShader(program, vs);
-  const char* varyings[] = {"deformed"};
-  glTransformFeedbackVaryings(program, 1, varyings, GL_INTERLEAVED_ATTRIBS);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
-    throw GlError(std::string("GPU deformation program: ") + log);
-  }
-  return program;
-}
 
 }  // namespace
 
@@ -80,11 +53,13 @@ GpuDeformer::GpuDeformer(const CageDeformer<D>& deformer)
 }
 
 void GpuDeformer::upload(const std::vector<float>& rowMajor) {
-  program_ = compileProgram();
-  glUseProgram(program_);
-  glUniform1i(glGetUniformLocation(program_, "weights"), 0);
-  glUniform1i(glGetUniformLocation(program_, "cage"), 1);
-  numCoefficientsLocation_ = glGetUniformLocation(program_, "numCoefficients");
+  ShaderSources sources;
+  sources.vertex = kVertexShader;
+  sources.feedbackVaryings = {"deformed"};
+  program_ = std::make_unique<ShaderProgram>("gpu deformation", sources);
+  program_->use();
+  program_->setInt("weights", 0);
+  program_->setInt("cage", 1);
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &weightBuffer_);
   glBindBuffer(GL_TEXTURE_BUFFER, weightBuffer_);
@@ -112,7 +87,6 @@ GpuDeformer::~GpuDeformer() {
   glDeleteTextures(1, &weightTexture_);
   glDeleteBuffers(1, &weightBuffer_);
   glDeleteVertexArrays(1, &vao_);
-  glDeleteProgram(program_);
 }
 
 void GpuDeformer::deformWith(const std::vector<glm::vec3>& coefficients, unsigned positionBuffer) {
@@ -122,8 +96,8 @@ void GpuDeformer::deformWith(const std::vector<glm::vec3>& coefficients, unsigne
   glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(coefficients.size() * sizeof(glm::vec3)),
                   coefficients.data());
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
-  glUseProgram(program_);
-  glUniform1i(numCoefficientsLocation_, static_cast<int>(numCoefficients_));
+  program_->use();
+  program_->setInt("numCoefficients", static_cast<int>(numCoefficients_));
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_BUFFER, weightTexture_);
   glActiveTexture(GL_TEXTURE1);

@@ -3,12 +3,14 @@
 // and writes it by transform feedback into the vertex buffer the renderer draws from.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/cage_deformer.h"
+#include "render/shader_program.h"
 
 namespace gc {
 
@@ -41,10 +43,10 @@ class GpuDeformer {
  private:
   void upload(const std::vector<float>& rowMajor);
   std::size_t numPoints_ = 0, numCoefficients_ = 0;
-  unsigned program_ = 0, vao_ = 0;
+  std::unique_ptr<ShaderProgram> program_;
+  unsigned vao_ = 0;
   unsigned weightBuffer_ = 0, weightTexture_ = 0;
   unsigned cageBuffer_ = 0, cageTexture_ = 0;
-  int numCoefficientsLocation_ = -1;
 };
 
 }  // namespace gc
