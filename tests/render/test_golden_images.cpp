@@ -10,6 +10,7 @@
 #include "core/scene_file.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"
+#include "support/headless_gl.h"
 
 using namespace gc;
 namespace fs = std::filesystem;
@@ -30,8 +31,7 @@ Comparison compare(const Image& a, const Image& b) {
   c.diff = Image(a.width, a.height);
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
-      int d = 0;
-      for (int k = 0; k < 4; ++k) d = std::max(d, std::abs(int(a.pixel(x, y)[k]) - int(b.pixel(x, y)[k])));
+      const int d = test::pixelDifference(a, b, x, y);
       c.worst = std::max(c.worst, d);
       if (d > kTolerance) ++c.differing;
       std::uint8_t* p = c.diff.pixel(x, y);
@@ -45,14 +45,9 @@ Comparison compare(const Image& a, const Image& b) {
 }  // namespace
 
 TEST_CASE("golden images of every built-in scene", "[render][golden]") {
-  std::unique_ptr<GlContext> ctx;
-  try {
-    ctx = createHeadlessContext("auto");
-  } catch (const GlUnavailable& e) {
-    WARN("skipped: no GL context can be created: " << e.what());
-    return;
-  }
-  const std::string rendererString = loadGl(*ctx);
+  std::string rendererString;
+  const std::unique_ptr<GlContext> ctx = test::headlessContextOrSkip(&rendererString);
+  if (!ctx) return;
   SceneRenderer renderer;
   const bool update = std::getenv("GREENCAGE_UPDATE_GOLDEN") != nullptr;
   const fs::path goldenDir = GREENCAGE_GOLDEN_DIR;

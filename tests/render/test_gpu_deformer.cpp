@@ -8,6 +8,7 @@
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/gpu_deformer.h"
+#include "support/headless_gl.h"
 
 using namespace gc;
 
@@ -40,14 +41,8 @@ double gpuVersusCpu(const std::string& method, const Cage<D>& cage,
 }  // namespace
 
 TEST_CASE("GPU-deformed positions match the CPU within 1e-5 of the cage size", "[render][gpu]") {
-  std::unique_ptr<GlContext> ctx;
-  try {
-    ctx = createHeadlessContext("auto");
-  } catch (const GlUnavailable& e) {
-    WARN("skipped: " << e.what());
-    return;
-  }
-  loadGl(*ctx);
+  const std::unique_ptr<GlContext> ctx = test::headlessContextOrSkip();
+  if (!ctx) return;
   const glm::dvec3 radii(1.0, 0.7, 1.3);
   const Cage3 cage = makeUvSphereCage(5, 8, radii);
   const std::vector<glm::dvec3> pts = samplePointsInEllipsoid(3000, radii * 0.7, 3);

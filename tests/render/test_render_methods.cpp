@@ -5,32 +5,14 @@
 #include "render/framebuffer.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"
+#include "support/headless_gl.h"
 
 using namespace gc;
 
-namespace {
-
-std::size_t differingPixels(const Image& a, const Image& b, int tolerance) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
-    int d = 0;
-    for (int k = 0; k < 4; ++k) d = std::max(d, std::abs(int(a.rgba[i + k]) - int(b.rgba[i + k])));
-    n += d > tolerance ? 1 : 0;
-  }
-  return n;
-}
-
-}  // namespace
-
 TEST_CASE("Green and MVC renders differ; the rest cage reproduces the model", "[render][methods]") {
-  std::unique_ptr<GlContext> ctx;
-  try {
-    ctx = createHeadlessContext("auto");
-  } catch (const GlUnavailable& e) {
-    WARN("skipped: no GL context can be created: " << e.what());
-    return;
-  }
-  const std::string rendererString = loadGl(*ctx);
+  std::string rendererString;
+  const std::unique_ptr<GlContext> ctx = test::headlessContextOrSkip(&rendererString);
+  if (!ctx) return;
   SceneRenderer renderer;
   const glm::ivec2 size(240, 180);
   for (const std::string name : {"demo:l-checkerboard", "demo:bar-twist"}) {
@@ -42,7 +24,7 @@ TEST_CASE("Green and MVC renders differ; the rest cage reproduces the model", "[
     const Image green = renderOffscreen(scene, renderer, rendererString, size, DeformOn::Cpu).image;
     scene.view = ViewMode::Mvc;
     const Image mvc = renderOffscreen(scene, renderer, rendererString, size, DeformOn::Cpu).image;
-    CHECK(differingPixels(green, mvc, 8) > std::size_t(size.x * size.y / 100));
+    CHECK(test::differingPixels(green, mvc, 8) > std::size_t(size.x * size.y / 100));
 
     // Unedited: the deformed model drawn by both methods equals the model itself.
     scene.deformedCage2 = scene.restCage2;
@@ -55,7 +37,7 @@ TEST_CASE("Green and MVC renders differ; the rest cage reproduces the model", "[
       renderer.render(rest, fb);
       const Image reference = fb.read();
       const Image deformed = renderOffscreen(scene, renderer, rendererString, size, DeformOn::Cpu).image;
-      CHECK(differingPixels(reference, deformed, 8) <= std::size_t(size.x * size.y / 1000));
+      CHECK(test::differingPixels(reference, deformed, 8) <= std::size_t(size.x * size.y / 1000));
     }
   }
 }
