@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/points_io.h"
+#include "core/text_lines.h"
 
 namespace gc {
 namespace {
@@ -175,9 +176,6 @@ CageFile parseCage2(std::string_view text, const std::string& name) {
   CageFile cage;
   cage.name = name;
   cage.dim = 2;
-  const char* p = text.data();
-  const char* const end = p + text.size();
-  if (text.size() >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
   std::vector<int> loop;
   int loopLine = 0;
   auto closeLoop = [&]() {
@@ -191,29 +189,21 @@ CageFile parseCage2(std::string_view text, const std::string& name) {
     cage.loopLines.push_back(loopLine);
     loop.clear();
   };
-  int line = 0;
-  while (p < end) {
-    ++line;
-    const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-    if (!eol) eol = end;
-    const char* e = eol;
-    if (e > p && e[-1] == '\r') --e;
-    const char* c = p;
-    p = eol + (eol < end ? 1 : 0);
-    while (c < e && (*c == ' ' || *c == '\t' || *c == '\f' || *c == '\v')) ++c;
+  forEachLine(text, [&](int line, const char* c, const char* e) {
+    while (c < e && isBlankChar(*c)) ++c;
     if (c == e) {
       closeLoop();
-      continue;
+      return;
     }
     double v[2] = {0, 0};
     const int n = parseNumberLine(c, e, v, 2, name, line);
-    if (n == 0) continue;  // a comment line
+    if (n == 0) return;  // a comment line
     if (n != 2) fail(name, line, "expected 2 numbers (x y), found " + std::to_string(n));
     if (loop.empty()) loopLine = line;
     loop.push_back(static_cast<int>(cage.vertices.size()));
     cage.vertices.emplace_back(v[0], v[1], 0.0);
     cage.vertexLines.push_back(line);
-  }
+  });
   closeLoop();
   if (cage.vertices.empty()) fail(name, 0, "no vertices");
   return cage;

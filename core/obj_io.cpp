@@ -11,11 +11,10 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/points_io.h"
+#include "core/text_lines.h"
 
 namespace gc {
 namespace {
-
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
 
 /// One non-blank, non-comment line of an OBJ file.
 struct Statement {
@@ -30,33 +29,22 @@ struct Statement {
 /// and the line finder all use this, so they agree on what a statement is.
 template <class Fn>
 void forEachStatement(const std::string& text, Fn&& fn) {
-  const char* p = text.data();
-  const char* const end = p + text.size();
-  if (text.size() >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
-  int line = 0;
-  while (p < end) {
-    ++line;
-    const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-    if (!eol) eol = end;
-    const char* e = eol;
-    if (e > p && e[-1] == '\r') --e;
-    const char* lineBegin = p;
-    p = eol + (eol < end ? 1 : 0);
+  forEachLine(text, [&](int line, const char* lineBegin, const char* e) {
     const char* c = lineBegin;
-    while (c < e && isBlank(*c)) ++c;
-    if (c == e || *c == '#') continue;
+    while (c < e && isBlankChar(*c)) ++c;
+    if (c == e || *c == '#') return;
     const char* k = c;
-    while (c < e && !isBlank(*c) && *c != '#') ++c;
+    while (c < e && !isBlankChar(*c) && *c != '#') ++c;
     fn(Statement{std::string_view(k, static_cast<std::size_t>(c - k)), lineBegin, c, e, line});
-  }
+  });
 }
 
 /// Where the text after the first three arguments of a statement starts.
 const char* afterThreeArgs(const Statement& s) {
   const char* c = s.args;
   for (int i = 0; i < 3; ++i) {
-    while (c < s.end && isBlank(*c)) ++c;
-    while (c < s.end && !isBlank(*c) && *c != '#') ++c;
+    while (c < s.end && isBlankChar(*c)) ++c;
+    while (c < s.end && !isBlankChar(*c) && *c != '#') ++c;
   }
   return c;
 }
@@ -105,12 +93,12 @@ class ObjParser {
     const char* p = m_.text.data();
     const char* const end = p + m_.text.size();
     while (p < end) {
-      while (p < end && isBlank(*p)) ++p;
-      if (end - p >= 2 && isBlank(p[1])) {
+      while (p < end && isBlankChar(*p)) ++p;
+      if (end - p >= 2 && isBlankChar(p[1])) {
         nv += p[0] == 'v';
         nf += p[0] == 'f';
         nl += p[0] == 'l';
-      } else if (end - p >= 3 && p[0] == 'v' && p[1] == 'n' && isBlank(p[2])) {
+      } else if (end - p >= 3 && p[0] == 'v' && p[1] == 'n' && isBlankChar(p[2])) {
         ++nvn;
       }
       const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
@@ -135,7 +123,7 @@ class ObjParser {
   }
 
   void skipBlanks() {
-    while (c_ < e_ && isBlank(*c_)) ++c_;
+    while (c_ < e_ && isBlankChar(*c_)) ++c_;
   }
   bool atEnd() {
     skipBlanks();
@@ -143,7 +131,7 @@ class ObjParser {
   }
   std::string_view token() {
     const char* t = c_;
-    while (c_ < e_ && !isBlank(*c_) && *c_ != '#') ++c_;
+    while (c_ < e_ && !isBlankChar(*c_) && *c_ != '#') ++c_;
     return {t, static_cast<std::size_t>(c_ - t)};
   }
 

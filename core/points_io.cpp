@@ -14,11 +14,10 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/text_lines.h"
 
 namespace gc {
 namespace {
-
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
 
 void checkDim(int dim) {
   if (dim != 2 && dim != 3) throw std::invalid_argument("points dimension must be 2 or 3");
@@ -91,12 +90,12 @@ int parseNumberLine(const char* first, const char* last, double* values, int max
                     const std::string& name, int line) {
   const char* c = first;
   const char* const e = last;
-  while (c < e && isBlank(*c)) ++c;
+  while (c < e && isBlankChar(*c)) ++c;
   if (c == e || *c == '#') return 0;
   int count = 0;
   for (;;) {
     const char* t = c;
-    while (c < e && !isBlank(*c) && *c != ',' && *c != '#') ++c;
+    while (c < e && !isBlankChar(*c) && *c != ',' && *c != '#') ++c;
     const std::string_view token(t, static_cast<std::size_t>(c - t));
     if (token.empty()) fail(name, line, "expected a number, found " + quoteToken(std::string_view(c, 1)));
     double x = 0;
@@ -104,10 +103,10 @@ int parseNumberLine(const char* first, const char* last, double* values, int max
     if (!std::isfinite(x)) fail(name, line, "not a finite number " + quoteToken(token));
     if (count < maxValues) values[count] = x;
     ++count;
-    while (c < e && isBlank(*c)) ++c;
+    while (c < e && isBlankChar(*c)) ++c;
     if (c < e && *c == ',') {
       ++c;
-      while (c < e && isBlank(*c)) ++c;
+      while (c < e && isBlankChar(*c)) ++c;
       if (c == e || *c == '#') fail(name, line, "trailing comma");
       continue;
     }
@@ -119,26 +118,15 @@ std::vector<glm::dvec3> parsePoints(std::string_view text, const std::string& na
   checkDim(dim);
   checkTextFile(text, name);
   std::vector<glm::dvec3> points;
-  const char* p = text.data();
-  const char* const end = p + text.size();
-  if (text.size() >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
-  int line = 0;
-  while (p < end) {
-    ++line;
-    const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-    if (!eol) eol = end;
-    const char* e = eol;
-    if (e > p && e[-1] == '\r') --e;
-    const char* c = p;
-    p = eol + (eol < end ? 1 : 0);
-    while (c < e && isBlank(*c)) ++c;
-    if (c == e || *c == '#') continue;
+  forEachLine(text, [&](int line, const char* c, const char* e) {
+    while (c < e && isBlankChar(*c)) ++c;
+    if (c == e || *c == '#') return;
     double v[3] = {0, 0, 0};
     const int count = parseNumberLine(c, e, v, 3, name, line);
     if (count != dim)
       fail(name, line, "expected " + std::to_string(dim) + " numbers, found " + std::to_string(count));
     points.emplace_back(v[0], v[1], dim == 3 ? v[2] : 0.0);
-  }
+  });
   if (points.empty()) throw InvalidInput(name + ": no points");
   return points;
 }
