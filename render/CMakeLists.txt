@@ -23,9 +23,23 @@ if(NOT EGL_INCLUDE_DIR OR NOT OSMESA_INCLUDE_DIR)
   message(FATAL_ERROR "EGL or OSMesa headers missing: apt-get install libegl-dev libosmesa6-dev")
 endif()
 
+# Dear ImGui's OpenGL 3 renderer backend, compiled here against glad (Debian's prebuilt copy in
+# libimgui.a loads GL through libGL/GLX and fails under OSMesa); linked before libimgui.a.
+set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends)
+if(NOT EXISTS ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+  message(FATAL_ERROR "${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp is missing: "
+                      "apt-get install --reinstall libimgui-dev")
+endif()
+add_library(greencage_imgui_gl STATIC ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+target_compile_definitions(greencage_imgui_gl PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_compile_options(greencage_imgui_gl PRIVATE -include glad/gl.h -w)
+target_include_directories(greencage_imgui_gl PRIVATE /usr/include/imgui/backends)
+target_link_libraries(greencage_imgui_gl PUBLIC greencage_glad PkgConfig::IMGUI)
+
 file(GLOB GREENCAGE_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(greencage_render STATIC ${GREENCAGE_RENDER_SOURCES})
 target_include_directories(greencage_render PRIVATE ${EGL_INCLUDE_DIR} ${OSMESA_INCLUDE_DIR})
 # OSMesa and EGL are opened at run time (dlopen), so windowed runs never load LLVM.
-target_link_libraries(greencage_render PUBLIC greencage_core greencage_glad ${CMAKE_DL_LIBS}
+target_link_libraries(greencage_render PUBLIC greencage_core greencage_glad greencage_imgui_gl
+  ${CMAKE_DL_LIBS}
   PRIVATE PkgConfig::STB)

@@ -52,4 +52,20 @@ Image Framebuffer::read() const {
   return image;
 }
 
+void Framebuffer::blitTo(unsigned target, int x, int yTop, int targetHeight) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  const int y0 = targetHeight - yTop - height_;
+  glBlitFramebuffer(0, 0, width_, height_, x, y0, x + width_, y0 + height_, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+}
+
+void Framebuffer::clear(float r, float g, float b, float a) const {
+  bind();
+  glClearColor(r, g, b, a);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
 }  // namespace gc

@@ -20,6 +20,11 @@ class Framebuffer {
   unsigned handle() const { return fbo_; }
   /// The pixels, top row first.
   Image read() const;
+  /// Copies the whole picture into framebuffer object `target` (0: the default one), which is
+  /// `targetHeight` pixels high, with its top-left corner at (x, yTop) counted from the top.
+  void blitTo(unsigned target, int x, int yTop, int targetHeight) const;
+  /// Fills the colour with (r, g, b, a) in [0, 1] and the depth with 1.
+  void clear(float r, float g, float b, float a) const;
 
  private:
   int width_, height_;

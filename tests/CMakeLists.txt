@@ -40,3 +40,10 @@ else()
   message(WARNING "xvfb-run not found (apt-get install xvfb): the window test runs only with a DISPLAY")
   add_test(NAME window_matches_headless COMMAND window_tests)
 endif()
+
+# The editor's logic below the UI (history, selection, tools, picking, scripts), without GL.
+file(GLOB GREENCAGE_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+add_executable(ui_tests ${GREENCAGE_UI_TESTS})
+target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ui_tests PRIVATE greencage_ui Catch2::Catch2WithMain)
+catch_discover_tests(ui_tests)
