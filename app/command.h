@@ -17,5 +17,7 @@ Command addDeformCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addExampleCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
+/// The editor: options and positional files on the top-level command itself.
+Command addEditorOptions(CLI::App& app);
 
 }  // namespace gc

@@ -44,4 +44,17 @@ void GlfwContext::framebufferSize(int& width, int& height) const {
 
 void GlfwContext::swapBuffers() { glfwSwapBuffers(window_); }
 
+void GlfwContext::setSwapInterval(int interval) { glfwSwapInterval(interval); }
+
+void GlfwContext::pollEvents(double timeoutSeconds) {
+  if (timeoutSeconds > 0.0)
+    glfwWaitEventsTimeout(timeoutSeconds);
+  else
+    glfwPollEvents();
+}
+
+bool GlfwContext::closeRequested() const { return glfwWindowShouldClose(window_) != 0; }
+
+void GlfwContext::clearCloseRequest() { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
+
 }  // namespace gc

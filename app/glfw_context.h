@@ -27,6 +27,13 @@ class GlfwContext final : public GlContext {
   /// The window's framebuffer size in pixels (HiDPI aware).
   void framebufferSize(int& width, int& height) const;
   void swapBuffers();
+  /// Vsync on (1) or off (0); call with the context current.
+  void setSwapInterval(int interval);
+  /// Processes pending window events, waiting up to `timeoutSeconds` for one (0: no wait).
+  void pollEvents(double timeoutSeconds);
+  /// Whether the user asked to close the window (its close button); `clear` resets the request.
+  bool closeRequested() const;
+  void clearCloseRequest();
 
  private:
   GLFWwindow* window_ = nullptr;

@@ -1,4 +1,5 @@
-// greencage: the command line (coords, deform, render, bench, example); exit statuses as in DESIGN.md.
+// greencage: the editor and the command line (coords, deform, render, bench, example); exit statuses
+// as in DESIGN.md.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   const std::vector<gc::Command> commands = {gc::addCoordsCommand(app), gc::addDeformCommand(app),
                                              gc::addRenderCommand(app), gc::addBenchCommand(app),
                                              gc::addExampleCommand(app)};
+  const gc::Command editor = gc::addEditorOptions(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,8 +36,7 @@ int main(int argc, char** argv) {
   try {
     for (const auto& c : commands)
       if (c.parser->parsed()) return c.run();
-    std::fputs(app.help().c_str(), stdout);
-    return 0;
+    return editor.run();
   } catch (const gc::GlUnavailable& e) {
     std::fprintf(stderr, "greencage: %s\n", e.what());
     return 3;

@@ -118,6 +118,13 @@ void CageDeformer<D>::deform(const Cage<D>& deformed, Vec* out) {
 }
 
 template <int D>
+void CageDeformer<D>::setMethod(std::unique_ptr<DeformationMethod<D>> method) {
+  if (!method) throw InvalidInput("CageDeformer::setMethod: no method");
+  method_ = std::move(method);
+  lastCoefficients_.clear();
+}
+
+template <int D>
 void CageDeformer<D>::deformPartial(const Cage<D>& deformed, Vec* inOut) {
   if (lastCoefficients_.empty()) {
     deform(deformed, inOut);

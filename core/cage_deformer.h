@@ -44,6 +44,11 @@ class CageDeformer {
 
   const DeformationMethod<D>& method() const { return *method_; }
 
+  /// Replaces the method by one whose kernel is the same as the bound one's (the same method and
+  /// exit faces, e.g. Green with another stretch blend): the stored coordinates stay valid. The
+  /// next deformPartial() is a full deform().
+  void setMethod(std::unique_ptr<DeformationMethod<D>> method);
+
   /// Computes and stores the coordinates (and optionally gradients) of `points` for the validated
   /// rest cage. On Cancelled or any exception the previous binding is kept unchanged.
   void bind(const Cage<D>& rest, const std::vector<Vec>& points, const BindOptions& options);

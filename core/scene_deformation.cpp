@@ -33,6 +33,8 @@ SceneDeformation::SceneDeformation(const Scene& scene, const std::string& method
   BindOptions bind = options;
   bind.gradients = withDistortion;
   const MethodOptions mopt = methodOptionsFor(scene, method);
+  exitFaces_ = mopt.exitFaces;
+  scaleBlend_ = mopt.scaleBlend.value_or(1.0);
   if (scene.dim == 2) {
     std::vector<glm::dvec2> pts;
     pts.reserve(scene.model.positions.size());
@@ -47,12 +49,29 @@ SceneDeformation::SceneDeformation(const Scene& scene, const std::string& method
 
 DeformedModel SceneDeformation::evaluate(const Scene& scene) {
   DeformedModel out;
-  out.positions = scene.model.positions;
-  const std::size_t n = out.positions.size();
+  evaluateInto(scene, out, false);
+  return out;
+}
+
+void SceneDeformation::evaluateInto(const Scene& scene, DeformedModel& out, bool partial,
+                                    bool withPositions) {
+  const std::size_t n = scene.model.positions.size();
+  if (out.positions.size() != n) {
+    out.positions = scene.model.positions;
+    partial = false;
+  }
   if (d2_) {
-    std::vector<glm::dvec2> p(n);
-    d2_->deform(scene.deformedCage2, p.data());
-    for (std::size_t i = 0; i < n; ++i) out.positions[i] = {p[i].x, p[i].y, out.positions[i].z};
+    if (withPositions) {
+      std::vector<glm::dvec2>& p = planar_;
+      if (!partial || p.size() != n) {
+        p.resize(n);
+        d2_->deform(scene.deformedCage2, p.data());
+      } else {
+        d2_->deformPartial(scene.deformedCage2, p.data());
+      }
+      for (std::size_t i = 0; i < n; ++i)
+        out.positions[i] = {p[i].x, p[i].y, scene.model.positions[i].z};
+    }
     if (withDistortion_) {
       std::vector<glm::dmat2> J(n);
       d2_->jacobians(scene.deformedCage2, J.data());
@@ -60,7 +79,12 @@ DeformedModel SceneDeformation::evaluate(const Scene& scene) {
       for (std::size_t i = 0; i < n; ++i) out.distortion[i] = float(distortionRatio(J[i]));
     }
   } else {
-    d3_->deform(scene.deformedCage3, out.positions.data());
+    if (withPositions) {
+      if (partial)
+        d3_->deformPartial(scene.deformedCage3, out.positions.data());
+      else
+        d3_->deform(scene.deformedCage3, out.positions.data());
+    }
     if (withDistortion_) {
       std::vector<glm::dmat3> J(n);
       d3_->jacobians(scene.deformedCage3, J.data());
@@ -68,7 +92,20 @@ DeformedModel SceneDeformation::evaluate(const Scene& scene) {
       for (std::size_t i = 0; i < n; ++i) out.distortion[i] = float(distortionRatio(J[i]));
     }
   }
-  return out;
+  if (!withDistortion_) out.distortion.clear();
+}
+
+bool SceneDeformation::bindingMatches(const Scene& scene) const {
+  return methodOptionsFor(scene, method_).exitFaces == exitFaces_;
+}
+
+void SceneDeformation::setScaleBlend(const Scene& scene) {
+  const MethodOptions mopt = methodOptionsFor(scene, method_);
+  if (mopt.exitFaces != exitFaces_)
+    throw InvalidInput("setScaleBlend: the exit faces changed; the scene needs a new bind");
+  scaleBlend_ = mopt.scaleBlend.value_or(1.0);
+  if (d2_) d2_->setMethod(makeDeformationMethod<2>(method_, mopt));
+  if (d3_) d3_->setMethod(makeDeformationMethod<3>(method_, mopt));
 }
 
 }  // namespace gc

@@ -27,17 +27,34 @@ class SceneDeformation {
   /// The model deformed by the scene's deformed cage.
   DeformedModel evaluate(const Scene& scene);
 
+  /// The same into `out`, reusing its arrays. With `partial`, `out` must hold this deformation's
+  /// previous result: only the cage coefficients that changed since are applied (paper section 5).
+  /// Without `withPositions` the positions are left as they are (a GPU pass makes them).
+  void evaluateInto(const Scene& scene, DeformedModel& out, bool partial, bool withPositions = true);
+
+  /// Whether the binding fits the scene's method options apart from the stretch blend (the same
+  /// exit faces), i.e. setScaleBlend() can take the scene's blend without a new bind.
+  bool bindingMatches(const Scene& scene) const;
+  /// Takes the scene's stretch blend t (Green); the coordinates are kept.
+  void setScaleBlend(const Scene& scene);
+  double scaleBlend() const { return scaleBlend_; }
+
   const std::string& method() const { return method_; }
   bool hasDistortion() const { return withDistortion_; }
   /// The underlying deformer (2D or 3D; the other is null).
   const CageDeformer<2>* deformer2() const { return d2_.get(); }
   const CageDeformer<3>* deformer3() const { return d3_.get(); }
+  CageDeformer<2>* deformer2() { return d2_.get(); }
+  CageDeformer<3>* deformer3() { return d3_.get(); }
 
  private:
   std::string method_;
   bool withDistortion_;
+  std::vector<int> exitFaces_;
+  double scaleBlend_ = 1.0;
   std::unique_ptr<CageDeformer<2>> d2_;
   std::unique_ptr<CageDeformer<3>> d3_;
+  std::vector<glm::dvec2> planar_;  ///< 2D: the previous result, for partial updates
 };
 
 /// Model points outside the rest cage (winding number below 1/2). Green without exit faces sends

@@ -1,0 +1,51 @@
+// Background binding on a thread of its own.
+#include "ui/bind_job.h"
+
+#include <chrono>
+#include <exception>
+
+#include "core/errors.h"
+
+namespace gc {
+
+BindJob::BindJob(const Scene& scene, const std::string& method, bool withDistortion, int threads)
+    : method_(method), withDistortion_(withDistortion) {
+  thread_ = std::thread(&BindJob::run, this, scene, threads);
+}
+
+BindJob::~BindJob() {
+  cancel();
+  wait();
+}
+
+void BindJob::wait() {
+  if (thread_.joinable()) thread_.join();
+}
+
+std::unique_ptr<SceneDeformation> BindJob::take() {
+  wait();
+  return std::move(result_);
+}
+
+void BindJob::run(Scene scene, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  BindOptions options;
+  options.threads = threads;
+  options.precision = Precision::Single;
+  options.cancel = &cancel_;
+  options.progress = [this](double f) { progress_.store(f); };
+  try {
+    result_ = std::make_unique<SceneDeformation>(scene, method_, withDistortion_, options);
+    result_->deformer2() ? result_->deformer2()->setThreads(0) : result_->deformer3()->setThreads(0);
+  } catch (const Cancelled&) {
+    cancelled_ = true;
+  } catch (const std::bad_alloc&) {
+    error_ = "out of memory while binding " + method_;
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  done_.store(true);
+}
+
+}  // namespace gc

@@ -1,0 +1,59 @@
+// Background binding: a SceneDeformation computed on worker threads while the editor keeps drawing,
+// with progress and cancel; the editor swaps the result in when it is done.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "core/scene.h"
+#include "core/scene_deformation.h"
+
+namespace gc {
+
+/// One bind of one method for a copy of a scene, on its own thread (the bind itself uses `threads`
+/// worker threads). Destroying a running job cancels it and waits.
+class BindJob {
+ public:
+  /// Starts binding `method` ("green" / "mvc") for `scene` (copied), with gradients when
+  /// `withDistortion`, storing float32 coordinates.
+  BindJob(const Scene& scene, const std::string& method, bool withDistortion, int threads);
+  ~BindJob();
+  BindJob(const BindJob&) = delete;
+  BindJob& operator=(const BindJob&) = delete;
+
+  const std::string& method() const { return method_; }
+  bool withDistortion() const { return withDistortion_; }
+  /// Fraction done in [0, 1].
+  double progress() const { return progress_.load(); }
+  /// Asks the bind to stop; done() turns true soon after, with cancelled() set.
+  void cancel() { cancel_.store(true); }
+  bool done() const { return done_.load(); }
+  bool cancelled() const { return cancelled_; }
+  /// The error message when the bind failed (after done()).
+  const std::string& error() const { return error_; }
+  /// Wall seconds the bind took (after done()).
+  double seconds() const { return seconds_; }
+  /// Takes the result (after done(), null when cancelled or failed).
+  std::unique_ptr<SceneDeformation> take();
+  /// Blocks until done().
+  void wait();
+
+ private:
+  void run(Scene scene, int threads);
+
+  std::string method_;
+  bool withDistortion_;
+  std::atomic<double> progress_{0.0};
+  std::atomic<bool> cancel_{false};
+  std::atomic<bool> done_{false};
+  bool cancelled_ = false;
+  std::string error_;
+  double seconds_ = 0.0;
+  std::unique_ptr<SceneDeformation> result_;
+  std::thread thread_;
+};
+
+}  // namespace gc

@@ -1,0 +1,517 @@
+// The editor's life cycle, documents (open, save, export, autosave, recovery) and the frame.
+#include "ui/editor.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <thread>
+
+#include "core/atomic_file.h"
+#include "core/box_cage.h"
+#include "core/cage_io.h"
+#include "core/demo_scenes.h"
+#include "core/errors.h"
+#include "core/gltf_io.h"
+#include "core/image.h"
+#include "core/mesh.h"
+#include "core/obj_io.h"
+#include "core/scene_file.h"
+#include "core/scene_from_files.h"
+#include "render/imgui_renderer.h"
+#include "render/text_renderer.h"
+#include "ui/imgui_input.h"
+
+namespace gc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+void applyStyle(float scale) {
+  ImGuiStyle& style = ImGui::GetStyle();
+  ImGui::StyleColorsLight(&style);
+  style.WindowRounding = 4.0f;
+  style.FrameRounding = 3.0f;
+  style.GrabRounding = 3.0f;
+  style.WindowBorderSize = 1.0f;
+  style.FramePadding = ImVec2(6, 3);
+  style.ItemSpacing = ImVec2(8, 5);
+  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.96f, 0.96f, 0.97f, 1.0f);
+  style.Colors[ImGuiCol_PopupBg] = ImVec4(0.98f, 0.98f, 0.99f, 1.0f);
+  style.Colors[ImGuiCol_Header] = ImVec4(0.80f, 0.86f, 0.95f, 1.0f);
+  style.ScaleAllSizes(scale);
+}
+
+}  // namespace
+
+Editor::Editor(const EditorOptions& options) : options_(options) {
+  IMGUI_CHECKVERSION();
+  imgui_ = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; nothing to remember between runs
+  io.LogFilename = nullptr;
+  io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+  const float scale = std::max(1.0f, options_.uiScale);
+  std::error_code ec;
+  if (fs::is_regular_file(TextRenderer::kDefaultFontPath, ec))
+    io.Fonts->AddFontFromFileTTF(TextRenderer::kDefaultFontPath, std::round(15.0f * scale));
+  else
+    io.Fonts->AddFontDefault();
+  applyStyle(scale);
+  input_ = std::make_unique<ImGuiInput>();
+  imguiRenderer_ = std::make_unique<ImGuiRenderer>();
+  renderer_ = std::make_unique<SceneRenderer>();
+  if (!renderer_->hasText()) log_.warning(renderer_->textWarning());
+  log_.echoToStderr(options_.logToStderr);
+  slots_[0].method = "green";
+  slots_[1].method = "mvc";
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  bindThreads_ = int(std::max(1u, hw - 1));  // all cores but one: the UI keeps one
+  recent_.load();
+  recovery_ = findRecovery();
+  if (recovery_)
+    log_.info("an autosave from " + recovery_->savedAt + " (" + recovery_->sceneName +
+              ") can be recovered");
+  lastAutosave_ = lastFrame_ = std::chrono::steady_clock::now();
+  buildActions();
+}
+
+Editor::~Editor() {
+  for (auto& s : slots_) s.job.reset();
+  for (auto& s : slots_) s.gpu.reset();
+  renderer_.reset();
+  imguiRenderer_.reset();
+  view_.reset();
+  window_.reset();
+  ImGui::DestroyContext(imgui_);
+}
+
+void Editor::openInitial(const std::vector<std::string>& files) {
+  if (!files.empty()) {
+    try {
+      Scene scene = sceneFromFiles(files);
+      const bool sceneFile = files.size() == 1 && fileRoleOf(files[0]) == FileRole::Scene &&
+                             files[0].rfind("demo:", 0) != 0;
+      setScene(std::move(scene), sceneFile ? files[0] : "");
+      for (const auto& f : files)
+        if (f.rfind("demo:", 0) != 0) recent_.add(f);
+      return;
+    } catch (const std::exception& e) {
+      reportError("could not open " + files[0], e);
+    }
+  }
+  setScene(makeDemoScene("l-checkerboard"), "");
+}
+
+// ---- documents -------------------------------------------------------------------------------
+
+void Editor::setScene(Scene scene, const std::string& path) {
+  cancelBinds();
+  for (auto& s : slots_) {
+    s.deformation.reset();
+    s.gpu.reset();
+    s.model = DeformedModel{};
+    s.evaluatedDeform = ~0ull;
+    s.failure.clear();
+  }
+  for (const auto& w : scene.warnings) log_.warning(w);
+  scene.warnings.clear();
+  scene_ = std::move(scene);
+  scene_.camera.autoFrame = true;
+  scenePath_ = path;
+  dirty_ = false;
+  ++modelVersion_;
+  ++restVersion_;
+  ++deformVersion_;
+  renderer_->invalidateModel();
+  history_ = std::make_unique<EditHistory<CageState>>(captureCage());
+  selection_.clear();
+  loopPoints_.clear();
+  transform_.reset();
+  drag_ = Drag::None;
+  mode_ = EditMode::Deform;
+  tool_ = Tool::Select;
+  if (!sceneHasCage(scene_)) {
+    if (scene_.dim == 2) {
+      tool_ = Tool::DrawLoop;
+      log_.info("click to place the cage's vertices around the picture; click the first vertex "
+                "(or press Enter) to close the loop");
+    } else {
+      log_.info("the model has no cage yet: Cage > Generate box cage, or File > Open cage");
+    }
+  }
+  log_.info("opened " + scene_.name + " (" + std::to_string(scene_.model.positions.size()) +
+            " vertices, " + std::to_string(scene_.dim) + "D)");
+}
+
+void Editor::openPath(const std::string& path) { openFiles({path}); }
+
+void Editor::openFiles(const std::vector<std::string>& files) {
+  if (files.empty()) return;
+  // A lone cage or a second file for the current model: a new cage for this scene.
+  if (files.size() == 1 && fileRoleOf(files[0]) == FileRole::Cage2) {
+    loadCageFile(files[0]);
+    return;
+  }
+  guardUnsaved("open " + fs::path(files[0]).filename().string(), [this, files] {
+    try {
+      Scene scene = sceneFromFiles(files);
+      const bool sceneFile = files.size() == 1 && fileRoleOf(files[0]) == FileRole::Scene &&
+                             files[0].rfind("demo:", 0) != 0;
+      setScene(std::move(scene), sceneFile ? files[0] : "");
+      for (const auto& f : files)
+        if (f.rfind("demo:", 0) != 0) recent_.add(f);
+    } catch (const std::exception& e) {
+      reportError("could not open " + files[0], e);
+    }
+  });
+}
+
+void Editor::newImageScene(const std::string& model) {
+  guardUnsaved("start a new 2D scene", [this, model] {
+    try {
+      setScene(makeModelScene(model), "");
+      if (model.rfind("checkerboard:", 0) != 0) recent_.add(model);
+    } catch (const std::exception& e) {
+      reportError("could not start a 2D scene from " + model, e);
+    }
+  });
+}
+
+void Editor::newMeshScene(const std::string& path) {
+  guardUnsaved("start a new 3D scene", [this, path] {
+    try {
+      setScene(makeModelScene(path, 3), "");
+      recent_.add(path);
+    } catch (const std::exception& e) {
+      reportError("could not start a 3D scene from " + path, e);
+    }
+  });
+}
+
+void Editor::loadCageFile(const std::string& path) {
+  try {
+    std::vector<std::string> warnings;
+    Scene next = scene_;
+    setSceneCage(next, path, warnings);
+    for (const auto& w : warnings) log_.warning(w);
+    cancelTransform();
+    loopPoints_.clear();
+    scene_.restCage2 = next.restCage2;
+    scene_.deformedCage2 = next.deformedCage2;
+    scene_.restCage3 = next.restCage3;
+    scene_.deformedCage3 = next.deformedCage3;
+    scene_.exitFaces = next.exitFaces;
+    scene_.poses.clear();
+    scene_.cagePath = next.cagePath;
+    scene_.deformedCagePath.clear();
+    selection_.clear();
+    tool_ = Tool::Select;
+    commitEdit("loaded the cage " + fs::path(path).filename().string());
+    recent_.add(path);
+  } catch (const std::exception& e) {
+    reportError("could not load the cage " + path, e);
+  }
+}
+
+bool Editor::saveTo(const std::string& path) {
+  if (!sceneHasCage(scene_)) {
+    log_.error("nothing to save yet: the scene has no cage (build or load one first)");
+    return false;
+  }
+  try {
+    saveScene(scene_, path);
+    // Parts are now referenced relative to the saved file: reload the paths from it so that a
+    // later save refers to the same files.
+    Scene saved = loadScene(path);
+    scene_.modelPath = saved.modelPath;
+    scene_.texturePath = saved.texturePath;
+    scene_.cagePath = saved.cagePath;
+    scene_.deformedCagePath = saved.deformedCagePath;
+    scene_.baseDir = saved.baseDir;
+    scene_.name = saved.name;
+    for (std::size_t k = 0; k < scene_.poses.size() && k < saved.poses.size(); ++k)
+      scene_.poses[k].path = saved.poses[k].path;
+    scenePath_ = path;
+    dirty_ = false;
+    recent_.add(path);
+    discardRecoveryFile();
+    log_.info("saved " + path);
+    return true;
+  } catch (const std::exception& e) {
+    reportError("could not save " + path, e);
+    return false;
+  }
+}
+
+void Editor::exportModel(const std::string& path) {
+  try {
+    const MethodSlot& s = slots_[scene_.view == ViewMode::Mvc ? 1 : 0];
+    std::vector<glm::dvec3> positions = s.model.positions.size() == scene_.model.positions.size()
+                                            ? s.model.positions
+                                            : scene_.model.positions;
+    if (s.evaluatedOnGpu || !bindIsCurrent(s)) {
+      // The shown positions live on the GPU, or are stale: compute them on the CPU now.
+      if (s.deformation && bindIsCurrent(s)) {
+        DeformedModel m;
+        s.deformation->evaluateInto(scene_, m, false);
+        positions = m.positions;
+      }
+    }
+    const auto normals = computeVertexNormals(positions, scene_.model.triangles);
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    if (ext == ".obj")
+      writeFileAtomically(path, encodePlainObj(positions, scene_.model.triangles, normals));
+    else if (ext == ".gltf" || ext == ".glb")
+      writeFileAtomically(path, encodePlainGltf(positions, scene_.model.triangles, normals, ext == ".glb"));
+    else
+      throw InvalidInput(path + ": export as .obj, .gltf or .glb");
+    log_.info("exported the " + std::string(s.method == "green" ? "Green" : "MVC") +
+              " deformed model to " + path);
+  } catch (const std::exception& e) {
+    reportError("could not export " + path, e);
+  }
+}
+
+void Editor::exportCage(const std::string& path) {
+  try {
+    if (!sceneHasCage(scene_)) throw InvalidInput("the scene has no cage yet");
+    if (scene_.dim == 2)
+      writeCageFile(path, scene_.deformedCage2);
+    else
+      writeCageFile(path, scene_.deformedCage3);
+    log_.info("exported the deformed cage to " + path);
+  } catch (const std::exception& e) {
+    reportError("could not export the cage to " + path, e);
+  }
+}
+
+void Editor::generateBoxCage(const std::array<int, 3>& n, double margin) {
+  try {
+    if (scene_.dim != 3) throw InvalidInput("box cages are for 3D models (in 2D, click a polygon)");
+    const Cage3 box = makeBoxCageAround(scene_.model.positions, n, margin);
+    cancelTransform();
+    scene_.restCage3 = scene_.deformedCage3 = box;
+    scene_.exitFaces.clear();
+    scene_.poses.clear();
+    scene_.cagePath.clear();
+    scene_.deformedCagePath.clear();
+    selection_.clear();
+    commitEdit("generated a box cage of " + std::to_string(box.numVertices()) + " vertices and " +
+               std::to_string(box.numFaces()) + " triangles");
+  } catch (const std::exception& e) {
+    reportError("could not generate a box cage", e);
+  }
+}
+
+void Editor::autosaveIfDue() {
+  if (options_.autosaveSeconds <= 0 || !dirty_ || !sceneHasCage(scene_)) return;
+  const double since = millisecondsSince(lastAutosave_) / 1000.0;
+  if (since < options_.autosaveSeconds) return;
+  lastAutosave_ = std::chrono::steady_clock::now();
+  try {
+    fs::create_directories(recoveryFolder());
+    saveScene(scene_, recoveryScenePath());
+    writeRecoveryInfo({scenePath_, scene_.name, ""});
+    log_.info("autosaved to " + recoveryScenePath());
+  } catch (const std::exception& e) {
+    reportError("autosave failed", e);
+  }
+}
+
+void Editor::discardRecoveryFile() {
+  try {
+    discardRecovery();
+  } catch (const std::exception& e) {
+    reportError("could not remove the autosave", e);
+  }
+  recovery_.reset();
+}
+
+void Editor::recoverFromAutosave() {
+  if (!recovery_) return;
+  const RecoveryInfo info = *recovery_;
+  try {
+    Scene scene = loadScene(recoveryScenePath());
+    scene.name = info.sceneName.empty() ? scene.name : info.sceneName;
+    setScene(std::move(scene), info.originalPath);
+    dirty_ = true;  // recovered work is not saved anywhere but the autosave
+    log_.info("recovered the autosave from " + info.savedAt);
+  } catch (const std::exception& e) {
+    reportError("could not recover the autosave", e);
+  }
+  recovery_.reset();
+}
+
+void Editor::guardUnsaved(const std::string& what, std::function<void()> then) {
+  if (!dirty_) {
+    then();
+    return;
+  }
+  prompt_ = Prompt::Unsaved;
+  promptWhat_ = what;
+  afterPrompt_ = std::move(then);
+}
+
+void Editor::requestQuit() {
+  guardUnsaved("quit", [this] {
+    discardRecoveryFile();
+    quit_ = true;
+  });
+}
+
+void Editor::reportError(const std::string& what, const std::exception& e) {
+  log_.error(what + ": " + e.what());
+}
+
+// ---- events and the frame ---------------------------------------------------------------------
+
+void Editor::handle(const InputEvent& e) {
+  input_->apply(e);
+  using T = InputEvent::Type;
+  switch (e.type) {
+    case T::Drop:
+      if (!e.paths.empty()) openFiles(e.paths);
+      return;
+    case T::MouseMove:
+      mouse_ = {e.x, e.y};
+      if (drag_ != Drag::None || transform_ || !overUi(mouse_)) viewportMouseMove(mouse_);
+      return;
+    case T::MouseDown:
+      if (transform_ || (!overUi(mouse_) && !ImGui::GetIO().WantCaptureMouse)) viewportMouseDown(e);
+      return;
+    case T::MouseUp:
+      if (drag_ != Drag::None) viewportMouseUp(e);
+      return;
+    case T::Scroll:
+      if (!overUi(mouse_)) viewportScroll(e);
+      return;
+    case T::KeyDown:
+      if (modalOpen_ || prompt_ != Prompt::None || browser_.isOpen()) return;
+      if (ImGui::GetIO().WantTextInput) return;  // typing into a field
+      if (viewportKey(e, true)) return;
+      if (shortcut(e)) return;
+      viewportKey(e, false);
+      return;
+    case T::KeyUp:
+      return;
+    case T::Char:
+      if (transform_ && e.codepoint < 128) {
+        if (transform_->typeChar(char(e.codepoint))) updateTransform();
+      }
+      return;
+  }
+}
+
+void Editor::frame(int width, int height) {
+  const auto start = std::chrono::steady_clock::now();
+  const double dt = std::chrono::duration<double>(start - lastFrame_).count();
+  lastFrame_ = start;
+  if (!window_ || window_->width() != width || window_->height() != height)
+    window_ = std::make_unique<Framebuffer>(width, height);
+  windowSize_ = {width, height};
+
+  // Finished binds, new binds, autosave.
+  updateBinds(false);
+  autosaveIfDue();
+
+  // The UI.
+  input_->beginFrame(width, height, dt);
+  imguiRenderer_->newFrame();
+  ImGui::NewFrame();
+  floatingRects_.clear();
+  drawMenuBar();
+  drawSidePanel();
+  drawLogPanel();
+  drawStatusBar();
+  drawDialogs();
+  drawPrompts();
+  drawRecoveryBanner();
+  modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+
+  // The deformation for this frame.
+  const auto deformStart = std::chrono::steady_clock::now();
+  evaluate();
+  const double deformMs = millisecondsSince(deformStart);
+
+  // Layout of the view; the camera stays where it was framed.
+  FrameInput in;
+  in.scene = &scene_;
+  const bool rest = mode_ == EditMode::Rest;
+  if (rest) {
+    std::swap(scene_.deformedCage2, scene_.restCage2);
+    std::swap(scene_.deformedCage3, scene_.restCage3);
+  }
+  const bool distortion = !rest && wantsDistortion();
+  bool gpuPositions = false;
+  for (int k = 0; k < 2; ++k) {
+    MethodSlot& s = slots_[k];
+    ModelFrame& mf = k == 0 ? in.green : in.mvc;
+    if (rest || !methodShown(k)) continue;
+    if (s.evaluatedOnGpu) gpuPositions = true;
+    if (s.model.positions.size() == scene_.model.positions.size()) mf.positions = &s.model.positions;
+    if (distortion && s.model.distortion.size() == scene_.model.positions.size())
+      mf.distortion = &s.model.distortion;
+  }
+  in.gpuPositions = gpuPositions;
+  in.selectedVertices = selection_.indices();
+  const bool hadAutoFrame = scene_.camera.autoFrame;
+  const auto sceneStart = std::chrono::steady_clock::now();
+  if (viewport_.width > 0 && viewport_.height > 0) {
+    if (!view_ || view_->width() != viewport_.width || view_->height() != viewport_.height)
+      view_ = std::make_unique<Framebuffer>(viewport_.width, viewport_.height);
+    const FrameLayout layout = renderer_->frameLayout(in, viewport_.width, viewport_.height);
+    views_ = layout.views;
+    pickViews_.clear();
+    for (auto& v : views_) {
+      v.viewport.x += viewport_.x;
+      v.viewport.y += viewport_.y;
+      pickViews_.push_back({v.matrices, v.viewport});
+    }
+    if (hadAutoFrame && !views_.empty()) {
+      scene_.camera = views_[0].camera;
+      scene_.camera.autoFrame = false;
+      in.scene = &scene_;
+    }
+    try {
+      renderer_->render(in, *view_);
+    } catch (const std::exception& e) {
+      reportError("drawing the scene failed", e);
+    }
+  } else {
+    views_.clear();
+    pickViews_.clear();
+  }
+  if (rest) {
+    std::swap(scene_.deformedCage2, scene_.restCage2);
+    std::swap(scene_.deformedCage3, scene_.restCage3);
+  }
+  const double sceneMs = millisecondsSince(sceneStart);
+
+  updateCursorValue();
+  drawViewOverlays();
+  ImGui::Render();
+  const glm::vec3 bg = palette::kBackgroundBottom;
+  window_->clear(bg.x, bg.y, bg.z, 1.0f);
+  if (view_ && viewport_.width > 0) view_->blitTo(window_->handle(), viewport_.x, viewport_.y, height);
+  imguiRenderer_->render(ImGui::GetDrawData(), window_->handle(), width, height);
+  last_.total = millisecondsSince(start);
+  last_.deform = deformMs;
+  last_.scene = sceneMs;
+  last_.ui = last_.total - deformMs - sceneMs;
+  frameHistory_.push_back(last_.total);
+  if (frameHistory_.size() > 120) frameHistory_.erase(frameHistory_.begin());
+}
+
+void Editor::saveScreenshot(const std::string& path) const {
+  if (!window_) throw InvalidInput("no frame has been drawn yet");
+  writePngFile(path, window_->read());
+}
+
+}  // namespace gc

@@ -1,0 +1,293 @@
+// The editor: one document (a scene with its cage), its deformations bound in the background, the
+// Dear ImGui menus and panels, the cage-editing tools and the view; fed by InputEvents, drawn into
+// a window-sized framebuffer.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/scene.h"
+#include "core/scene_deformation.h"
+#include "render/framebuffer.h"
+#include "render/gpu_deformer.h"
+#include "render/offscreen_render.h"
+#include "render/scene_renderer.h"
+#include "ui/bind_job.h"
+#include "ui/cage_edits.h"
+#include "ui/edit_history.h"
+#include "ui/file_browser.h"
+#include "ui/input_event.h"
+#include "ui/message_log.h"
+#include "ui/picking.h"
+#include "ui/selection.h"
+#include "ui/transform_tool.h"
+#include "ui/user_files.h"
+
+struct ImGuiContext;
+
+namespace gc {
+
+class ImGuiInput;
+class ImGuiRenderer;
+
+struct EditorOptions {
+  double autosaveSeconds = 60.0;  ///< autosave period of unsaved changes (<= 0: off)
+  DeformOn deformOn = DeformOn::Auto;
+  std::string glRenderer;         ///< GL_RENDERER / GL_VERSION as loadGl returned it
+  float uiScale = 1.0f;           ///< HiDPI content scale
+  bool logToStderr = false;       ///< echo the log (scripted runs)
+};
+
+/// What the mouse and keys edit: the deformed cage (posing the model) or the rest cage (the bind
+/// pose; the model is shown undeformed and is bound again afterwards).
+enum class EditMode { Deform, Rest };
+
+/// The active tool in the view. Select: click / shift-click / box select / drag, and G R S.
+enum class Tool { Select, DrawLoop, InsertVertex, ExitFaces };
+
+/// The cage as undo/redo keeps it.
+struct CageState {
+  CagePair2 cage2;
+  CagePair3 cage3;
+  bool operator==(const CageState& o) const { return cage2 == o.cage2 && cage3 == o.cage3; }
+};
+
+/// A menu command: "File/Save scene as". `takesPath`: it asks for a file (the browser), unless a
+/// script gives the path.
+struct EditorAction {
+  std::string item;
+  std::string shortcut;            ///< e.g. "Ctrl+Shift+Z", "F12", "1" (key names as key_names.h)
+  bool takesPath = false;
+  FileBrowserMode browseMode = FileBrowserMode::Open;
+  std::vector<FileFilter> filters; ///< for the file browser
+  bool separatorBefore = false;
+  std::function<bool()> enabled;   ///< null: always
+  std::function<bool()> checked;   ///< null: not a toggle
+  std::function<void(const std::string& path)> run;
+};
+
+class Editor {
+ public:
+  /// Needs a current GL 3.3 context with GL loaded; owns the ImGui context it creates.
+  explicit Editor(const EditorOptions& options);
+  ~Editor();
+  Editor(const Editor&) = delete;
+  Editor& operator=(const Editor&) = delete;
+
+  /// Opens files by the FILE rules (core/scene_from_files.h), or demo:l-checkerboard when empty.
+  /// A failure is logged and the demo opened instead.
+  void openInitial(const std::vector<std::string>& files);
+
+  /// One input event (mouse in window pixels from the top-left).
+  void handle(const InputEvent& event);
+
+  /// Builds the UI, deforms, and draws one width x height frame into windowFramebuffer().
+  void frame(int width, int height);
+  const Framebuffer& windowFramebuffer() const { return *window_; }
+
+  /// The window's close button: quits at once when nothing is unsaved, else asks.
+  void requestQuit();
+  /// Whether the editor should close now.
+  bool shouldQuit() const { return quit_; }
+  /// Leaving without asking (a script's `quit`): the autosave recovery, if any, stays.
+  void quitNow() { quit_ = true; }
+
+  // ---- for scripts and tests -----------------------------------------------------------------
+  /// Runs a menu command as the menu does (`path` given: used instead of asking). InvalidInput for
+  /// an unknown or disabled item.
+  void runMenuItem(const std::string& item, const std::string& path);
+  /// Where cage vertex `vertex` is drawn in the window (the first view), or nullopt with the reason
+  /// when it is not visible (no such vertex, outside the view, hidden, or under a panel).
+  std::optional<glm::dvec2> cageVertexPixel(int vertex, std::string* why) const;
+  /// Whether a bind is running.
+  bool binding() const;
+  /// Writes the last frame as a PNG (atomically).
+  void saveScreenshot(const std::string& path) const;
+  const std::vector<EditorAction>& actions() const { return actions_; }
+  const Scene& scene() const { return scene_; }
+  const MessageLog& log() const { return log_; }
+  const Selection& selection() const { return selection_; }
+  bool dirty() const { return dirty_; }
+  /// Frame time parts of the last frame, in milliseconds.
+  struct FrameTimes {
+    double total = 0, deform = 0, scene = 0, ui = 0;
+  };
+  const FrameTimes& lastFrameTimes() const { return last_; }
+
+ private:
+  struct MethodSlot {
+    std::string method;                           ///< "green" / "mvc"
+    std::unique_ptr<SceneDeformation> deformation;
+    std::uint64_t boundModel = 0, boundRest = 0;  ///< versions the binding was made for
+    bool boundGradients = false;
+    DeformedModel model;                          ///< the last evaluation
+    std::uint64_t evaluatedDeform = ~0ull;        ///< the deformed-cage version evaluated
+    bool evaluatedOnGpu = false;
+    std::unique_ptr<BindJob> job;
+    std::uint64_t jobModel = 0, jobRest = 0;
+    std::unique_ptr<GpuDeformer> gpu;
+    double bindSeconds = 0, deformMs = 0;
+    std::string failure;                          ///< the last bind's error, for the panel
+  };
+  enum class Drag { None, Pending, Move, Box, Orbit, Pan };
+  enum class Prompt { None, Unsaved, Recovery };
+
+  // documents (editor.cpp)
+  void setScene(Scene scene, const std::string& path);
+  void openPath(const std::string& path);
+  void openFiles(const std::vector<std::string>& files);
+  void newImageScene(const std::string& model);
+  void newMeshScene(const std::string& path);
+  void loadCageFile(const std::string& path);
+  bool saveTo(const std::string& path);
+  void exportModel(const std::string& path);
+  void exportCage(const std::string& path);
+  void generateBoxCage(const std::array<int, 3>& n, double margin);
+  void autosaveIfDue();
+  void discardRecoveryFile();
+  void recoverFromAutosave();
+  /// Runs `then` now when nothing is unsaved, else after the user saved or discarded.
+  void guardUnsaved(const std::string& what, std::function<void()> then);
+  void reportError(const std::string& what, const std::exception& e);
+
+  // cage state and history (editor_cage.cpp)
+  CageState captureCage() const;
+  void applyCage(const CageState& state);
+  void commitEdit(const std::string& description);
+  void undo();
+  void redo();
+  void resetCage();
+  void closeLoop();
+  void deleteSelected();
+  void toggleExitFaceAt(glm::dvec2 mouse);
+  void insertVertexAt(glm::dvec2 mouse);
+  std::vector<glm::dvec3> editedCageVertices() const;   ///< the cage being edited, as 3D points
+  void setEditedVertices(const std::vector<int>& indices, const std::vector<glm::dvec3>& pos);
+  int editedVertexCount() const;
+
+  // deformation (editor_deform.cpp)
+  bool methodShown(int slot) const;
+  bool wantsDistortion() const;
+  double estimatedBindSeconds(bool gradients) const;
+  bool bindIsCurrent(const MethodSlot& s) const;
+  void startBind(int slot);
+  void updateBinds(bool force);
+  void cancelBinds();
+  void evaluate();
+  bool useGpu() const;
+
+  // view and tools (editor_view.cpp)
+  const PickView* viewAt(glm::dvec2 mouse) const;  ///< the view under the mouse (or null)
+  bool overUi(glm::dvec2 mouse) const;
+  void viewportMouseDown(const InputEvent& e);
+  void viewportMouseMove(glm::dvec2 mouse);
+  void viewportMouseUp(const InputEvent& e);
+  void viewportScroll(const InputEvent& e);
+  /// Keys of the view: `modalOnly` handles only those of a running transform or a loop being
+  /// clicked (they come before the menu shortcuts). Returns whether the key was used.
+  bool viewportKey(const InputEvent& e, bool modalOnly);
+  void setMode(EditMode mode);
+  void beginTransform(TransformMode mode, glm::dvec2 mouse);
+  void updateTransform();
+  void confirmTransform();
+  void cancelTransform();
+  void frameModel();
+  void updateCursorValue();
+  void drawViewOverlays();
+
+  // menus, panels and dialogs (editor_panels.cpp, editor_actions.cpp)
+  void buildActions();
+  const EditorAction* findAction(const std::string& item) const;
+  void runAction(const EditorAction& action, const std::string& path);
+  bool shortcut(const InputEvent& e);
+  void drawMenuBar();
+  void drawSidePanel();
+  void drawDeformerPanel();
+  void drawToolsPanel();
+  void drawDistortionPanel();
+  void drawStatsPanel();
+  void drawLogPanel();
+  void drawStatusBar();
+  void drawPrompts();
+  void drawDialogs();
+  void drawRecoveryBanner();
+  void askForPath(const std::string& title, FileBrowserMode mode, std::vector<FileFilter> filters,
+                  const std::string& defaultName, std::function<void(const std::string&)> then);
+  std::string toolName() const;
+
+  EditorOptions options_;
+  ImGuiContext* imgui_ = nullptr;
+  std::unique_ptr<ImGuiInput> input_;
+  std::unique_ptr<ImGuiRenderer> imguiRenderer_;
+  std::unique_ptr<SceneRenderer> renderer_;
+  std::unique_ptr<Framebuffer> window_, view_;
+  MessageLog log_;
+  RecentFiles recent_;
+  FileBrowser browser_;
+  std::function<void(const std::string&)> browserThen_;
+  std::vector<EditorAction> actions_;
+
+  Scene scene_;
+  std::string scenePath_;   ///< the scene file it was opened from or saved to ("" when none)
+  bool dirty_ = false;
+  std::unique_ptr<EditHistory<CageState>> history_;
+  std::uint64_t modelVersion_ = 1, restVersion_ = 1, deformVersion_ = 1;
+  std::array<MethodSlot, 2> slots_;  ///< green, mvc
+  bool autoBind_ = true;
+  int bindThreads_ = 1;
+
+  EditMode mode_ = EditMode::Deform;
+  Tool tool_ = Tool::Select;
+  Selection selection_;
+  std::vector<glm::dvec2> loopPoints_;  ///< the 2D loop being clicked
+  std::optional<TransformTool> transform_;
+  bool transformByDrag_ = false;
+  std::vector<int> transformIndices_;
+  CageState transformStart_;
+
+  Drag drag_ = Drag::None;
+  MouseButton dragButton_ = MouseButton::Left;
+  glm::dvec2 mouse_{-1.0}, dragStart_{0.0};
+  unsigned dragModifiers_ = 0;
+  int pressedVertex_ = -1;
+  Camera dragCamera_;
+
+  // layout of the last frame (window pixels)
+  glm::ivec2 windowSize_{0};
+  Viewport viewport_;
+  std::vector<ViewLayout> views_;
+  std::vector<PickView> pickViews_;  ///< views_ for picking
+  std::vector<std::array<float, 4>> floatingRects_;  ///< ImGui windows over the view (x, y, w, h)
+  bool modalOpen_ = false;
+  bool showLog_ = true;
+  bool showHelp_ = false;
+  bool boxCageDialog_ = false;
+  std::array<int, 3> boxCells_{2, 2, 2};
+  float boxMargin_ = 0.05f;
+  bool checkerDialog_ = false;
+  std::array<int, 2> checkerSquares_{8, 8};
+
+  Prompt prompt_ = Prompt::None;
+  std::string promptWhat_;
+  std::function<void()> afterPrompt_;
+  std::optional<RecoveryInfo> recovery_;
+  std::chrono::steady_clock::time_point lastAutosave_;
+  bool quit_ = false;
+
+  std::string cursorValue_;
+  glm::dvec2 cursorValueMouse_{-1.0};
+  std::uint64_t cursorValueDeform_ = 0;
+  std::vector<double> frameHistory_;  ///< recent total frame times (ms)
+  FrameTimes last_;
+  std::chrono::steady_clock::time_point lastFrame_;
+};
+
+}  // namespace gc

@@ -1,0 +1,300 @@
+// The editor's menu commands: one list that the main menu, the keyboard shortcuts and input
+// scripts (`menu "File/Save scene as" PATH`) all run through.
+#include <imgui.h>
+
+#include <filesystem>
+
+#include "core/demo_scenes.h"
+#include "core/errors.h"
+#include "core/scene_from_files.h"
+#include "ui/editor.h"
+#include "ui/key_names.h"
+
+namespace gc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const FileFilter kScenes{"Scenes (*.json)", {".json"}};
+const FileFilter kModels{"Models (*.obj *.gltf *.glb)", {".obj", ".gltf", ".glb"}};
+const FileFilter kImages{"Images (*.png *.jpg *.jpeg)", {".png", ".jpg", ".jpeg"}};
+const FileFilter kCages{"Cages (*.obj *.cage2 *.gltf *.glb)", {".obj", ".cage2", ".gltf", ".glb"}};
+const FileFilter kOpenable{"Scenes, models, images, cages",
+                           {".json", ".obj", ".gltf", ".glb", ".png", ".jpg", ".jpeg", ".cage2"}};
+const FileFilter kAll{"All files", {}};
+const FileFilter kObj{"Wavefront OBJ (*.obj)", {".obj"}};
+const FileFilter kGltf{"glTF (*.gltf *.glb)", {".gltf", ".glb"}};
+const FileFilter kPng{"PNG images (*.png)", {".png"}};
+const FileFilter kCage2{"2D cages (*.cage2)", {".cage2"}};
+
+std::string absolute(const std::string& path) {
+  std::error_code ec;
+  const fs::path p = fs::absolute(path, ec);
+  return ec ? path : p.lexically_normal().string();
+}
+
+}  // namespace
+
+void Editor::buildActions() {
+  auto add = [this](EditorAction a) { actions_.push_back(std::move(a)); };
+  auto has2dCage = [this] { return scene_.dim == 2; };
+  auto hasCage = [this] { return sceneHasCage(scene_); };
+  auto flag = [this](bool DisplayOptions::*member) {
+    return std::make_pair(std::function<bool()>([this, member] { return scene_.display.*member; }),
+                          [this, member](const std::string&) {
+                            scene_.display.*member = !(scene_.display.*member);
+                            dirty_ = true;
+                          });
+  };
+
+  // File
+  add({"File/New 2D scene from image", "", true, FileBrowserMode::Open, {kImages, kAll}, false, nullptr,
+       nullptr, [this](const std::string& p) { newImageScene(absolute(p)); }});
+  add({"File/New 2D scene from checkerboard", "", false, {}, {}, false, nullptr, nullptr,
+       [this](const std::string& p) {
+         if (p.empty()) checkerDialog_ = true;
+         else newImageScene("checkerboard:" + p);
+       }});
+  add({"File/New 3D scene from mesh", "", true, FileBrowserMode::Open, {kModels, kAll}, false, nullptr,
+       nullptr, [this](const std::string& p) { newMeshScene(absolute(p)); }});
+  add({"File/Open", "Ctrl+O", true, FileBrowserMode::Open, {kOpenable, kScenes, kModels, kImages, kCages, kAll},
+       true, nullptr, nullptr, [this](const std::string& p) { openPath(absolute(p)); }});
+  add({"File/Open model", "", true, FileBrowserMode::Open, {kModels, kImages, kAll}, false, nullptr, nullptr,
+       [this](const std::string& p) {
+         const std::string a = absolute(p);
+         if (fileRoleOf(a) == FileRole::Picture) newImageScene(a);
+         else newMeshScene(a);
+       }});
+  add({"File/Open image", "", true, FileBrowserMode::Open, {kImages, kAll}, false, nullptr, nullptr,
+       [this](const std::string& p) { newImageScene(absolute(p)); }});
+  add({"File/Open cage", "", true, FileBrowserMode::Open, {kCages, kAll}, false, nullptr, nullptr,
+       [this](const std::string& p) { loadCageFile(absolute(p)); }});
+  add({"File/Open scene", "", true, FileBrowserMode::Open, {kScenes, kAll}, false, nullptr, nullptr,
+       [this](const std::string& p) { openPath(absolute(p)); }});
+  for (const std::string& name : demoSceneNames())
+    add({"File/Open demo/" + name, "", false, {}, {}, false, nullptr, nullptr,
+         [this, name](const std::string&) { openPath("demo:" + name); }});
+  add({"File/Save scene", "Ctrl+S", false, FileBrowserMode::Save, {kScenes}, true, hasCage, nullptr,
+       [this](const std::string& p) {
+         if (!p.empty()) saveTo(withDefaultExtension(absolute(p), kScenes));
+         else if (!scenePath_.empty()) saveTo(scenePath_);
+         else runMenuItem("File/Save scene as", "");
+       }});
+  add({"File/Save scene as", "Ctrl+Shift+S", true, FileBrowserMode::Save, {kScenes}, false, hasCage, nullptr,
+       [this](const std::string& p) { saveTo(withDefaultExtension(absolute(p), kScenes)); }});
+  add({"File/Export deformed model as OBJ", "", true, FileBrowserMode::Save, {kObj}, true, nullptr, nullptr,
+       [this](const std::string& p) { exportModel(withDefaultExtension(absolute(p), kObj)); }});
+  add({"File/Export deformed model as glTF", "", true, FileBrowserMode::Save, {kGltf}, false, nullptr,
+       nullptr, [this](const std::string& p) { exportModel(withDefaultExtension(absolute(p), kGltf)); }});
+  add({"File/Export cage", "", true, FileBrowserMode::Save, {kObj, kCage2}, false, hasCage, nullptr,
+       [this](const std::string& p) {
+         exportCage(withDefaultExtension(absolute(p), scene_.dim == 2 ? kCage2 : kObj));
+       }});
+  add({"File/Save screenshot", "F12", true, FileBrowserMode::Save, {kPng}, false, nullptr, nullptr,
+       [this](const std::string& p) {
+         const std::string path = withDefaultExtension(absolute(p), kPng);
+         try {
+           saveScreenshot(path);
+           log_.info("saved a screenshot to " + path);
+         } catch (const std::exception& e) {
+           reportError("could not save the screenshot " + path, e);
+         }
+       }});
+  add({"File/Quit", "Ctrl+Q", false, {}, {}, true, nullptr, nullptr,
+       [this](const std::string&) { requestQuit(); }});
+
+  // Edit
+  add({"Edit/Undo", "Ctrl+Z", false, {}, {}, false, [this] { return history_ && history_->canUndo(); },
+       nullptr, [this](const std::string&) { undo(); }});
+  add({"Edit/Redo", "Ctrl+Shift+Z", false, {}, {}, false, [this] { return history_ && history_->canRedo(); },
+       nullptr, [this](const std::string&) { redo(); }});
+  add({"Edit/Select all", "A", false, {}, {}, true, hasCage, nullptr,
+       [this](const std::string&) { selection_.selectAll(editedVertexCount()); }});
+  add({"Edit/Select none", "Alt+A", false, {}, {}, false, nullptr, nullptr,
+       [this](const std::string&) { selection_.clear(); }});
+  add({"Edit/Delete vertices", "X", false, {}, {}, true, has2dCage, nullptr,
+       [this](const std::string&) { deleteSelected(); }});
+  add({"Edit/Reset cage", "", false, {}, {}, false, hasCage, nullptr,
+       [this](const std::string&) { resetCage(); }});
+
+  // Cage
+  add({"Cage/Select and move", "", false, {}, {}, false, nullptr, [this] { return tool_ == Tool::Select; },
+       [this](const std::string&) { tool_ = Tool::Select; }});
+  add({"Cage/Draw loop", "P", false, {}, {}, false, has2dCage, [this] { return tool_ == Tool::DrawLoop; },
+       [this](const std::string&) {
+         tool_ = Tool::DrawLoop;
+         log_.info(sceneHasCage(scene_) ? "click a loop inside the cage to add a hole, outside for an island"
+                                        : "click the cage's vertices; click the first one to close");
+       }});
+  add({"Cage/Insert vertex", "I", false, {}, {}, false, has2dCage,
+       [this] { return tool_ == Tool::InsertVertex; },
+       [this](const std::string&) { tool_ = Tool::InsertVertex; }});
+  add({"Cage/Mark exit faces", "E", false, {}, {}, false, hasCage, [this] { return tool_ == Tool::ExitFaces; },
+       [this](const std::string&) { tool_ = tool_ == Tool::ExitFaces ? Tool::Select : Tool::ExitFaces; }});
+  add({"Cage/Edit rest cage", "TAB", false, {}, {}, true, hasCage, [this] { return mode_ == EditMode::Rest; },
+       [this](const std::string&) { setMode(mode_ == EditMode::Rest ? EditMode::Deform : EditMode::Rest); }});
+  add({"Cage/Generate box cage", "", false, {}, {}, true, [this] { return scene_.dim == 3; }, nullptr,
+       [this](const std::string& p) {
+         if (p.empty()) {
+           boxCageDialog_ = true;
+           return;
+         }
+         int a = 0, b = 0, c = 0;
+         double margin = 0.05;
+         const int n = std::sscanf(p.c_str(), "%dx%dx%d %lf", &a, &b, &c, &margin);
+         if (n < 3) throw InvalidInput("Generate box cage takes \"NXxNYxNZ [MARGIN]\", e.g. \"2x2x2 0.05\"");
+         generateBoxCage({a, b, c}, margin);
+       }});
+  add({"Cage/Open cage", "", true, FileBrowserMode::Open, {kCages, kAll}, false, nullptr, nullptr,
+       [this](const std::string& p) { loadCageFile(absolute(p)); }});
+  add({"Cage/Bind now", "", false, {}, {}, true, hasCage, nullptr,
+       [this](const std::string&) { updateBinds(true); }});
+  add({"Cage/Cancel bind", "", false, {}, {}, false, [this] { return binding(); }, nullptr,
+       [this](const std::string&) { cancelBinds(); log_.info("binding cancelled; the previous binding is kept"); }});
+
+  // View
+  add({"View/Green", "1", false, {}, {}, false, nullptr, [this] { return scene_.view == ViewMode::Green; },
+       [this](const std::string&) { scene_.view = ViewMode::Green; scene_.method = "green"; }});
+  add({"View/MVC", "2", false, {}, {}, false, nullptr, [this] { return scene_.view == ViewMode::Mvc; },
+       [this](const std::string&) { scene_.view = ViewMode::Mvc; scene_.method = "mvc"; }});
+  add({"View/Side by side", "3", false, {}, {}, false, nullptr,
+       [this] { return scene_.view == ViewMode::SideBySide; },
+       [this](const std::string&) { scene_.view = ViewMode::SideBySide; }});
+  {
+    auto [checked, run] = flag(&DisplayOptions::showCage);
+    add({"View/Cage", "C", false, {}, {}, true, nullptr, checked, run});
+  }
+  {
+    auto [checked, run] = flag(&DisplayOptions::showRestCage);
+    add({"View/Rest-cage ghost", "", false, {}, {}, false, nullptr, checked, run});
+  }
+  {
+    auto [checked, run] = flag(&DisplayOptions::wireframe);
+    add({"View/Wireframe", "W", false, {}, {}, false, nullptr, checked, run});
+  }
+  {
+    auto [checked, run] = flag(&DisplayOptions::distortion);
+    add({"View/Distortion colours", "D", false, {}, {}, false, nullptr, checked, run});
+  }
+  {
+    auto [checked, run] = flag(&DisplayOptions::histogram);
+    add({"View/Histogram", "H", false, {}, {}, false, nullptr, checked, run});
+  }
+  add({"View/Frame model", "F", false, {}, {}, true, nullptr, nullptr,
+       [this](const std::string&) { frameModel(); }});
+  add({"View/Log", "", false, {}, {}, false, nullptr, [this] { return showLog_; },
+       [this](const std::string&) { showLog_ = !showLog_; }});
+
+  // Help
+  add({"Help/Keys and mouse", "F1", false, {}, {}, false, nullptr, [this] { return showHelp_; },
+       [this](const std::string&) { showHelp_ = !showHelp_; }});
+}
+
+const EditorAction* Editor::findAction(const std::string& item) const {
+  for (const auto& a : actions_)
+    if (a.item == item) return &a;
+  // Case-insensitive as a courtesy to script writers.
+  auto lower = [](std::string s) {
+    for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  };
+  for (const auto& a : actions_)
+    if (lower(a.item) == lower(item)) return &a;
+  return nullptr;
+}
+
+void Editor::runAction(const EditorAction& action, const std::string& path) {
+  try {
+    if (action.takesPath && path.empty()) {
+      const std::string name = action.item.substr(action.item.rfind('/') + 1);
+      std::string defaultName;
+      if (action.browseMode == FileBrowserMode::Save) {
+        const std::string stem = scenePath_.empty() ? "untitled" : fs::path(scenePath_).stem().string();
+        const FileFilter& f = action.filters.front();
+        defaultName = stem + (f.extensions.empty() ? "" : f.extensions.front());
+      }
+      auto run = action.run;
+      askForPath(name, action.browseMode, action.filters, defaultName, [run](const std::string& p) { run(p); });
+      return;
+    }
+    action.run(path);
+  } catch (const std::exception& e) {
+    reportError(action.item, e);
+  }
+}
+
+void Editor::runMenuItem(const std::string& item, const std::string& path) {
+  const EditorAction* action = findAction(item);
+  if (!action) throw InvalidInput("no menu item '" + item + "'");
+  if (action->enabled && !action->enabled())
+    throw InvalidInput("the menu item '" + item + "' is disabled now");
+  runAction(*action, path);
+}
+
+bool Editor::shortcut(const InputEvent& e) {
+  std::string name;
+  if (e.modifiers & kModCtrl) name += "Ctrl+";
+  if (e.modifiers & kModShift) name += "Shift+";
+  if (e.modifiers & kModAlt) name += "Alt+";
+  name += keyName(e.key);
+  if (name == "Ctrl+Y") name = "Ctrl+Shift+Z";
+  if (name == "DELETE") name = "X";
+  for (const auto& a : actions_) {
+    if (a.shortcut != name) continue;
+    if (a.enabled && !a.enabled()) return true;
+    runAction(a, "");
+    return true;
+  }
+  return false;
+}
+
+void Editor::askForPath(const std::string& title, FileBrowserMode mode, std::vector<FileFilter> filters,
+                        const std::string& defaultName, std::function<void(const std::string&)> then) {
+  const std::string start = scenePath_.empty() ? fs::current_path().string()
+                                               : fs::path(scenePath_).parent_path().string();
+  browser_.open(title, mode, std::move(filters), start, defaultName);
+  browserThen_ = std::move(then);
+}
+
+void Editor::drawMenuBar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  for (const char* top : {"File", "Edit", "Cage", "View", "Help"}) {
+    if (!ImGui::BeginMenu(top)) continue;
+    const std::string prefix = std::string(top) + "/";
+    std::string openSub;
+    bool subOpen = false;
+    for (const auto& a : actions_) {
+      if (a.item.rfind(prefix, 0) != 0) continue;
+      std::string rest = a.item.substr(prefix.size());
+      const auto slash = rest.find('/');
+      const std::string sub = slash == std::string::npos ? "" : rest.substr(0, slash);
+      if (sub != openSub) {
+        if (subOpen) ImGui::EndMenu();
+        subOpen = false;
+        openSub = sub;
+        if (!sub.empty()) subOpen = ImGui::BeginMenu(sub.c_str());
+      }
+      if (!sub.empty() && !subOpen) continue;
+      if (a.separatorBefore && sub.empty()) ImGui::Separator();
+      if (std::string(top) == "File" && a.item == "File/Save scene") {
+        // Recent files, before saving.
+        if (ImGui::BeginMenu("Recent", !recent_.paths().empty())) {
+          for (const auto& p : recent_.paths())
+            if (ImGui::MenuItem(p.c_str())) openPath(p);
+          ImGui::EndMenu();
+        }
+      }
+      const std::string label = (sub.empty() ? rest : rest.substr(slash + 1)) + (a.takesPath ? "..." : "");
+      const bool enabled = !a.enabled || a.enabled();
+      const bool checked = a.checked && a.checked();
+      if (ImGui::MenuItem(label.c_str(), a.shortcut.empty() ? nullptr : a.shortcut.c_str(), checked, enabled))
+        runAction(a, "");
+    }
+    if (subOpen) ImGui::EndMenu();
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+}  // namespace gc
