@@ -8,6 +8,7 @@
 #include "app/command.h"
 #include "app/glfw_context.h"
 #include "app/glfw_input.h"
+#include "app/frame_report.h"
 #include "app/image_size.h"
 #include "core/errors.h"
 #include "render/gl_context.h"
@@ -21,13 +22,20 @@ namespace {
 
 struct EditorCommandOptions {
   std::vector<std::string> files;
-  std::string script, size = "1280x800", deformOn = "auto", glBackend = "auto";
+  std::string script, size = "1280x800", deformOn = "auto", glBackend = "auto", frameReport;
   bool headless = false;
   double autosaveSeconds = 60.0;
 };
 
+void reportFrames(const Editor& editor, const std::string& path) {
+  if (path.empty()) return;
+  const std::string summary = writeFrameReport(path, editor.frameTimes(), 2);
+  std::fprintf(stderr, "greencage: %s -> %s\n", summary.c_str(), path.c_str());
+}
+
 int runScripted(Editor& editor, const std::vector<ScriptCommand>& commands, const std::string& name,
-                std::function<glm::ivec2()> size, std::function<void()> present) {
+                std::function<glm::ivec2()> size, std::function<void()> present,
+                const std::string& frameReport) {
   ScriptRunner runner(editor, std::move(size), std::move(present));
   try {
     runner.run(commands, name);
@@ -35,6 +43,7 @@ int runScripted(Editor& editor, const std::vector<ScriptCommand>& commands, cons
     std::fprintf(stderr, "greencage: %s\n", e.what());
     return 2;
   }
+  reportFrames(editor, frameReport);
   return 0;
 }
 
@@ -54,7 +63,8 @@ int runEditor(const EditorCommandOptions& opt) {
     options.glRenderer = loadGl(*context);
     Editor editor(options);
     editor.openInitial(opt.files);
-    return runScripted(editor, commands, opt.script, [size] { return size; }, nullptr);
+    return runScripted(editor, commands, opt.script, [size] { return size; }, nullptr,
+                       opt.frameReport);
   }
 
   std::unique_ptr<GlfwContext> window;
@@ -83,7 +93,7 @@ int runEditor(const EditorCommandOptions& opt) {
     input.take();  // a scripted run ignores the real input
   };
   if (!commands.empty() || !opt.script.empty())
-    return runScripted(editor, commands, opt.script, frameSize, present);
+    return runScripted(editor, commands, opt.script, frameSize, present, opt.frameReport);
 
   while (!editor.shouldQuit()) {
     for (const InputEvent& e : input.take()) editor.handle(e);
@@ -98,6 +108,7 @@ int runEditor(const EditorCommandOptions& opt) {
     // Sleep until input when nothing is moving; keep drawing while binding.
     window->pollEvents(editor.binding() ? 0.0 : 0.25);
   }
+  reportFrames(editor, opt.frameReport);
   return 0;
 }
 
@@ -115,6 +126,8 @@ Command addEditorOptions(CLI::App& app) {
                  "Autosave unsaved changes to the recovery file every N seconds (0: never)")
       ->capture_default_str();
   app.add_option("--deform-on", opt->deformOn, "auto, cpu or gpu")->capture_default_str();
+  app.add_option("--frame-report", opt->frameReport,
+                 "Write every frame's times (total, deform, draw, UI) as CSV to FILE at the end");
   app.add_option("--gl-backend", opt->glBackend, "Headless GL: auto, osmesa or egl")->capture_default_str();
   return {&app, [opt] { return runEditor(*opt); }};
 }

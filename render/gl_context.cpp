@@ -44,4 +44,6 @@ std::unique_ptr<GlContext> createHeadlessContext(const std::string& backend) {
                       "libegl-mesa0");
 }
 
+void waitForGl() { glFinish(); }
+
 }  // namespace gc

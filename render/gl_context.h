@@ -36,6 +36,10 @@ class GlContext {
 /// (GL_RENDERER, GL_VERSION). Throws GlUnavailable when GL 3.3 core is not available.
 std::string loadGl(GlContext& context);
 
+/// Blocks until the current context has finished every GL command given so far (glFinish), so
+/// that CPU timings of a frame's parts include their GPU work.
+void waitForGl();
+
 /// Opens a headless context: backend "osmesa", "egl" or "auto" (OSMesa first, then EGL). Throws
 /// GlUnavailable naming what to install when none works, InvalidInput for an unknown backend.
 std::unique_ptr<GlContext> createHeadlessContext(const std::string& backend);

@@ -18,6 +18,7 @@
 #include "core/obj_io.h"
 #include "core/scene_file.h"
 #include "core/scene_from_files.h"
+#include "render/gl_context.h"
 #include "render/imgui_renderer.h"
 #include "render/text_renderer.h"
 #include "ui/imgui_input.h"
@@ -50,6 +51,7 @@ void applyStyle(float scale) {
 }  // namespace
 
 Editor::Editor(const EditorOptions& options) : options_(options) {
+  if (isSoftwareRenderer(options_.glRenderer)) options_.finishEachPart = true;
   IMGUI_CHECKVERSION();
   imgui_ = ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -413,8 +415,10 @@ void Editor::frame(int width, int height) {
   const auto start = std::chrono::steady_clock::now();
   const double dt = std::chrono::duration<double>(start - lastFrame_).count();
   lastFrame_ = start;
-  if (!window_ || window_->width() != width || window_->height() != height)
+  if (!window_ || window_->width() != width || window_->height() != height) {
     window_ = std::make_unique<Framebuffer>(width, height);
+    imguiRenderer_->forget();
+  }
   windowSize_ = {width, height};
 
   // Finished binds, new binds, autosave.
@@ -426,10 +430,13 @@ void Editor::frame(int width, int height) {
   imguiRenderer_->newFrame();
   ImGui::NewFrame();
   floatingRects_.clear();
+  // The fixed panels have no borders: they end exactly where the view begins (imgui_renderer.h).
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
   drawMenuBar();
   drawSidePanel();
   drawLogPanel();
   drawStatusBar();
+  ImGui::PopStyleVar();
   drawDialogs();
   drawPrompts();
   drawRecoveryBanner();
@@ -481,6 +488,7 @@ void Editor::frame(int width, int height) {
     }
     try {
       renderer_->render(in, *view_);
+      if (options_.finishEachPart) waitForGl();
     } catch (const std::exception& e) {
       reportError("drawing the scene failed", e);
     }
@@ -497,14 +505,24 @@ void Editor::frame(int width, int height) {
   updateCursorValue();
   drawViewOverlays();
   ImGui::Render();
-  const glm::vec3 bg = palette::kBackgroundBottom;
-  window_->clear(bg.x, bg.y, bg.z, 1.0f);
+  // The panels' pixels stay from the last frame unless their drawing changed (imgui_renderer.h);
+  // the view is blitted fresh every frame.
+  ImDrawData* ui = ImGui::GetDrawData();
+  const bool full = imguiRenderer_->fullRedrawNeeded(ui, width, height);
+  if (full) {
+    const glm::vec3 bg = palette::kBackgroundBottom;
+    window_->clear(bg.x, bg.y, bg.z, 1.0f);
+  }
   if (view_ && viewport_.width > 0) view_->blitTo(window_->handle(), viewport_.x, viewport_.y, height);
-  imguiRenderer_->render(ImGui::GetDrawData(), window_->handle(), width, height);
+  const ImGuiRenderer::Rect live{float(viewport_.x), float(viewport_.y), float(viewport_.width),
+                                 float(viewport_.height)};
+  imguiRenderer_->render(ui, window_->handle(), width, height, full, live);
+  if (options_.finishEachPart) waitForGl();
   last_.total = millisecondsSince(start);
   last_.deform = deformMs;
   last_.scene = sceneMs;
   last_.ui = last_.total - deformMs - sceneMs;
+  allFrames_.push_back(last_);
   frameHistory_.push_back(last_.total);
   if (frameHistory_.size() > 120) frameHistory_.erase(frameHistory_.begin());
 }

@@ -44,6 +44,9 @@ struct EditorOptions {
   std::string glRenderer;         ///< GL_RENDERER / GL_VERSION as loadGl returned it
   float uiScale = 1.0f;           ///< HiDPI content scale
   bool logToStderr = false;       ///< echo the log (scripted runs)
+  /// Wait for the GL to finish each part of a frame, so the frame-time parts are honest (always
+  /// on software GL, where nothing overlaps anyway).
+  bool finishEachPart = false;
 };
 
 /// What the mouse and keys edit: the deformed cage (posing the model) or the rest cage (the bind
@@ -121,6 +124,8 @@ class Editor {
     double total = 0, deform = 0, scene = 0, ui = 0;
   };
   const FrameTimes& lastFrameTimes() const { return last_; }
+  /// Every frame's times since the start.
+  const std::vector<FrameTimes>& frameTimes() const { return allFrames_; }
 
  private:
   struct MethodSlot {
@@ -287,6 +292,15 @@ class Editor {
   std::uint64_t cursorValueDeform_ = 0;
   std::vector<double> frameHistory_;  ///< recent total frame times (ms)
   FrameTimes last_;
+  /// What the Stats panel shows, refreshed twice a second (a panel that changes every frame would
+  /// be redrawn every frame).
+  struct ShownStats {
+    FrameTimes frame;
+    double median = 0, worst = 0;
+    std::array<double, 2> deformMs{};
+    std::chrono::steady_clock::time_point at;
+  } shown_;
+  std::vector<FrameTimes> allFrames_;
   std::chrono::steady_clock::time_point lastFrame_;
 };
 

@@ -131,8 +131,8 @@ void Editor::drawDeformerPanel() {
     } else if (!sceneHasCage(scene_)) {
       ImGui::TextColored(kDimColour, "%s: no cage yet", name);
     } else if (bindIsCurrent(s)) {
-      ImGui::TextColored(kDimColour, "%s: bound in %.2f s, deform %.1f ms%s", name, s.bindSeconds, s.deformMs,
-                         s.gpu ? " (GPU)" : "");
+      ImGui::TextColored(kDimColour, "%s: bound in %.2f s, deform %.1f ms%s", name, s.bindSeconds,
+                         shown_.deformMs[std::size_t(k)], s.gpu ? " (GPU)" : "");
     } else {
       ImGui::TextColored(kWarningColour, "%s: needs a bind (about %.1f s)", name,
                          estimatedBindSeconds(wantsDistortion()));
@@ -239,12 +239,18 @@ void Editor::drawStatsPanel() {
   ImGui::Text("Model: %s vertices, %s triangles", formatCount(scene_.model.positions.size()).c_str(),
               formatCount(scene_.model.triangles.size()).c_str());
   ImGui::Text("Cage: %d vertices, %zu %s", editedVertexCount(), faces, scene_.dim == 2 ? "edges" : "triangles");
-  std::vector<double> sorted = frameHistory_;
-  std::sort(sorted.begin(), sorted.end());
-  const double median = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
-  const double worst = sorted.empty() ? 0.0 : sorted.back();
-  ImGui::Text("Frame %.1f ms (median %.1f, worst %.1f)", last_.total, median, worst);
-  ImGui::Text("deform %.1f, draw %.1f, UI %.1f ms", last_.deform, last_.scene, last_.ui);
+  const auto now = std::chrono::steady_clock::now();
+  if (now - shown_.at > std::chrono::milliseconds(500)) {
+    std::vector<double> sorted = frameHistory_;
+    std::sort(sorted.begin(), sorted.end());
+    shown_.median = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
+    shown_.worst = sorted.empty() ? 0.0 : sorted.back();
+    shown_.frame = last_;
+    shown_.deformMs = {slots_[0].deformMs, slots_[1].deformMs};
+    shown_.at = now;
+  }
+  ImGui::Text("Frame %.1f ms (median %.1f, worst %.1f)", shown_.frame.total, shown_.median, shown_.worst);
+  ImGui::Text("deform %.1f, draw %.1f, UI %.1f ms", shown_.frame.deform, shown_.frame.scene, shown_.frame.ui);
   ImGui::TextColored(kDimColour, "%s", options_.glRenderer.c_str());
 }
 
