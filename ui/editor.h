@@ -141,6 +141,8 @@ class Editor {
     std::unique_ptr<GpuDeformer> gpu;
     double bindSeconds = 0, deformMs = 0;
     std::string failure;                          ///< the last bind's error, for the panel
+    /// Versions whose bind the user cancelled: not restarted automatically (Bind now does).
+    std::uint64_t cancelledModel = 0, cancelledRest = 0;
   };
   enum class Drag { None, Pending, Move, Box, Orbit, Pan };
   enum class Prompt { None, Unsaved, Recovery };

@@ -101,6 +101,13 @@ void Editor::buildActions() {
            reportError("could not save the screenshot " + path, e);
          }
        }});
+  add({"File/Recover autosave", "", false, {}, {}, true, [this] { return recovery_.has_value(); }, nullptr,
+       [this](const std::string&) { guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); }); }});
+  add({"File/Discard autosave", "", false, {}, {}, false, [this] { return recovery_.has_value(); }, nullptr,
+       [this](const std::string&) {
+         discardRecoveryFile();
+         log_.info("the autosave was discarded");
+       }});
   add({"File/Quit", "Ctrl+Q", false, {}, {}, true, nullptr, nullptr,
        [this](const std::string&) { requestQuit(); }});
 
@@ -151,7 +158,10 @@ void Editor::buildActions() {
   add({"Cage/Bind now", "", false, {}, {}, true, hasCage, nullptr,
        [this](const std::string&) { updateBinds(true); }});
   add({"Cage/Cancel bind", "", false, {}, {}, false, [this] { return binding(); }, nullptr,
-       [this](const std::string&) { cancelBinds(); log_.info("binding cancelled; the previous binding is kept"); }});
+       [this](const std::string&) {
+         cancelBinds();
+         log_.info("binding cancelled; the previous binding is kept (Cage > Bind now binds again)");
+       }});
 
   // View
   add({"View/Green", "1", false, {}, {}, false, nullptr, [this] { return scene_.view == ViewMode::Green; },

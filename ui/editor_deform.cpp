@@ -62,6 +62,8 @@ void Editor::cancelBinds() {
     if (s.job) {
       s.job->cancel();
       s.job.reset();
+      s.cancelledModel = s.jobModel;
+      s.cancelledRest = s.jobRest;
     }
 }
 
@@ -72,6 +74,8 @@ void Editor::updateBinds(bool force) {
     std::unique_ptr<BindJob> job = std::move(s.job);
     const bool forCurrent = s.jobModel == modelVersion_ && s.jobRest == restVersion_;
     if (job->cancelled()) {
+      s.cancelledModel = s.jobModel;
+      s.cancelledRest = s.jobRest;
       log_.info("the " + std::string(s.method == "green" ? "Green" : "MVC") +
                 " bind was cancelled; the previous binding is kept");
       continue;
@@ -127,8 +131,9 @@ void Editor::updateBinds(bool force) {
     if (s.job && s.jobModel == modelVersion_ && s.jobRest == restVersion_ &&
         (s.job->withDistortion() || !gradients))
       continue;  // the right bind is running
-    if (!s.failure.empty() && s.boundModel == modelVersion_ && s.boundRest == restVersion_) continue;
-    if (automatic || force) startBind(k);
+    if (!s.failure.empty() && s.boundModel == modelVersion_ && s.boundRest == restVersion_ && !force) continue;
+    const bool cancelled = s.cancelledModel == modelVersion_ && s.cancelledRest == restVersion_;
+    if ((automatic && !cancelled) || force) startBind(k);
   }
 }
 

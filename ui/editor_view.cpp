@@ -270,7 +270,10 @@ bool Editor::viewportKey(const InputEvent& e, bool modalOnly) {
     case Key::R: beginTransform(TransformMode::Rotate, mouse_); return true;
     case Key::S: beginTransform(TransformMode::Scale, mouse_); return true;
     case Key::Escape:
-      if (tool_ != Tool::Select && sceneHasCage(scene_)) tool_ = Tool::Select;
+      if (binding()) {
+        cancelBinds();
+        log_.info("binding cancelled; the previous binding is kept (Cage > Bind now binds again)");
+      } else if (tool_ != Tool::Select && sceneHasCage(scene_)) tool_ = Tool::Select;
       else selection_.clear();
       return true;
     default:
