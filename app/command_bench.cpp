@@ -8,12 +8,14 @@
 
 #include "app/cli_inputs.h"
 #include "app/command.h"
+#include "app/editor_bench.h"
 #include "app/machine_info.h"
 #include "app/render_bench.h"
 #include "core/cage_deformer.h"
 #include "core/errors.h"
 #include "core/parallel_for.h"
 #include "core/procedural_shapes.h"
+#include "core/scene_from_files.h"
 
 namespace gc {
 namespace {
@@ -23,6 +25,8 @@ struct BenchOptions {
   int runs = 3;
   int threads = 0;
   bool render = false;
+  bool editor = false;
+  int editorFrames = 60;
 };
 
 double median(std::vector<double> v) {
@@ -94,6 +98,36 @@ void benchCase(const std::string& prefix, const Cage<D>& cage,
   std::fflush(stdout);
 }
 
+/// The editor dragging a vertex: the given files, or the generated cases as meshes.
+int runEditorBench(const BenchOptions& opt) {
+  const glm::ivec2 size(1280, 800);
+  printRendererLine();
+  if (!opt.cage.empty()) {
+    Scene scene = sceneFromFiles({opt.mesh, opt.cage});
+    scene.view = opt.method == "mvc" ? ViewMode::Mvc : ViewMode::Green;
+    benchEditorDrag("", std::move(scene), opt.editorFrames, size);
+    return 0;
+  }
+  const glm::dvec3 radii(1.0, 0.7, 1.6);
+  auto generated = [&](const std::string& name, const Cage3& cage, const Cage3& mesh) {
+    Scene scene;
+    scene.dim = 3;
+    scene.name = name;
+    scene.model.positions = mesh.vertices;
+    scene.model.triangles = mesh.faces;
+    scene.restCage3 = scene.deformedCage3 = cage;
+    scene.view = opt.method == "mvc" ? ViewMode::Mvc : ViewMode::Green;
+    return scene;
+  };
+  benchEditorDrag("armadillo173k.", generated("armadillo173k", makeUvSphereCage(9, 12, radii),
+                                              makeUvSphereCage(294, 588, radii * 0.8)),
+                  opt.editorFrames, size);
+  benchEditorDrag("raptor1m.", generated("raptor1m", makeUvSphereCage(2, 7, radii),
+                                         makeUvSphereCage(707, 1414, radii * 0.6)),
+                  opt.editorFrames, size);
+  return 0;
+}
+
 int runBench(const BenchOptions& opt) {
   if (opt.runs < 1) throw InvalidInput("--runs must be at least 1");
   if (opt.cage.empty() != opt.mesh.empty())
@@ -102,6 +136,7 @@ int runBench(const BenchOptions& opt) {
   std::printf("cores: %d\n", hardwareThreads());
   std::printf("threads: %d\n", resolveThreads(opt.threads));
   std::printf("runs: %d\n", opt.runs);
+  if (opt.editor) return runEditorBench(opt);
   if (!opt.cage.empty()) {
     std::vector<std::string> warnings;
     const LoadedCage cage = loadCage(opt.cage, warnings);
@@ -148,6 +183,11 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--method", opt->method, "green or mvc")->capture_default_str();
   cmd->add_option("--runs", opt->runs, "Runs per figure (medians)")->capture_default_str();
   cmd->add_option("--threads", opt->threads, "Threads (0: all)")->capture_default_str();
+  cmd->add_flag("--editor", opt->editor,
+                "Time the editor's frames (1280x800 headless window, UI included) while a cage "
+                "vertex is dragged, for the generated cases as meshes or for --cage/--mesh");
+  cmd->add_option("--editor-frames", opt->editorFrames, "Frames of the --editor drag")
+      ->capture_default_str();
   cmd->add_flag("--render", opt->render,
                 "Also time 1280x720 frames of the generated cases (CPU deformation + upload + draw, "
                 "and GPU deformation + draw) on the headless GL");

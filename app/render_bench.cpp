@@ -42,6 +42,12 @@ double medianOf(std::vector<double> v) {
 
 void printRendererLine() { std::printf("renderer: %s\n", headless().renderer.c_str()); }
 
+const std::string& benchGlRenderer() {
+  Headless& h = headless();
+  h.context->makeCurrent();
+  return h.renderer;
+}
+
 void benchFrames(const std::string& prefix, const Cage3& cage, const Cage3& deformed,
                  const Cage3& mesh, const std::string& method, int runs, int threads) {
   headless();

@@ -16,4 +16,8 @@ void benchFrames(const std::string& prefix, const Cage3& cage, const Cage3& defo
 /// Prints `renderer: ...` for the headless context (opens one).
 void printRendererLine();
 
+/// The benchmarks' headless context, made current (opened on first use); returns its renderer
+/// string (GL_RENDERER, GL_VERSION).
+const std::string& benchGlRenderer();
+
 }  // namespace gc

@@ -88,6 +88,8 @@ class Editor {
   /// Opens files by the FILE rules (core/scene_from_files.h), or demo:l-checkerboard when empty.
   /// A failure is logged and the demo opened instead.
   void openInitial(const std::vector<std::string>& files);
+  /// Opens a scene made in code (benchmarks, tests); nothing is unsaved afterwards.
+  void openScene(Scene scene) { setScene(std::move(scene), ""); }
 
   /// One input event (mouse in window pixels from the top-left).
   void handle(const InputEvent& event);
