@@ -3,6 +3,7 @@
 
 #include "core/distortion.h"
 #include "core/errors.h"
+#include "core/parallel_for.h"
 #include "core/winding_number.h"
 
 namespace gc {
@@ -17,14 +18,20 @@ MethodOptions methodOptionsFor(const Scene& scene, const std::string& method) {
   return options;
 }
 
-std::size_t countModelPointsOutsideCage(const Scene& scene) {
-  std::size_t outside = 0;
-  for (const auto& p : scene.model.positions) {
-    const double w = scene.dim == 2 ? windingNumber(scene.restCage2, glm::dvec2(p.x, p.y))
-                                    : windingNumber(scene.restCage3, p);
-    outside += w < 0.5 ? 1 : 0;
-  }
-  return outside;
+std::size_t countModelPointsOutsideCage(const Scene& scene, int threads) {
+  const auto& points = scene.model.positions;
+  std::vector<unsigned char> outside(points.size(), 0);
+  parallelFor(points.size(), 1024, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const auto& p = points[i];
+      const double w = scene.dim == 2 ? windingNumber(scene.restCage2, glm::dvec2(p.x, p.y))
+                                      : windingNumber(scene.restCage3, p);
+      outside[i] = w < 0.5 ? 1 : 0;
+    }
+  });
+  std::size_t count = 0;
+  for (unsigned char o : outside) count += o;
+  return count;
 }
 
 SceneDeformation::SceneDeformation(const Scene& scene, const std::string& method,

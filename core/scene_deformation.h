@@ -59,7 +59,8 @@ class SceneDeformation {
 
 /// Model points outside the rest cage (winding number below 1/2). Green without exit faces sends
 /// them to 0 at rest, so the commands warn about them.
-std::size_t countModelPointsOutsideCage(const Scene& scene);
+/// `threads` as in parallelFor (0: all).
+std::size_t countModelPointsOutsideCage(const Scene& scene, int threads = 1);
 
 /// The options of `method` taken from the scene (Green: scale blend and exit faces; MVC: none).
 MethodOptions methodOptionsFor(const Scene& scene, const std::string& method);

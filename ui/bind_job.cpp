@@ -37,6 +37,7 @@ void BindJob::run(Scene scene, int threads) {
   try {
     result_ = std::make_unique<SceneDeformation>(scene, method_, withDistortion_, options);
     result_->deformer2() ? result_->deformer2()->setThreads(0) : result_->deformer3()->setThreads(0);
+    if (method_ == "green" && scene.exitFaces.empty()) outside_ = countModelPointsOutsideCage(scene, threads);
   } catch (const Cancelled&) {
     cancelled_ = true;
   } catch (const std::bad_alloc&) {

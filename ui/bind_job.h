@@ -36,6 +36,9 @@ class BindJob {
   const std::string& error() const { return error_; }
   /// Wall seconds the bind took (after done()).
   double seconds() const { return seconds_; }
+  /// Green without exit faces: the model points outside the rest cage (they go towards 0 under the
+  /// plain formula, so the editor says so); 0 otherwise. After done().
+  std::size_t outsidePoints() const { return outside_; }
   /// Takes the result (after done(), null when cancelled or failed).
   std::unique_ptr<SceneDeformation> take();
   /// Blocks until done().
@@ -52,6 +55,7 @@ class BindJob {
   bool cancelled_ = false;
   std::string error_;
   double seconds_ = 0.0;
+  std::size_t outside_ = 0;
   std::unique_ptr<SceneDeformation> result_;
   std::thread thread_;
 };

@@ -138,6 +138,8 @@ void Editor::setScene(Scene scene, const std::string& path) {
   drag_ = Drag::None;
   mode_ = EditMode::Deform;
   tool_ = Tool::Select;
+  log_.info("opened " + scene_.name + " (" + std::to_string(scene_.model.positions.size()) +
+            " vertices, " + std::to_string(scene_.dim) + "D)");
   if (!sceneHasCage(scene_)) {
     if (scene_.dim == 2) {
       tool_ = Tool::DrawLoop;
@@ -147,8 +149,6 @@ void Editor::setScene(Scene scene, const std::string& path) {
       log_.info("the model has no cage yet: Cage > Generate box cage, or File > Open cage");
     }
   }
-  log_.info("opened " + scene_.name + " (" + std::to_string(scene_.model.positions.size()) +
-            " vertices, " + std::to_string(scene_.dim) + "D)");
 }
 
 void Editor::openPath(const std::string& path) { openFiles({path}); }

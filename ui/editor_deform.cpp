@@ -94,6 +94,11 @@ void Editor::updateBinds(bool force) {
     s.boundRest = s.jobRest;
     s.boundGradients = job->withDistortion();
     s.bindSeconds = job->seconds();
+    s.outside = job->outsidePoints();
+    if (s.outside > 0)
+      log_.warning(std::to_string(s.outside) + " of " + std::to_string(scene_.model.positions.size()) +
+                   " model points lie outside the cage: Green without exit faces pulls them towards "
+                   "the origin. Enlarge the cage, or mark exit faces (E)");
     s.evaluatedDeform = ~0ull;
     s.model.positions.clear();
     s.gpu.reset();

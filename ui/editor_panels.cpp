@@ -133,6 +133,12 @@ void Editor::drawDeformerPanel() {
     } else if (bindIsCurrent(s)) {
       ImGui::TextColored(kDimColour, "%s: bound in %.2f s, deform %.1f ms%s", name, s.bindSeconds,
                          shown_.deformMs[std::size_t(k)], s.gpu ? " (GPU)" : "");
+      if (s.outside > 0) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
+        ImGui::TextWrapped("%zu model points are outside the cage (they collapse without exit faces)",
+                           s.outside);
+        ImGui::PopStyleColor();
+      }
     } else {
       ImGui::TextColored(kWarningColour, "%s: needs a bind (about %.1f s)", name,
                          estimatedBindSeconds(wantsDistortion()));
