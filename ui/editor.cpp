@@ -57,7 +57,6 @@ Editor::Editor(const EditorOptions& options) : options_(options) {
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is fixed; nothing to remember between runs
   io.LogFilename = nullptr;
-  io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
   const float scale = std::max(1.0f, options_.uiScale);
   std::error_code ec;
   if (fs::is_regular_file(TextRenderer::kDefaultFontPath, ec))
@@ -214,6 +213,7 @@ void Editor::loadCageFile(const std::string& path) {
     scene_.deformedCagePath.clear();
     selection_.clear();
     tool_ = Tool::Select;
+    scene_.camera.autoFrame = true;  // the new cage may reach beyond the model's view
     commitEdit("loaded the cage " + fs::path(path).filename().string());
     recent_.add(path);
   } catch (const std::exception& e) {
@@ -305,6 +305,7 @@ void Editor::generateBoxCage(const std::array<int, 3>& n, double margin) {
     scene_.cagePath.clear();
     scene_.deformedCagePath.clear();
     selection_.clear();
+    scene_.camera.autoFrame = true;
     commitEdit("generated a box cage of " + std::to_string(box.numVertices()) + " vertices and " +
                std::to_string(box.numFaces()) + " triangles");
   } catch (const std::exception& e) {

@@ -37,7 +37,9 @@ std::pair<double, double> medianAndMax(const std::vector<float>& values) {
   return {double(*mid), double(*std::max_element(v.begin(), v.end()))};
 }
 
-bool keyPressed(Key key) { return ImGui::IsKeyPressed(int(key), false); }
+/// A key press for the current window, ignored on the frame it appears (the key that opened it,
+/// e.g. the Enter that confirmed a file, must not also answer it).
+bool keyPressed(Key key) { return !ImGui::IsWindowAppearing() && ImGui::IsKeyPressed(int(key), false); }
 
 }  // namespace
 

@@ -13,6 +13,8 @@ namespace {
 
 /// Mouse positions a drag passes through between its ends (as a hand would move it).
 constexpr int kDragSteps = 12;
+/// Frames drawn after a menu command, so that a dialog it opens is ready for keys.
+constexpr int kSettleFrames = 3;
 /// The longest a script waits for a bind before giving up on the line.
 constexpr double kIdleTimeoutSeconds = 600.0;
 
@@ -140,7 +142,9 @@ void ScriptRunner::run(const std::vector<ScriptCommand>& commands, const std::st
         }
         case T::Menu:
           editor_.runMenuItem(c.text, c.paths.empty() ? "" : c.paths[0]);
-          frame();
+          // A dialog the item opens takes a frame to appear and one to focus its field, as it
+          // would before a person could type into it.
+          for (int k = 0; k < kSettleFrames; ++k) frame();
           break;
         case T::Drop: {
           InputEvent e;
