@@ -100,7 +100,7 @@ void Editor::openInitial(const std::vector<std::string>& files) {
                              files[0].rfind("demo:", 0) != 0;
       setScene(std::move(scene), sceneFile ? files[0] : "");
       for (const auto& f : files)
-        if (f.rfind("demo:", 0) != 0) recent_.add(f);
+        if (f.rfind("demo:", 0) != 0) rememberRecent(f);
       return;
     } catch (const std::exception& e) {
       reportError("could not open " + files[0], e);
@@ -166,7 +166,7 @@ void Editor::openFiles(const std::vector<std::string>& files) {
                              files[0].rfind("demo:", 0) != 0;
       setScene(std::move(scene), sceneFile ? files[0] : "");
       for (const auto& f : files)
-        if (f.rfind("demo:", 0) != 0) recent_.add(f);
+        if (f.rfind("demo:", 0) != 0) rememberRecent(f);
     } catch (const std::exception& e) {
       reportError("could not open " + files[0], e);
     }
@@ -177,7 +177,7 @@ void Editor::newImageScene(const std::string& model) {
   guardUnsaved("start a new 2D scene", [this, model] {
     try {
       setScene(makeModelScene(model), "");
-      if (model.rfind("checkerboard:", 0) != 0) recent_.add(model);
+      if (model.rfind("checkerboard:", 0) != 0) rememberRecent(model);
     } catch (const std::exception& e) {
       reportError("could not start a 2D scene from " + model, e);
     }
@@ -188,7 +188,7 @@ void Editor::newMeshScene(const std::string& path) {
   guardUnsaved("start a new 3D scene", [this, path] {
     try {
       setScene(makeModelScene(path, 3), "");
-      recent_.add(path);
+      rememberRecent(path);
     } catch (const std::exception& e) {
       reportError("could not start a 3D scene from " + path, e);
     }
@@ -215,7 +215,7 @@ void Editor::loadCageFile(const std::string& path) {
     tool_ = Tool::Select;
     scene_.camera.autoFrame = true;  // the new cage may reach beyond the model's view
     commitEdit("loaded the cage " + fs::path(path).filename().string());
-    recent_.add(path);
+    rememberRecent(path);
   } catch (const std::exception& e) {
     reportError("could not load the cage " + path, e);
   }
@@ -241,7 +241,7 @@ bool Editor::saveTo(const std::string& path) {
       scene_.poses[k].path = saved.poses[k].path;
     scenePath_ = path;
     dirty_ = false;
-    recent_.add(path);
+    rememberRecent(path);
     discardRecoveryFile();
     log_.info("saved " + path);
     return true;
@@ -373,6 +373,16 @@ void Editor::reportError(const std::string& what, const std::exception& e) {
   log_.error(what + ": " + e.what());
 }
 
+void Editor::rememberRecent(const std::string& path) {
+  try {
+    std::error_code ec;
+    const fs::path p = fs::absolute(path, ec);
+    recent_.add(ec ? path : p.lexically_normal().string());
+  } catch (const std::exception& e) {
+    log_.warning(std::string("the recent-files list could not be saved: ") + e.what());
+  }
+}
+
 // ---- events and the frame ---------------------------------------------------------------------
 
 void Editor::handle(const InputEvent& e) {
@@ -474,24 +484,25 @@ void Editor::frame(int width, int height) {
   if (viewport_.width > 0 && viewport_.height > 0) {
     if (!view_ || view_->width() != viewport_.width || view_->height() != viewport_.height)
       view_ = std::make_unique<Framebuffer>(viewport_.width, viewport_.height);
-    const FrameLayout layout = renderer_->frameLayout(in, viewport_.width, viewport_.height);
-    views_ = layout.views;
-    pickViews_.clear();
-    for (auto& v : views_) {
-      v.viewport.x += viewport_.x;
-      v.viewport.y += viewport_.y;
-      pickViews_.push_back({v.matrices, v.viewport});
-    }
-    if (hadAutoFrame && !views_.empty()) {
-      scene_.camera = views_[0].camera;
-      scene_.camera.autoFrame = false;
-      in.scene = &scene_;
-    }
     try {
+      const FrameLayout layout = renderer_->frameLayout(in, viewport_.width, viewport_.height);
+      views_ = layout.views;
+      pickViews_.clear();
+      for (auto& v : views_) {
+        v.viewport.x += viewport_.x;
+        v.viewport.y += viewport_.y;
+        pickViews_.push_back({v.matrices, v.viewport});
+      }
+      if (hadAutoFrame && !views_.empty()) {
+        scene_.camera = views_[0].camera;
+        scene_.camera.autoFrame = false;
+      }
       renderer_->render(in, *view_);
       if (options_.finishEachPart) waitForGl();
+      drawFailed_ = false;
     } catch (const std::exception& e) {
-      reportError("drawing the scene failed", e);
+      if (!drawFailed_) reportError("drawing the scene failed", e);
+      drawFailed_ = true;
     }
   } else {
     views_.clear();

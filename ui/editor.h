@@ -167,6 +167,8 @@ class Editor {
   /// Runs `then` now when nothing is unsaved, else after the user saved or discarded.
   void guardUnsaved(const std::string& what, std::function<void()> then);
   void reportError(const std::string& what, const std::exception& e);
+  /// Adds a file to the recent list; a list that cannot be written is a warning, not a failure.
+  void rememberRecent(const std::string& path);
 
   // cage state and history (editor_cage.cpp)
   CageState captureCage() const;
@@ -277,6 +279,7 @@ class Editor {
   std::vector<PickView> pickViews_;  ///< views_ for picking
   std::vector<std::array<float, 4>> floatingRects_;  ///< ImGui windows over the view (x, y, w, h)
   bool modalOpen_ = false;
+  bool drawFailed_ = false;  ///< reported once, not every frame
   bool showLog_ = true;
   bool showHelp_ = false;
   bool boxCageDialog_ = false;
