@@ -61,7 +61,8 @@ DeformedModel SceneDeformation::evaluate(const Scene& scene) {
 }
 
 void SceneDeformation::evaluateInto(const Scene& scene, DeformedModel& out, bool partial,
-                                    bool withPositions) {
+                                    bool withPositions, bool withDistortion) {
+  const bool distortion = withDistortion && withDistortion_;
   const std::size_t n = scene.model.positions.size();
   if (out.positions.size() != n) {
     out.positions = scene.model.positions;
@@ -79,7 +80,7 @@ void SceneDeformation::evaluateInto(const Scene& scene, DeformedModel& out, bool
       for (std::size_t i = 0; i < n; ++i)
         out.positions[i] = {p[i].x, p[i].y, scene.model.positions[i].z};
     }
-    if (withDistortion_) {
+    if (distortion) {
       std::vector<glm::dmat2> J(n);
       d2_->jacobians(scene.deformedCage2, J.data());
       out.distortion.resize(n);
@@ -92,14 +93,14 @@ void SceneDeformation::evaluateInto(const Scene& scene, DeformedModel& out, bool
       else
         d3_->deform(scene.deformedCage3, out.positions.data());
     }
-    if (withDistortion_) {
+    if (distortion) {
       std::vector<glm::dmat3> J(n);
       d3_->jacobians(scene.deformedCage3, J.data());
       out.distortion.resize(n);
       for (std::size_t i = 0; i < n; ++i) out.distortion[i] = float(distortionRatio(J[i]));
     }
   }
-  if (!withDistortion_) out.distortion.clear();
+  if (!distortion) out.distortion.clear();
 }
 
 bool SceneDeformation::bindingMatches(const Scene& scene) const {

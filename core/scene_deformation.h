@@ -29,8 +29,10 @@ class SceneDeformation {
 
   /// The same into `out`, reusing its arrays. With `partial`, `out` must hold this deformation's
   /// previous result: only the cage coefficients that changed since are applied (paper section 5).
-  /// Without `withPositions` the positions are left as they are (a GPU pass makes them).
-  void evaluateInto(const Scene& scene, DeformedModel& out, bool partial, bool withPositions = true);
+  /// Without `withPositions` the positions are left as they are (a GPU pass makes them); without
+  /// `withDistortion` (or a bind without gradients) `distortion` is emptied.
+  void evaluateInto(const Scene& scene, DeformedModel& out, bool partial, bool withPositions = true,
+                    bool withDistortion = true);
 
   /// Whether the binding fits the scene's method options apart from the stretch blend (the same
   /// exit faces), i.e. setScaleBlend() can take the scene's blend without a new bind.

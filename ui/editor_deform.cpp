@@ -177,7 +177,7 @@ void Editor::evaluate() {
           s.gpu->deform(*s.deformation->deformer3(), scene_.deformedCage3, buffer);
         s.evaluatedOnGpu = true;
       } else {
-        s.deformation->evaluateInto(scene_, s.model, partial);
+        s.deformation->evaluateInto(scene_, s.model, partial, true, distortion);
         s.evaluatedOnGpu = false;
       }
       s.evaluatedDeform = deformVersion_;
