@@ -178,6 +178,7 @@ class Editor {
   void redo();
   void resetCage();
   void closeLoop();
+  void flipCageVertically();
   void deleteSelected();
   void toggleExitFaceAt(glm::dvec2 mouse);
   void insertVertexAt(glm::dvec2 mouse);

@@ -153,6 +153,8 @@ void Editor::buildActions() {
          if (n < 3) throw InvalidInput("Generate box cage takes \"NXxNYxNZ [MARGIN]\", e.g. \"2x2x2 0.05\"");
          generateBoxCage({a, b, c}, margin);
        }});
+  add({"Cage/Flip cage vertically", "", false, {}, {}, false, has2dCage, nullptr,
+       [this](const std::string&) { flipCageVertically(); }});
   add({"Cage/Open cage", "", true, FileBrowserMode::Open, {kCages, kAll}, false, nullptr, nullptr,
        [this](const std::string& p) { loadCageFile(absolute(p)); }});
   add({"Cage/Bind now", "", false, {}, {}, true, hasCage, nullptr,

@@ -2,7 +2,9 @@
 // clicked loop, inserting and deleting vertices, exit faces, moving the edited vertices).
 #include <algorithm>
 
+#include "core/cage_validation.h"
 #include "core/errors.h"
+#include "core/scene_from_files.h"
 #include "ui/editor.h"
 
 namespace gc {
@@ -125,6 +127,36 @@ void Editor::setEditedVertices(const std::vector<int>& indices, const std::vecto
   }
   ++deformVersion_;
   if (rest) ++restVersion_;
+}
+
+void Editor::flipCageVertically() {
+  if (scene_.dim != 2 || !sceneHasCage(scene_)) return;
+  cancelTransform();
+  // Mirror about the model's horizontal middle line: a cage given in picture rows (y down, as some
+  // tools write them) lands on the picture (y up).
+  double lo = 1e300, hi = -1e300;
+  for (const auto& p : scene_.model.positions) {
+    lo = std::min(lo, p.y);
+    hi = std::max(hi, p.y);
+  }
+  if (!(hi >= lo)) return;
+  Cage2 rest = scene_.restCage2, deformed = scene_.deformedCage2;
+  for (auto& v : rest.vertices) v.y = lo + hi - v.y;
+  for (auto& v : deformed.vertices) v.y = lo + hi - v.y;
+  std::vector<std::string> warnings;
+  try {
+    const std::vector<int> flipped = validateCage(rest, "the flipped cage", warnings);
+    flipFaces(deformed, flipped);
+  } catch (const std::exception& e) {
+    reportError("the cage was not flipped", e);
+    return;
+  }
+  scene_.restCage2 = rest;
+  scene_.deformedCage2 = deformed;
+  scene_.cagePath.clear();
+  scene_.deformedCagePath.clear();
+  scene_.poses.clear();
+  commitEdit("flipped the cage vertically (picture rows down to y up)");
 }
 
 void Editor::closeLoop() {
