@@ -306,7 +306,6 @@ class Editor {
   struct ShownStats {
     FrameTimes frame;
     double median = 0, worst = 0;
-    std::array<double, 2> deformMs{};
     std::chrono::steady_clock::time_point at;
   } shown_;
   std::vector<FrameTimes> allFrames_;

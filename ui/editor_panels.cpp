@@ -66,8 +66,13 @@ void Editor::drawSidePanel() {
   viewport_.width = std::max(0, int(io.DisplaySize.x - width));
   viewport_.height = std::max(0, int(io.DisplaySize.y - menuH - statusH - logH));
 
+  // The Stats window is apart from the others: its numbers change often, and only the window
+  // whose drawing changed is drawn again (render/imgui_renderer.h).
+  const float statsH = ImGui::GetTextLineHeightWithSpacing() * 5.0f + ImGui::GetFrameHeight() +
+                       ImGui::GetStyle().WindowPadding.y * 2.0f;
+  const float columnH = io.DisplaySize.y - menuH - statusH;
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, menuH));
-  ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - menuH - statusH));
+  ImGui::SetNextWindowSize(ImVec2(width, std::max(0.0f, columnH - statsH)));
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                                  ImGuiWindowFlags_NoSavedSettings;
@@ -75,8 +80,11 @@ void Editor::drawSidePanel() {
     if (ImGui::CollapsingHeader("Deformer", ImGuiTreeNodeFlags_DefaultOpen)) drawDeformerPanel();
     if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) drawToolsPanel();
     if (ImGui::CollapsingHeader("Distortion", ImGuiTreeNodeFlags_DefaultOpen)) drawDistortionPanel();
-    if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) drawStatsPanel();
   }
+  ImGui::End();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, menuH + std::max(0.0f, columnH - statsH)));
+  ImGui::SetNextWindowSize(ImVec2(width, std::min(statsH, columnH)));
+  if (ImGui::Begin("Stats", nullptr, fixed & ~ImGuiWindowFlags_NoTitleBar)) drawStatsPanel();
   ImGui::End();
 }
 
@@ -133,8 +141,8 @@ void Editor::drawDeformerPanel() {
     } else if (!sceneHasCage(scene_)) {
       ImGui::TextColored(kDimColour, "%s: no cage yet", name);
     } else if (bindIsCurrent(s)) {
-      ImGui::TextColored(kDimColour, "%s: bound in %.2f s, deform %.1f ms%s", name, s.bindSeconds,
-                         shown_.deformMs[std::size_t(k)], s.gpu ? " (GPU)" : "");
+      ImGui::TextColored(kDimColour, "%s: bound in %.2f s%s", name, s.bindSeconds,
+                         s.gpu ? ", deforming on the GPU" : "");
       if (s.outside > 0) {
         ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
         ImGui::TextWrapped("%zu model points are outside the cage (they collapse without exit faces)",
@@ -254,11 +262,11 @@ void Editor::drawStatsPanel() {
     shown_.median = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
     shown_.worst = sorted.empty() ? 0.0 : sorted.back();
     shown_.frame = last_;
-    shown_.deformMs = {slots_[0].deformMs, slots_[1].deformMs};
     shown_.at = now;
   }
   ImGui::Text("Frame %.1f ms (median %.1f, worst %.1f)", shown_.frame.total, shown_.median, shown_.worst);
-  ImGui::Text("deform %.1f, draw %.1f, UI %.1f ms", shown_.frame.deform, shown_.frame.scene, shown_.frame.ui);
+  ImGui::Text("deform %.1f, draw %.1f, UI %.1f ms", shown_.frame.deform, shown_.frame.scene,
+              shown_.frame.ui);
   ImGui::TextColored(kDimColour, "%s", options_.glRenderer.c_str());
 }
 
