@@ -141,7 +141,7 @@ class Editor {
     std::unique_ptr<BindJob> job;
     std::uint64_t jobModel = 0, jobRest = 0;
     std::unique_ptr<GpuDeformer> gpu;
-    double bindSeconds = 0, deformMs = 0;
+    double bindSeconds = 0;
     std::size_t outside = 0;                      ///< model points outside the cage (Green, no exit faces)
     std::string failure;                          ///< the last bind's error, for the panel
     /// Versions whose bind the user cancelled: not restarted automatically (Bind now does).

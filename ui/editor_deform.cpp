@@ -160,7 +160,6 @@ void Editor::evaluate() {
     }
     const bool needDistortion = distortion && s.model.distortion.size() != scene_.model.positions.size();
     if (s.evaluatedDeform == deformVersion_ && !needDistortion) continue;
-    const auto start = std::chrono::steady_clock::now();
     try {
       const bool gpu = s.gpu != nullptr;
       // Partial update when the previous result is of this binding (paper section 5).
@@ -185,7 +184,6 @@ void Editor::evaluate() {
       reportError("the " + s.method + " deformation failed", e);
       s.evaluatedDeform = deformVersion_;
     }
-    s.deformMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
 }
 
