@@ -242,7 +242,7 @@ bool Editor::saveTo(const std::string& path) {
     scenePath_ = path;
     dirty_ = false;
     rememberRecent(path);
-    discardRecoveryFile();
+    discardOwnRecovery();
     log_.info("saved " + path);
     return true;
   } catch (const std::exception& e) {
@@ -318,10 +318,19 @@ void Editor::autosaveIfDue() {
   const double since = millisecondsSince(lastAutosave_) / 1000.0;
   if (since < options_.autosaveSeconds) return;
   lastAutosave_ = std::chrono::steady_clock::now();
+  if (recovery_) {
+    // An earlier session's autosave is waiting: writing over it would lose that work.
+    if (!autosaveBlockedNoted_)
+      log_.warning("not autosaving: an earlier autosave is waiting (File > Recover autosave or "
+                   "Discard autosave)");
+    autosaveBlockedNoted_ = true;
+    return;
+  }
   try {
     fs::create_directories(recoveryFolder());
     saveScene(scene_, recoveryScenePath());
     writeRecoveryInfo({scenePath_, scene_.name, ""});
+    wroteRecovery_ = true;
     log_.info("autosaved to " + recoveryScenePath());
   } catch (const std::exception& e) {
     reportError("autosave failed", e);
@@ -335,6 +344,11 @@ void Editor::discardRecoveryFile() {
     reportError("could not remove the autosave", e);
   }
   recovery_.reset();
+  wroteRecovery_ = false;
+}
+
+void Editor::discardOwnRecovery() {
+  if (wroteRecovery_) discardRecoveryFile();
 }
 
 void Editor::recoverFromAutosave() {
@@ -345,6 +359,7 @@ void Editor::recoverFromAutosave() {
     scene.name = info.sceneName.empty() ? scene.name : info.sceneName;
     setScene(std::move(scene), info.originalPath);
     dirty_ = true;  // recovered work is not saved anywhere but the autosave
+    wroteRecovery_ = true;  // this session now owns it: saving removes it
     log_.info("recovered the autosave from " + info.savedAt);
   } catch (const std::exception& e) {
     reportError("could not recover the autosave", e);
@@ -364,7 +379,7 @@ void Editor::guardUnsaved(const std::string& what, std::function<void()> then) {
 
 void Editor::requestQuit() {
   guardUnsaved("quit", [this] {
-    discardRecoveryFile();
+    discardOwnRecovery();
     quit_ = true;
   });
 }

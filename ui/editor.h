@@ -163,6 +163,8 @@ class Editor {
   void generateBoxCage(const std::array<int, 3>& n, double margin);
   void autosaveIfDue();
   void discardRecoveryFile();
+  /// Removes the autosave when this session wrote (or recovered) it; an earlier session's stays.
+  void discardOwnRecovery();
   void recoverFromAutosave();
   /// Runs `then` now when nothing is unsaved, else after the user saved or discarded.
   void guardUnsaved(const std::string& what, std::function<void()> then);
@@ -292,7 +294,9 @@ class Editor {
   Prompt prompt_ = Prompt::None;
   std::string promptWhat_;
   std::function<void()> afterPrompt_;
-  std::optional<RecoveryInfo> recovery_;
+  std::optional<RecoveryInfo> recovery_;   ///< an earlier session's autosave, not yet dealt with
+  bool wroteRecovery_ = false;
+  bool autosaveBlockedNoted_ = false;
   std::chrono::steady_clock::time_point lastAutosave_;
   bool quit_ = false;
 

@@ -363,7 +363,7 @@ void Editor::drawPrompts() {
                        });
           }
         } else if (discard) {
-          discardRecoveryFile();
+          discardOwnRecovery();
           dirty_ = false;
           then();
         } else {
