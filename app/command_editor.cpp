@@ -57,6 +57,7 @@ int runEditor(const EditorCommandOptions& opt) {
   std::vector<ScriptCommand> commands;
   if (!opt.script.empty()) commands = readInputScript(opt.script);
   options.logToStderr = !opt.script.empty();
+  options.recordFrames = !opt.frameReport.empty();
 
   if (opt.headless) {
     std::unique_ptr<GlContext> context = createHeadlessContext(opt.glBackend);

@@ -28,6 +28,7 @@ void benchEditorDrag(const std::string& prefix, Scene scene, int frames, glm::iv
   EditorOptions options;
   options.glRenderer = benchGlRenderer();
   options.autosaveSeconds = 0.0;
+  options.recordFrames = true;
   Editor editor(options);
   editor.openScene(std::move(scene));
   ScriptRunner runner(editor, [size] { return size; }, nullptr);

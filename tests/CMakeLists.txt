@@ -47,3 +47,20 @@ add_executable(ui_tests ${GREENCAGE_UI_TESTS})
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ui_tests PRIVATE greencage_ui Catch2::Catch2WithMain)
 catch_discover_tests(ui_tests)
+
+# The editor driven by input scripts, headless (goldens of the view region), and once in a real
+# window under Xvfb compared with the headless run.
+add_executable(editor_tests app/test_editor_scripts.cpp)
+target_include_directories(editor_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(editor_tests PRIVATE GREENCAGE_EXECUTABLE="$<TARGET_FILE:greencage>"
+  GREENCAGE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  GREENCAGE_GOLDEN_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-failures")
+target_link_libraries(editor_tests PRIVATE greencage_core Catch2::Catch2WithMain)
+add_dependencies(editor_tests greencage)
+catch_discover_tests(editor_tests)
+if(XVFB_RUN)
+  add_test(NAME editor_window_matches_headless
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:editor_tests> "[.xvfb]")
+else()
+  add_test(NAME editor_window_matches_headless COMMAND editor_tests "[.xvfb]")
+endif()

@@ -549,7 +549,7 @@ void Editor::frame(int width, int height) {
   last_.deform = deformMs;
   last_.scene = sceneMs;
   last_.ui = last_.total - deformMs - sceneMs;
-  allFrames_.push_back(last_);
+  if (options_.recordFrames) allFrames_.push_back(last_);
   frameHistory_.push_back(last_.total);
   if (frameHistory_.size() > 120) frameHistory_.erase(frameHistory_.begin());
 }

@@ -47,6 +47,8 @@ struct EditorOptions {
   /// Wait for the GL to finish each part of a frame, so the frame-time parts are honest (always
   /// on software GL, where nothing overlaps anyway).
   bool finishEachPart = false;
+  /// Keep every frame's times for frameTimes() (benchmarks, --frame-report).
+  bool recordFrames = false;
 };
 
 /// What the mouse and keys edit: the deformed cage (posing the model) or the rest cage (the bind
@@ -126,7 +128,7 @@ class Editor {
     double total = 0, deform = 0, scene = 0, ui = 0;
   };
   const FrameTimes& lastFrameTimes() const { return last_; }
-  /// Every frame's times since the start.
+  /// Every frame's times since the start (with EditorOptions::recordFrames).
   const std::vector<FrameTimes>& frameTimes() const { return allFrames_; }
 
  private:

@@ -1,0 +1,708 @@
+// The editor driven as a user drives it: input scripts replayed by `greencage --script FILE
+// --headless` (one also in a real window under Xvfb), checked by exit status, log, saved files
+// and the pictures of the view. Goldens: tests/golden/editor-*.png, compared on the view region
+// only (the panels hold times); refresh with GREENCAGE_UPDATE_GOLDEN=1.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/cage_io.h"
+#include "core/image.h"
+#include "core/obj_io.h"
+#include "core/scene_file.h"
+#include "core/winding_number.h"
+#include "support/image_region.h"
+#include "support/temp_folder.h"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using gc::test::PixelRect;
+
+namespace {
+
+/// The window size of every scripted run: small enough for software GL, large enough for the
+/// side panel to leave a view of a useful size.
+constexpr const char* kWindowSize = "960x600";
+/// The 3D/2D view in a 960x600 window: left of the 340-pixel side panel, below the 21-pixel menu
+/// bar, above the 130-pixel log panel and the 21-pixel status bar (measured on a screenshot: row
+/// 20 is the menu bar, row 449 the log's title, column 620 the side panel). At 1280x800 the same
+/// layout gives x in [0, 940), y in [21, 649).
+constexpr PixelRect kView{0, 21, 620, 428};
+
+struct Run {
+  int status = -1;
+  std::string err;  ///< stderr: the editor's log ("greencage: ..." lines)
+  double seconds = 0;
+};
+
+/// A fresh folder per test, where the editor runs, with its own GREENCAGE_HOME inside.
+struct Workspace {
+  gc::test::TempFolder folder{"editor"};
+  std::string home = folder.file("home");
+
+  std::string path(const std::string& name) const { return folder.file(name); }
+  std::string write(const std::string& name, const std::string& text) const {
+    return folder.write(name, text);
+  }
+  std::string read(const std::string& name) const {
+    std::ifstream in(path(name), std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  bool exists(const std::string& name) const { return fs::exists(path(name)); }
+
+  /// Runs `PREFIX greencage ARGS` in the folder (GREENCAGE_HOME set, no standard input).
+  Run command(const std::string& args, const std::string& prefix = "") const {
+    const std::string out = path(".stdout"), err = path(".stderr");
+    const std::string cmd = "cd '" + folder.path.string() + "' && GREENCAGE_HOME='" + home + "' " +
+                            prefix + " '" GREENCAGE_EXECUTABLE "' " + args + " > '" + out +
+                            "' 2> '" + err + "' < /dev/null";
+    const auto start = std::chrono::steady_clock::now();
+    const int raw = std::system(cmd.c_str());
+    Run r;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.err = read(".stderr");
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+
+  /// Writes `script` as the file `name` and replays it headless at kWindowSize on `files`.
+  Run script(const std::string& name, const std::string& script, const std::string& files = "",
+             const std::string& options = "--headless") const {
+    write(name, script);
+    return command("--script " + name + " " + options + " --size " + kWindowSize + " " + files);
+  }
+
+  /// The view region of the screenshot `name`.
+  gc::Image view(const std::string& name) const {
+    const gc::Image shot = gc::readImageFile(path(name));
+    REQUIRE(shot.width == 960);
+    REQUIRE(shot.height == 600);
+    return gc::test::crop(shot, kView);
+  }
+};
+
+/// Whether two view pictures are the same by the golden rule.
+bool samePicture(const gc::Image& a, const gc::Image& b) {
+  return gc::test::sameByGoldenRule(gc::test::compareImages(a, b, gc::test::kGoldenTolerance));
+}
+
+/// Whether two view pictures clearly differ: more than 1% of the pixels beyond the tolerance (five
+/// times the share the golden rule allows).
+bool clearlyDifferent(const gc::Image& a, const gc::Image& b) {
+  return gc::test::compareImages(a, b, gc::test::kGoldenTolerance).differingFraction() > 0.01;
+}
+
+/// Compares a view picture with tests/golden/editor-NAME.png by the golden rule; on failure writes
+/// editor-NAME-actual.png and -diff.png to golden-failures/ in the build folder. With
+/// GREENCAGE_UPDATE_GOLDEN set the golden is rewritten instead.
+void checkGolden(const std::string& name, const gc::Image& actual) {
+  const fs::path golden = fs::path(GREENCAGE_GOLDEN_DIR) / ("editor-" + name + ".png");
+  if (std::getenv("GREENCAGE_UPDATE_GOLDEN")) {
+    gc::writePngFile(golden.string(), actual);
+    WARN("rewrote " << golden.string());
+    return;
+  }
+  INFO("golden " << golden.string());
+  REQUIRE(fs::exists(golden));
+  const gc::Image expected = gc::readImageFile(golden.string());
+  REQUIRE(expected.width == actual.width);
+  REQUIRE(expected.height == actual.height);
+  const gc::test::ImageDifference d = gc::test::compareImages(expected, actual, gc::test::kGoldenTolerance);
+  const bool ok = gc::test::sameByGoldenRule(d);
+  const fs::path failDir = GREENCAGE_GOLDEN_FAILURE_DIR;
+  if (!ok) {
+    fs::create_directories(failDir);
+    gc::writePngFile((failDir / ("editor-" + name + "-actual.png")).string(), actual);
+    gc::writePngFile((failDir / ("editor-" + name + "-diff.png")).string(), d.diff);
+  }
+  INFO(d.differing << " of " << d.pixels << " pixels differ by more than " << gc::test::kGoldenTolerance
+                   << " (worst " << d.worst << "); actual and diff in " << failDir.string());
+  CHECK(ok);
+}
+
+/// A UV sphere of radius 0.3 around (0.5, 0.5, 0.5), inside the unit cube: `rings` latitude bands
+/// of `segments` quads (two triangles each; fans at the poles), outward-facing.
+struct Sphere {
+  std::vector<glm::dvec3> positions;
+  std::string obj;
+};
+
+Sphere makeSphere(int segments, int rings) {
+  Sphere s;
+  const double r = 0.3, pi = 3.14159265358979323846;
+  s.positions.emplace_back(0.5, 0.5 + r, 0.5);
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const double theta = pi * i / rings, phi = 2 * pi * j / segments;
+      s.positions.emplace_back(0.5 + r * std::sin(theta) * std::cos(phi), 0.5 + r * std::cos(theta),
+                               0.5 + r * std::sin(theta) * std::sin(phi));
+    }
+  s.positions.emplace_back(0.5, 0.5 - r, 0.5);
+  std::string& o = s.obj;
+  o.reserve(s.positions.size() * 64);
+  char line[96];
+  for (const auto& p : s.positions) {
+    std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", p.x, p.y, p.z);
+    o += line;
+  }
+  auto at = [segments](int ring, int j) { return 2 + (ring - 1) * segments + j % segments; };  // 1-based
+  auto face = [&](int a, int b, int c) {
+    std::snprintf(line, sizeof line, "f %d %d %d\n", a, b, c);
+    o += line;
+  };
+  const int south = int(s.positions.size());
+  for (int j = 0; j < segments; ++j) face(1, at(1, j + 1), at(1, j));
+  for (int i = 1; i + 1 < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      face(at(i, j), at(i, j + 1), at(i + 1, j + 1));
+      face(at(i, j), at(i + 1, j + 1), at(i + 1, j));
+    }
+  for (int j = 0; j < segments; ++j) face(south, at(rings - 1, j), at(rings - 1, j + 1));
+  return s;
+}
+
+/// The unit cube as an outward OBJ cage: vertex 8 (index 7) is (1, 1, 1); triangle 2 (zero-based)
+/// is (0,0,1) (1,0,1) (1,1,1) of the face z = 1.
+const char* kCubeCage =
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n"
+    "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\n"
+    "f 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n";
+
+/// A 3D scene: the small sphere in the cube cage, seen from straight in front (+z), Green only.
+void writeSphereScene(const Workspace& w) {
+  w.write("sphere.obj", makeSphere(24, 12).obj);
+  w.write("cube.obj", kCubeCage);
+  w.write("sphere.json",
+          R"({"version": 1, "dim": 3, "model": "sphere.obj", "cage": "cube.obj", "view": "green",
+              "camera": {"yaw": 0, "pitch": 0}})");
+}
+
+/// A new 8 x 8 checkerboard (256 x 256 world units), caged by four clicks around it, clockwise
+/// on screen from the top-left; the last click on the first point closes the loop.
+const char* kClickedCage =
+    "menu \"File/New 2D scene from checkerboard\" 8x8\n"
+    "click 110 35\n"
+    "click 510 35\n"
+    "click 510 435\n"
+    "click 110 435\n"
+    "click 110 35\n";
+/// Where the four clicks were, in window pixels.
+const glm::dvec2 kClicks[4] = {{110, 35}, {510, 35}, {510, 435}, {110, 435}};
+
+/// The world point under window pixel `p` of a 2D view (orthographic: camera.center at the view's
+/// centre, camera.viewHeight world units from bottom to top, y up).
+glm::dvec2 unproject2d(const gc::Camera& c, glm::dvec2 p) {
+  const double perPixel = c.viewHeight / kView.height;
+  return c.center + glm::dvec2(p.x - (kView.x + kView.width / 2.0), (kView.y + kView.height / 2.0) - p.y) *
+                        perPixel;
+}
+
+/// Where world point `p` lands in the view of a 3D orbit camera (docs/scene-format.md: the eye at
+/// target + distance (cos p sin y, sin p, cos p cos y), y up, vertical field of view fov_y):
+/// (x, y) window pixels and z the depth along the viewing direction.
+glm::dvec3 project3d(const gc::Camera& c, const glm::dvec3& p) {
+  const glm::dvec3 eye = c.target + c.distance * glm::dvec3(std::cos(c.pitch) * std::sin(c.yaw), std::sin(c.pitch),
+                                                            std::cos(c.pitch) * std::cos(c.yaw));
+  const glm::dmat4 view = glm::lookAt(eye, c.target, glm::dvec3(0, 1, 0));
+  const glm::dmat4 proj = glm::perspective(glm::radians(c.fovY), double(kView.width) / kView.height,
+                                           0.01 * c.distance, 100.0 * c.distance);
+  glm::dvec4 q = proj * view * glm::dvec4(p, 1.0);
+  q /= q.w;
+  return {kView.x + (q.x * 0.5 + 0.5) * kView.width, kView.y + (0.5 - q.y * 0.5) * kView.height,
+          glm::dot(p - eye, glm::normalize(c.target - eye))};
+}
+
+}  // namespace
+
+TEST_CASE("a 2D cage clicked around a new checkerboard, then a vertex dragged", "[editor]") {
+  Workspace w;
+  const Run r = w.script("cage.txt", std::string(kClickedCage) +
+                                         "screenshot rest.png\n"
+                                         "drag 510 435 570 300\n"
+                                         "screenshot dragged.png\n"
+                                         "menu \"File/Save scene as\" saved.json\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("closed the cage (4 vertices)"));
+
+  const gc::Scene saved = gc::loadScene(w.path("saved.json"));
+  REQUIRE(saved.dim == 2);
+  REQUIRE(saved.restCage2.numVertices() == 4);
+  REQUIRE(saved.deformedCage2.numVertices() == 4);
+  const double perPixel = saved.camera.viewHeight / kView.height;
+  // The rest cage is where it was clicked (half a pixel: the view's centre pixel rounding).
+  for (int k = 0; k < 4; ++k) {
+    const glm::dvec2 expected = unproject2d(saved.camera, kClicks[k]);
+    INFO("rest vertex " << k);
+    CHECK(saved.restCage2.vertices[k].x == Approx(expected.x).margin(0.5 * perPixel));
+    CHECK(saved.restCage2.vertices[k].y == Approx(expected.y).margin(0.5 * perPixel));
+  }
+  // Only the dragged vertex moved, by the drag: 60 pixels right, 135 up.
+  for (int k : {0, 1, 3}) CHECK(saved.deformedCage2.vertices[k] == saved.restCage2.vertices[k]);
+  const glm::dvec2 moved = saved.deformedCage2.vertices[2] - saved.restCage2.vertices[2];
+  CHECK(moved.x == Approx(60 * perPixel).margin(0.5 * perPixel));
+  CHECK(moved.y == Approx(135 * perPixel).margin(0.5 * perPixel));
+
+  // The checkerboard follows the cage.
+  const gc::Image rest = w.view("rest.png"), dragged = w.view("dragged.png");
+  CHECK(clearlyDifferent(rest, dragged));
+  checkGolden("2d-clicked-cage-dragged", dragged);
+}
+
+TEST_CASE("a 3D cage vertex selected and dragged", "[editor]") {
+  Workspace w;
+  writeSphereScene(w);
+  // Press on vertex 7 (where the editor draws it), drag it to (470, 90).
+  const Run r = w.script("drag.txt",
+                         "click-cage-vertex 7\n"
+                         "mouse-down\n"
+                         "mouse-move 480 80\n"
+                         "mouse-move 470 90\n"
+                         "mouse-up\n"
+                         "screenshot dragged.png\n"
+                         "menu \"File/Save scene as\" saved.json\n",
+                         "sphere.json");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("Grab:"));
+
+  const gc::Scene saved = gc::loadScene(w.path("saved.json"));
+  REQUIRE(saved.dim == 3);
+  REQUIRE(saved.deformedCage3.numVertices() == 8);
+  for (int k = 0; k < 7; ++k) CHECK(saved.deformedCage3.vertices[k] == saved.restCage3.vertices[k]);
+  const glm::dvec3 rest = saved.restCage3.vertices[7], moved = saved.deformedCage3.vertices[7];
+  REQUIRE(rest == glm::dvec3(1, 1, 1));
+  const glm::dvec3 from = project3d(saved.camera, rest), to = project3d(saved.camera, moved);
+  // The vertex went under the mouse, in the plane through it facing the camera ...
+  CHECK(to.x == Approx(470).margin(1.0));
+  CHECK(to.y == Approx(90).margin(1.0));
+  CHECK(to.z == Approx(from.z).margin(1e-6));
+  // ... by the pixels the mouse moved times the world size of a pixel at that depth.
+  const double perPixel = 2.0 * from.z * std::tan(glm::radians(saved.camera.fovY) / 2.0) / kView.height;
+  const double pixels = glm::length(glm::dvec2(470, 90) - glm::dvec2(from));
+  CHECK(pixels > 20.0);
+  CHECK(glm::length(moved - rest) == Approx(pixels * perPixel).epsilon(0.03));
+
+  checkGolden("3d-vertex-dragged", w.view("dragged.png"));
+}
+
+TEST_CASE("undo gives the picture before a drag back, redo the dragged one", "[editor]") {
+  Workspace w;
+  const Run r = w.script("undo.txt",
+                         "click-cage-vertex 2\n"
+                         "screenshot before.png\n"
+                         "mouse-down\n"
+                         "mouse-move 230 170\n"
+                         "mouse-move 220 160\n"
+                         "mouse-up\n"
+                         "screenshot dragged.png\n"
+                         "key Z CTRL\n"
+                         "screenshot undone.png\n"
+                         "key Z CTRL SHIFT\n"
+                         "screenshot redone.png\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("undone"));
+  CHECK_THAT(r.err, Contains("redone"));
+  const gc::Image before = w.view("before.png"), dragged = w.view("dragged.png");
+  REQUIRE(clearlyDifferent(before, dragged));
+  CHECK(samePicture(before, w.view("undone.png")));
+  CHECK(samePicture(dragged, w.view("redone.png")));
+}
+
+TEST_CASE("keys 1, 2, 3 show Green, MVC, and both side by side", "[editor]") {
+  Workspace w;
+  const Run r = w.script("views.txt",
+                         "key 1\n"
+                         "screenshot green.png\n"
+                         "key 2\n"
+                         "screenshot mvc.png\n"
+                         "key 3\n"
+                         "screenshot side.png\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const gc::Image green = w.view("green.png"), mvc = w.view("mvc.png"), side = w.view("side.png");
+  CHECK(clearlyDifferent(green, mvc));
+  CHECK(clearlyDifferent(green, side));
+  CHECK(clearlyDifferent(mvc, side));
+  checkGolden("view-green", green);
+  checkGolden("view-mvc", mvc);
+  checkGolden("view-side-by-side", side);
+}
+
+TEST_CASE("an exit face marked with the E tool is saved in exit_faces", "[editor]") {
+  Workspace w;
+  SECTION("2D: a clicked edge") {
+    // The top edge of the clicked square, between the first two clicks.
+    const Run r = w.script("exit.txt", std::string(kClickedCage) +
+                                           "key E\n"
+                                           "click 310 35\n"
+                                           "menu \"File/Save scene as\" saved.json\n");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const gc::Scene saved = gc::loadScene(w.path("saved.json"));
+    REQUIRE(saved.exitFaces.size() == 1);
+    const int edge = saved.exitFaces[0];
+    REQUIRE(edge >= 0);
+    REQUIRE(std::size_t(edge) < saved.restCage2.numFaces());
+    const auto& f = saved.restCage2.faces[std::size_t(edge)];
+    CHECK(std::min(f[0], f[1]) == 0);
+    CHECK(std::max(f[0], f[1]) == 1);
+    CHECK_THAT(w.read("saved.json"), Contains("\"exit_faces\": [" + std::to_string(edge) + "]"));
+  }
+  SECTION("3D: a clicked triangle") {
+    writeSphereScene(w);
+    // Below the diagonal of the front face z = 1 (seen from +z): triangle 2.
+    const Run r = w.script("exit.txt",
+                           "key E\n"
+                           "click 380 300\n"
+                           "menu \"File/Save scene as\" saved.json\n",
+                           "sphere.json");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("marked exit face 2"));
+    const gc::Scene saved = gc::loadScene(w.path("saved.json"));
+    CHECK(saved.exitFaces == std::vector<int>{2});
+    CHECK_THAT(w.read("saved.json"), Contains("\"exit_faces\": [2]"));
+  }
+}
+
+TEST_CASE("a saved scene reopened in a second run shows the same picture", "[editor]") {
+  Workspace w;
+  const Run first = w.script("save.txt", std::string(kClickedCage) +
+                                             "drag 510 435 570 300\n"
+                                             "screenshot first.png\n"
+                                             "menu \"File/Save scene as\" saved.json\n");
+  INFO(first.err);
+  REQUIRE(first.status == 0);
+  const Run second = w.script("reopen.txt", "screenshot second.png\n", "saved.json");
+  INFO(second.err);
+  REQUIRE(second.status == 0);
+  CHECK_THAT(second.err, Contains("opened saved.json"));
+  CHECK(samePicture(w.view("first.png"), w.view("second.png")));
+}
+
+TEST_CASE("a reopened scene keeps the camera it was saved with", "[editor][!mayfail]") {
+  // The scene file stores the camera with "auto_frame": false; the editor frames the model again
+  // on opening, so an orbited view comes back at another distance.
+  Workspace w;
+  writeSphereScene(w);
+  const Run first = w.script("orbit.txt",
+                             "drag 300 300 360 280 left ALT\n"
+                             "screenshot first.png\n"
+                             "menu \"File/Save scene as\" saved.json\n",
+                             "sphere.json");
+  INFO(first.err);
+  REQUIRE(first.status == 0);
+  CHECK_THAT(w.read("saved.json"), Contains("\"auto_frame\": false"));
+  const Run second = w.script("reopen.txt", "screenshot second.png\n", "saved.json");
+  INFO(second.err);
+  REQUIRE(second.status == 0);
+  CHECK(samePicture(w.view("first.png"), w.view("second.png")));
+}
+
+TEST_CASE("a generated box cage, exported, holds every model vertex", "[editor]") {
+  Workspace w;
+  const Sphere sphere = makeSphere(24, 12);
+  w.write("sphere.obj", sphere.obj);
+  const Run r = w.script("box.txt",
+                         "menu \"Cage/Generate box cage\" \"3x3x3 0.05\"\n"
+                         "menu \"File/Export cage\" box.obj\n",
+                         "sphere.obj");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("generated a box cage of 56 vertices and 108 triangles"));
+  const gc::CageFile file = gc::readCageFile(w.path("box.obj"));
+  REQUIRE(file.dim == 3);
+  CHECK(file.vertices.size() == 56);  // 4^3 grid points less the 2^3 inner ones
+  CHECK(file.triangles.size() == 108);  // 6 sides x 9 cells x 2
+  gc::Cage3 cage;
+  cage.vertices = file.vertices;
+  cage.faces = file.triangles;
+  std::size_t inside = 0;
+  double worst = 0;
+  for (const auto& p : sphere.positions) {
+    const double wn = gc::windingNumber(cage, p);
+    worst = std::max(worst, std::abs(wn - 1.0));
+    inside += std::abs(wn - 1.0) < 1e-6 ? 1 : 0;
+  }
+  INFO("largest |winding number - 1|: " << worst);
+  CHECK(inside == sphere.positions.size());
+  // And the cage is no bigger than the margin allows: a point outside the unit cube is outside it.
+  CHECK(std::abs(gc::windingNumber(cage, glm::dvec3(1.2, 0.5, 0.5))) < 1e-6);
+}
+
+namespace {
+
+/// One run on a model of about 200 000 vertices whose bind takes a while: a box cage, a picture,
+/// distortion colours turned on (a new bind with gradients), cancelled at once, a picture, then a
+/// vertex dragged and the deformed model exported. Shared by the tests below (run once).
+struct CancelledBind {
+  Workspace w;
+  Sphere model = makeSphere(500, 400);
+  Run run;
+  CancelledBind() {
+    w.write("big.obj", model.obj);
+    run = w.script("cancel.txt",
+                   "menu \"Cage/Generate box cage\" \"2x2x2 0.05\"\n"
+                   "screenshot before.png\n"
+                   "menu \"View/Distortion colours\"\n"
+                   "menu \"Cage/Cancel bind\"\n"
+                   "screenshot cancelled.png\n"
+                   "click-cage-vertex 25\n"
+                   "mouse-down\n"
+                   "mouse-move 480 80\n"
+                   "mouse-move 470 90\n"
+                   "mouse-up\n"
+                   "screenshot edited.png\n"
+                   "menu \"File/Export deformed model as OBJ\" deformed.obj\n",
+                   "big.obj");
+  }
+};
+
+const CancelledBind& cancelledBind() {
+  static const CancelledBind result;
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("a cancelled bind keeps the previous state and editing goes on", "[editor]") {
+  const CancelledBind& c = cancelledBind();
+  INFO(c.run.err);
+  REQUIRE(c.run.status == 0);
+  CHECK_THAT(c.run.err, Contains("opened big.obj (199502 vertices, 3D)"));
+  CHECK_THAT(c.run.err, Contains("bound Green"));
+  CHECK_THAT(c.run.err, Contains("binding cancelled"));
+  CHECK(samePicture(c.w.view("before.png"), c.w.view("cancelled.png")));
+  // Editing goes on: the drag was done, later commands ran.
+  CHECK_THAT(c.run.err, Contains("Grab:"));
+  CHECK(c.w.exists("edited.png"));
+  CHECK(c.w.exists("deformed.obj"));
+}
+
+TEST_CASE("after a cancelled bind the kept binding still deforms the model", "[editor][!mayfail]") {
+  // The cancel said "the previous binding is kept", but with distortion colours on, the kept
+  // binding (without gradients) is not used: a cage edit leaves the model where it was.
+  const CancelledBind& c = cancelledBind();
+  INFO(c.run.err);
+  REQUIRE(c.run.status == 0);
+  REQUIRE(c.w.exists("deformed.obj"));
+  const gc::ObjModel deformed = gc::readObjFile(c.w.path("deformed.obj"));
+  REQUIRE(deformed.positions.size() == c.model.positions.size());
+  double moved = 0;
+  for (std::size_t i = 0; i < deformed.positions.size(); ++i)
+    moved = std::max(moved, glm::length(deformed.positions[i] - c.model.positions[i]));
+  CHECK(moved > 0.01);
+}
+
+TEST_CASE("a bad file shows an error and the editor goes on", "[editor]") {
+  Workspace w;
+  w.write("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 x\n");
+  SECTION("dropped") {
+    const Run r = w.script("drop.txt",
+                           "screenshot before.png\n"
+                           "drop bad.obj\n"
+                           "wait 2\n"
+                           "screenshot after.png\n");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("error: could not open"));
+    CHECK_THAT(r.err, Contains("bad.obj:3"));
+    CHECK(samePicture(w.view("before.png"), w.view("after.png")));
+  }
+  SECTION("on the command line: the demo opens instead") {
+    const Run r = w.script("start.txt", "screenshot start.png\n", "bad.obj");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("error: could not open bad.obj"));
+    CHECK_THAT(r.err, Contains("bad.obj:3"));
+    CHECK_THAT(r.err, Contains("opened demo:l-checkerboard"));
+    CHECK(w.exists("start.png"));
+  }
+}
+
+TEST_CASE("a failing script line exits with status 2 and its line number", "[editor]") {
+  Workspace w;
+  SECTION("an unknown command") {
+    const Run r = w.script("unknown.txt", "wait 1\n\nfrobnicate 3\nscreenshot never.png\n");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Contains("unknown.txt:3:"));
+    CHECK_THAT(r.err, Contains("frobnicate"));
+    CHECK_FALSE(w.exists("never.png"));
+  }
+  SECTION("a cage vertex that does not exist") {
+    const Run r = w.script("vertex.txt", "screenshot first.png\nclick-cage-vertex 9999\nscreenshot never.png\n");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Contains("vertex.txt:2:"));
+    CHECK_THAT(r.err, Contains("9999"));
+    CHECK(w.exists("first.png"));
+    CHECK_FALSE(w.exists("never.png"));
+  }
+  SECTION("an unknown menu item") {
+    const Run r = w.script("menu.txt", "menu \"File/Frobnicate\"\n");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Contains("menu.txt:1:"));
+    CHECK_THAT(r.err, Contains("File/Frobnicate"));
+  }
+}
+
+TEST_CASE("quitting with unsaved changes asks; Escape cancels, D quits without saving", "[editor]") {
+  Workspace w;
+  const Run r = w.script("quit.txt",
+                         "click-cage-vertex 2\n"
+                         "mouse-down\n"
+                         "mouse-move 230 170\n"
+                         "mouse-move 220 160\n"
+                         "mouse-up\n"
+                         "screenshot edited.png\n"
+                         "menu \"File/Quit\"\n"
+                         "screenshot asking.png\n"
+                         "key ESCAPE\n"
+                         "screenshot cancelled.png\n"
+                         "menu \"File/Quit\"\n"
+                         "key D\n"
+                         "screenshot after-quit.png\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const gc::Image edited = w.view("edited.png");
+  // The prompt is drawn over the view; Escape closes it and the editor goes on.
+  CHECK(clearlyDifferent(edited, w.view("asking.png")));
+  CHECK(samePicture(edited, w.view("cancelled.png")));
+  // D quit at once: the script's last line did not run.
+  CHECK_FALSE(w.exists("after-quit.png"));
+  CHECK_FALSE(w.exists("saved.json"));
+}
+
+namespace {
+
+/// Run 1 drags a cage vertex of the demo, exports the dragged cage, waits for an autosave (period
+/// 1 s) and quits; run 2 recovers the autosave and saves it. Shared by the tests below (run once).
+struct AutosaveRuns {
+  Workspace w;
+  Run first, second;
+  std::string recovery = w.home + "/state/recovery/autosave.json";
+  AutosaveRuns() {
+    // Frames, not seconds, are what a script waits: wait longer if the machine drew them in less
+    // than the period.
+    for (int frames = 100; frames <= 1600; frames *= 2) {
+      first = w.script("edit.txt",
+                       "click-cage-vertex 2\n"
+                       "mouse-down\n"
+                       "mouse-move 230 170\n"
+                       "mouse-move 220 160\n"
+                       "mouse-up\n"
+                       "menu \"File/Export cage\" edited.cage2\n"
+                       "wait " + std::to_string(frames) + "\n"
+                       "quit\n",
+                       "", "--headless --autosave-seconds 1");
+      if (first.status != 0 || fs::exists(recovery)) break;
+    }
+    second = w.script("recover.txt",
+                      "menu \"File/Recover autosave\"\n"
+                      "menu \"File/Save scene as\" recovered.json\n");
+  }
+};
+
+const AutosaveRuns& autosaveRuns() {
+  static const AutosaveRuns result;
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("an autosave is offered at the next start and recovered", "[editor]") {
+  const AutosaveRuns& a = autosaveRuns();
+  {
+    INFO(a.first.err);
+    REQUIRE(a.first.status == 0);
+    CHECK_THAT(a.first.err, Contains("autosaved to"));
+    REQUIRE(fs::exists(a.recovery));
+  }
+  // The recovery file holds the dragged cage.
+  const gc::CageFile edited = gc::readCageFile(a.w.path("edited.cage2"));
+  const gc::Scene autosaved = gc::loadScene(a.recovery);
+  REQUIRE(autosaved.deformedCage2.numVertices() == edited.vertices.size());
+  const gc::Scene demo = gc::loadScene("demo:l-checkerboard");
+  CHECK(glm::length(edited.vertices[2] - glm::dvec3(demo.deformedCage2.vertices[2], 0.0)) > 1.0);
+  for (std::size_t k = 0; k < edited.vertices.size(); ++k)
+    CHECK(glm::length(glm::dvec3(autosaved.deformedCage2.vertices[k], 0.0) - edited.vertices[k]) < 1e-9);
+
+  INFO(a.second.err);
+  REQUIRE(a.second.status == 0);
+  CHECK_THAT(a.second.err, Contains("an autosave from"));
+  CHECK_THAT(a.second.err, Contains("can be recovered"));
+  CHECK_THAT(a.second.err, Contains("recovered the autosave"));
+  CHECK_THAT(a.second.err, Contains("saved "));
+  CHECK(a.w.exists("recovered.json"));
+}
+
+TEST_CASE("a scene saved after recovering the autosave opens with the edited cage",
+          "[editor][!mayfail]") {
+  // Saving refers to the recovered parts in the recovery folder (relative paths), then removes
+  // that folder: the saved scene names files that no longer exist.
+  const AutosaveRuns& a = autosaveRuns();
+  INFO(a.first.err << a.second.err);
+  REQUIRE(a.second.status == 0);
+  const gc::CageFile edited = gc::readCageFile(a.w.path("edited.cage2"));
+  const gc::Scene saved = gc::loadScene(a.w.path("recovered.json"));
+  REQUIRE(saved.deformedCage2.numVertices() == edited.vertices.size());
+  for (std::size_t k = 0; k < edited.vertices.size(); ++k)
+    CHECK(glm::length(glm::dvec3(saved.deformedCage2.vertices[k], 0.0) - edited.vertices[k]) < 1e-9);
+}
+
+TEST_CASE("without a display the editor says to use greencage render", "[editor]") {
+  Workspace w;
+  const std::string noDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
+  const Run plain = w.command("", noDisplay);
+  CHECK(plain.status == 3);
+  CHECK_THAT(plain.err, Contains("greencage render"));
+  w.write("s.txt", "screenshot never.png\n");
+  const Run scripted = w.command("--script s.txt", noDisplay);
+  CHECK(scripted.status == 3);
+  CHECK_THAT(scripted.err, Contains("greencage render"));
+  CHECK_FALSE(w.exists("never.png"));
+}
+
+TEST_CASE("a script in a real window draws what the headless run draws", "[.xvfb]") {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    WARN("skipped: no DISPLAY (ctest runs this test under xvfb-run)");
+    return;
+  }
+  const std::string script =
+      "click-cage-vertex 2\n"
+      "mouse-down\n"
+      "mouse-move 230 170\n"
+      "mouse-move 220 160\n"
+      "mouse-up\n"
+      "screenshot shot.png\n";
+  Workspace windowed, headless;
+  const Run a = windowed.script("s.txt", script, "", "");
+  INFO(a.err);
+  REQUIRE(a.status == 0);
+  const Run b = headless.script("s.txt", script);
+  INFO(b.err);
+  REQUIRE(b.status == 0);
+  const gc::test::ImageDifference d =
+      gc::test::compareImages(windowed.view("shot.png"), headless.view("shot.png"), gc::test::kGoldenTolerance);
+  INFO(d.differing << " pixels differ by more than " << gc::test::kGoldenTolerance << ", worst " << d.worst);
+  CHECK(gc::test::sameByGoldenRule(d));
+  CHECK(d.worst <= 64);
+}
