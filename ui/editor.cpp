@@ -29,6 +29,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// A file's folder, made when missing (a path typed into Save as may name a new folder).
+void createParentFolder(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::exists(parent, ec) && !fs::create_directories(parent, ec))
+    throw IoError(parent.string() + ": cannot create the folder (" + ec.message() + ")");
+}
+
 double millisecondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
@@ -122,8 +130,7 @@ void Editor::setScene(Scene scene, const std::string& path) {
   }
   for (const auto& w : scene.warnings) log_.warning(w);
   scene.warnings.clear();
-  scene_ = std::move(scene);
-  scene_.camera.autoFrame = true;
+  scene_ = std::move(scene);  // its camera as saved (autoFrame: framed on the first frame)
   scenePath_ = path;
   dirty_ = false;
   ++modelVersion_;
@@ -227,6 +234,7 @@ bool Editor::saveTo(const std::string& path) {
     return false;
   }
   try {
+    createParentFolder(path);
     saveScene(scene_, path);
     // Parts are now referenced relative to the saved file: reload the paths from it so that a
     // later save refers to the same files.
@@ -253,13 +261,14 @@ bool Editor::saveTo(const std::string& path) {
 
 void Editor::exportModel(const std::string& path) {
   try {
+    createParentFolder(path);
     const MethodSlot& s = slots_[scene_.view == ViewMode::Mvc ? 1 : 0];
     std::vector<glm::dvec3> positions = s.model.positions.size() == scene_.model.positions.size()
                                             ? s.model.positions
                                             : scene_.model.positions;
-    if (s.evaluatedOnGpu || !bindIsCurrent(s)) {
-      // The shown positions live on the GPU, or are stale: compute them on the CPU now.
-      if (s.deformation && bindIsCurrent(s)) {
+    if (s.evaluatedOnGpu || s.evaluatedDeform != deformVersion_) {
+      // The shown positions live on the GPU, or are older than the cage: compute them now.
+      if (bindUsable(s)) {
         DeformedModel m;
         s.deformation->evaluateInto(scene_, m, false);
         positions = m.positions;
@@ -283,6 +292,7 @@ void Editor::exportModel(const std::string& path) {
 
 void Editor::exportCage(const std::string& path) {
   try {
+    createParentFolder(path);
     if (!sceneHasCage(scene_)) throw InvalidInput("the scene has no cage yet");
     if (scene_.dim == 2)
       writeCageFile(path, scene_.deformedCage2);
@@ -357,6 +367,20 @@ void Editor::recoverFromAutosave() {
   try {
     Scene scene = loadScene(recoveryScenePath());
     scene.name = info.sceneName.empty() ? scene.name : info.sceneName;
+    // Parts the autosave wrote into the recovery folder go away with it: forget where they came
+    // from, so that saving writes them beside the saved scene.
+    const fs::path folder = fs::absolute(recoveryFolder()).lexically_normal();
+    auto inRecovery = [&](std::string& part) {
+      if (part.empty() || part.rfind("checkerboard:", 0) == 0) return;
+      const fs::path p = fs::absolute(fs::path(scene.baseDir) / part).lexically_normal();
+      const fs::path rel = p.lexically_relative(folder);
+      if (!rel.empty() && *rel.begin() != "..") part.clear();
+    };
+    inRecovery(scene.modelPath);
+    inRecovery(scene.texturePath);
+    inRecovery(scene.cagePath);
+    inRecovery(scene.deformedCagePath);
+    for (auto& pose : scene.poses) inRecovery(pose.path);
     setScene(std::move(scene), info.originalPath);
     dirty_ = true;  // recovered work is not saved anywhere but the autosave
     wroteRecovery_ = true;  // this session now owns it: saving removes it
@@ -556,6 +580,7 @@ void Editor::frame(int width, int height) {
 
 void Editor::saveScreenshot(const std::string& path) const {
   if (!window_) throw InvalidInput("no frame has been drawn yet");
+  createParentFolder(path);
   writePngFile(path, window_->read());
 }
 

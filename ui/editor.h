@@ -194,6 +194,9 @@ class Editor {
   bool methodShown(int slot) const;
   bool wantsDistortion() const;
   double estimatedBindSeconds(bool gradients) const;
+  /// The binding fits the model and rest cage (it can pose the model) ...
+  bool bindUsable(const MethodSlot& s) const;
+  /// ... and has the gradients that the shown distortion needs (nothing to bind).
   bool bindIsCurrent(const MethodSlot& s) const;
   void startBind(int slot);
   void updateBinds(bool force);
@@ -275,6 +278,7 @@ class Editor {
   glm::dvec2 mouse_{-1.0}, dragStart_{0.0};
   unsigned dragModifiers_ = 0;
   int pressedVertex_ = -1;
+  bool pressedWasSelected_ = false;
   Camera dragCamera_;
 
   // layout of the last frame (window pixels)

@@ -10,8 +10,9 @@ namespace gc {
 namespace {
 
 /// Measured on the reference machine (README): about 80 million point-face pairs per second and
-/// thread for Green / MVC coordinates; the gradient pass costs about six times more.
-constexpr double kPairsPerSecondPerThread = 80e6;
+/// thread for Green / MVC coordinates when nothing else runs; the gradient pass costs about six
+/// times more.
+constexpr double kPairsPerSecondPerThread = 40e6;  // half the bench figure: the view draws meanwhile
 constexpr double kGradientCostFactor = 6.0;
 /// Binds estimated to take longer than this wait for the Bind button.
 constexpr double kAutoBindSeconds = 1.5;
@@ -29,6 +30,10 @@ double Editor::estimatedBindSeconds(bool gradients) const {
   const double faces = double(scene_.dim == 2 ? scene_.restCage2.numFaces() : scene_.restCage3.numFaces());
   const double pairs = faces * double(scene_.model.positions.size());
   return pairs / (kPairsPerSecondPerThread * bindThreads_) * (gradients ? 1.0 + kGradientCostFactor : 1.0);
+}
+
+bool Editor::bindUsable(const MethodSlot& s) const {
+  return s.deformation && s.boundModel == modelVersion_ && s.boundRest == restVersion_;
 }
 
 bool Editor::bindIsCurrent(const MethodSlot& s) const {
@@ -150,10 +155,11 @@ bool Editor::binding() const {
 
 void Editor::evaluate() {
   if (mode_ == EditMode::Rest || !sceneHasCage(scene_)) return;
-  const bool distortion = wantsDistortion();
   for (int k = 0; k < 2; ++k) {
     MethodSlot& s = slots_[k];
-    if (!methodShown(k) || !bindIsCurrent(s)) continue;
+    // A binding without gradients (their bind cancelled or not yet done) still poses the model.
+    if (!methodShown(k) || !bindUsable(s)) continue;
+    const bool distortion = wantsDistortion() && s.boundGradients;
     if (s.deformation->scaleBlend() != scene_.scaleBlend) {
       s.deformation->setScaleBlend(scene_);
       s.evaluatedDeform = ~0ull;

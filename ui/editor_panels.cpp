@@ -241,7 +241,8 @@ void Editor::drawDistortionPanel() {
     const MethodSlot& s = slots_[std::size_t(k)];
     if (!methodShown(k)) continue;
     if (s.model.distortion.empty()) {
-      ImGui::TextColored(kDimColour, "%s: binding gradients...", k == 0 ? "Green" : "MVC");
+      ImGui::TextColored(kDimColour, s.job ? "%s: binding gradients..." : "%s: needs a bind with gradients",
+                         k == 0 ? "Green" : "MVC");
       continue;
     }
     const auto [median, maximum] = medianAndMax(s.model.distortion);

@@ -114,6 +114,7 @@ void Editor::viewportMouseDown(const InputEvent& e) {
   const int v = pickVertex(vertices, scene_.dim == 3 ? &scene_.restCage3.faces : nullptr, *view, mouse,
                            kPickRadius * options_.uiScale);
   pressedVertex_ = v;
+  pressedWasSelected_ = v >= 0 && selection_.contains(v);
   drag_ = Drag::Pending;
   if (v >= 0) {
     if (e.modifiers & kModShift)
@@ -186,7 +187,14 @@ void Editor::viewportMouseUp(const InputEvent& e) {
   drag_ = Drag::None;
   switch (drag) {
     case Drag::Pending:
-      if (pressedVertex_ < 0 && !(dragModifiers_ & kModShift)) selection_.clear();
+      // A click without a drag: on empty space it clears the selection; on a vertex of a larger
+      // selection it selects that vertex alone (a drag would have moved them all).
+      if (!(dragModifiers_ & kModShift)) {
+        if (pressedVertex_ < 0)
+          selection_.clear();
+        else if (pressedWasSelected_)
+          selection_.set({pressedVertex_});
+      }
       return;
     case Drag::Move:
       confirmTransform();

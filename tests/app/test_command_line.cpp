@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
 
+#include "support/run_in_folder.h"
 #include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
@@ -44,14 +44,9 @@ struct Workspace {
   }
 
   Result run(const std::string& args) const {
-    const std::string out = path(".stdout"), err = path(".stderr");
-    const std::string cmd = std::string("cd '") + dir.string() + "' && '" GREENCAGE_EXECUTABLE "' " +
-                            args + " > '" + out + "' 2> '" + err + "' < /dev/null";
-    const int raw = std::system(cmd.c_str());
-    Result r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read(".stdout"), read(".stderr")};
-    fs::remove(out);
-    fs::remove(err);
-    return r;
+    const gc::test::CommandResult r =
+        gc::test::runInFolder(dir, "'" GREENCAGE_EXECUTABLE "' " + args);
+    return {r.status, r.out, r.err};
   }
 };
 

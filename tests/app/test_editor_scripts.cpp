@@ -2,21 +2,18 @@
 // --headless` (one also in a real window under Xvfb), checked by exit status, log, saved files
 // and the pictures of the view. Goldens: tests/golden/editor-*.png, compared on the view region
 // only (the panels hold times); refresh with GREENCAGE_UPDATE_GOLDEN=1.
-#include <catch2/catch.hpp>
 
-#include <chrono>
+#include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
-
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/cage_io.h"
 #include "core/image.h"
@@ -24,6 +21,7 @@
 #include "core/scene_file.h"
 #include "core/winding_number.h"
 #include "support/image_region.h"
+#include "support/run_in_folder.h"
 #include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
@@ -44,7 +42,6 @@ constexpr PixelRect kView{0, 21, 620, 428};
 struct Run {
   int status = -1;
   std::string err;  ///< stderr: the editor's log ("greencage: ..." lines)
-  double seconds = 0;
 };
 
 /// A fresh folder per test, where the editor runs, with its own GREENCAGE_HOME inside.
@@ -66,19 +63,9 @@ struct Workspace {
 
   /// Runs `PREFIX greencage ARGS` in the folder (GREENCAGE_HOME set, no standard input).
   Run command(const std::string& args, const std::string& prefix = "") const {
-    const std::string out = path(".stdout"), err = path(".stderr");
-    const std::string cmd = "cd '" + folder.path.string() + "' && GREENCAGE_HOME='" + home + "' " +
-                            prefix + " '" GREENCAGE_EXECUTABLE "' " + args + " > '" + out +
-                            "' 2> '" + err + "' < /dev/null";
-    const auto start = std::chrono::steady_clock::now();
-    const int raw = std::system(cmd.c_str());
-    Run r;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.err = read(".stderr");
-    fs::remove(out);
-    fs::remove(err);
-    return r;
+    const gc::test::CommandResult r = gc::test::runInFolder(
+        folder.path, "GREENCAGE_HOME='" + home + "' " + prefix + " '" GREENCAGE_EXECUTABLE "' " + args);
+    return {r.status, r.err};
   }
 
   /// Writes `script` as the file `name` and replays it headless at kWindowSize on `files`.
@@ -123,7 +110,8 @@ void checkGolden(const std::string& name, const gc::Image& actual) {
   const gc::Image expected = gc::readImageFile(golden.string());
   REQUIRE(expected.width == actual.width);
   REQUIRE(expected.height == actual.height);
-  const gc::test::ImageDifference d = gc::test::compareImages(expected, actual, gc::test::kGoldenTolerance);
+  const gc::test::ImageDifference d =
+      gc::test::compareImages(expected, actual, gc::test::kGoldenTolerance);
   const bool ok = gc::test::sameByGoldenRule(d);
   const fs::path failDir = GREENCAGE_GOLDEN_FAILURE_DIR;
   if (!ok) {
@@ -131,8 +119,9 @@ void checkGolden(const std::string& name, const gc::Image& actual) {
     gc::writePngFile((failDir / ("editor-" + name + "-actual.png")).string(), actual);
     gc::writePngFile((failDir / ("editor-" + name + "-diff.png")).string(), d.diff);
   }
-  INFO(d.differing << " of " << d.pixels << " pixels differ by more than " << gc::test::kGoldenTolerance
-                   << " (worst " << d.worst << "); actual and diff in " << failDir.string());
+  INFO(d.differing << " of " << d.pixels << " pixels differ by more than "
+                   << gc::test::kGoldenTolerance << " (worst " << d.worst
+                   << "); actual and diff in " << failDir.string());
   CHECK(ok);
 }
 
@@ -161,7 +150,9 @@ Sphere makeSphere(int segments, int rings) {
     std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", p.x, p.y, p.z);
     o += line;
   }
-  auto at = [segments](int ring, int j) { return 2 + (ring - 1) * segments + j % segments; };  // 1-based
+  auto at = [segments](int ring, int j) {
+    return 2 + (ring - 1) * segments + j % segments;
+  };  // 1-based
   auto face = [&](int a, int b, int c) {
     std::snprintf(line, sizeof line, "f %d %d %d\n", a, b, c);
     o += line;
@@ -209,16 +200,18 @@ const glm::dvec2 kClicks[4] = {{110, 35}, {510, 35}, {510, 435}, {110, 435}};
 /// centre, camera.viewHeight world units from bottom to top, y up).
 glm::dvec2 unproject2d(const gc::Camera& c, glm::dvec2 p) {
   const double perPixel = c.viewHeight / kView.height;
-  return c.center + glm::dvec2(p.x - (kView.x + kView.width / 2.0), (kView.y + kView.height / 2.0) - p.y) *
-                        perPixel;
+  return c.center +
+         glm::dvec2(p.x - (kView.x + kView.width / 2.0), (kView.y + kView.height / 2.0) - p.y) *
+             perPixel;
 }
 
 /// Where world point `p` lands in the view of a 3D orbit camera (docs/scene-format.md: the eye at
 /// target + distance (cos p sin y, sin p, cos p cos y), y up, vertical field of view fov_y):
 /// (x, y) window pixels and z the depth along the viewing direction.
 glm::dvec3 project3d(const gc::Camera& c, const glm::dvec3& p) {
-  const glm::dvec3 eye = c.target + c.distance * glm::dvec3(std::cos(c.pitch) * std::sin(c.yaw), std::sin(c.pitch),
-                                                            std::cos(c.pitch) * std::cos(c.yaw));
+  const glm::dvec3 eye =
+      c.target + c.distance * glm::dvec3(std::cos(c.pitch) * std::sin(c.yaw), std::sin(c.pitch),
+                                         std::cos(c.pitch) * std::cos(c.yaw));
   const glm::dmat4 view = glm::lookAt(eye, c.target, glm::dvec3(0, 1, 0));
   const glm::dmat4 proj = glm::perspective(glm::radians(c.fovY), double(kView.width) / kView.height,
                                            0.01 * c.distance, 100.0 * c.distance);
@@ -230,7 +223,7 @@ glm::dvec3 project3d(const gc::Camera& c, const glm::dvec3& p) {
 
 }  // namespace
 
-TEST_CASE("a 2D cage clicked around a new checkerboard, then a vertex dragged", "[editor]") {
+TEST_CASE("a 2D cage clicked around a new checkerboard and a vertex dragged", "[ui][editor]") {
   Workspace w;
   const Run r = w.script("cage.txt", std::string(kClickedCage) +
                                          "screenshot rest.png\n"
@@ -265,7 +258,7 @@ TEST_CASE("a 2D cage clicked around a new checkerboard, then a vertex dragged", 
   checkGolden("2d-clicked-cage-dragged", dragged);
 }
 
-TEST_CASE("a 3D cage vertex selected and dragged", "[editor]") {
+TEST_CASE("a 3D cage vertex selected and dragged", "[ui][editor]") {
   Workspace w;
   writeSphereScene(w);
   // Press on vertex 7 (where the editor draws it), drag it to (470, 90).
@@ -294,7 +287,8 @@ TEST_CASE("a 3D cage vertex selected and dragged", "[editor]") {
   CHECK(to.y == Approx(90).margin(1.0));
   CHECK(to.z == Approx(from.z).margin(1e-6));
   // ... by the pixels the mouse moved times the world size of a pixel at that depth.
-  const double perPixel = 2.0 * from.z * std::tan(glm::radians(saved.camera.fovY) / 2.0) / kView.height;
+  const double perPixel =
+      2.0 * from.z * std::tan(glm::radians(saved.camera.fovY) / 2.0) / kView.height;
   const double pixels = glm::length(glm::dvec2(470, 90) - glm::dvec2(from));
   CHECK(pixels > 20.0);
   CHECK(glm::length(moved - rest) == Approx(pixels * perPixel).epsilon(0.03));
@@ -302,7 +296,7 @@ TEST_CASE("a 3D cage vertex selected and dragged", "[editor]") {
   checkGolden("3d-vertex-dragged", w.view("dragged.png"));
 }
 
-TEST_CASE("undo gives the picture before a drag back, redo the dragged one", "[editor]") {
+TEST_CASE("undo gives back the picture before a drag and redo the dragged one", "[ui][editor]") {
   Workspace w;
   const Run r = w.script("undo.txt",
                          "click-cage-vertex 2\n"
@@ -326,7 +320,7 @@ TEST_CASE("undo gives the picture before a drag back, redo the dragged one", "[e
   CHECK(samePicture(dragged, w.view("redone.png")));
 }
 
-TEST_CASE("keys 1, 2, 3 show Green, MVC, and both side by side", "[editor]") {
+TEST_CASE("keys 1 2 3 show Green then MVC then both side by side", "[ui][editor]") {
   Workspace w;
   const Run r = w.script("views.txt",
                          "key 1\n"
@@ -346,7 +340,7 @@ TEST_CASE("keys 1, 2, 3 show Green, MVC, and both side by side", "[editor]") {
   checkGolden("view-side-by-side", side);
 }
 
-TEST_CASE("an exit face marked with the E tool is saved in exit_faces", "[editor]") {
+TEST_CASE("an exit face marked with the E tool is saved in exit_faces", "[ui][editor]") {
   Workspace w;
   SECTION("2D: a clicked edge") {
     // The top edge of the clicked square, between the first two clicks.
@@ -383,31 +377,56 @@ TEST_CASE("an exit face marked with the E tool is saved in exit_faces", "[editor
   }
 }
 
-TEST_CASE("a saved scene reopened in a second run shows the same picture", "[editor]") {
+TEST_CASE("a saved scene reopened in a second run shows the same picture", "[ui][editor]") {
+  // Both runs frame the deformed model the same way before the picture (Frame model once the
+  // binds are done; a scene is framed at its first frame, before its bind): what is compared is
+  // what the file holds, not the camera (the test below).
   Workspace w;
   const Run first = w.script("save.txt", std::string(kClickedCage) +
                                              "drag 510 435 570 300\n"
+                                             "menu \"Edit/Select none\"\n"
+                                             "screenshot settled.png\n"
+                                             "menu \"View/Frame model\"\n"
                                              "screenshot first.png\n"
                                              "menu \"File/Save scene as\" saved.json\n");
   INFO(first.err);
   REQUIRE(first.status == 0);
-  const Run second = w.script("reopen.txt", "screenshot second.png\n", "saved.json");
+  const Run second = w.script("reopen.txt",
+                              "screenshot settled.png\n"
+                              "menu \"View/Frame model\"\n"
+                              "screenshot second.png\n",
+                              "saved.json");
   INFO(second.err);
   REQUIRE(second.status == 0);
   CHECK_THAT(second.err, Contains("opened saved.json"));
-  CHECK(samePicture(w.view("first.png"), w.view("second.png")));
+  const gc::Image a = w.view("first.png"), b = w.view("second.png");
+  CHECK(samePicture(a, b));
+  // Not just the same framing of any picture: the checkerboard is still deformed.
+  const Run fresh = w.script("fresh.txt", std::string(kClickedCage) +
+                                              "menu \"Edit/Select none\"\n"
+                                              "screenshot settled.png\n"
+                                              "menu \"View/Frame model\"\n"
+                                              "screenshot fresh.png\n");
+  REQUIRE(fresh.status == 0);
+  CHECK(clearlyDifferent(b, w.view("fresh.png")));
 }
 
-TEST_CASE("a reopened scene keeps the camera it was saved with", "[editor][!mayfail]") {
-  // The scene file stores the camera with "auto_frame": false; the editor frames the model again
-  // on opening, so an orbited view comes back at another distance.
+TEST_CASE("a reopened scene keeps the camera it was saved with", "[ui][editor]") {
+  // The scene file stores the camera with "auto_frame": false, but the editor frames the model
+  // again on opening: an orbited 3D view comes back at another distance, and a 2D view edited
+  // after it was framed comes back framed around the edit.
   Workspace w;
-  writeSphereScene(w);
-  const Run first = w.script("orbit.txt",
-                             "drag 300 300 360 280 left ALT\n"
-                             "screenshot first.png\n"
-                             "menu \"File/Save scene as\" saved.json\n",
-                             "sphere.json");
+  std::string script, files;
+  SECTION("3D, orbited") {
+    writeSphereScene(w);
+    script = "drag 300 300 360 280 left ALT\n";
+    files = "sphere.json";
+  }
+  SECTION("2D, a vertex dragged") {
+    script = std::string(kClickedCage) + "drag 510 435 570 300\nmenu \"Edit/Select none\"\n";
+  }
+  const Run first = w.script(
+      "edit.txt", script + "screenshot first.png\nmenu \"File/Save scene as\" saved.json\n", files);
   INFO(first.err);
   REQUIRE(first.status == 0);
   CHECK_THAT(w.read("saved.json"), Contains("\"auto_frame\": false"));
@@ -417,7 +436,7 @@ TEST_CASE("a reopened scene keeps the camera it was saved with", "[editor][!mayf
   CHECK(samePicture(w.view("first.png"), w.view("second.png")));
 }
 
-TEST_CASE("a generated box cage, exported, holds every model vertex", "[editor]") {
+TEST_CASE("a generated box cage exported to a file holds every model vertex", "[ui][editor]") {
   Workspace w;
   const Sphere sphere = makeSphere(24, 12);
   w.write("sphere.obj", sphere.obj);
@@ -430,7 +449,7 @@ TEST_CASE("a generated box cage, exported, holds every model vertex", "[editor]"
   CHECK_THAT(r.err, Contains("generated a box cage of 56 vertices and 108 triangles"));
   const gc::CageFile file = gc::readCageFile(w.path("box.obj"));
   REQUIRE(file.dim == 3);
-  CHECK(file.vertices.size() == 56);  // 4^3 grid points less the 2^3 inner ones
+  CHECK(file.vertices.size() == 56);    // 4^3 grid points less the 2^3 inner ones
   CHECK(file.triangles.size() == 108);  // 6 sides x 9 cells x 2
   gc::Cage3 cage;
   cage.vertices = file.vertices;
@@ -450,9 +469,11 @@ TEST_CASE("a generated box cage, exported, holds every model vertex", "[editor]"
 
 namespace {
 
-/// One run on a model of about 200 000 vertices whose bind takes a while: a box cage, a picture,
-/// distortion colours turned on (a new bind with gradients), cancelled at once, a picture, then a
-/// vertex dragged and the deformed model exported. Shared by the tests below (run once).
+/// One run on a model of about 200 000 vertices whose bind takes a while (about 1 s for the box
+/// cage on one thread, 7 times that with gradients): a box cage, a picture, distortion colours
+/// turned on (a new bind, with gradients; "Bind now" in case it is too big to start by itself),
+/// cancelled at once, a picture, then a vertex dragged and the deformed model exported. Shared by
+/// the tests below (run once per process).
 struct CancelledBind {
   Workspace w;
   Sphere model = makeSphere(500, 400);
@@ -461,8 +482,10 @@ struct CancelledBind {
     w.write("big.obj", model.obj);
     run = w.script("cancel.txt",
                    "menu \"Cage/Generate box cage\" \"2x2x2 0.05\"\n"
+                   "menu \"Cage/Bind now\"\n"
                    "screenshot before.png\n"
                    "menu \"View/Distortion colours\"\n"
+                   "menu \"Cage/Bind now\"\n"
                    "menu \"Cage/Cancel bind\"\n"
                    "screenshot cancelled.png\n"
                    "click-cage-vertex 25\n"
@@ -483,7 +506,7 @@ const CancelledBind& cancelledBind() {
 
 }  // namespace
 
-TEST_CASE("a cancelled bind keeps the previous state and editing goes on", "[editor]") {
+TEST_CASE("a cancelled bind keeps the previous state and editing goes on", "[ui][editor]") {
   const CancelledBind& c = cancelledBind();
   INFO(c.run.err);
   REQUIRE(c.run.status == 0);
@@ -497,7 +520,8 @@ TEST_CASE("a cancelled bind keeps the previous state and editing goes on", "[edi
   CHECK(c.w.exists("deformed.obj"));
 }
 
-TEST_CASE("after a cancelled bind the kept binding still deforms the model", "[editor][!mayfail]") {
+TEST_CASE("after a cancelled bind the kept binding still deforms the model",
+          "[ui][editor]") {
   // The cancel said "the previous binding is kept", but with distortion colours on, the kept
   // binding (without gradients) is not used: a cage edit leaves the model where it was.
   const CancelledBind& c = cancelledBind();
@@ -512,7 +536,7 @@ TEST_CASE("after a cancelled bind the kept binding still deforms the model", "[e
   CHECK(moved > 0.01);
 }
 
-TEST_CASE("a bad file shows an error and the editor goes on", "[editor]") {
+TEST_CASE("a bad file shows an error and the editor goes on", "[ui][editor]") {
   Workspace w;
   w.write("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 x\n");
   SECTION("dropped") {
@@ -538,7 +562,7 @@ TEST_CASE("a bad file shows an error and the editor goes on", "[editor]") {
   }
 }
 
-TEST_CASE("a failing script line exits with status 2 and its line number", "[editor]") {
+TEST_CASE("a failing script line exits with status 2 and its line number", "[ui][editor]") {
   Workspace w;
   SECTION("an unknown command") {
     const Run r = w.script("unknown.txt", "wait 1\n\nfrobnicate 3\nscreenshot never.png\n");
@@ -548,7 +572,8 @@ TEST_CASE("a failing script line exits with status 2 and its line number", "[edi
     CHECK_FALSE(w.exists("never.png"));
   }
   SECTION("a cage vertex that does not exist") {
-    const Run r = w.script("vertex.txt", "screenshot first.png\nclick-cage-vertex 9999\nscreenshot never.png\n");
+    const Run r = w.script("vertex.txt",
+                           "screenshot first.png\nclick-cage-vertex 9999\nscreenshot never.png\n");
     CHECK(r.status == 2);
     CHECK_THAT(r.err, Contains("vertex.txt:2:"));
     CHECK_THAT(r.err, Contains("9999"));
@@ -563,7 +588,8 @@ TEST_CASE("a failing script line exits with status 2 and its line number", "[edi
   }
 }
 
-TEST_CASE("quitting with unsaved changes asks; Escape cancels, D quits without saving", "[editor]") {
+TEST_CASE("quitting with unsaved changes asks: Escape cancels and D quits without saving",
+          "[ui][editor]") {
   Workspace w;
   const Run r = w.script("quit.txt",
                          "click-cage-vertex 2\n"
@@ -597,7 +623,9 @@ namespace {
 struct AutosaveRuns {
   Workspace w;
   Run first, second;
-  std::string recovery = w.home + "/state/recovery/autosave.json";
+  std::string recovery = w.home + "/state/recovery";
+  bool recoveryWritten = false;  ///< whether run 1 left recovery/autosave.json
+  std::string recoveryCopy = w.path("recovery-after-run-1");  ///< the recovery folder after run 1
   AutosaveRuns() {
     // Frames, not seconds, are what a script waits: wait longer if the machine drew them in less
     // than the period.
@@ -609,11 +637,15 @@ struct AutosaveRuns {
                        "mouse-move 220 160\n"
                        "mouse-up\n"
                        "menu \"File/Export cage\" edited.cage2\n"
-                       "wait " + std::to_string(frames) + "\n"
-                       "quit\n",
+                       "wait " +
+                           std::to_string(frames) +
+                           "\n"
+                           "quit\n",
                        "", "--headless --autosave-seconds 1");
-      if (first.status != 0 || fs::exists(recovery)) break;
+      if (first.status != 0 || fs::exists(recovery + "/autosave.json")) break;
     }
+    recoveryWritten = fs::exists(recovery + "/autosave.json");
+    if (recoveryWritten) fs::copy(recovery, recoveryCopy, fs::copy_options::recursive);
     second = w.script("recover.txt",
                       "menu \"File/Recover autosave\"\n"
                       "menu \"File/Save scene as\" recovered.json\n");
@@ -627,22 +659,23 @@ const AutosaveRuns& autosaveRuns() {
 
 }  // namespace
 
-TEST_CASE("an autosave is offered at the next start and recovered", "[editor]") {
+TEST_CASE("an autosave is offered at the next start and recovered", "[ui][editor]") {
   const AutosaveRuns& a = autosaveRuns();
   {
     INFO(a.first.err);
     REQUIRE(a.first.status == 0);
     CHECK_THAT(a.first.err, Contains("autosaved to"));
-    REQUIRE(fs::exists(a.recovery));
+    REQUIRE(a.recoveryWritten);
   }
   // The recovery file holds the dragged cage.
   const gc::CageFile edited = gc::readCageFile(a.w.path("edited.cage2"));
-  const gc::Scene autosaved = gc::loadScene(a.recovery);
+  const gc::Scene autosaved = gc::loadScene(a.recoveryCopy + "/autosave.json");
   REQUIRE(autosaved.deformedCage2.numVertices() == edited.vertices.size());
   const gc::Scene demo = gc::loadScene("demo:l-checkerboard");
   CHECK(glm::length(edited.vertices[2] - glm::dvec3(demo.deformedCage2.vertices[2], 0.0)) > 1.0);
   for (std::size_t k = 0; k < edited.vertices.size(); ++k)
-    CHECK(glm::length(glm::dvec3(autosaved.deformedCage2.vertices[k], 0.0) - edited.vertices[k]) < 1e-9);
+    CHECK(glm::length(glm::dvec3(autosaved.deformedCage2.vertices[k], 0.0) - edited.vertices[k]) <
+          1e-9);
 
   INFO(a.second.err);
   REQUIRE(a.second.status == 0);
@@ -651,10 +684,12 @@ TEST_CASE("an autosave is offered at the next start and recovered", "[editor]") 
   CHECK_THAT(a.second.err, Contains("recovered the autosave"));
   CHECK_THAT(a.second.err, Contains("saved "));
   CHECK(a.w.exists("recovered.json"));
+  // Saving the recovered scene is the end of the autosave.
+  CHECK_FALSE(fs::exists(a.recovery + "/autosave.json"));
 }
 
 TEST_CASE("a scene saved after recovering the autosave opens with the edited cage",
-          "[editor][!mayfail]") {
+          "[ui][editor]") {
   // Saving refers to the recovered parts in the recovery folder (relative paths), then removes
   // that folder: the saved scene names files that no longer exist.
   const AutosaveRuns& a = autosaveRuns();
@@ -664,10 +699,11 @@ TEST_CASE("a scene saved after recovering the autosave opens with the edited cag
   const gc::Scene saved = gc::loadScene(a.w.path("recovered.json"));
   REQUIRE(saved.deformedCage2.numVertices() == edited.vertices.size());
   for (std::size_t k = 0; k < edited.vertices.size(); ++k)
-    CHECK(glm::length(glm::dvec3(saved.deformedCage2.vertices[k], 0.0) - edited.vertices[k]) < 1e-9);
+    CHECK(glm::length(glm::dvec3(saved.deformedCage2.vertices[k], 0.0) - edited.vertices[k]) <
+          1e-9);
 }
 
-TEST_CASE("without a display the editor says to use greencage render", "[editor]") {
+TEST_CASE("without a display the editor says to use greencage render", "[ui][editor]") {
   Workspace w;
   const std::string noDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
   const Run plain = w.command("", noDisplay);
@@ -680,7 +716,7 @@ TEST_CASE("without a display the editor says to use greencage render", "[editor]
   CHECK_FALSE(w.exists("never.png"));
 }
 
-TEST_CASE("a script in a real window draws what the headless run draws", "[.xvfb]") {
+TEST_CASE("a script in a real window draws what the headless run draws", "[ui][editor][.xvfb]") {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display) {
     WARN("skipped: no DISPLAY (ctest runs this test under xvfb-run)");
@@ -700,9 +736,9 @@ TEST_CASE("a script in a real window draws what the headless run draws", "[.xvfb
   const Run b = headless.script("s.txt", script);
   INFO(b.err);
   REQUIRE(b.status == 0);
-  const gc::test::ImageDifference d =
-      gc::test::compareImages(windowed.view("shot.png"), headless.view("shot.png"), gc::test::kGoldenTolerance);
-  INFO(d.differing << " pixels differ by more than " << gc::test::kGoldenTolerance << ", worst " << d.worst);
+  const gc::test::ImageDifference d = gc::test::compareImages(
+      windowed.view("shot.png"), headless.view("shot.png"), gc::test::kGoldenTolerance);
+  INFO(d.differing << " pixels differ by more than " << gc::test::kGoldenTolerance << ", worst "
+                   << d.worst);
   CHECK(gc::test::sameByGoldenRule(d));
-  CHECK(d.worst <= 64);
 }

@@ -25,8 +25,8 @@ inline Image crop(const Image& image, const PixelRect& rect) {
       rect.x + rect.width > image.width || rect.y + rect.height > image.height)
     throw InvalidInput("crop: the rectangle " + std::to_string(rect.width) + "x" +
                        std::to_string(rect.height) + "+" + std::to_string(rect.x) + "+" +
-                       std::to_string(rect.y) + " is not inside the " + std::to_string(image.width) +
-                       "x" + std::to_string(image.height) + " image");
+                       std::to_string(rect.y) + " is not inside the " +
+                       std::to_string(image.width) + "x" + std::to_string(image.height) + " image");
   Image out(rect.width, rect.height);
   for (int y = 0; y < rect.height; ++y)
     std::copy_n(image.pixel(rect.x, rect.y + y), std::size_t(rect.width) * 4, out.pixel(0, y));
@@ -47,16 +47,17 @@ struct ImageDifference {
 /// differ); `tolerance` in 0..255.
 inline ImageDifference compareImages(const Image& a, const Image& b, int tolerance) {
   if (a.width != b.width || a.height != b.height)
-    throw InvalidInput("compareImages: a " + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                       " image against a " + std::to_string(b.width) + "x" + std::to_string(b.height) +
-                       " one");
+    throw InvalidInput("compareImages: a " + std::to_string(a.width) + "x" +
+                       std::to_string(a.height) + " image against a " + std::to_string(b.width) +
+                       "x" + std::to_string(b.height) + " one");
   ImageDifference d;
   d.diff = Image(a.width, a.height);
   d.pixels = std::size_t(a.width) * std::size_t(a.height);
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
       int worst = 0;
-      for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(int(a.pixel(x, y)[k]) - int(b.pixel(x, y)[k])));
+      for (int k = 0; k < 4; ++k)
+        worst = std::max(worst, std::abs(int(a.pixel(x, y)[k]) - int(b.pixel(x, y)[k])));
       d.worst = std::max(d.worst, worst);
       if (worst > tolerance) ++d.differing;
       std::uint8_t* p = d.diff.pixel(x, y);
