@@ -469,7 +469,6 @@ void Editor::frame(int width, int height) {
     window_ = std::make_unique<Framebuffer>(width, height);
     imguiRenderer_->forget();
   }
-  windowSize_ = {width, height};
 
   // Finished binds, new binds, autosave.
   updateBinds(false);

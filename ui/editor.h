@@ -269,7 +269,6 @@ class Editor {
   Selection selection_;
   std::vector<glm::dvec2> loopPoints_;  ///< the 2D loop being clicked
   std::optional<TransformTool> transform_;
-  bool transformByDrag_ = false;
   std::vector<int> transformIndices_;
   CageState transformStart_;
 
@@ -282,7 +281,6 @@ class Editor {
   Camera dragCamera_;
 
   // layout of the last frame (window pixels)
-  glm::ivec2 windowSize_{0};
   Viewport viewport_;
   std::vector<ViewLayout> views_;
   std::vector<PickView> pickViews_;  ///< views_ for picking

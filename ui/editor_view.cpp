@@ -140,7 +140,6 @@ void Editor::viewportMouseMove(glm::dvec2 mouse) {
           drag_ = Drag::None;
           return;
         }
-        transformByDrag_ = true;
         drag_ = Drag::Move;
         transform_->mouseMove(mouse);
         updateTransform();
@@ -311,7 +310,6 @@ void Editor::beginTransform(TransformMode mode, glm::dvec2 mouse) {
     reportError("the transform could not start", e);
     return;
   }
-  transformByDrag_ = false;
 }
 
 void Editor::updateTransform() {
