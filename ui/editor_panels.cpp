@@ -257,7 +257,7 @@ void Editor::drawStatsPanel() {
               formatCount(scene_.model.triangles.size()).c_str());
   ImGui::Text("Cage: %d vertices, %zu %s", editedVertexCount(), faces, scene_.dim == 2 ? "edges" : "triangles");
   const auto now = std::chrono::steady_clock::now();
-  if (now - shown_.at > std::chrono::milliseconds(500)) {
+  if (now - shown_.at > std::chrono::milliseconds(500) || shown_.frame.total == 0.0) {
     std::vector<double> sorted = frameHistory_;
     std::sort(sorted.begin(), sorted.end());
     shown_.median = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
