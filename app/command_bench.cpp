@@ -68,7 +68,8 @@ void benchCase(const std::string& prefix, const Cage<D>& cage,
   // A moderate edit, then one cage vertex moved for the partial update.
   Cage<D> edited = cage;
   const double diam = cageDiameter(cage);
-  for (std::size_t i = 0; i < edited.vertices.size(); ++i) edited.vertices[i][0] += 0.02 * diam * std::sin(double(i));
+  for (std::size_t i = 0; i < edited.vertices.size(); ++i)
+    edited.vertices[i][0] += 0.02 * diam * std::sin(double(i));
   std::vector<Vec> out(points.size());
   std::vector<typename CageDeformer<D>::Mat> jac(points.size());
   const int deformRuns = std::max(5, opt.runs * 5);
@@ -119,11 +120,13 @@ int runEditorBench(const BenchOptions& opt) {
     scene.view = opt.method == "mvc" ? ViewMode::Mvc : ViewMode::Green;
     return scene;
   };
-  benchEditorDrag("armadillo173k.", generated("armadillo173k", makeUvSphereCage(9, 12, radii),
-                                              makeUvSphereCage(294, 588, radii * 0.8)),
+  benchEditorDrag("armadillo173k.",
+                  generated("armadillo173k", makeUvSphereCage(9, 12, radii),
+                            makeUvSphereCage(294, 588, radii * 0.8)),
                   opt.editorFrames, size);
-  benchEditorDrag("raptor1m.", generated("raptor1m", makeUvSphereCage(2, 7, radii),
-                                         makeUvSphereCage(707, 1414, radii * 0.6)),
+  benchEditorDrag("raptor1m.",
+                  generated("raptor1m", makeUvSphereCage(2, 7, radii),
+                            makeUvSphereCage(707, 1414, radii * 0.6)),
                   opt.editorFrames, size);
   return 0;
 }
@@ -188,9 +191,10 @@ Command addBenchCommand(CLI::App& app) {
                 "vertex is dragged, for the generated cases as meshes or for --cage/--mesh");
   cmd->add_option("--editor-frames", opt->editorFrames, "Frames of the --editor drag")
       ->capture_default_str();
-  cmd->add_flag("--render", opt->render,
-                "Also time 1280x720 frames of the generated cases (CPU deformation + upload + draw, "
-                "and GPU deformation + draw) on the headless GL");
+  cmd->add_flag(
+      "--render", opt->render,
+      "Also time 1280x720 frames of the generated cases (CPU deformation + upload + draw, "
+      "and GPU deformation + draw) on the headless GL");
   return {cmd, [opt] { return runBench(*opt); }};
 }
 

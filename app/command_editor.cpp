@@ -1,14 +1,14 @@
-// `greencage [FILE...]`: the editor, in a GLFW window or headless, interactive or driven by an input
-// script.
+// `greencage [FILE...]`: the editor, in a GLFW window or headless, interactive or driven by an
+// input script.
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "app/command.h"
+#include "app/frame_report.h"
 #include "app/glfw_context.h"
 #include "app/glfw_input.h"
-#include "app/frame_report.h"
 #include "app/image_size.h"
 #include "core/errors.h"
 #include "render/gl_context.h"
@@ -64,8 +64,8 @@ int runEditor(const EditorCommandOptions& opt) {
     options.glRenderer = loadGl(*context);
     Editor editor(options);
     editor.openInitial(opt.files);
-    return runScripted(editor, commands, opt.script, [size] { return size; }, nullptr,
-                       opt.frameReport);
+    return runScripted(
+        editor, commands, opt.script, [size] { return size; }, nullptr, opt.frameReport);
   }
 
   std::unique_ptr<GlfwContext> window;
@@ -117,11 +117,13 @@ int runEditor(const EditorCommandOptions& opt) {
 
 Command addEditorOptions(CLI::App& app) {
   auto opt = std::make_shared<EditorCommandOptions>();
-  app.add_option("files", opt->files,
-                 "Open in the editor: a scene (.json or demo:NAME), a picture (.png/.jpg) for a 2D "
-                 "scene, or a mesh (.obj/.gltf/.glb) and optionally its cage (a second mesh or a .cage2)");
+  app.add_option(
+      "files", opt->files,
+      "Open in the editor: a scene (.json or demo:NAME), a picture (.png/.jpg) for a 2D "
+      "scene, or a mesh (.obj/.gltf/.glb) and optionally its cage (a second mesh or a .cage2)");
   app.add_option("--script", opt->script, "Drive the editor by an input script (see README)");
-  app.add_flag("--headless", opt->headless, "With --script: no window; draw the whole window offscreen");
+  app.add_flag("--headless", opt->headless,
+               "With --script: no window; draw the whole window offscreen");
   app.add_option("--size", opt->size, "Window size WxH")->capture_default_str();
   app.add_option("--autosave-seconds", opt->autosaveSeconds,
                  "Autosave unsaved changes to the recovery file every N seconds (0: never)")
@@ -129,7 +131,8 @@ Command addEditorOptions(CLI::App& app) {
   app.add_option("--deform-on", opt->deformOn, "auto, cpu or gpu")->capture_default_str();
   app.add_option("--frame-report", opt->frameReport,
                  "Write every frame's times (total, deform, draw, UI) as CSV to FILE at the end");
-  app.add_option("--gl-backend", opt->glBackend, "Headless GL: auto, osmesa or egl")->capture_default_str();
+  app.add_option("--gl-backend", opt->glBackend, "Headless GL: auto, osmesa or egl")
+      ->capture_default_str();
   return {&app, [opt] { return runEditor(*opt); }};
 }
 

@@ -31,7 +31,8 @@ void benchEditorDrag(const std::string& prefix, Scene scene, int frames, glm::iv
   options.recordFrames = true;
   Editor editor(options);
   editor.openScene(std::move(scene));
-  ScriptRunner runner(editor, [size] { return size; }, nullptr);
+  ScriptRunner runner(
+      editor, [size] { return size; }, nullptr);
   // Lay out and bind (a screenshot-less wait: frames until no bind runs).
   runner.run({}, "bench");
   while (editor.binding()) editor.frame(size.x, size.y);

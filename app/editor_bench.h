@@ -2,9 +2,8 @@
 // headless editor window, UI included.
 #pragma once
 
-#include <string>
-
 #include <glm/glm.hpp>
+#include <string>
 
 #include "core/scene.h"
 

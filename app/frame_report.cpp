@@ -26,7 +26,8 @@ std::string writeFrameReport(const std::string& path, const std::vector<Editor::
   char row[160];
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const auto& f = frames[i];
-    std::snprintf(row, sizeof row, "%zu,%.3f,%.3f,%.3f,%.3f\n", i, f.total, f.deform, f.scene, f.ui);
+    std::snprintf(row, sizeof row, "%zu,%.3f,%.3f,%.3f,%.3f\n", i, f.total, f.deform, f.scene,
+                  f.ui);
     csv << row;
   }
   writeFileAtomically(path, csv.str());
@@ -42,10 +43,11 @@ std::string writeFrameReport(const std::string& path, const std::vector<Editor::
   const auto [rm, rw] = medianAndWorst(draw);
   const auto [um, uw] = medianAndWorst(ui);
   char line[320];
-  std::snprintf(line, sizeof line,
-                "%zu frames: total median %.1f ms, worst %.1f; deform %.1f / %.1f; draw %.1f / %.1f; "
-                "UI %.1f / %.1f (median / worst)",
-                total.size(), tm, tw, dm, dw, rm, rw, um, uw);
+  std::snprintf(
+      line, sizeof line,
+      "%zu frames: total median %.1f ms, worst %.1f; deform %.1f / %.1f; draw %.1f / %.1f; "
+      "UI %.1f / %.1f (median / worst)",
+      total.size(), tm, tw, dm, dw, rm, rw, um, uw);
   return line;
 }
 

@@ -1,4 +1,5 @@
-// The editor's frame times written out (`--frame-report FILE`): one CSV row per frame and a summary.
+// The editor's frame times written out (`--frame-report FILE`): one CSV row per frame and a
+// summary.
 #pragma once
 
 #include <string>

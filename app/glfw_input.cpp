@@ -7,7 +7,9 @@ namespace gc {
 
 namespace {
 
-GlfwInput* owner(GLFWwindow* w) { return static_cast<GlfwInput*>(glfwGetWindowUserPointer(w)); }
+GlfwInput* owner(GLFWwindow* w) {
+  return static_cast<GlfwInput*>(glfwGetWindowUserPointer(w));
+}
 
 unsigned modifiersFromGlfw(int mods) {
   unsigned m = 0;
@@ -19,11 +21,14 @@ unsigned modifiersFromGlfw(int mods) {
 
 unsigned currentModifiers(GLFWwindow* w) {
   unsigned m = 0;
-  if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS)
+  if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+      glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS)
     m |= kModShift;
-  if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS)
+  if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+      glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS)
     m |= kModCtrl;
-  if (glfwGetKey(w, GLFW_KEY_LEFT_ALT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_ALT) == GLFW_PRESS)
+  if (glfwGetKey(w, GLFW_KEY_LEFT_ALT) == GLFW_PRESS ||
+      glfwGetKey(w, GLFW_KEY_RIGHT_ALT) == GLFW_PRESS)
     m |= kModAlt;
   return m;
 }
@@ -47,33 +52,63 @@ Key keyFromGlfw(int k) {
   if (k >= GLFW_KEY_KP_0 && k <= GLFW_KEY_KP_9) return Key(int(Key::Num0) + (k - GLFW_KEY_KP_0));
   if (k >= GLFW_KEY_F1 && k <= GLFW_KEY_F12) return Key(int(Key::F1) + (k - GLFW_KEY_F1));
   switch (k) {
-    case GLFW_KEY_SPACE: return Key::Space;
-    case GLFW_KEY_ENTER: case GLFW_KEY_KP_ENTER: return Key::Enter;
-    case GLFW_KEY_ESCAPE: return Key::Escape;
-    case GLFW_KEY_TAB: return Key::Tab;
-    case GLFW_KEY_BACKSPACE: return Key::Backspace;
-    case GLFW_KEY_DELETE: return Key::Delete;
-    case GLFW_KEY_LEFT: return Key::Left;
-    case GLFW_KEY_RIGHT: return Key::Right;
-    case GLFW_KEY_UP: return Key::Up;
-    case GLFW_KEY_DOWN: return Key::Down;
-    case GLFW_KEY_HOME: return Key::Home;
-    case GLFW_KEY_END: return Key::End;
-    case GLFW_KEY_PAGE_UP: return Key::PageUp;
-    case GLFW_KEY_PAGE_DOWN: return Key::PageDown;
-    case GLFW_KEY_INSERT: return Key::Insert;
-    case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: return Key::Minus;
-    case GLFW_KEY_EQUAL: return Key::Equal;
-    case GLFW_KEY_PERIOD: case GLFW_KEY_KP_DECIMAL: return Key::Period;
-    case GLFW_KEY_COMMA: return Key::Comma;
-    case GLFW_KEY_SLASH: return Key::Slash;
-    case GLFW_KEY_LEFT_SHIFT: return Key::LeftShift;
-    case GLFW_KEY_RIGHT_SHIFT: return Key::RightShift;
-    case GLFW_KEY_LEFT_CONTROL: return Key::LeftControl;
-    case GLFW_KEY_RIGHT_CONTROL: return Key::RightControl;
-    case GLFW_KEY_LEFT_ALT: return Key::LeftAlt;
-    case GLFW_KEY_RIGHT_ALT: return Key::RightAlt;
-    default: return Key::Unknown;
+    case GLFW_KEY_SPACE:
+      return Key::Space;
+    case GLFW_KEY_ENTER:
+    case GLFW_KEY_KP_ENTER:
+      return Key::Enter;
+    case GLFW_KEY_ESCAPE:
+      return Key::Escape;
+    case GLFW_KEY_TAB:
+      return Key::Tab;
+    case GLFW_KEY_BACKSPACE:
+      return Key::Backspace;
+    case GLFW_KEY_DELETE:
+      return Key::Delete;
+    case GLFW_KEY_LEFT:
+      return Key::Left;
+    case GLFW_KEY_RIGHT:
+      return Key::Right;
+    case GLFW_KEY_UP:
+      return Key::Up;
+    case GLFW_KEY_DOWN:
+      return Key::Down;
+    case GLFW_KEY_HOME:
+      return Key::Home;
+    case GLFW_KEY_END:
+      return Key::End;
+    case GLFW_KEY_PAGE_UP:
+      return Key::PageUp;
+    case GLFW_KEY_PAGE_DOWN:
+      return Key::PageDown;
+    case GLFW_KEY_INSERT:
+      return Key::Insert;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+      return Key::Minus;
+    case GLFW_KEY_EQUAL:
+      return Key::Equal;
+    case GLFW_KEY_PERIOD:
+    case GLFW_KEY_KP_DECIMAL:
+      return Key::Period;
+    case GLFW_KEY_COMMA:
+      return Key::Comma;
+    case GLFW_KEY_SLASH:
+      return Key::Slash;
+    case GLFW_KEY_LEFT_SHIFT:
+      return Key::LeftShift;
+    case GLFW_KEY_RIGHT_SHIFT:
+      return Key::RightShift;
+    case GLFW_KEY_LEFT_CONTROL:
+      return Key::LeftControl;
+    case GLFW_KEY_RIGHT_CONTROL:
+      return Key::RightControl;
+    case GLFW_KEY_LEFT_ALT:
+      return Key::LeftAlt;
+    case GLFW_KEY_RIGHT_ALT:
+      return Key::RightAlt;
+    default:
+      return Key::Unknown;
   }
 }
 

@@ -1,5 +1,5 @@
-// greencage: the editor and the command line (coords, deform, render, bench, example); exit statuses
-// as in DESIGN.md.
+// greencage: the editor and the command line (coords, deform, render, bench, example); exit
+// statuses as in DESIGN.md.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
       "greencage"};
   app.set_version_flag("--version", std::string("greencage ") + GREENCAGE_VERSION);
   app.require_subcommand(0, 1);
-  app.footer("Exit status: 0 success, 1 internal error, 2 bad input or usage, 3 no OpenGL context.");
+  app.footer(
+      "Exit status: 0 success, 1 internal error, 2 bad input or usage, 3 no OpenGL context.");
   const std::vector<gc::Command> commands = {gc::addCoordsCommand(app), gc::addDeformCommand(app),
                                              gc::addRenderCommand(app), gc::addBenchCommand(app),
                                              gc::addExampleCommand(app)};

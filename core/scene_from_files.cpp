@@ -17,7 +17,8 @@ namespace {
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
 
@@ -51,7 +52,8 @@ Scene makeModelScene(const std::string& model, int dim) {
   } else if (dim == 2) {
     for (const auto& p : scene.model.positions)
       if (p.z != 0.0)
-        throw InvalidInput(model + ": the mesh is not in the x-y plane (z != 0), so it cannot take a 2D cage");
+        throw InvalidInput(
+            model + ": the mesh is not in the x-y plane (z != 0), so it cannot take a 2D cage");
     scene.dim = 2;
   } else {
     scene.dim = 3;
@@ -93,7 +95,9 @@ Scene sceneFromFiles(const std::vector<std::string>& files) {
           throw InvalidInput(f + ": a scene opens on its own (it names its model and cage)");
         return loadScene(f);
       case FileRole::Picture:
-        if (!models.empty()) throw InvalidInput(f + ": a picture is a model, and '" + models[0] + "' is already the model");
+        if (!models.empty())
+          throw InvalidInput(f + ": a picture is a model, and '" + models[0] +
+                             "' is already the model");
         models.push_back(f);
         break;
       case FileRole::Mesh:
@@ -103,8 +107,9 @@ Scene sceneFromFiles(const std::vector<std::string>& files) {
         cages.push_back(f);
         break;
       case FileRole::Unknown:
-        throw InvalidInput(f + ": not a file the editor opens (scenes .json or demo:NAME, pictures "
-                               ".png/.jpg, meshes .obj/.gltf/.glb, 2D cages .cage2)");
+        throw InvalidInput(f +
+                           ": not a file the editor opens (scenes .json or demo:NAME, pictures "
+                           ".png/.jpg, meshes .obj/.gltf/.glb, 2D cages .cage2)");
     }
   }
   if (models.empty()) throw InvalidInput(cages[0] + ": a cage needs a model to open with");

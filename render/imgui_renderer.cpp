@@ -41,9 +41,13 @@ ImGuiRenderer::ImGuiRenderer() {
   }
 }
 
-ImGuiRenderer::~ImGuiRenderer() { ImGui_ImplOpenGL3_Shutdown(); }
+ImGuiRenderer::~ImGuiRenderer() {
+  ImGui_ImplOpenGL3_Shutdown();
+}
 
-void ImGuiRenderer::newFrame() { ImGui_ImplOpenGL3_NewFrame(); }
+void ImGuiRenderer::newFrame() {
+  ImGui_ImplOpenGL3_NewFrame();
+}
 
 std::vector<ImGuiRenderer::ListState> ImGuiRenderer::describe(ImDrawData* data) const {
   std::vector<ListState> out;
@@ -77,7 +81,8 @@ std::vector<ImGuiRenderer::ListState> ImGuiRenderer::describe(ImDrawData* data) 
 }
 
 bool ImGuiRenderer::fullRedrawNeeded(ImDrawData* data, int width, int height) {
-  if (width != width_ || height != height_ || int(lists_.size()) != data->CmdListsCount) return true;
+  if (width != width_ || height != height_ || int(lists_.size()) != data->CmdListsCount)
+    return true;
   for (int n = 0; n < data->CmdListsCount; ++n) {
     const char* owner = data->CmdLists[n]->_OwnerName;
     if (lists_[std::size_t(n)].owner != (owner ? owner : "")) return true;
@@ -120,4 +125,3 @@ void ImGuiRenderer::render(ImDrawData* data, unsigned framebuffer, int width, in
 }
 
 }  // namespace gc
-

@@ -1,5 +1,5 @@
-// Dear ImGui's draw data drawn with OpenGL 3.3 core (the ImGui OpenGL 3 backend, loaded through glad),
-// redrawing only the windows whose drawing changed since the last frame.
+// Dear ImGui's draw data drawn with OpenGL 3.3 core (the ImGui OpenGL 3 backend, loaded through
+// glad), redrawing only the windows whose drawing changed since the last frame.
 #pragma once
 
 #include <cstdint>
@@ -41,7 +41,8 @@ class ImGuiRenderer {
 
   /// Draws `data` into framebuffer object `framebuffer` (0: the default one) of width x height:
   /// all of it when `full`, else only the changed draw lists and those overlapping `live`.
-  void render(ImDrawData* data, unsigned framebuffer, int width, int height, bool full, const Rect& live);
+  void render(ImDrawData* data, unsigned framebuffer, int width, int height, bool full,
+              const Rect& live);
 
   /// The next frame is drawn whole (e.g. after the target was replaced).
   void forget() { lists_.clear(); }

@@ -36,8 +36,10 @@ void BindJob::run(Scene scene, int threads) {
   options.progress = [this](double f) { progress_.store(f); };
   try {
     result_ = std::make_unique<SceneDeformation>(scene, method_, withDistortion_, options);
-    result_->deformer2() ? result_->deformer2()->setThreads(0) : result_->deformer3()->setThreads(0);
-    if (method_ == "green" && scene.exitFaces.empty()) outside_ = countModelPointsOutsideCage(scene, threads);
+    result_->deformer2() ? result_->deformer2()->setThreads(0)
+                         : result_->deformer3()->setThreads(0);
+    if (method_ == "green" && scene.exitFaces.empty())
+      outside_ = countModelPointsOutsideCage(scene, threads);
   } catch (const Cancelled&) {
     cancelled_ = true;
   } catch (const std::bad_alloc&) {

@@ -149,15 +149,18 @@ void Editor::setScene(Scene scene, const std::string& path) {
   if (!sceneHasCage(scene_)) {
     if (scene_.dim == 2) {
       tool_ = Tool::DrawLoop;
-      log_.info("click to place the cage's vertices around the picture; click the first vertex "
-                "(or press Enter) to close the loop");
+      log_.info(
+          "click to place the cage's vertices around the picture; click the first vertex "
+          "(or press Enter) to close the loop");
     } else {
       log_.info("the model has no cage yet: Cage > Generate box cage, or File > Open cage");
     }
   }
 }
 
-void Editor::openPath(const std::string& path) { openFiles({path}); }
+void Editor::openPath(const std::string& path) {
+  openFiles({path});
+}
 
 void Editor::openFiles(const std::vector<std::string>& files) {
   if (files.empty()) return;
@@ -280,7 +283,8 @@ void Editor::exportModel(const std::string& path) {
     if (ext == ".obj")
       writeFileAtomically(path, encodePlainObj(positions, scene_.model.triangles, normals));
     else if (ext == ".gltf" || ext == ".glb")
-      writeFileAtomically(path, encodePlainGltf(positions, scene_.model.triangles, normals, ext == ".glb"));
+      writeFileAtomically(
+          path, encodePlainGltf(positions, scene_.model.triangles, normals, ext == ".glb"));
     else
       throw InvalidInput(path + ": export as .obj, .gltf or .glb");
     log_.info("exported the " + std::string(s.method == "green" ? "Green" : "MVC") +
@@ -331,8 +335,9 @@ void Editor::autosaveIfDue() {
   if (recovery_) {
     // An earlier session's autosave is waiting: writing over it would lose that work.
     if (!autosaveBlockedNoted_)
-      log_.warning("not autosaving: an earlier autosave is waiting (File > Recover autosave or "
-                   "Discard autosave)");
+      log_.warning(
+          "not autosaving: an earlier autosave is waiting (File > Recover autosave or "
+          "Discard autosave)");
     autosaveBlockedNoted_ = true;
     return;
   }
@@ -382,7 +387,7 @@ void Editor::recoverFromAutosave() {
     inRecovery(scene.deformedCagePath);
     for (auto& pose : scene.poses) inRecovery(pose.path);
     setScene(std::move(scene), info.originalPath);
-    dirty_ = true;  // recovered work is not saved anywhere but the autosave
+    dirty_ = true;          // recovered work is not saved anywhere but the autosave
     wroteRecovery_ = true;  // this session now owns it: saving removes it
     log_.info("recovered the autosave from " + info.savedAt);
   } catch (const std::exception& e) {
@@ -511,7 +516,8 @@ void Editor::frame(int width, int height) {
     ModelFrame& mf = k == 0 ? in.green : in.mvc;
     if (rest || !methodShown(k)) continue;
     if (s.evaluatedOnGpu) gpuPositions = true;
-    if (s.model.positions.size() == scene_.model.positions.size()) mf.positions = &s.model.positions;
+    if (s.model.positions.size() == scene_.model.positions.size())
+      mf.positions = &s.model.positions;
     if (distortion && s.model.distortion.size() == scene_.model.positions.size())
       mf.distortion = &s.model.distortion;
   }
@@ -563,7 +569,8 @@ void Editor::frame(int width, int height) {
     const glm::vec3 bg = palette::kBackgroundBottom;
     window_->clear(bg.x, bg.y, bg.z, 1.0f);
   }
-  if (view_ && viewport_.width > 0) view_->blitTo(window_->handle(), viewport_.x, viewport_.y, height);
+  if (view_ && viewport_.width > 0)
+    view_->blitTo(window_->handle(), viewport_.x, viewport_.y, height);
   const ImGuiRenderer::Rect live{float(viewport_.x), float(viewport_.y), float(viewport_.width),
                                  float(viewport_.height)};
   imguiRenderer_->render(ui, window_->handle(), width, height, full, live);

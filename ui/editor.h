@@ -7,12 +7,11 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <glm/glm.hpp>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "core/scene.h"
 #include "core/scene_deformation.h"
@@ -41,9 +40,9 @@ class ImGuiRenderer;
 struct EditorOptions {
   double autosaveSeconds = 60.0;  ///< autosave period of unsaved changes (<= 0: off)
   DeformOn deformOn = DeformOn::Auto;
-  std::string glRenderer;         ///< GL_RENDERER / GL_VERSION as loadGl returned it
-  float uiScale = 1.0f;           ///< HiDPI content scale
-  bool logToStderr = false;       ///< echo the log (scripted runs)
+  std::string glRenderer;    ///< GL_RENDERER / GL_VERSION as loadGl returned it
+  float uiScale = 1.0f;      ///< HiDPI content scale
+  bool logToStderr = false;  ///< echo the log (scripted runs)
   /// Wait for the GL to finish each part of a frame, so the frame-time parts are honest (always
   /// on software GL, where nothing overlaps anyway).
   bool finishEachPart = false;
@@ -69,13 +68,13 @@ struct CageState {
 /// script gives the path.
 struct EditorAction {
   std::string item;
-  std::string shortcut;            ///< e.g. "Ctrl+Shift+Z", "F12", "1" (key names as key_names.h)
+  std::string shortcut;  ///< e.g. "Ctrl+Shift+Z", "F12", "1" (key names as key_names.h)
   bool takesPath = false;
   FileBrowserMode browseMode = FileBrowserMode::Open;
-  std::vector<FileFilter> filters; ///< for the file browser
+  std::vector<FileFilter> filters;  ///< for the file browser
   bool separatorBefore = false;
-  std::function<bool()> enabled;   ///< null: always
-  std::function<bool()> checked;   ///< null: not a toggle
+  std::function<bool()> enabled;  ///< null: always
+  std::function<bool()> checked;  ///< null: not a toggle
   std::function<void(const std::string& path)> run;
 };
 
@@ -133,19 +132,19 @@ class Editor {
 
  private:
   struct MethodSlot {
-    std::string method;                           ///< "green" / "mvc"
+    std::string method;  ///< "green" / "mvc"
     std::unique_ptr<SceneDeformation> deformation;
     std::uint64_t boundModel = 0, boundRest = 0;  ///< versions the binding was made for
     bool boundGradients = false;
-    DeformedModel model;                          ///< the last evaluation
-    std::uint64_t evaluatedDeform = ~0ull;        ///< the deformed-cage version evaluated
+    DeformedModel model;                    ///< the last evaluation
+    std::uint64_t evaluatedDeform = ~0ull;  ///< the deformed-cage version evaluated
     bool evaluatedOnGpu = false;
     std::unique_ptr<BindJob> job;
     std::uint64_t jobModel = 0, jobRest = 0;
     std::unique_ptr<GpuDeformer> gpu;
     double bindSeconds = 0;
-    std::size_t outside = 0;                      ///< model points outside the cage (Green, no exit faces)
-    std::string failure;                          ///< the last bind's error, for the panel
+    std::size_t outside = 0;  ///< model points outside the cage (Green, no exit faces)
+    std::string failure;      ///< the last bind's error, for the panel
     /// Versions whose bind the user cancelled: not restarted automatically (Bind now does).
     std::uint64_t cancelledModel = 0, cancelledRest = 0;
   };
@@ -186,7 +185,7 @@ class Editor {
   void deleteSelected();
   void toggleExitFaceAt(glm::dvec2 mouse);
   void insertVertexAt(glm::dvec2 mouse);
-  std::vector<glm::dvec3> editedCageVertices() const;   ///< the cage being edited, as 3D points
+  std::vector<glm::dvec3> editedCageVertices() const;  ///< the cage being edited, as 3D points
   void setEditedVertices(const std::vector<int>& indices, const std::vector<glm::dvec3>& pos);
   int editedVertexCount() const;
 
@@ -256,7 +255,7 @@ class Editor {
   std::vector<EditorAction> actions_;
 
   Scene scene_;
-  std::string scenePath_;   ///< the scene file it was opened from or saved to ("" when none)
+  std::string scenePath_;  ///< the scene file it was opened from or saved to ("" when none)
   bool dirty_ = false;
   std::unique_ptr<EditHistory<CageState>> history_;
   std::uint64_t modelVersion_ = 1, restVersion_ = 1, deformVersion_ = 1;
@@ -283,7 +282,7 @@ class Editor {
   // layout of the last frame (window pixels)
   Viewport viewport_;
   std::vector<ViewLayout> views_;
-  std::vector<PickView> pickViews_;  ///< views_ for picking
+  std::vector<PickView> pickViews_;                  ///< views_ for picking
   std::vector<std::array<float, 4>> floatingRects_;  ///< ImGui windows over the view (x, y, w, h)
   bool modalOpen_ = false;
   bool drawFailed_ = false;  ///< reported once, not every frame
@@ -298,7 +297,7 @@ class Editor {
   Prompt prompt_ = Prompt::None;
   std::string promptWhat_;
   std::function<void()> afterPrompt_;
-  std::optional<RecoveryInfo> recovery_;   ///< an earlier session's autosave, not yet dealt with
+  std::optional<RecoveryInfo> recovery_;  ///< an earlier session's autosave, not yet dealt with
   bool wroteRecovery_ = false;
   bool autosaveBlockedNoted_ = false;
   std::chrono::steady_clock::time_point lastAutosave_;

@@ -49,49 +49,161 @@ void Editor::buildActions() {
   };
 
   // File
-  add({"File/New 2D scene from image", "", true, FileBrowserMode::Open, {kImages, kAll}, false, nullptr,
-       nullptr, [this](const std::string& p) { newImageScene(absolute(p)); }});
-  add({"File/New 2D scene from checkerboard", "", false, {}, {}, false, nullptr, nullptr,
+  add({"File/New 2D scene from image",
+       "",
+       true,
+       FileBrowserMode::Open,
+       {kImages, kAll},
+       false,
+       nullptr,
+       nullptr,
+       [this](const std::string& p) { newImageScene(absolute(p)); }});
+  add({"File/New 2D scene from checkerboard",
+       "",
+       false,
+       {},
+       {},
+       false,
+       nullptr,
+       nullptr,
        [this](const std::string& p) {
-         if (p.empty()) checkerDialog_ = true;
-         else newImageScene("checkerboard:" + p);
+         if (p.empty())
+           checkerDialog_ = true;
+         else
+           newImageScene("checkerboard:" + p);
        }});
-  add({"File/New 3D scene from mesh", "", true, FileBrowserMode::Open, {kModels, kAll}, false, nullptr,
-       nullptr, [this](const std::string& p) { newMeshScene(absolute(p)); }});
-  add({"File/Open", "Ctrl+O", true, FileBrowserMode::Open, {kOpenable, kScenes, kModels, kImages, kCages, kAll},
-       true, nullptr, nullptr, [this](const std::string& p) { openPath(absolute(p)); }});
-  add({"File/Open model", "", true, FileBrowserMode::Open, {kModels, kImages, kAll}, false, nullptr, nullptr,
+  add({"File/New 3D scene from mesh",
+       "",
+       true,
+       FileBrowserMode::Open,
+       {kModels, kAll},
+       false,
+       nullptr,
+       nullptr,
+       [this](const std::string& p) { newMeshScene(absolute(p)); }});
+  add({"File/Open",
+       "Ctrl+O",
+       true,
+       FileBrowserMode::Open,
+       {kOpenable, kScenes, kModels, kImages, kCages, kAll},
+       true,
+       nullptr,
+       nullptr,
+       [this](const std::string& p) { openPath(absolute(p)); }});
+  add({"File/Open model",
+       "",
+       true,
+       FileBrowserMode::Open,
+       {kModels, kImages, kAll},
+       false,
+       nullptr,
+       nullptr,
        [this](const std::string& p) {
          const std::string a = absolute(p);
-         if (fileRoleOf(a) == FileRole::Picture) newImageScene(a);
-         else newMeshScene(a);
+         if (fileRoleOf(a) == FileRole::Picture)
+           newImageScene(a);
+         else
+           newMeshScene(a);
        }});
-  add({"File/Open image", "", true, FileBrowserMode::Open, {kImages, kAll}, false, nullptr, nullptr,
+  add({"File/Open image",
+       "",
+       true,
+       FileBrowserMode::Open,
+       {kImages, kAll},
+       false,
+       nullptr,
+       nullptr,
        [this](const std::string& p) { newImageScene(absolute(p)); }});
-  add({"File/Open cage", "", true, FileBrowserMode::Open, {kCages, kAll}, false, nullptr, nullptr,
+  add({"File/Open cage",
+       "",
+       true,
+       FileBrowserMode::Open,
+       {kCages, kAll},
+       false,
+       nullptr,
+       nullptr,
        [this](const std::string& p) { loadCageFile(absolute(p)); }});
-  add({"File/Open scene", "", true, FileBrowserMode::Open, {kScenes, kAll}, false, nullptr, nullptr,
+  add({"File/Open scene",
+       "",
+       true,
+       FileBrowserMode::Open,
+       {kScenes, kAll},
+       false,
+       nullptr,
+       nullptr,
        [this](const std::string& p) { openPath(absolute(p)); }});
   for (const std::string& name : demoSceneNames())
-    add({"File/Open demo/" + name, "", false, {}, {}, false, nullptr, nullptr,
+    add({"File/Open demo/" + name,
+         "",
+         false,
+         {},
+         {},
+         false,
+         nullptr,
+         nullptr,
          [this, name](const std::string&) { openPath("demo:" + name); }});
-  add({"File/Save scene", "Ctrl+S", false, FileBrowserMode::Save, {kScenes}, true, hasCage, nullptr,
+  add({"File/Save scene",
+       "Ctrl+S",
+       false,
+       FileBrowserMode::Save,
+       {kScenes},
+       true,
+       hasCage,
+       nullptr,
        [this](const std::string& p) {
-         if (!p.empty()) saveTo(withDefaultExtension(absolute(p), kScenes));
-         else if (!scenePath_.empty()) saveTo(scenePath_);
-         else runMenuItem("File/Save scene as", "");
+         if (!p.empty())
+           saveTo(withDefaultExtension(absolute(p), kScenes));
+         else if (!scenePath_.empty())
+           saveTo(scenePath_);
+         else
+           runMenuItem("File/Save scene as", "");
        }});
-  add({"File/Save scene as", "Ctrl+Shift+S", true, FileBrowserMode::Save, {kScenes}, false, hasCage, nullptr,
+  add({"File/Save scene as",
+       "Ctrl+Shift+S",
+       true,
+       FileBrowserMode::Save,
+       {kScenes},
+       false,
+       hasCage,
+       nullptr,
        [this](const std::string& p) { saveTo(withDefaultExtension(absolute(p), kScenes)); }});
-  add({"File/Export deformed model as OBJ", "", true, FileBrowserMode::Save, {kObj}, true, nullptr, nullptr,
+  add({"File/Export deformed model as OBJ",
+       "",
+       true,
+       FileBrowserMode::Save,
+       {kObj},
+       true,
+       nullptr,
+       nullptr,
        [this](const std::string& p) { exportModel(withDefaultExtension(absolute(p), kObj)); }});
-  add({"File/Export deformed model as glTF", "", true, FileBrowserMode::Save, {kGltf}, false, nullptr,
-       nullptr, [this](const std::string& p) { exportModel(withDefaultExtension(absolute(p), kGltf)); }});
-  add({"File/Export cage", "", true, FileBrowserMode::Save, {kObj, kCage2}, false, hasCage, nullptr,
+  add({"File/Export deformed model as glTF",
+       "",
+       true,
+       FileBrowserMode::Save,
+       {kGltf},
+       false,
+       nullptr,
+       nullptr,
+       [this](const std::string& p) { exportModel(withDefaultExtension(absolute(p), kGltf)); }});
+  add({"File/Export cage",
+       "",
+       true,
+       FileBrowserMode::Save,
+       {kObj, kCage2},
+       false,
+       hasCage,
+       nullptr,
        [this](const std::string& p) {
          exportCage(withDefaultExtension(absolute(p), scene_.dim == 2 ? kCage2 : kObj));
        }});
-  add({"File/Save screenshot", "F12", true, FileBrowserMode::Save, {kPng}, false, nullptr, nullptr,
+  add({"File/Save screenshot",
+       "F12",
+       true,
+       FileBrowserMode::Save,
+       {kPng},
+       false,
+       nullptr,
+       nullptr,
        [this](const std::string& p) {
          const std::string path = withDefaultExtension(absolute(p), kPng);
          try {
@@ -101,47 +213,140 @@ void Editor::buildActions() {
            reportError("could not save the screenshot " + path, e);
          }
        }});
-  add({"File/Recover autosave", "", false, {}, {}, true, [this] { return recovery_.has_value(); }, nullptr,
-       [this](const std::string&) { guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); }); }});
-  add({"File/Discard autosave", "", false, {}, {}, false, [this] { return recovery_.has_value(); }, nullptr,
+  add({"File/Recover autosave",
+       "",
+       false,
+       {},
+       {},
+       true,
+       [this] { return recovery_.has_value(); },
+       nullptr,
+       [this](const std::string&) {
+         guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); });
+       }});
+  add({"File/Discard autosave",
+       "",
+       false,
+       {},
+       {},
+       false,
+       [this] { return recovery_.has_value(); },
+       nullptr,
        [this](const std::string&) {
          discardRecoveryFile();
          log_.info("the autosave was discarded");
        }});
-  add({"File/Quit", "Ctrl+Q", false, {}, {}, true, nullptr, nullptr,
-       [this](const std::string&) { requestQuit(); }});
+  add({"File/Quit", "Ctrl+Q", false, {}, {}, true, nullptr, nullptr, [this](const std::string&) {
+         requestQuit();
+       }});
 
   // Edit
-  add({"Edit/Undo", "Ctrl+Z", false, {}, {}, false, [this] { return history_ && history_->canUndo(); },
-       nullptr, [this](const std::string&) { undo(); }});
-  add({"Edit/Redo", "Ctrl+Shift+Z", false, {}, {}, false, [this] { return history_ && history_->canRedo(); },
-       nullptr, [this](const std::string&) { redo(); }});
-  add({"Edit/Select all", "A", false, {}, {}, true, hasCage, nullptr,
-       [this](const std::string&) { selection_.selectAll(editedVertexCount()); }});
-  add({"Edit/Select none", "Alt+A", false, {}, {}, false, nullptr, nullptr,
+  add({"Edit/Undo",
+       "Ctrl+Z",
+       false,
+       {},
+       {},
+       false,
+       [this] { return history_ && history_->canUndo(); },
+       nullptr,
+       [this](const std::string&) { undo(); }});
+  add({"Edit/Redo",
+       "Ctrl+Shift+Z",
+       false,
+       {},
+       {},
+       false,
+       [this] { return history_ && history_->canRedo(); },
+       nullptr,
+       [this](const std::string&) { redo(); }});
+  add({"Edit/Select all", "A", false, {}, {}, true, hasCage, nullptr, [this](const std::string&) {
+         selection_.selectAll(editedVertexCount());
+       }});
+  add({"Edit/Select none",
+       "Alt+A",
+       false,
+       {},
+       {},
+       false,
+       nullptr,
+       nullptr,
        [this](const std::string&) { selection_.clear(); }});
-  add({"Edit/Delete vertices", "X", false, {}, {}, true, has2dCage, nullptr,
+  add({"Edit/Delete vertices",
+       "X",
+       false,
+       {},
+       {},
+       true,
+       has2dCage,
+       nullptr,
        [this](const std::string&) { deleteSelected(); }});
-  add({"Edit/Reset cage", "", false, {}, {}, false, hasCage, nullptr,
-       [this](const std::string&) { resetCage(); }});
+  add({"Edit/Reset cage", "", false, {}, {}, false, hasCage, nullptr, [this](const std::string&) {
+         resetCage();
+       }});
 
   // Cage
-  add({"Cage/Select and move", "", false, {}, {}, false, nullptr, [this] { return tool_ == Tool::Select; },
+  add({"Cage/Select and move",
+       "",
+       false,
+       {},
+       {},
+       false,
+       nullptr,
+       [this] { return tool_ == Tool::Select; },
        [this](const std::string&) { tool_ = Tool::Select; }});
-  add({"Cage/Draw loop", "P", false, {}, {}, false, has2dCage, [this] { return tool_ == Tool::DrawLoop; },
+  add({"Cage/Draw loop",
+       "P",
+       false,
+       {},
+       {},
+       false,
+       has2dCage,
+       [this] { return tool_ == Tool::DrawLoop; },
        [this](const std::string&) {
          tool_ = Tool::DrawLoop;
-         log_.info(sceneHasCage(scene_) ? "click a loop inside the cage to add a hole, outside for an island"
-                                        : "click the cage's vertices; click the first one to close");
+         log_.info(sceneHasCage(scene_)
+                       ? "click a loop inside the cage to add a hole, outside for an island"
+                       : "click the cage's vertices; click the first one to close");
        }});
-  add({"Cage/Insert vertex", "I", false, {}, {}, false, has2dCage,
+  add({"Cage/Insert vertex",
+       "I",
+       false,
+       {},
+       {},
+       false,
+       has2dCage,
        [this] { return tool_ == Tool::InsertVertex; },
        [this](const std::string&) { tool_ = Tool::InsertVertex; }});
-  add({"Cage/Mark exit faces", "E", false, {}, {}, false, hasCage, [this] { return tool_ == Tool::ExitFaces; },
-       [this](const std::string&) { tool_ = tool_ == Tool::ExitFaces ? Tool::Select : Tool::ExitFaces; }});
-  add({"Cage/Edit rest cage", "TAB", false, {}, {}, true, hasCage, [this] { return mode_ == EditMode::Rest; },
-       [this](const std::string&) { setMode(mode_ == EditMode::Rest ? EditMode::Deform : EditMode::Rest); }});
-  add({"Cage/Generate box cage", "", false, {}, {}, true, [this] { return scene_.dim == 3; }, nullptr,
+  add({"Cage/Mark exit faces",
+       "E",
+       false,
+       {},
+       {},
+       false,
+       hasCage,
+       [this] { return tool_ == Tool::ExitFaces; },
+       [this](const std::string&) {
+         tool_ = tool_ == Tool::ExitFaces ? Tool::Select : Tool::ExitFaces;
+       }});
+  add({"Cage/Edit rest cage",
+       "TAB",
+       false,
+       {},
+       {},
+       true,
+       hasCage,
+       [this] { return mode_ == EditMode::Rest; },
+       [this](const std::string&) {
+         setMode(mode_ == EditMode::Rest ? EditMode::Deform : EditMode::Rest);
+       }});
+  add({"Cage/Generate box cage",
+       "",
+       false,
+       {},
+       {},
+       true,
+       [this] { return scene_.dim == 3; },
+       nullptr,
        [this](const std::string& p) {
          if (p.empty()) {
            boxCageDialog_ = true;
@@ -150,27 +355,76 @@ void Editor::buildActions() {
          int a = 0, b = 0, c = 0;
          double margin = 0.05;
          const int n = std::sscanf(p.c_str(), "%dx%dx%d %lf", &a, &b, &c, &margin);
-         if (n < 3) throw InvalidInput("Generate box cage takes \"NXxNYxNZ [MARGIN]\", e.g. \"2x2x2 0.05\"");
+         if (n < 3)
+           throw InvalidInput("Generate box cage takes \"NXxNYxNZ [MARGIN]\", e.g. \"2x2x2 0.05\"");
          generateBoxCage({a, b, c}, margin);
        }});
-  add({"Cage/Flip cage vertically", "", false, {}, {}, false, has2dCage, nullptr,
+  add({"Cage/Flip cage vertically",
+       "",
+       false,
+       {},
+       {},
+       false,
+       has2dCage,
+       nullptr,
        [this](const std::string&) { flipCageVertically(); }});
-  add({"Cage/Open cage", "", true, FileBrowserMode::Open, {kCages, kAll}, false, nullptr, nullptr,
+  add({"Cage/Open cage",
+       "",
+       true,
+       FileBrowserMode::Open,
+       {kCages, kAll},
+       false,
+       nullptr,
+       nullptr,
        [this](const std::string& p) { loadCageFile(absolute(p)); }});
-  add({"Cage/Bind now", "", false, {}, {}, true, hasCage, nullptr,
-       [this](const std::string&) { updateBinds(true); }});
-  add({"Cage/Cancel bind", "", false, {}, {}, false, [this] { return binding(); }, nullptr,
+  add({"Cage/Bind now", "", false, {}, {}, true, hasCage, nullptr, [this](const std::string&) {
+         updateBinds(true);
+       }});
+  add({"Cage/Cancel bind",
+       "",
+       false,
+       {},
+       {},
+       false,
+       [this] { return binding(); },
+       nullptr,
        [this](const std::string&) {
          cancelBinds();
          log_.info("binding cancelled; the previous binding is kept (Cage > Bind now binds again)");
        }});
 
   // View
-  add({"View/Green", "1", false, {}, {}, false, nullptr, [this] { return scene_.view == ViewMode::Green; },
-       [this](const std::string&) { scene_.view = ViewMode::Green; scene_.method = "green"; }});
-  add({"View/MVC", "2", false, {}, {}, false, nullptr, [this] { return scene_.view == ViewMode::Mvc; },
-       [this](const std::string&) { scene_.view = ViewMode::Mvc; scene_.method = "mvc"; }});
-  add({"View/Side by side", "3", false, {}, {}, false, nullptr,
+  add({"View/Green",
+       "1",
+       false,
+       {},
+       {},
+       false,
+       nullptr,
+       [this] { return scene_.view == ViewMode::Green; },
+       [this](const std::string&) {
+         scene_.view = ViewMode::Green;
+         scene_.method = "green";
+       }});
+  add({"View/MVC",
+       "2",
+       false,
+       {},
+       {},
+       false,
+       nullptr,
+       [this] { return scene_.view == ViewMode::Mvc; },
+       [this](const std::string&) {
+         scene_.view = ViewMode::Mvc;
+         scene_.method = "mvc";
+       }});
+  add({"View/Side by side",
+       "3",
+       false,
+       {},
+       {},
+       false,
+       nullptr,
        [this] { return scene_.view == ViewMode::SideBySide; },
        [this](const std::string&) { scene_.view = ViewMode::SideBySide; }});
   {
@@ -193,13 +447,28 @@ void Editor::buildActions() {
     auto [checked, run] = flag(&DisplayOptions::histogram);
     add({"View/Histogram", "H", false, {}, {}, false, nullptr, checked, run});
   }
-  add({"View/Frame model", "F", false, {}, {}, true, nullptr, nullptr,
-       [this](const std::string&) { frameModel(); }});
-  add({"View/Log", "", false, {}, {}, false, nullptr, [this] { return showLog_; },
+  add({"View/Frame model", "F", false, {}, {}, true, nullptr, nullptr, [this](const std::string&) {
+         frameModel();
+       }});
+  add({"View/Log",
+       "",
+       false,
+       {},
+       {},
+       false,
+       nullptr,
+       [this] { return showLog_; },
        [this](const std::string&) { showLog_ = !showLog_; }});
 
   // Help
-  add({"Help/Keys and mouse", "F1", false, {}, {}, false, nullptr, [this] { return showHelp_; },
+  add({"Help/Keys and mouse",
+       "F1",
+       false,
+       {},
+       {},
+       false,
+       nullptr,
+       [this] { return showHelp_; },
        [this](const std::string&) { showHelp_ = !showHelp_; }});
 }
 
@@ -222,12 +491,14 @@ void Editor::runAction(const EditorAction& action, const std::string& path) {
       const std::string name = action.item.substr(action.item.rfind('/') + 1);
       std::string defaultName;
       if (action.browseMode == FileBrowserMode::Save) {
-        const std::string stem = scenePath_.empty() ? "untitled" : fs::path(scenePath_).stem().string();
+        const std::string stem =
+            scenePath_.empty() ? "untitled" : fs::path(scenePath_).stem().string();
         const FileFilter& f = action.filters.front();
         defaultName = stem + (f.extensions.empty() ? "" : f.extensions.front());
       }
       auto run = action.run;
-      askForPath(name, action.browseMode, action.filters, defaultName, [run](const std::string& p) { run(p); });
+      askForPath(name, action.browseMode, action.filters, defaultName,
+                 [run](const std::string& p) { run(p); });
       return;
     }
     action.run(path);
@@ -261,8 +532,9 @@ bool Editor::shortcut(const InputEvent& e) {
   return false;
 }
 
-void Editor::askForPath(const std::string& title, FileBrowserMode mode, std::vector<FileFilter> filters,
-                        const std::string& defaultName, std::function<void(const std::string&)> then) {
+void Editor::askForPath(const std::string& title, FileBrowserMode mode,
+                        std::vector<FileFilter> filters, const std::string& defaultName,
+                        std::function<void(const std::string&)> then) {
   const std::string start = scenePath_.empty() ? fs::current_path().string()
                                                : fs::path(scenePath_).parent_path().string();
   browser_.open(title, mode, std::move(filters), start, defaultName);
@@ -297,10 +569,12 @@ void Editor::drawMenuBar() {
           ImGui::EndMenu();
         }
       }
-      const std::string label = (sub.empty() ? rest : rest.substr(slash + 1)) + (a.takesPath ? "..." : "");
+      const std::string label =
+          (sub.empty() ? rest : rest.substr(slash + 1)) + (a.takesPath ? "..." : "");
       const bool enabled = !a.enabled || a.enabled();
       const bool checked = a.checked && a.checked();
-      if (ImGui::MenuItem(label.c_str(), a.shortcut.empty() ? nullptr : a.shortcut.c_str(), checked, enabled))
+      if (ImGui::MenuItem(label.c_str(), a.shortcut.empty() ? nullptr : a.shortcut.c_str(), checked,
+                          enabled))
         runAction(a, "");
     }
     if (subOpen) ImGui::EndMenu();

@@ -22,9 +22,11 @@ CageState Editor::captureCage() const {
 namespace {
 
 bool sameRest(const CageState& a, const CageState& b) {
-  return a.cage2.rest.vertices == b.cage2.rest.vertices && a.cage2.rest.faces == b.cage2.rest.faces &&
-         a.cage3.rest.vertices == b.cage3.rest.vertices && a.cage3.rest.faces == b.cage3.rest.faces &&
-         a.cage2.exitFaces == b.cage2.exitFaces && a.cage3.exitFaces == b.cage3.exitFaces;
+  return a.cage2.rest.vertices == b.cage2.rest.vertices &&
+         a.cage2.rest.faces == b.cage2.rest.faces &&
+         a.cage3.rest.vertices == b.cage3.rest.vertices &&
+         a.cage3.rest.faces == b.cage3.rest.faces && a.cage2.exitFaces == b.cage2.exitFaces &&
+         a.cage3.exitFaces == b.cage3.exitFaces;
 }
 
 bool sameDeformed(const CageState& a, const CageState& b) {
@@ -102,7 +104,8 @@ std::vector<glm::dvec3> Editor::editedCageVertices() const {
   return out;
 }
 
-void Editor::setEditedVertices(const std::vector<int>& indices, const std::vector<glm::dvec3>& pos) {
+void Editor::setEditedVertices(const std::vector<int>& indices,
+                               const std::vector<glm::dvec3>& pos) {
   const bool rest = mode_ == EditMode::Rest;
   for (std::size_t k = 0; k < indices.size() && k < pos.size(); ++k) {
     const int i = indices[k];
@@ -161,7 +164,8 @@ void Editor::flipCageVertically() {
 
 void Editor::closeLoop() {
   if (loopPoints_.size() < 3) {
-    log_.warning("a loop needs at least 3 vertices (it has " + std::to_string(loopPoints_.size()) + ")");
+    log_.warning("a loop needs at least 3 vertices (it has " + std::to_string(loopPoints_.size()) +
+                 ")");
     return;
   }
   CageState state = captureCage();
@@ -180,8 +184,8 @@ void Editor::closeLoop() {
   tool_ = Tool::Select;
   scene_.cagePath.clear();
   scene_.deformedCagePath.clear();
-  commitEdit(std::string(first ? "closed the cage" : "added a loop") + " (" + std::to_string(added) +
-             " vertices)");
+  commitEdit(std::string(first ? "closed the cage" : "added a loop") + " (" +
+             std::to_string(added) + " vertices)");
 }
 
 void Editor::deleteSelected() {
@@ -190,8 +194,9 @@ void Editor::deleteSelected() {
     return;
   }
   if (scene_.dim != 2) {
-    log_.warning("vertices of a 3D cage cannot be deleted here; edit the cage file, or generate "
-                 "another box cage");
+    log_.warning(
+        "vertices of a 3D cage cannot be deleted here; edit the cage file, or generate "
+        "another box cage");
     return;
   }
   CageState state = captureCage();
@@ -221,7 +226,8 @@ void Editor::toggleExitFaceAt(glm::dvec2 mouse) {
   const std::vector<glm::dvec3> vertices = editedCageVertices();
   int face = -1;
   if (scene_.dim == 2) {
-    std::vector<std::array<int, 2>> edges(scene_.restCage2.faces.begin(), scene_.restCage2.faces.end());
+    std::vector<std::array<int, 2>> edges(scene_.restCage2.faces.begin(),
+                                          scene_.restCage2.faces.end());
     face = pickEdge(vertices, edges, *view, mouse, 8.0 * options_.uiScale).edge;
   } else {
     face = pickTriangle(vertices, scene_.restCage3.faces, *view, mouse);
@@ -248,7 +254,8 @@ void Editor::insertVertexAt(glm::dvec2 mouse) {
   const PickView* view = viewAt(mouse);
   if (!view) return;
   const std::vector<glm::dvec3> vertices = editedCageVertices();
-  std::vector<std::array<int, 2>> edges(scene_.restCage2.faces.begin(), scene_.restCage2.faces.end());
+  std::vector<std::array<int, 2>> edges(scene_.restCage2.faces.begin(),
+                                        scene_.restCage2.faces.end());
   const EdgePick pick = pickEdge(vertices, edges, *view, mouse, 8.0 * options_.uiScale);
   if (pick.edge < 0) {
     log_.info("click on a cage edge to insert a vertex there");

@@ -12,7 +12,8 @@ namespace {
 /// Measured on the reference machine (README): about 80 million point-face pairs per second and
 /// thread for Green / MVC coordinates when nothing else runs; the gradient pass costs about six
 /// times more.
-constexpr double kPairsPerSecondPerThread = 40e6;  // half the bench figure: the view draws meanwhile
+constexpr double kPairsPerSecondPerThread =
+    40e6;  // half the bench figure: the view draws meanwhile
 constexpr double kGradientCostFactor = 6.0;
 /// Binds estimated to take longer than this wait for the Bind button.
 constexpr double kAutoBindSeconds = 1.5;
@@ -24,12 +25,16 @@ bool Editor::methodShown(int slot) const {
   return slot == (scene_.view == ViewMode::Mvc ? 1 : 0);
 }
 
-bool Editor::wantsDistortion() const { return scene_.display.distortion || scene_.display.histogram; }
+bool Editor::wantsDistortion() const {
+  return scene_.display.distortion || scene_.display.histogram;
+}
 
 double Editor::estimatedBindSeconds(bool gradients) const {
-  const double faces = double(scene_.dim == 2 ? scene_.restCage2.numFaces() : scene_.restCage3.numFaces());
+  const double faces =
+      double(scene_.dim == 2 ? scene_.restCage2.numFaces() : scene_.restCage3.numFaces());
   const double pairs = faces * double(scene_.model.positions.size());
-  return pairs / (kPairsPerSecondPerThread * bindThreads_) * (gradients ? 1.0 + kGradientCostFactor : 1.0);
+  return pairs / (kPairsPerSecondPerThread * bindThreads_) *
+         (gradients ? 1.0 + kGradientCostFactor : 1.0);
 }
 
 bool Editor::bindUsable(const MethodSlot& s) const {
@@ -101,15 +106,17 @@ void Editor::updateBinds(bool force) {
     s.bindSeconds = job->seconds();
     s.outside = job->outsidePoints();
     if (s.outside > 0)
-      log_.warning(std::to_string(s.outside) + " of " + std::to_string(scene_.model.positions.size()) +
-                   " model points lie outside the cage: Green without exit faces pulls them towards "
-                   "the origin. Enlarge the cage, or mark exit faces (E)");
+      log_.warning(
+          std::to_string(s.outside) + " of " + std::to_string(scene_.model.positions.size()) +
+          " model points lie outside the cage: Green without exit faces pulls them towards "
+          "the origin. Enlarge the cage, or mark exit faces (E)");
     s.evaluatedDeform = ~0ull;
     s.model.positions.clear();
     s.gpu.reset();
     if (useGpu()) {
-      const std::size_t coefficients = scene_.dim == 2 ? s.deformation->deformer2()->numCoefficients()
-                                                       : s.deformation->deformer3()->numCoefficients();
+      const std::size_t coefficients = scene_.dim == 2
+                                           ? s.deformation->deformer2()->numCoefficients()
+                                           : s.deformation->deformer3()->numCoefficients();
       std::string why;
       if (GpuDeformer::fits(scene_.model.positions.size(), coefficients, &why)) {
         try {
@@ -126,8 +133,8 @@ void Editor::updateBinds(bool force) {
     }
     char line[160];
     std::snprintf(line, sizeof line, "bound %s in %.2f s (%zu points%s)",
-                  s.method == "green" ? "Green" : "MVC", s.bindSeconds, scene_.model.positions.size(),
-                  s.boundGradients ? ", with gradients" : "");
+                  s.method == "green" ? "Green" : "MVC", s.bindSeconds,
+                  scene_.model.positions.size(), s.boundGradients ? ", with gradients" : "");
     log_.info(line);
   }
   if (!sceneHasCage(scene_)) return;
@@ -141,7 +148,9 @@ void Editor::updateBinds(bool force) {
     if (s.job && s.jobModel == modelVersion_ && s.jobRest == restVersion_ &&
         (s.job->withDistortion() || !gradients))
       continue;  // the right bind is running
-    if (!s.failure.empty() && s.boundModel == modelVersion_ && s.boundRest == restVersion_ && !force) continue;
+    if (!s.failure.empty() && s.boundModel == modelVersion_ && s.boundRest == restVersion_ &&
+        !force)
+      continue;
     const bool cancelled = s.cancelledModel == modelVersion_ && s.cancelledRest == restVersion_;
     if ((automatic && !cancelled) || force) startBind(k);
   }
@@ -164,7 +173,8 @@ void Editor::evaluate() {
       s.deformation->setScaleBlend(scene_);
       s.evaluatedDeform = ~0ull;
     }
-    const bool needDistortion = distortion && s.model.distortion.size() != scene_.model.positions.size();
+    const bool needDistortion =
+        distortion && s.model.distortion.size() != scene_.model.positions.size();
     if (s.evaluatedDeform == deformVersion_ && !needDistortion) continue;
     try {
       const bool gpu = s.gpu != nullptr;
@@ -175,7 +185,8 @@ void Editor::evaluate() {
       if (gpu) {
         if (distortion) s.deformation->evaluateInto(scene_, s.model, false, false);
         renderer_->prepare(scene_);
-        const unsigned buffer = renderer_->modelBuffers(k == 0 ? ViewMode::Green : ViewMode::Mvc).positionBuffer();
+        const unsigned buffer =
+            renderer_->modelBuffers(k == 0 ? ViewMode::Green : ViewMode::Mvc).positionBuffer();
         if (scene_.dim == 2)
           s.gpu->deform(*s.deformation->deformer2(), scene_.deformedCage2, buffer);
         else

@@ -39,17 +39,23 @@ std::pair<double, double> medianAndMax(const std::vector<float>& values) {
 
 /// A key press for the current window, ignored on the frame it appears (the key that opened it,
 /// e.g. the Enter that confirmed a file, must not also answer it).
-bool keyPressed(Key key) { return !ImGui::IsWindowAppearing() && ImGui::IsKeyPressed(int(key), false); }
+bool keyPressed(Key key) {
+  return !ImGui::IsWindowAppearing() && ImGui::IsKeyPressed(int(key), false);
+}
 
 }  // namespace
 
 std::string Editor::toolName() const {
   if (transform_) return transform_->describe();
   switch (tool_) {
-    case Tool::Select: return "Select";
-    case Tool::DrawLoop: return "Draw loop";
-    case Tool::InsertVertex: return "Insert vertex";
-    case Tool::ExitFaces: return "Exit faces";
+    case Tool::Select:
+      return "Select";
+    case Tool::DrawLoop:
+      return "Draw loop";
+    case Tool::InsertVertex:
+      return "Insert vertex";
+    case Tool::ExitFaces:
+      return "Exit faces";
   }
   return "";
 }
@@ -79,10 +85,12 @@ void Editor::drawSidePanel() {
   if (ImGui::Begin("Panels", nullptr, fixed)) {
     if (ImGui::CollapsingHeader("Deformer", ImGuiTreeNodeFlags_DefaultOpen)) drawDeformerPanel();
     if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) drawToolsPanel();
-    if (ImGui::CollapsingHeader("Distortion", ImGuiTreeNodeFlags_DefaultOpen)) drawDistortionPanel();
+    if (ImGui::CollapsingHeader("Distortion", ImGuiTreeNodeFlags_DefaultOpen))
+      drawDistortionPanel();
   }
   ImGui::End();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, menuH + std::max(0.0f, columnH - statsH)));
+  ImGui::SetNextWindowPos(
+      ImVec2(io.DisplaySize.x - width, menuH + std::max(0.0f, columnH - statsH)));
   ImGui::SetNextWindowSize(ImVec2(width, std::min(statsH, columnH)));
   if (ImGui::Begin("Stats", nullptr, fixed & ~ImGuiWindowFlags_NoTitleBar)) drawStatsPanel();
   ImGui::End();
@@ -96,10 +104,12 @@ void Editor::drawDeformerPanel() {
   ImGui::SameLine();
   if (ImGui::RadioButton("MVC", view == int(ViewMode::Mvc))) view = int(ViewMode::Mvc);
   ImGui::SameLine();
-  if (ImGui::RadioButton("Both", view == int(ViewMode::SideBySide))) view = int(ViewMode::SideBySide);
+  if (ImGui::RadioButton("Both", view == int(ViewMode::SideBySide)))
+    view = int(ViewMode::SideBySide);
   if (view != int(scene_.view)) {
     scene_.view = ViewMode(view);
-    if (scene_.view != ViewMode::SideBySide) scene_.method = scene_.view == ViewMode::Mvc ? "mvc" : "green";
+    if (scene_.view != ViewMode::SideBySide)
+      scene_.method = scene_.view == ViewMode::Mvc ? "mvc" : "green";
   }
   float blend = float(scene_.scaleBlend);
   ImGui::SetNextItemWidth(-90.0f * options_.uiScale);
@@ -108,8 +118,9 @@ void Editor::drawDeformerPanel() {
     dirty_ = true;
   }
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Green's stretch factors s_j blended with 1 (paper fig. 7):\n"
-                      "t = 1 the conformal map with stretch, t = 0 no stretch");
+    ImGui::SetTooltip(
+        "Green's stretch factors s_j blended with 1 (paper fig. 7):\n"
+        "t = 1 the conformal map with stretch, t = 0 no stretch");
   ImGui::Text("Exit faces: %zu", scene_.exitFaces.size());
   ImGui::SameLine();
   if (ImGui::SmallButton(tool_ == Tool::ExitFaces ? "Done marking" : "Mark (E)"))
@@ -145,8 +156,8 @@ void Editor::drawDeformerPanel() {
                          s.gpu ? ", deforming on the GPU" : "");
       if (s.outside > 0) {
         ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
-        ImGui::TextWrapped("%zu model points are outside the cage (they collapse without exit faces)",
-                           s.outside);
+        ImGui::TextWrapped(
+            "%zu model points are outside the cage (they collapse without exit faces)", s.outside);
         ImGui::PopStyleColor();
       }
     } else {
@@ -163,10 +174,12 @@ void Editor::drawToolsPanel() {
   int mode = int(mode_);
   if (ImGui::RadioButton("Deform", mode == int(EditMode::Deform))) setMode(EditMode::Deform);
   ImGui::SameLine();
-  if (ImGui::RadioButton("Edit rest cage (Tab)", mode == int(EditMode::Rest))) setMode(EditMode::Rest);
+  if (ImGui::RadioButton("Edit rest cage (Tab)", mode == int(EditMode::Rest)))
+    setMode(EditMode::Rest);
   auto toolButton = [this](const char* label, Tool tool) {
     const bool active = tool_ == tool;
-    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (active)
+      ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
     if (ImGui::Button(label)) tool_ = tool;
     if (active) ImGui::PopStyleColor();
   };
@@ -200,13 +213,14 @@ void Editor::drawToolsPanel() {
       glm::dvec3 p = editedCageVertices()[std::size_t(v)];
       double xyz[3] = {p.x, p.y, p.z};
       ImGui::SetNextItemWidth(-70.0f * options_.uiScale);
-      const bool changed = scene_.dim == 2 ? ImGui::InputScalarN("Position", ImGuiDataType_Double, xyz, 2,
-                                                                  nullptr, nullptr, "%.4f")
-                                           : ImGui::InputScalarN("Position", ImGuiDataType_Double, xyz, 3,
-                                                                  nullptr, nullptr, "%.4f");
+      const bool changed = scene_.dim == 2 ? ImGui::InputScalarN("Position", ImGuiDataType_Double,
+                                                                 xyz, 2, nullptr, nullptr, "%.4f")
+                                           : ImGui::InputScalarN("Position", ImGuiDataType_Double,
+                                                                 xyz, 3, nullptr, nullptr, "%.4f");
       if (changed && std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]))
         setEditedVertices({v}, {glm::dvec3(xyz[0], xyz[1], scene_.dim == 2 ? 0.0 : xyz[2])});
-      if (ImGui::IsItemDeactivatedAfterEdit()) commitEdit("moved vertex " + std::to_string(v) + " to a typed position");
+      if (ImGui::IsItemDeactivatedAfterEdit())
+        commitEdit("moved vertex " + std::to_string(v) + " to a typed position");
     }
   }
 }
@@ -226,7 +240,8 @@ void Editor::drawDistortionPanel() {
   const int steps = 48;
   for (int i = 0; i < steps; ++i) {
     const glm::vec3 c = viridis(double(i) / (steps - 1));
-    draw->AddRectFilled(ImVec2(origin.x + w * i / steps, origin.y), ImVec2(origin.x + w * (i + 1) / steps, origin.y + h),
+    draw->AddRectFilled(ImVec2(origin.x + w * i / steps, origin.y),
+                        ImVec2(origin.x + w * (i + 1) / steps, origin.y + h),
                         ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, 1.0f)));
   }
   ImGui::Dummy(ImVec2(w, h));
@@ -241,7 +256,8 @@ void Editor::drawDistortionPanel() {
     const MethodSlot& s = slots_[std::size_t(k)];
     if (!methodShown(k)) continue;
     if (s.model.distortion.empty()) {
-      ImGui::TextColored(kDimColour, s.job ? "%s: binding gradients..." : "%s: needs a bind with gradients",
+      ImGui::TextColored(kDimColour,
+                         s.job ? "%s: binding gradients..." : "%s: needs a bind with gradients",
                          k == 0 ? "Green" : "MVC");
       continue;
     }
@@ -252,10 +268,13 @@ void Editor::drawDistortionPanel() {
 }
 
 void Editor::drawStatsPanel() {
-  const std::size_t faces = scene_.dim == 2 ? scene_.restCage2.numFaces() : scene_.restCage3.numFaces();
-  ImGui::Text("Model: %s vertices, %s triangles", formatCount(scene_.model.positions.size()).c_str(),
+  const std::size_t faces =
+      scene_.dim == 2 ? scene_.restCage2.numFaces() : scene_.restCage3.numFaces();
+  ImGui::Text("Model: %s vertices, %s triangles",
+              formatCount(scene_.model.positions.size()).c_str(),
               formatCount(scene_.model.triangles.size()).c_str());
-  ImGui::Text("Cage: %d vertices, %zu %s", editedVertexCount(), faces, scene_.dim == 2 ? "edges" : "triangles");
+  ImGui::Text("Cage: %d vertices, %zu %s", editedVertexCount(), faces,
+              scene_.dim == 2 ? "edges" : "triangles");
   const auto now = std::chrono::steady_clock::now();
   if (now - shown_.at > std::chrono::milliseconds(500) || shown_.frame.total == 0.0) {
     std::vector<double> sorted = frameHistory_;
@@ -265,7 +284,8 @@ void Editor::drawStatsPanel() {
     shown_.frame = last_;
     shown_.at = now;
   }
-  ImGui::Text("Frame %.1f ms (median %.1f, worst %.1f)", shown_.frame.total, shown_.median, shown_.worst);
+  ImGui::Text("Frame %.1f ms (median %.1f, worst %.1f)", shown_.frame.total, shown_.median,
+              shown_.worst);
   ImGui::Text("deform %.1f, draw %.1f, UI %.1f ms", shown_.frame.deform, shown_.frame.scene,
               shown_.frame.ui);
   ImGui::TextColored(kDimColour, "%s", options_.glRenderer.c_str());
@@ -306,22 +326,26 @@ void Editor::drawStatusBar() {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8.0f, 3.0f));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollWithMouse |
+                                 ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoScrollWithMouse |
                                  ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
   if (ImGui::Begin("##status", nullptr, flags)) {
     ImGui::Text("%s | %s | %zu selected%s", toolName().c_str(),
-                mode_ == EditMode::Rest ? "Rest cage" : "Deform", selection_.size(), dirty_ ? " | unsaved" : "");
+                mode_ == EditMode::Rest ? "Rest cage" : "Deform", selection_.size(),
+                dirty_ ? " | unsaved" : "");
     if (tool_ == Tool::DrawLoop && !transform_) {
       ImGui::SameLine();
-      ImGui::TextColored(kDimColour, "| %zu points: click the first to close, Enter closes, Backspace undoes a point",
-                         loopPoints_.size());
+      ImGui::TextColored(
+          kDimColour,
+          "| %zu points: click the first to close, Enter closes, Backspace undoes a point",
+          loopPoints_.size());
     }
     const LogEntry& last = log_.last();
     if (!last.text.empty()) {
       ImGui::SameLine();
       ImGui::TextUnformatted("|");
       ImGui::SameLine();
-      const ImVec4 c = last.level == LogLevel::Error ? kErrorColour
+      const ImVec4 c = last.level == LogLevel::Error     ? kErrorColour
                        : last.level == LogLevel::Warning ? kWarningColour
                                                          : ImGui::GetStyleColorVec4(ImGuiCol_Text);
       ImGui::TextColored(c, "%s", last.text.c_str());
@@ -335,10 +359,11 @@ void Editor::drawPrompts() {
   if (prompt_ == Prompt::Unsaved) {
     if (!ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always,
-                            ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-      const std::string name = scenePath_.empty() ? scene_.name : std::filesystem::path(scenePath_).filename().string();
+      const std::string name =
+          scenePath_.empty() ? scene_.name : std::filesystem::path(scenePath_).filename().string();
       ImGui::Text("Save the changes to %s before you %s?", name.c_str(), promptWhat_.c_str());
       ImGui::TextColored(kDimColour, "Enter: Save   D: Don't save   Escape: Cancel");
       ImGui::Spacing();
@@ -358,9 +383,10 @@ void Editor::drawPrompts() {
           } else if (!sceneHasCage(scene_)) {
             log_.error("nothing to save yet: the scene has no cage; choose Don't save to go on");
           } else {
-            askForPath("Save scene as", FileBrowserMode::Save, {{"Scenes (*.json)", {".json"}}}, "untitled.json",
-                       [this, then](const std::string& p) {
-                         if (saveTo(withDefaultExtension(p, {"Scenes (*.json)", {".json"}}))) then();
+            askForPath("Save scene as", FileBrowserMode::Save, {{"Scenes (*.json)", {".json"}}},
+                       "untitled.json", [this, then](const std::string& p) {
+                         if (saveTo(withDefaultExtension(p, {"Scenes (*.json)", {".json"}})))
+                           then();
                        });
           }
         } else if (discard) {
@@ -379,15 +405,16 @@ void Editor::drawPrompts() {
 void Editor::drawRecoveryBanner() {
   if (!recovery_) return;
   const float scale = options_.uiScale;
-  ImGui::SetNextWindowPos(ImVec2(float(viewport_.x) + 12.0f * scale, float(viewport_.y) + 12.0f * scale));
+  ImGui::SetNextWindowPos(
+      ImVec2(float(viewport_.x) + 12.0f * scale, float(viewport_.y) + 12.0f * scale));
   ImGui::SetNextWindowBgAlpha(0.97f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
                                  ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse |
                                  ImGuiWindowFlags_NoFocusOnAppearing;
   if (ImGui::Begin("Recover unsaved work?", nullptr, flags)) {
     ImGui::Text("GreenCage autosaved unsaved work at %s:", recovery_->savedAt.c_str());
-    ImGui::Text("%s%s%s", recovery_->sceneName.c_str(), recovery_->originalPath.empty() ? "" : " from ",
-                recovery_->originalPath.c_str());
+    ImGui::Text("%s%s%s", recovery_->sceneName.c_str(),
+                recovery_->originalPath.empty() ? "" : " from ", recovery_->originalPath.c_str());
     if (ImGui::Button("Recover")) {
       guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); });
     }
@@ -445,19 +472,25 @@ void Editor::drawDialogs() {
   }
   if (showHelp_) {
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (ImGui::Begin("Keys and mouse", &showHelp_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    if (ImGui::Begin("Keys and mouse", &showHelp_,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
       const char* lines[] = {
-          "Left click: select a cage vertex    Shift+click: add/remove    drag on empty space: box select",
+          "Left click: select a cage vertex    Shift+click: add/remove    drag on empty space: box "
+          "select",
           "Drag a selected vertex: move it in the view plane",
           "G / R / S: grab, rotate, scale the selection; then X / Y / Z: axis, type a value,",
           "    Enter or click: confirm, Escape or right click: cancel",
-          "Middle drag (or Alt+drag): orbit (3D) / pan (2D)    Right or Shift+middle drag: pan    wheel: zoom",
+          "Middle drag (or Alt+drag): orbit (3D) / pan (2D)    Right or Shift+middle drag: pan    "
+          "wheel: zoom",
           "Tab: edit the rest cage / deform    A: select all    Alt+A: none    F: frame the model",
-          "2D: P draw a loop (click the first vertex or Enter to close)    I insert a vertex on an edge",
+          "2D: P draw a loop (click the first vertex or Enter to close)    I insert a vertex on an "
+          "edge",
           "    X or Delete: delete the selected vertices",
           "E: mark / unmark exit faces (click edges in 2D, triangles in 3D)",
-          "1 / 2 / 3: Green / MVC / side by side    D: distortion colours    H: histogram    W: wireframe",
-          "Ctrl+Z undo    Ctrl+Shift+Z or Ctrl+Y redo    Ctrl+S save    Ctrl+O open    F12 screenshot",
+          "1 / 2 / 3: Green / MVC / side by side    D: distortion colours    H: histogram    W: "
+          "wireframe",
+          "Ctrl+Z undo    Ctrl+Shift+Z or Ctrl+Y redo    Ctrl+S save    Ctrl+O open    F12 "
+          "screenshot",
       };
       for (const char* l : lines) ImGui::TextUnformatted(l);
       const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();

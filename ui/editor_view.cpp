@@ -15,8 +15,8 @@ namespace gc {
 
 namespace {
 
-constexpr double kPickRadius = 10.0;   ///< pixels (times the UI scale)
-constexpr double kDragThreshold = 4.0; ///< pixels before a press becomes a drag
+constexpr double kPickRadius = 10.0;    ///< pixels (times the UI scale)
+constexpr double kDragThreshold = 4.0;  ///< pixels before a press becomes a drag
 
 bool inside(const Viewport& v, glm::dvec2 p) {
   return p.x >= v.x && p.y >= v.y && p.x < v.x + v.width && p.y < v.y + v.height;
@@ -38,7 +38,8 @@ bool Editor::overUi(glm::dvec2 mouse) const {
   if (modalOpen_ || prompt_ != Prompt::None || browser_.isOpen()) return true;
   if (!inside(viewport_, mouse)) return true;
   for (const auto& r : floatingRects_)
-    if (mouse.x >= r[0] && mouse.y >= r[1] && mouse.x < r[0] + r[2] && mouse.y < r[1] + r[3]) return true;
+    if (mouse.x >= r[0] && mouse.y >= r[1] && mouse.x < r[0] + r[2] && mouse.y < r[1] + r[3])
+      return true;
   return false;
 }
 
@@ -56,8 +57,10 @@ void Editor::setMode(EditMode mode) {
 void Editor::viewportMouseDown(const InputEvent& e) {
   const glm::dvec2 mouse(mouse_);
   if (transform_) {
-    if (e.button == MouseButton::Left) confirmTransform();
-    else if (e.button == MouseButton::Right) cancelTransform();
+    if (e.button == MouseButton::Left)
+      confirmTransform();
+    else if (e.button == MouseButton::Right)
+      cancelTransform();
     return;
   }
   if (drag_ != Drag::None) return;
@@ -84,8 +87,8 @@ void Editor::viewportMouseDown(const InputEvent& e) {
       if (scene_.dim != 2) return;
       const glm::dvec3 p = unprojectAtDepthOf(*view, mouse, glm::dvec3(0.0));
       if (loopPoints_.size() >= 3) {
-        const glm::dvec3 first = projectToPixel(view->matrices, view->viewport,
-                                                glm::dvec3(loopPoints_[0], 0.0));
+        const glm::dvec3 first =
+            projectToPixel(view->matrices, view->viewport, glm::dvec3(loopPoints_[0], 0.0));
         if (glm::length(glm::dvec2(first) - mouse) <= kPickRadius * options_.uiScale) {
           closeLoop();
           return;
@@ -111,8 +114,8 @@ void Editor::viewportMouseDown(const InputEvent& e) {
   }
   if (!sceneHasCage(scene_)) return;
   const std::vector<glm::dvec3> vertices = editedCageVertices();
-  const int v = pickVertex(vertices, scene_.dim == 3 ? &scene_.restCage3.faces : nullptr, *view, mouse,
-                           kPickRadius * options_.uiScale);
+  const int v = pickVertex(vertices, scene_.dim == 3 ? &scene_.restCage3.faces : nullptr, *view,
+                           mouse, kPickRadius * options_.uiScale);
   pressedVertex_ = v;
   pressedWasSelected_ = v >= 0 && selection_.contains(v);
   drag_ = Drag::Pending;
@@ -236,16 +239,29 @@ bool Editor::viewportKey(const InputEvent& e, bool modalOnly) {
   const unsigned mods = e.modifiers;
   if (transform_) {
     switch (e.key) {
-      case Key::X: transform_->setAxis(AxisConstraint::X); updateTransform(); return true;
-      case Key::Y: transform_->setAxis(AxisConstraint::Y); updateTransform(); return true;
+      case Key::X:
+        transform_->setAxis(AxisConstraint::X);
+        updateTransform();
+        return true;
+      case Key::Y:
+        transform_->setAxis(AxisConstraint::Y);
+        updateTransform();
+        return true;
       case Key::Z:
         if (mods & kModCtrl) break;
         transform_->setAxis(AxisConstraint::Z);
         updateTransform();
         return true;
-      case Key::Enter: confirmTransform(); return true;
-      case Key::Escape: cancelTransform(); return true;
-      case Key::Backspace: transform_->eraseChar(); updateTransform(); return true;
+      case Key::Enter:
+        confirmTransform();
+        return true;
+      case Key::Escape:
+        cancelTransform();
+        return true;
+      case Key::Backspace:
+        transform_->eraseChar();
+        updateTransform();
+        return true;
       default:
         if (!(mods & kModCtrl)) return true;  // digits etc. arrive as characters
         break;
@@ -273,15 +289,23 @@ bool Editor::viewportKey(const InputEvent& e, bool modalOnly) {
   if (modalOnly) return false;
   if (mods & kModCtrl) return false;
   switch (e.key) {
-    case Key::G: beginTransform(TransformMode::Grab, mouse_); return true;
-    case Key::R: beginTransform(TransformMode::Rotate, mouse_); return true;
-    case Key::S: beginTransform(TransformMode::Scale, mouse_); return true;
+    case Key::G:
+      beginTransform(TransformMode::Grab, mouse_);
+      return true;
+    case Key::R:
+      beginTransform(TransformMode::Rotate, mouse_);
+      return true;
+    case Key::S:
+      beginTransform(TransformMode::Scale, mouse_);
+      return true;
     case Key::Escape:
       if (binding()) {
         cancelBinds();
         log_.info("binding cancelled; the previous binding is kept (Cage > Bind now binds again)");
-      } else if (tool_ != Tool::Select && sceneHasCage(scene_)) tool_ = Tool::Select;
-      else selection_.clear();
+      } else if (tool_ != Tool::Select && sceneHasCage(scene_))
+        tool_ = Tool::Select;
+      else
+        selection_.clear();
       return true;
     default:
       return false;
@@ -335,7 +359,9 @@ void Editor::cancelTransform() {
   applyCage(transformStart_);
 }
 
-void Editor::frameModel() { scene_.camera.autoFrame = true; }
+void Editor::frameModel() {
+  scene_.camera.autoFrame = true;
+}
 
 // ---- what is drawn over the view ---------------------------------------------------------------
 
@@ -355,11 +381,14 @@ std::optional<glm::dvec2> Editor::cageVertexPixel(int vertex, std::string* why) 
   if (p.z < 0.0 || p.z > 1.0 || !inside(view.viewport, pixel))
     return fail("cage vertex " + std::to_string(vertex) + " is outside the view");
   if (overUi(pixel)) return fail("cage vertex " + std::to_string(vertex) + " is under a panel");
-  const int picked = pickVertex(vertices, scene_.dim == 3 ? &scene_.restCage3.faces : nullptr, view,
-                                pixel, 0.5);
-  if (picked < 0) return fail("cage vertex " + std::to_string(vertex) + " is hidden behind the cage");
-  if (picked != vertex && glm::length(vertices[std::size_t(picked)] - vertices[std::size_t(vertex)]) > 0)
-    return fail("cage vertex " + std::to_string(vertex) + " is covered by vertex " + std::to_string(picked));
+  const int picked =
+      pickVertex(vertices, scene_.dim == 3 ? &scene_.restCage3.faces : nullptr, view, pixel, 0.5);
+  if (picked < 0)
+    return fail("cage vertex " + std::to_string(vertex) + " is hidden behind the cage");
+  if (picked != vertex &&
+      glm::length(vertices[std::size_t(picked)] - vertices[std::size_t(vertex)]) > 0)
+    return fail("cage vertex " + std::to_string(vertex) + " is covered by vertex " +
+                std::to_string(picked));
   return pixel;
 }
 
@@ -417,23 +446,26 @@ void Editor::drawViewOverlays() {
       pts.emplace_back(float(q.x), float(q.y));
     }
     const ImU32 edge = colour(palette::kCageEdge);
-    for (std::size_t i = 1; i < pts.size(); ++i) draw->AddLine(pts[i - 1], pts[i], edge, 2.0f * scale);
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      draw->AddLine(pts[i - 1], pts[i], edge, 2.0f * scale);
     if (!pts.empty() && !overUi(mouse_))
-      draw->AddLine(pts.back(), ImVec2(float(mouse_.x), float(mouse_.y)), colour(palette::kCageEdge, 0.5f),
-                    1.5f * scale);
+      draw->AddLine(pts.back(), ImVec2(float(mouse_.x), float(mouse_.y)),
+                    colour(palette::kCageEdge, 0.5f), 1.5f * scale);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       draw->AddCircleFilled(pts[i], 4.5f * scale, colour(palette::kCageVertex));
       if (i == 0 && pts.size() >= 3)
-        draw->AddCircle(pts[0], float(kPickRadius) * scale, colour(palette::kSelectedVertex), 0, 2.0f * scale);
+        draw->AddCircle(pts[0], float(kPickRadius) * scale, colour(palette::kSelectedVertex), 0,
+                        2.0f * scale);
     }
   }
   if (drag_ == Drag::Box) {
     const ImVec2 a(float(dragStart_.x), float(dragStart_.y)), b(float(mouse_.x), float(mouse_.y));
     draw->AddRectFilled(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)),
-                        ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), colour(palette::kCageVertex, 0.12f));
+                        ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)),
+                        colour(palette::kCageVertex, 0.12f));
     draw->AddRect(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)),
-                  ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), colour(palette::kCageVertex, 0.8f), 0.0f, 0,
-                  1.0f * scale);
+                  ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)),
+                  colour(palette::kCageVertex, 0.8f), 0.0f, 0, 1.0f * scale);
   }
   if (transform_ && !pickViews_.empty() && transform_->mode() != TransformMode::Grab) {
     const PickView& view = viewAt(mouse_) ? *viewAt(mouse_) : pickViews_[0];
@@ -446,13 +478,23 @@ void Editor::drawViewOverlays() {
     glm::dvec3 axis(0.0);
     glm::vec3 c(0.85f, 0.2f, 0.2f);
     if (transform_->axis() == AxisConstraint::X) axis.x = 1;
-    if (transform_->axis() == AxisConstraint::Y) { axis.y = 1; c = {0.2f, 0.65f, 0.2f}; }
-    if (transform_->axis() == AxisConstraint::Z) { axis.z = 1; c = {0.2f, 0.35f, 0.9f}; }
-    const double len = scene_.dim == 2 ? cageDiameter(scene_.deformedCage2) : cageDiameter(scene_.deformedCage3);
-    const glm::dvec3 a = projectToPixel(view.matrices, view.viewport, transform_->pivot() - axis * len);
-    const glm::dvec3 b = projectToPixel(view.matrices, view.viewport, transform_->pivot() + axis * len);
+    if (transform_->axis() == AxisConstraint::Y) {
+      axis.y = 1;
+      c = {0.2f, 0.65f, 0.2f};
+    }
+    if (transform_->axis() == AxisConstraint::Z) {
+      axis.z = 1;
+      c = {0.2f, 0.35f, 0.9f};
+    }
+    const double len =
+        scene_.dim == 2 ? cageDiameter(scene_.deformedCage2) : cageDiameter(scene_.deformedCage3);
+    const glm::dvec3 a =
+        projectToPixel(view.matrices, view.viewport, transform_->pivot() - axis * len);
+    const glm::dvec3 b =
+        projectToPixel(view.matrices, view.viewport, transform_->pivot() + axis * len);
     if (a.z > 0 && b.z > 0)
-      draw->AddLine(ImVec2(float(a.x), float(a.y)), ImVec2(float(b.x), float(b.y)), colour(c, 0.8f), 1.5f * scale);
+      draw->AddLine(ImVec2(float(a.x), float(a.y)), ImVec2(float(b.x), float(b.y)), colour(c, 0.8f),
+                    1.5f * scale);
   }
 }
 

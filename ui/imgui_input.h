@@ -14,7 +14,8 @@ class ImGuiInput {
   /// Sets the key map of the current ImGui context (Key values index io.KeysDown).
   ImGuiInput();
   void apply(const InputEvent& event);
-  /// Call before ImGui::NewFrame(): the display size in pixels and the seconds since the last frame.
+  /// Call before ImGui::NewFrame(): the display size in pixels and the seconds since the last
+  /// frame.
   void beginFrame(int width, int height, double deltaSeconds);
 
  private:

@@ -16,7 +16,9 @@ void MessageLog::add(LogLevel level, const std::string& text) {
   if (level == LogLevel::Warning) ++warnings_;
   if (level == LogLevel::Error) ++errors_;
   if (echo_) {
-    const char* tag = level == LogLevel::Error ? "error: " : level == LogLevel::Warning ? "warning: " : "";
+    const char* tag = level == LogLevel::Error     ? "error: "
+                      : level == LogLevel::Warning ? "warning: "
+                                                   : "";
     std::fprintf(stderr, "greencage: %s%s\n", tag, text.c_str());
   }
 }

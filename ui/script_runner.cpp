@@ -31,7 +31,9 @@ void ScriptRunner::frame() {
   ++frames_;
 }
 
-void ScriptRunner::send(const InputEvent& e) { editor_.handle(e); }
+void ScriptRunner::send(const InputEvent& e) {
+  editor_.handle(e);
+}
 
 void ScriptRunner::moveTo(glm::dvec2 p, unsigned modifiers) {
   InputEvent e;
@@ -83,8 +85,10 @@ void ScriptRunner::waitUntilIdle() {
   const auto start = std::chrono::steady_clock::now();
   while (editor_.binding()) {
     frame();
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > kIdleTimeoutSeconds)
-      throw InvalidInput("a bind is still running after " + std::to_string(int(kIdleTimeoutSeconds)) + " s");
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+        kIdleTimeoutSeconds)
+      throw InvalidInput("a bind is still running after " +
+                         std::to_string(int(kIdleTimeoutSeconds)) + " s");
   }
 }
 
@@ -165,7 +169,8 @@ void ScriptRunner::run(const std::vector<ScriptCommand>& commands, const std::st
           return;
       }
     } catch (const Error& e) {
-      throw InvalidInput(name + ":" + std::to_string(c.line) + ": " + describe(c) + ": " + e.what());
+      throw InvalidInput(name + ":" + std::to_string(c.line) + ": " + describe(c) + ": " +
+                         e.what());
     }
   }
 }

@@ -3,10 +3,9 @@
 #pragma once
 
 #include <functional>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "ui/input_script.h"
 
@@ -18,7 +17,8 @@ class ScriptRunner {
  public:
   /// `frameSize` gives the window's framebuffer size for each frame; `present` is called after
   /// each frame (a window shows it and polls its events; headless: nothing).
-  ScriptRunner(Editor& editor, std::function<glm::ivec2()> frameSize, std::function<void()> present);
+  ScriptRunner(Editor& editor, std::function<glm::ivec2()> frameSize,
+               std::function<void()> present);
 
   /// Runs the commands until the end, `quit`, or the editor quitting. A failing line (a vertex not
   /// visible, an unknown or disabled menu item, a screenshot that cannot be written) throws

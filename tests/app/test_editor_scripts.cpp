@@ -63,8 +63,9 @@ struct Workspace {
 
   /// Runs `PREFIX greencage ARGS` in the folder (GREENCAGE_HOME set, no standard input).
   Run command(const std::string& args, const std::string& prefix = "") const {
-    const gc::test::CommandResult r = gc::test::runInFolder(
-        folder.path, "GREENCAGE_HOME='" + home + "' " + prefix + " '" GREENCAGE_EXECUTABLE "' " + args);
+    const gc::test::CommandResult r =
+        gc::test::runInFolder(folder.path, "GREENCAGE_HOME='" + home + "' " + prefix +
+                                               " '" GREENCAGE_EXECUTABLE "' " + args);
     return {r.status, r.err};
   }
 
@@ -520,8 +521,7 @@ TEST_CASE("a cancelled bind keeps the previous state and editing goes on", "[ui]
   CHECK(c.w.exists("deformed.obj"));
 }
 
-TEST_CASE("after a cancelled bind the kept binding still deforms the model",
-          "[ui][editor]") {
+TEST_CASE("after a cancelled bind the kept binding still deforms the model", "[ui][editor]") {
   // The cancel said "the previous binding is kept", but with distortion colours on, the kept
   // binding (without gradients) is not used: a cage edit leaves the model where it was.
   const CancelledBind& c = cancelledBind();

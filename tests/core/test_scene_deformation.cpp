@@ -33,8 +33,8 @@ TEST_CASE("partial evaluation matches a full one, in 2D and 3D", "[core][scene-d
     }
     gc::SceneDeformation fresh(scene, "green", true, gc::BindOptions{});
     const gc::DeformedModel full = fresh.evaluate(scene);
-    const double size = scene.dim == 2 ? gc::cageDiameter(scene.restCage2)
-                                       : gc::cageDiameter(scene.restCage3);
+    const double size =
+        scene.dim == 2 ? gc::cageDiameter(scene.restCage2) : gc::cageDiameter(scene.restCage3);
     CHECK(maxDifference(incremental.positions, full.positions) < 1e-12 * size);
     REQUIRE(incremental.distortion.size() == full.distortion.size());
     for (std::size_t i = 0; i < full.distortion.size(); ++i)

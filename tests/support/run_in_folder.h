@@ -18,10 +18,11 @@ struct CommandResult {
 
 /// Runs `commandLine` with `folder` as the working folder and no standard input; the output is
 /// caught in two files in the folder, read back and removed.
-inline CommandResult runInFolder(const std::filesystem::path& folder, const std::string& commandLine) {
+inline CommandResult runInFolder(const std::filesystem::path& folder,
+                                 const std::string& commandLine) {
   const std::string out = (folder / ".stdout").string(), err = (folder / ".stderr").string();
-  const std::string cmd = "cd '" + folder.string() + "' && " + commandLine + " > '" + out + "' 2> '" +
-                          err + "' < /dev/null";
+  const std::string cmd = "cd '" + folder.string() + "' && " + commandLine + " > '" + out +
+                          "' 2> '" + err + "' < /dev/null";
   const int raw = std::system(cmd.c_str());
   auto slurp = [](const std::string& path) {
     std::ifstream in(path, std::ios::binary);
