@@ -61,6 +61,14 @@ void Framebuffer::blitTo(unsigned target, int x, int yTop, int targetHeight) con
   glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 
+float Framebuffer::depthAt(int x, int yTop) const {
+  if (x < 0 || yTop < 0 || x >= width_ || yTop >= height_) return 1.0f;
+  float depth = 1.0f;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glReadPixels(x, height_ - 1 - yTop, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+  return depth;
+}
+
 void Framebuffer::clear(float r, float g, float b, float a) const {
   bind();
   glClearColor(r, g, b, a);

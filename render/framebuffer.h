@@ -23,6 +23,9 @@ class Framebuffer {
   /// Copies the whole picture into framebuffer object `target` (0: the default one), which is
   /// `targetHeight` pixels high, with its top-left corner at (x, yTop) counted from the top.
   void blitTo(unsigned target, int x, int yTop, int targetHeight) const;
+  /// The depth buffer's value (window depth in [0, 1]) at pixel (x, yTop) counted from the top;
+  /// 1 outside the picture.
+  float depthAt(int x, int yTop) const;
   /// Fills the colour with (r, g, b, a) in [0, 1] and the depth with 1.
   void clear(float r, float g, float b, float a) const;
 

@@ -205,6 +205,8 @@ class Editor {
 
   // view and tools (editor_view.cpp)
   const PickView* viewAt(glm::dvec2 mouse) const;  ///< the view under the mouse (or null)
+  /// Whether a cage vertex at a window pixel and depth is seen, not hidden by the drawn model.
+  SeenTest seenTest() const;
   bool overUi(glm::dvec2 mouse) const;
   void viewportMouseDown(const InputEvent& e);
   void viewportMouseMove(glm::dvec2 mouse);

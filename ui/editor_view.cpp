@@ -17,6 +17,9 @@ namespace {
 
 constexpr double kPickRadius = 10.0;    ///< pixels (times the UI scale)
 constexpr double kDragThreshold = 4.0;  ///< pixels before a press becomes a drag
+/// Window depth by which a vertex may lie behind the drawn model and still count as seen (about
+/// 30 steps of the 24-bit depth buffer: a vertex on the model's surface is seen).
+constexpr double kDepthTolerance = 2e-6;
 
 bool inside(const Viewport& v, glm::dvec2 p) {
   return p.x >= v.x && p.y >= v.y && p.x < v.x + v.width && p.y < v.y + v.height;
@@ -41,6 +44,17 @@ bool Editor::overUi(glm::dvec2 mouse) const {
     if (mouse.x >= r[0] && mouse.y >= r[1] && mouse.x < r[0] + r[2] && mouse.y < r[1] + r[3])
       return true;
   return false;
+}
+
+SeenTest Editor::seenTest() const {
+  // The cage is drawn as lines, so only the model hides a vertex: what the last frame's depth
+  // buffer holds (the cage does not write depth). 2D has nothing in front of anything.
+  if (scene_.dim != 3 || !view_) return {};
+  return [this](int, const glm::dvec3& pixel) {
+    const float depth = view_->depthAt(int(std::floor(pixel.x)) - viewport_.x,
+                                       int(std::floor(pixel.y)) - viewport_.y);
+    return pixel.z <= double(depth) + kDepthTolerance;
+  };
 }
 
 void Editor::setMode(EditMode mode) {
@@ -114,8 +128,8 @@ void Editor::viewportMouseDown(const InputEvent& e) {
   }
   if (!sceneHasCage(scene_)) return;
   const std::vector<glm::dvec3> vertices = editedCageVertices();
-  const int v = pickVertex(vertices, scene_.dim == 3 ? &scene_.restCage3.faces : nullptr, *view,
-                           mouse, kPickRadius * options_.uiScale);
+  const int v =
+      pickVertex(vertices, nullptr, *view, mouse, kPickRadius * options_.uiScale, seenTest());
   pressedVertex_ = v;
   pressedWasSelected_ = v >= 0 && selection_.contains(v);
   drag_ = Drag::Pending;
@@ -205,8 +219,7 @@ void Editor::viewportMouseUp(const InputEvent& e) {
       const PickView* view = viewAt(dragStart_);
       if (!view || !sceneHasCage(scene_)) return;
       const std::vector<int> hit =
-          verticesInRect(editedCageVertices(), scene_.dim == 3 ? &scene_.restCage3.faces : nullptr,
-                         *view, dragStart_, mouse_);
+          verticesInRect(editedCageVertices(), nullptr, *view, dragStart_, mouse_, seenTest());
       if (dragModifiers_ & kModShift)
         selection_.add(hit);
       else
@@ -381,10 +394,9 @@ std::optional<glm::dvec2> Editor::cageVertexPixel(int vertex, std::string* why) 
   if (p.z < 0.0 || p.z > 1.0 || !inside(view.viewport, pixel))
     return fail("cage vertex " + std::to_string(vertex) + " is outside the view");
   if (overUi(pixel)) return fail("cage vertex " + std::to_string(vertex) + " is under a panel");
-  const int picked =
-      pickVertex(vertices, scene_.dim == 3 ? &scene_.restCage3.faces : nullptr, view, pixel, 0.5);
+  const int picked = pickVertex(vertices, nullptr, view, pixel, 0.5, seenTest());
   if (picked < 0)
-    return fail("cage vertex " + std::to_string(vertex) + " is hidden behind the cage");
+    return fail("cage vertex " + std::to_string(vertex) + " is hidden behind the model");
   if (picked != vertex &&
       glm::length(vertices[std::size_t(picked)] - vertices[std::size_t(vertex)]) > 0)
     return fail("cage vertex " + std::to_string(vertex) + " is covered by vertex " +

@@ -162,7 +162,7 @@ Ray pixelRay(const PickView& view, glm::dvec2 mouse) {
 
 int pickVertex(const std::vector<glm::dvec3>& vertices,
                const std::vector<std::array<int, 3>>* occluders, const PickView& view,
-               glm::dvec2 mouse, double radiusPx) {
+               glm::dvec2 mouse, double radiusPx, const SeenTest& seen) {
   if (viewportEmpty(view.viewport) || !(radiusPx >= 0.0)) return -1;
   const VisibilityTest test(vertices, occluders, view);
   struct Candidate {
@@ -179,6 +179,7 @@ int pickVertex(const std::vector<glm::dvec3>& vertices,
     if (!(d <= radiusPx)) continue;
     glm::dvec3 px;
     if (!test.visible(i, &px)) continue;
+    if (seen && !seen(i, px)) continue;
     candidates.push_back({i, d, px.z});
     nearest = std::min(nearest, d);
   }
@@ -194,7 +195,8 @@ int pickVertex(const std::vector<glm::dvec3>& vertices,
 
 std::vector<int> verticesInRect(const std::vector<glm::dvec3>& vertices,
                                 const std::vector<std::array<int, 3>>* occluders,
-                                const PickView& view, glm::dvec2 a, glm::dvec2 b) {
+                                const PickView& view, glm::dvec2 a, glm::dvec2 b,
+                                const SeenTest& seen) {
   std::vector<int> inside;
   if (viewportEmpty(view.viewport)) return inside;
   const glm::dvec2 lo = glm::min(a, b), hi = glm::max(a, b);
@@ -204,7 +206,7 @@ std::vector<int> verticesInRect(const std::vector<glm::dvec3>& vertices,
     const glm::dvec3 guess = projectToPixel(view.matrices, view.viewport, vertices[i]);
     if (!(guess.x >= lo.x && guess.x <= hi.x && guess.y >= lo.y && guess.y <= hi.y)) continue;
     glm::dvec3 px;
-    if (test.visible(i, &px)) inside.push_back(i);
+    if (test.visible(i, &px) && (!seen || seen(i, px))) inside.push_back(i);
   }
   return inside;
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -30,6 +31,9 @@ Ray pixelRay(const PickView& view, glm::dvec2 mouse);
 /// The camera's view direction (unit, from the eye into the scene).
 glm::dvec3 viewDirection(const PickView& view);
 
+/// An extra visibility test: vertex index, and its pixel (x, y) and window depth z.
+using SeenTest = std::function<bool(int index, const glm::dvec3& pixel)>;
+
 /// The nearest vertex (in pixels) whose projection lies within `radiusPx` of `mouse`, inside the
 /// viewport, in front of the camera (window depth in [0, 1]) and visible. With `occluders` (3D cage
 /// triangles, indices into `vertices`) a vertex is hidden when the segment from the eye
@@ -37,15 +41,18 @@ glm::dvec3 viewDirection(const PickView& view);
 /// before reaching it (up to 1e-7 of the segment length; orthographic: of the vertices' extent).
 /// Ties (within 0.5 px of the nearest): the nearer depth, then the lower index. Non-finite vertices
 /// are never picked. Returns -1 when none. Throws InvalidInput for an occluder index out of range.
+/// `seen`, when given, is asked too for each vertex that passes the other tests, with its pixel
+/// (x, y) and window depth z: e.g. a test against the depth buffer of what was drawn.
 int pickVertex(const std::vector<glm::dvec3>& vertices,
                const std::vector<std::array<int, 3>>* occluders, const PickView& view,
-               glm::dvec2 mouse, double radiusPx);
+               glm::dvec2 mouse, double radiusPx, const SeenTest& seen = {});
 
 /// Every visible vertex (pickVertex's rules) whose projection is inside the rectangle with corners
 /// `a` and `b` (window pixels, any order, borders included), in ascending order.
 std::vector<int> verticesInRect(const std::vector<glm::dvec3>& vertices,
                                 const std::vector<std::array<int, 3>>* occluders,
-                                const PickView& view, glm::dvec2 a, glm::dvec2 b);
+                                const PickView& view, glm::dvec2 a, glm::dvec2 b,
+                                const SeenTest& seen = {});
 
 /// 3D: the triangle (indices into `vertices`, either side) hit first by the ray under `mouse`;
 /// on equal distances the lower index. -1 when none or when `mouse` is outside the viewport.

@@ -240,3 +240,24 @@ TEST_CASE("picking refuses indices out of range and empty viewports", "[ui][pick
   CHECK(gc::pickVertex(cube, nullptr, empty, glm::dvec2(0.0), 1e9) == -1);
   CHECK(gc::verticesInRect(cube, nullptr, empty, glm::dvec2(-1e9), glm::dvec2(1e9)).empty());
 }
+
+TEST_CASE("an extra seen test (e.g. the drawn depth) hides vertices from picks and boxes",
+          "[ui][picking]") {
+  const PickView v = view3d(0.0, 0.0);
+  const auto cube = cubeVertices();
+  // Hide the vertices whose window depth is beyond the cube's centre, as a depth buffer of a
+  // model filling the cube would.
+  const double centreDepth = gc::projectToPixel(v.matrices, v.viewport, glm::dvec3(0.0)).z;
+  const gc::SeenTest inFront = [&](int, const glm::dvec3& pixel) { return pixel.z < centreDepth; };
+  const std::vector<int> front = {4, 5, 6, 7};
+  CHECK(gc::verticesInRect(cube, nullptr, v, glm::dvec2(0.0), glm::dvec2(800.0, 600.0), inFront) ==
+        front);
+  // Back corner 0 and front corner 4 share a direction from the centre; at corner 0's pixel only
+  // corner 0 is near, and it is hidden; near corner 4 it is picked.
+  CHECK(gc::pickVertex(cube, nullptr, v, pixelOf(v, cube[0]), 3.0, inFront) == -1);
+  CHECK(gc::pickVertex(cube, nullptr, v, pixelOf(v, cube[0]), 3.0) == 0);
+  CHECK(gc::pickVertex(cube, nullptr, v, pixelOf(v, cube[4]), 3.0, inFront) == 4);
+  // The test sees the vertex index too.
+  const gc::SeenTest notFive = [](int i, const glm::dvec3&) { return i != 5; };
+  CHECK(gc::pickVertex(cube, nullptr, v, pixelOf(v, cube[5]), 3.0, notFive) == -1);
+}
