@@ -96,8 +96,13 @@ int runEditor(const EditorCommandOptions& opt) {
   if (!commands.empty() || !opt.script.empty())
     return runScripted(editor, commands, opt.script, frameSize, present, opt.frameReport);
 
+  std::string title;
   while (!editor.shouldQuit()) {
     for (const InputEvent& e : input.take()) editor.handle(e);
+    if (editor.windowTitle() != title) {
+      title = editor.windowTitle();
+      window->setTitle(title);
+    }
     if (window->closeRequested()) {
       window->clearCloseRequest();
       editor.requestQuit();

@@ -57,4 +57,6 @@ bool GlfwContext::closeRequested() const { return glfwWindowShouldClose(window_)
 
 void GlfwContext::clearCloseRequest() { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
 
+void GlfwContext::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+
 }  // namespace gc

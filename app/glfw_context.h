@@ -34,6 +34,7 @@ class GlfwContext final : public GlContext {
   /// Whether the user asked to close the window (its close button); `clear` resets the request.
   bool closeRequested() const;
   void clearCloseRequest();
+  void setTitle(const std::string& title);
 
  private:
   GLFWwindow* window_ = nullptr;

@@ -406,6 +406,11 @@ void Editor::guardUnsaved(const std::string& what, std::function<void()> then) {
   afterPrompt_ = std::move(then);
 }
 
+std::string Editor::windowTitle() const {
+  const std::string name = scenePath_.empty() ? scene_.name : fs::path(scenePath_).filename().string();
+  return (dirty_ ? "*" : "") + name + " - GreenCage";
+}
+
 void Editor::requestQuit() {
   guardUnsaved("quit", [this] {
     discardOwnRecovery();

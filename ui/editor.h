@@ -99,6 +99,8 @@ class Editor {
   void frame(int width, int height);
   const Framebuffer& windowFramebuffer() const { return *window_; }
 
+  /// "NAME - GreenCage", with a '*' before it while there are unsaved changes.
+  std::string windowTitle() const;
   /// The window's close button: quits at once when nothing is unsaved, else asks.
   void requestQuit();
   /// Whether the editor should close now.
