@@ -37,6 +37,8 @@ std::string absolute(const std::string& path) {
 }  // namespace
 
 void Editor::buildActions() {
+  // One line per menu item, so that the table reads as the menu does.
+  // clang-format off
   auto add = [this](EditorAction a) { actions_.push_back(std::move(a)); };
   auto has2dCage = [this] { return scene_.dim == 2; };
   auto hasCage = [this] { return sceneHasCage(scene_); };
@@ -49,161 +51,51 @@ void Editor::buildActions() {
   };
 
   // File
-  add({"File/New 2D scene from image",
-       "",
-       true,
-       FileBrowserMode::Open,
-       {kImages, kAll},
-       false,
-       nullptr,
-       nullptr,
-       [this](const std::string& p) { newImageScene(absolute(p)); }});
-  add({"File/New 2D scene from checkerboard",
-       "",
-       false,
-       {},
-       {},
-       false,
-       nullptr,
-       nullptr,
+  add({"File/New 2D scene from image", "", true, FileBrowserMode::Open, {kImages, kAll}, false, nullptr,
+       nullptr, [this](const std::string& p) { newImageScene(absolute(p)); }});
+  add({"File/New 2D scene from checkerboard", "", false, {}, {}, false, nullptr, nullptr,
        [this](const std::string& p) {
-         if (p.empty())
-           checkerDialog_ = true;
-         else
-           newImageScene("checkerboard:" + p);
+         if (p.empty()) checkerDialog_ = true;
+         else newImageScene("checkerboard:" + p);
        }});
-  add({"File/New 3D scene from mesh",
-       "",
-       true,
-       FileBrowserMode::Open,
-       {kModels, kAll},
-       false,
-       nullptr,
-       nullptr,
-       [this](const std::string& p) { newMeshScene(absolute(p)); }});
-  add({"File/Open",
-       "Ctrl+O",
-       true,
-       FileBrowserMode::Open,
-       {kOpenable, kScenes, kModels, kImages, kCages, kAll},
-       true,
-       nullptr,
-       nullptr,
-       [this](const std::string& p) { openPath(absolute(p)); }});
-  add({"File/Open model",
-       "",
-       true,
-       FileBrowserMode::Open,
-       {kModels, kImages, kAll},
-       false,
-       nullptr,
-       nullptr,
+  add({"File/New 3D scene from mesh", "", true, FileBrowserMode::Open, {kModels, kAll}, false, nullptr,
+       nullptr, [this](const std::string& p) { newMeshScene(absolute(p)); }});
+  add({"File/Open", "Ctrl+O", true, FileBrowserMode::Open, {kOpenable, kScenes, kModels, kImages, kCages, kAll},
+       true, nullptr, nullptr, [this](const std::string& p) { openPath(absolute(p)); }});
+  add({"File/Open model", "", true, FileBrowserMode::Open, {kModels, kImages, kAll}, false, nullptr, nullptr,
        [this](const std::string& p) {
          const std::string a = absolute(p);
-         if (fileRoleOf(a) == FileRole::Picture)
-           newImageScene(a);
-         else
-           newMeshScene(a);
+         if (fileRoleOf(a) == FileRole::Picture) newImageScene(a);
+         else newMeshScene(a);
        }});
-  add({"File/Open image",
-       "",
-       true,
-       FileBrowserMode::Open,
-       {kImages, kAll},
-       false,
-       nullptr,
-       nullptr,
+  add({"File/Open image", "", true, FileBrowserMode::Open, {kImages, kAll}, false, nullptr, nullptr,
        [this](const std::string& p) { newImageScene(absolute(p)); }});
-  add({"File/Open cage",
-       "",
-       true,
-       FileBrowserMode::Open,
-       {kCages, kAll},
-       false,
-       nullptr,
-       nullptr,
+  add({"File/Open cage", "", true, FileBrowserMode::Open, {kCages, kAll}, false, nullptr, nullptr,
        [this](const std::string& p) { loadCageFile(absolute(p)); }});
-  add({"File/Open scene",
-       "",
-       true,
-       FileBrowserMode::Open,
-       {kScenes, kAll},
-       false,
-       nullptr,
-       nullptr,
+  add({"File/Open scene", "", true, FileBrowserMode::Open, {kScenes, kAll}, false, nullptr, nullptr,
        [this](const std::string& p) { openPath(absolute(p)); }});
   for (const std::string& name : demoSceneNames())
-    add({"File/Open demo/" + name,
-         "",
-         false,
-         {},
-         {},
-         false,
-         nullptr,
-         nullptr,
+    add({"File/Open demo/" + name, "", false, {}, {}, false, nullptr, nullptr,
          [this, name](const std::string&) { openPath("demo:" + name); }});
-  add({"File/Save scene",
-       "Ctrl+S",
-       false,
-       FileBrowserMode::Save,
-       {kScenes},
-       true,
-       hasCage,
-       nullptr,
+  add({"File/Save scene", "Ctrl+S", false, FileBrowserMode::Save, {kScenes}, true, hasCage, nullptr,
        [this](const std::string& p) {
-         if (!p.empty())
-           saveTo(withDefaultExtension(absolute(p), kScenes));
-         else if (!scenePath_.empty())
-           saveTo(scenePath_);
-         else
-           runMenuItem("File/Save scene as", "");
+         if (!p.empty()) saveTo(withDefaultExtension(absolute(p), kScenes));
+         else if (!scenePath_.empty()) saveTo(scenePath_);
+         else runMenuItem("File/Save scene as", "");
        }});
-  add({"File/Save scene as",
-       "Ctrl+Shift+S",
-       true,
-       FileBrowserMode::Save,
-       {kScenes},
-       false,
-       hasCage,
-       nullptr,
+  add({"File/Save scene as", "Ctrl+Shift+S", true, FileBrowserMode::Save, {kScenes}, false, hasCage, nullptr,
        [this](const std::string& p) { saveTo(withDefaultExtension(absolute(p), kScenes)); }});
-  add({"File/Export deformed model as OBJ",
-       "",
-       true,
-       FileBrowserMode::Save,
-       {kObj},
-       true,
-       nullptr,
-       nullptr,
+  add({"File/Export deformed model as OBJ", "", true, FileBrowserMode::Save, {kObj}, true, nullptr, nullptr,
        [this](const std::string& p) { exportModel(withDefaultExtension(absolute(p), kObj)); }});
-  add({"File/Export deformed model as glTF",
-       "",
-       true,
-       FileBrowserMode::Save,
-       {kGltf},
-       false,
-       nullptr,
-       nullptr,
-       [this](const std::string& p) { exportModel(withDefaultExtension(absolute(p), kGltf)); }});
-  add({"File/Export cage",
-       "",
-       true,
-       FileBrowserMode::Save,
-       {kObj, kCage2},
-       false,
-       hasCage,
-       nullptr,
+  add({"File/Export deformed model as glTF", "", true, FileBrowserMode::Save, {kGltf}, false, nullptr,
+       nullptr, [this](const std::string& p) { exportModel(withDefaultExtension(absolute(p), kGltf)); }});
+  add({"File/Export deformed model", "", true, FileBrowserMode::Save, {kModels}, false, nullptr, nullptr,
+       [this](const std::string& p) { exportModel(withDefaultExtension(absolute(p), kModels)); }});
+  add({"File/Export cage", "", true, FileBrowserMode::Save, {kObj, kCage2}, false, hasCage, nullptr,
        [this](const std::string& p) {
          exportCage(withDefaultExtension(absolute(p), scene_.dim == 2 ? kCage2 : kObj));
        }});
-  add({"File/Save screenshot",
-       "F12",
-       true,
-       FileBrowserMode::Save,
-       {kPng},
-       false,
-       nullptr,
-       nullptr,
+  add({"File/Save screenshot", "F12", true, FileBrowserMode::Save, {kPng}, false, nullptr, nullptr,
        [this](const std::string& p) {
          const std::string path = withDefaultExtension(absolute(p), kPng);
          try {
@@ -213,140 +105,47 @@ void Editor::buildActions() {
            reportError("could not save the screenshot " + path, e);
          }
        }});
-  add({"File/Recover autosave",
-       "",
-       false,
-       {},
-       {},
-       true,
-       [this] { return recovery_.has_value(); },
-       nullptr,
-       [this](const std::string&) {
-         guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); });
-       }});
-  add({"File/Discard autosave",
-       "",
-       false,
-       {},
-       {},
-       false,
-       [this] { return recovery_.has_value(); },
-       nullptr,
+  add({"File/Recover autosave", "", false, {}, {}, true, [this] { return recovery_.has_value(); }, nullptr,
+       [this](const std::string&) { guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); }); }});
+  add({"File/Discard autosave", "", false, {}, {}, false, [this] { return recovery_.has_value(); }, nullptr,
        [this](const std::string&) {
          discardRecoveryFile();
          log_.info("the autosave was discarded");
        }});
-  add({"File/Quit", "Ctrl+Q", false, {}, {}, true, nullptr, nullptr, [this](const std::string&) {
-         requestQuit();
-       }});
+  add({"File/Quit", "Ctrl+Q", false, {}, {}, true, nullptr, nullptr,
+       [this](const std::string&) { requestQuit(); }});
 
   // Edit
-  add({"Edit/Undo",
-       "Ctrl+Z",
-       false,
-       {},
-       {},
-       false,
-       [this] { return history_ && history_->canUndo(); },
-       nullptr,
-       [this](const std::string&) { undo(); }});
-  add({"Edit/Redo",
-       "Ctrl+Shift+Z",
-       false,
-       {},
-       {},
-       false,
-       [this] { return history_ && history_->canRedo(); },
-       nullptr,
-       [this](const std::string&) { redo(); }});
-  add({"Edit/Select all", "A", false, {}, {}, true, hasCage, nullptr, [this](const std::string&) {
-         selection_.selectAll(editedVertexCount());
-       }});
-  add({"Edit/Select none",
-       "Alt+A",
-       false,
-       {},
-       {},
-       false,
-       nullptr,
-       nullptr,
+  add({"Edit/Undo", "Ctrl+Z", false, {}, {}, false, [this] { return history_ && history_->canUndo(); },
+       nullptr, [this](const std::string&) { undo(); }});
+  add({"Edit/Redo", "Ctrl+Shift+Z", false, {}, {}, false, [this] { return history_ && history_->canRedo(); },
+       nullptr, [this](const std::string&) { redo(); }});
+  add({"Edit/Select all", "A", false, {}, {}, true, hasCage, nullptr,
+       [this](const std::string&) { selection_.selectAll(editedVertexCount()); }});
+  add({"Edit/Select none", "Alt+A", false, {}, {}, false, nullptr, nullptr,
        [this](const std::string&) { selection_.clear(); }});
-  add({"Edit/Delete vertices",
-       "X",
-       false,
-       {},
-       {},
-       true,
-       has2dCage,
-       nullptr,
+  add({"Edit/Delete vertices", "X", false, {}, {}, true, has2dCage, nullptr,
        [this](const std::string&) { deleteSelected(); }});
-  add({"Edit/Reset cage", "", false, {}, {}, false, hasCage, nullptr, [this](const std::string&) {
-         resetCage();
-       }});
+  add({"Edit/Reset cage", "", false, {}, {}, false, hasCage, nullptr,
+       [this](const std::string&) { resetCage(); }});
 
   // Cage
-  add({"Cage/Select and move",
-       "",
-       false,
-       {},
-       {},
-       false,
-       nullptr,
-       [this] { return tool_ == Tool::Select; },
+  add({"Cage/Select and move", "", false, {}, {}, false, nullptr, [this] { return tool_ == Tool::Select; },
        [this](const std::string&) { tool_ = Tool::Select; }});
-  add({"Cage/Draw loop",
-       "P",
-       false,
-       {},
-       {},
-       false,
-       has2dCage,
-       [this] { return tool_ == Tool::DrawLoop; },
+  add({"Cage/Draw loop", "P", false, {}, {}, false, has2dCage, [this] { return tool_ == Tool::DrawLoop; },
        [this](const std::string&) {
          tool_ = Tool::DrawLoop;
-         log_.info(sceneHasCage(scene_)
-                       ? "click a loop inside the cage to add a hole, outside for an island"
-                       : "click the cage's vertices; click the first one to close");
+         log_.info(sceneHasCage(scene_) ? "click a loop inside the cage to add a hole, outside for an island"
+                                        : "click the cage's vertices; click the first one to close");
        }});
-  add({"Cage/Insert vertex",
-       "I",
-       false,
-       {},
-       {},
-       false,
-       has2dCage,
+  add({"Cage/Insert vertex", "I", false, {}, {}, false, has2dCage,
        [this] { return tool_ == Tool::InsertVertex; },
        [this](const std::string&) { tool_ = Tool::InsertVertex; }});
-  add({"Cage/Mark exit faces",
-       "E",
-       false,
-       {},
-       {},
-       false,
-       hasCage,
-       [this] { return tool_ == Tool::ExitFaces; },
-       [this](const std::string&) {
-         tool_ = tool_ == Tool::ExitFaces ? Tool::Select : Tool::ExitFaces;
-       }});
-  add({"Cage/Edit rest cage",
-       "TAB",
-       false,
-       {},
-       {},
-       true,
-       hasCage,
-       [this] { return mode_ == EditMode::Rest; },
-       [this](const std::string&) {
-         setMode(mode_ == EditMode::Rest ? EditMode::Deform : EditMode::Rest);
-       }});
-  add({"Cage/Generate box cage",
-       "",
-       false,
-       {},
-       {},
-       true,
-       [this] { return scene_.dim == 3; },
-       nullptr,
+  add({"Cage/Mark exit faces", "E", false, {}, {}, false, hasCage, [this] { return tool_ == Tool::ExitFaces; },
+       [this](const std::string&) { tool_ = tool_ == Tool::ExitFaces ? Tool::Select : Tool::ExitFaces; }});
+  add({"Cage/Edit rest cage", "TAB", false, {}, {}, true, hasCage, [this] { return mode_ == EditMode::Rest; },
+       [this](const std::string&) { setMode(mode_ == EditMode::Rest ? EditMode::Deform : EditMode::Rest); }});
+  add({"Cage/Generate box cage", "", false, {}, {}, true, [this] { return scene_.dim == 3; }, nullptr,
        [this](const std::string& p) {
          if (p.empty()) {
            boxCageDialog_ = true;
@@ -355,76 +154,27 @@ void Editor::buildActions() {
          int a = 0, b = 0, c = 0;
          double margin = 0.05;
          const int n = std::sscanf(p.c_str(), "%dx%dx%d %lf", &a, &b, &c, &margin);
-         if (n < 3)
-           throw InvalidInput("Generate box cage takes \"NXxNYxNZ [MARGIN]\", e.g. \"2x2x2 0.05\"");
+         if (n < 3) throw InvalidInput("Generate box cage takes \"NXxNYxNZ [MARGIN]\", e.g. \"2x2x2 0.05\"");
          generateBoxCage({a, b, c}, margin);
        }});
-  add({"Cage/Flip cage vertically",
-       "",
-       false,
-       {},
-       {},
-       false,
-       has2dCage,
-       nullptr,
+  add({"Cage/Flip cage vertically", "", false, {}, {}, false, has2dCage, nullptr,
        [this](const std::string&) { flipCageVertically(); }});
-  add({"Cage/Open cage",
-       "",
-       true,
-       FileBrowserMode::Open,
-       {kCages, kAll},
-       false,
-       nullptr,
-       nullptr,
+  add({"Cage/Open cage", "", true, FileBrowserMode::Open, {kCages, kAll}, false, nullptr, nullptr,
        [this](const std::string& p) { loadCageFile(absolute(p)); }});
-  add({"Cage/Bind now", "", false, {}, {}, true, hasCage, nullptr, [this](const std::string&) {
-         updateBinds(true);
-       }});
-  add({"Cage/Cancel bind",
-       "",
-       false,
-       {},
-       {},
-       false,
-       [this] { return binding(); },
-       nullptr,
+  add({"Cage/Bind now", "", false, {}, {}, true, hasCage, nullptr,
+       [this](const std::string&) { updateBinds(true); }});
+  add({"Cage/Cancel bind", "", false, {}, {}, false, [this] { return binding(); }, nullptr,
        [this](const std::string&) {
          cancelBinds();
          log_.info("binding cancelled; the previous binding is kept (Cage > Bind now binds again)");
        }});
 
   // View
-  add({"View/Green",
-       "1",
-       false,
-       {},
-       {},
-       false,
-       nullptr,
-       [this] { return scene_.view == ViewMode::Green; },
-       [this](const std::string&) {
-         scene_.view = ViewMode::Green;
-         scene_.method = "green";
-       }});
-  add({"View/MVC",
-       "2",
-       false,
-       {},
-       {},
-       false,
-       nullptr,
-       [this] { return scene_.view == ViewMode::Mvc; },
-       [this](const std::string&) {
-         scene_.view = ViewMode::Mvc;
-         scene_.method = "mvc";
-       }});
-  add({"View/Side by side",
-       "3",
-       false,
-       {},
-       {},
-       false,
-       nullptr,
+  add({"View/Green", "1", false, {}, {}, false, nullptr, [this] { return scene_.view == ViewMode::Green; },
+       [this](const std::string&) { scene_.view = ViewMode::Green; scene_.method = "green"; }});
+  add({"View/MVC", "2", false, {}, {}, false, nullptr, [this] { return scene_.view == ViewMode::Mvc; },
+       [this](const std::string&) { scene_.view = ViewMode::Mvc; scene_.method = "mvc"; }});
+  add({"View/Side by side", "3", false, {}, {}, false, nullptr,
        [this] { return scene_.view == ViewMode::SideBySide; },
        [this](const std::string&) { scene_.view = ViewMode::SideBySide; }});
   {
@@ -447,41 +197,57 @@ void Editor::buildActions() {
     auto [checked, run] = flag(&DisplayOptions::histogram);
     add({"View/Histogram", "H", false, {}, {}, false, nullptr, checked, run});
   }
-  add({"View/Frame model", "F", false, {}, {}, true, nullptr, nullptr, [this](const std::string&) {
-         frameModel();
-       }});
-  add({"View/Log",
-       "",
-       false,
-       {},
-       {},
-       false,
-       nullptr,
-       [this] { return showLog_; },
+  add({"View/Frame model", "F", false, {}, {}, true, nullptr, nullptr,
+       [this](const std::string&) { frameModel(); }});
+  add({"View/Log", "", false, {}, {}, false, nullptr, [this] { return showLog_; },
        [this](const std::string&) { showLog_ = !showLog_; }});
 
   // Help
-  add({"Help/Keys and mouse",
-       "F1",
-       false,
-       {},
-       {},
-       false,
-       nullptr,
-       [this] { return showHelp_; },
+  add({"Help/Keys and mouse", "F1", false, {}, {}, false, nullptr, [this] { return showHelp_; },
        [this](const std::string&) { showHelp_ = !showHelp_; }});
+  // clang-format on
 }
+
+namespace {
+
+/// A menu path as scripts may write it: any case, "colors" for "colours", with or without the
+/// articles a / an / the and a trailing "...".
+std::string normalisedItem(const std::string& item) {
+  std::string lower;
+  for (char c : item) lower += char(std::tolower(static_cast<unsigned char>(c)));
+  std::string out, word;
+  auto flush = [&] {
+    if (word.size() >= 3 && word.compare(word.size() - 3, 3, "...") == 0)
+      word.resize(word.size() - 3);
+    if (word == "colors") word = "colours";
+    if (!word.empty() && word != "a" && word != "an" && word != "the") {
+      if (!out.empty() && out.back() != '/') out += ' ';
+      out += word;
+    }
+    word.clear();
+  };
+  for (char c : lower) {
+    if (c == ' ' || c == '\t') {
+      flush();
+    } else if (c == '/') {
+      flush();
+      out += '/';
+    } else {
+      word += c;
+    }
+  }
+  flush();
+  return out;
+}
+
+}  // namespace
 
 const EditorAction* Editor::findAction(const std::string& item) const {
   for (const auto& a : actions_)
     if (a.item == item) return &a;
-  // Case-insensitive as a courtesy to script writers.
-  auto lower = [](std::string s) {
-    for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-  };
+  const std::string wanted = normalisedItem(item);
   for (const auto& a : actions_)
-    if (lower(a.item) == lower(item)) return &a;
+    if (normalisedItem(a.item) == wanted) return &a;
   return nullptr;
 }
 

@@ -562,6 +562,22 @@ TEST_CASE("a bad file shows an error and the editor goes on", "[ui][editor]") {
   }
 }
 
+TEST_CASE("menu items are found whatever the case and the articles and colour spelling",
+          "[ui][editor]") {
+  Workspace w;
+  const Run r = w.script("menus.txt",
+                         "menu \"file/new 2D scene from a checkerboard\" 4x4\n"
+                         "menu \"View/Distortion Colors\"\n"
+                         "menu \"File/Save screenshot...\" shot.png\n"
+                         "menu \"File/Export deformed model\" model.glb\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("opened checkerboard:4x4"));
+  CHECK(w.exists("shot.png"));
+  // The format follows the extension (GLB starts with "glTF").
+  CHECK(w.read("model.glb").substr(0, 4) == "glTF");
+}
+
 TEST_CASE("a failing script line exits with status 2 and its line number", "[ui][editor]") {
   Workspace w;
   SECTION("an unknown command") {
