@@ -50,10 +50,22 @@ Scene makeModelScene(const std::string& model, int dim) {
   if (role == FileRole::Picture) {
     scene.dim = 2;
   } else if (dim == 2) {
-    for (const auto& p : scene.model.positions)
-      if (p.z != 0.0)
-        throw InvalidInput(
-            model + ": the mesh is not in the x-y plane (z != 0), so it cannot take a 2D cage");
+    bool inXy = true, inXz = true;
+    for (const auto& p : scene.model.positions) {
+      inXy = inXy && p.z == 0.0;
+      inXz = inXz && p.y == 0.0;
+    }
+    if (!inXy && inXz) {
+      // A planar mesh in the x-z plane (as some tools write 2D meshes): its (x, z) are the 2D
+      // coordinates, as a 2D cage made for it gives them.
+      for (auto& p : scene.model.positions) p = glm::dvec3(p.x, p.z, 0.0);
+      scene.warnings.push_back(model +
+                               ": the mesh lies in the x-z plane; its (x, z) are used as "
+                               "the 2D (x, y) (exports are written in the x-y plane)");
+    } else if (!inXy) {
+      throw InvalidInput(
+          model + ": the mesh is not in the x-y plane (z != 0), so it cannot take a 2D cage");
+    }
     scene.dim = 2;
   } else {
     scene.dim = 3;

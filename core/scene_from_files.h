@@ -11,7 +11,8 @@ namespace gc {
 
 /// A new scene around a model and no cage yet: "checkerboard:NxM" or a picture (.png/.jpg/.jpeg)
 /// gives a 2D scene; a mesh (.obj/.gltf/.glb) a 3D one (`dim` 2 keeps a mesh lying in the x-y
-/// plane 2D, for a 2D cage). The model path is stored absolute. Throws IoError / InvalidInput.
+/// plane 2D, for a 2D cage; one lying in the x-z plane takes (x, z) as its 2D coordinates, with a
+/// warning). The model path is stored absolute. Throws IoError / InvalidInput.
 Scene makeModelScene(const std::string& model, int dim = 0);
 
 /// Whether the scene has a cage (2D: loops; 3D: faces).
