@@ -148,7 +148,7 @@ void Editor::viewportMouseMove(glm::dvec2 mouse) {
         transform_->mouseMove(mouse);
         updateTransform();
       }
-      return;
+      return;  // the hover highlight is worked out when the overlays are drawn
     case Drag::Pending:
       if (glm::length(mouse - dragStart_) < kDragThreshold) return;
       if (pressedVertex_ >= 0 && selection_.contains(pressedVertex_)) {
@@ -450,6 +450,35 @@ void Editor::updateCursorValue() {
 void Editor::drawViewOverlays() {
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const float scale = options_.uiScale;
+  // What a click would take: the cage vertex under the mouse (Select), or where a vertex would
+  // be inserted (Insert vertex).
+  const PickView* hover =
+      (drag_ == Drag::None && !transform_ && !overUi(mouse_)) ? viewAt(mouse_) : nullptr;
+  if (hover && sceneHasCage(scene_) && tool_ == Tool::Select) {
+    const std::vector<glm::dvec3> vertices = editedCageVertices();
+    const int v =
+        pickVertex(vertices, nullptr, *hover, mouse_, kPickRadius * options_.uiScale, seenTest());
+    if (v >= 0) {
+      const glm::dvec3 p =
+          projectToPixel(hover->matrices, hover->viewport, vertices[std::size_t(v)]);
+      draw->AddCircle(ImVec2(float(p.x), float(p.y)), 7.5f * scale,
+                      colour(palette::kSelectedVertex, 0.9f), 0, 2.0f * scale);
+    }
+  }
+  if (hover && scene_.dim == 2 && sceneHasCage(scene_) && tool_ == Tool::InsertVertex) {
+    const std::vector<glm::dvec3> vertices = editedCageVertices();
+    std::vector<std::array<int, 2>> edges(scene_.restCage2.faces.begin(),
+                                          scene_.restCage2.faces.end());
+    const EdgePick e = pickEdge(vertices, edges, *hover, mouse_, 8.0 * options_.uiScale);
+    if (e.edge >= 0) {
+      const auto& f = edges[std::size_t(e.edge)];
+      const glm::dvec3 q = vertices[std::size_t(f[0])] +
+                           (vertices[std::size_t(f[1])] - vertices[std::size_t(f[0])]) * e.t;
+      const glm::dvec3 p = projectToPixel(hover->matrices, hover->viewport, q);
+      draw->AddCircleFilled(ImVec2(float(p.x), float(p.y)), 4.5f * scale,
+                            colour(palette::kSelectedVertex, 0.9f));
+    }
+  }
   if (tool_ == Tool::DrawLoop && !pickViews_.empty()) {
     const PickView& view = pickViews_[0];
     std::vector<ImVec2> pts;
