@@ -27,8 +27,9 @@ endif()
 # libimgui.a loads GL through libGL/GLX and fails under OSMesa); linked before libimgui.a.
 set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends)
 if(NOT EXISTS ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
-  message(FATAL_ERROR "${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp is missing: "
-                      "apt-get install --reinstall libimgui-dev")
+  message(FATAL_ERROR "${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp is missing: it comes with "
+                      "the Debian package libimgui-dev (apt-get install --reinstall libimgui-dev; "
+                      "an image that excludes /usr/share/doc in /etc/dpkg/dpkg.cfg.d/ drops it)")
 endif()
 add_library(greencage_imgui_gl STATIC ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
 target_compile_definitions(greencage_imgui_gl PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
