@@ -87,8 +87,12 @@ void main() {
     float specular = pow(head, 40.0);
     // Distortion colours keep closer to the legend (more ambient, a little less contrast), yet
     // shaded enough for the shape to read.
-    if (uColourMode == 3)
-      base.rgb = base.rgb * (0.24 + 0.66 * head + 0.24 * fill) + vec3(0.07 * specular) * base.a;
+    if (uColourMode == 3) {
+      // Viridis' low end is dark, so the shape reads by a light rim and highlight in white too.
+      float rim = pow(1.0 - head, 3.0);
+      base.rgb = base.rgb * (0.30 + 0.70 * head + 0.20 * fill) +
+                 vec3(0.10 * specular + 0.22 * rim) * base.a;
+    }
     else
       base.rgb = base.rgb * (0.26 + 0.62 * head + 0.24 * fill) + vec3(0.12 * specular) * base.a;
   }
