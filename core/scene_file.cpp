@@ -747,7 +747,7 @@ Scene loadScene(const std::string& pathOrDemo) {
   return loadSceneFile(pathOrDemo);
 }
 
-void saveScene(const Scene& scene, const std::string& path) {
+SavedSceneParts saveScene(const Scene& scene, const std::string& path) {
   if (scene.dim != 2 && scene.dim != 3)
     throw InvalidInput(path + ": cannot save a scene of dimension " + std::to_string(scene.dim));
   const SceneWriter writer(scene, path);
@@ -799,6 +799,15 @@ void saveScene(const Scene& scene, const std::string& path) {
   std::string text;
   appendJson(root, 0, text);
   writeFileAtomically(path, text + "\n");
+  SavedSceneParts parts;
+  parts.modelPath = root["model"].get<std::string>();
+  parts.texturePath = textureRef;
+  parts.cagePath = root["cage"].get<std::string>();
+  parts.deformedCagePath = root["deformed_cage"].get<std::string>();
+  if (root.contains("poses"))
+    for (const auto& p : root["poses"]) parts.posePaths.push_back(p["cage"].get<std::string>());
+  parts.baseDir = fs::path(path).parent_path().string();
+  return parts;
 }
 
 }  // namespace gc

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/image.h"
 #include "core/scene.h"
@@ -20,13 +21,22 @@ constexpr int kSceneFileVersion = 1;
 /// contents; the one-line message names the scene file, the field and the problem.
 Scene loadScene(const std::string& pathOrDemo);
 
+/// Where the parts of a saved scene are, as its file names them (relative to `baseDir`, the
+/// scene file's folder): the part paths of Scene that loadScene of that file gives.
+struct SavedSceneParts {
+  std::string modelPath, texturePath, cagePath, deformedCagePath;
+  std::vector<std::string> posePaths;  ///< one per Scene::poses
+  std::string baseDir;
+};
+
 /// Saves `scene` as a version-1 JSON file at `path`, atomically. Parts that came from files that
 /// still hold them are referenced (relative to the new file's folder); procedural or edited parts
 /// are written next to the scene as "<stem>-cage.obj|.cage2", "<stem>-deformed.obj|.cage2",
 /// "<stem>-pose<k>.obj|.cage2", "<stem>-image.png" (a picture model) or "<stem>-model.obj" (+
 /// "<stem>-texture.png"), so that loadScene(path) gives back the same content. IoError when a
 /// file cannot be written.
-void saveScene(const Scene& scene, const std::string& path);
+/// Returns the parts as the file names them, i.e. the paths loadScene(path) would give back.
+SavedSceneParts saveScene(const Scene& scene, const std::string& path);
 
 /// The model a scene field names: "checkerboard:NxM", a .png/.jpg/.jpeg picture (both made into
 /// a textured grid by makeImageModel), or an .obj/.gltf/.glb mesh (OBJ per-vertex colours

@@ -238,18 +238,17 @@ bool Editor::saveTo(const std::string& path) {
   }
   try {
     createParentFolder(path);
-    saveScene(scene_, path);
-    // Parts are now referenced relative to the saved file: reload the paths from it so that a
-    // later save refers to the same files.
-    Scene saved = loadScene(path);
+    // Parts are now referenced relative to the saved file, so that a later save refers to the
+    // same files.
+    const SavedSceneParts saved = saveScene(scene_, path);
     scene_.modelPath = saved.modelPath;
     scene_.texturePath = saved.texturePath;
     scene_.cagePath = saved.cagePath;
     scene_.deformedCagePath = saved.deformedCagePath;
     scene_.baseDir = saved.baseDir;
-    scene_.name = saved.name;
-    for (std::size_t k = 0; k < scene_.poses.size() && k < saved.poses.size(); ++k)
-      scene_.poses[k].path = saved.poses[k].path;
+    scene_.name = path;
+    for (std::size_t k = 0; k < scene_.poses.size() && k < saved.posePaths.size(); ++k)
+      scene_.poses[k].path = saved.posePaths[k];
     scenePath_ = path;
     dirty_ = false;
     rememberRecent(path);

@@ -302,9 +302,17 @@ TEST_CASE("every demo saves and loads back the same", "[scene]") {
     INFO("demo:" << name);
     const Scene demo = makeDemoScene(name);
     const std::string path = dir.file(name + ".json");
-    saveScene(demo, path);
+    const SavedSceneParts parts = saveScene(demo, path);
     const Scene back = loadScene(path);
     checkSameScene(back, demo);
+    // What saveScene says it wrote is what the file names.
+    CHECK(parts.modelPath == back.modelPath);
+    CHECK(parts.texturePath == back.texturePath);
+    CHECK(parts.cagePath == back.cagePath);
+    CHECK(parts.deformedCagePath == back.deformedCagePath);
+    CHECK(parts.baseDir == back.baseDir);
+    REQUIRE(parts.posePaths.size() == back.poses.size());
+    for (std::size_t k = 0; k < back.poses.size(); ++k) CHECK(parts.posePaths[k] == back.poses[k].path);
     CHECK(back.warnings.empty());
     CHECK(fs::exists(dir.file(name + (demo.dim == 2 ? "-cage.cage2" : "-cage.obj"))));
     CHECK(fs::exists(dir.file(name + (demo.dim == 2 ? "-image.png" : "-model.obj"))));
