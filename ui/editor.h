@@ -209,6 +209,8 @@ class Editor {
   const PickView* viewAt(glm::dvec2 mouse) const;  ///< the view under the mouse (or null)
   /// Whether a cage vertex at a window pixel and depth is seen, not hidden by the drawn model.
   SeenTest seenTest() const;
+  /// The cage vertex a click at `mouse` would take with the Select tool (-1: none).
+  int hoveredVertexAt(glm::dvec2 mouse) const;
   bool overUi(glm::dvec2 mouse) const;
   void viewportMouseDown(const InputEvent& e);
   void viewportMouseMove(glm::dvec2 mouse);
@@ -280,6 +282,7 @@ class Editor {
   glm::dvec2 mouse_{-1.0}, dragStart_{0.0};
   unsigned dragModifiers_ = 0;
   int pressedVertex_ = -1;
+  int hoveredVertex_ = -1;  ///< under the mouse as it last moved (the hover ring)
   bool pressedWasSelected_ = false;
   Camera dragCamera_;
 

@@ -57,6 +57,13 @@ SeenTest Editor::seenTest() const {
   };
 }
 
+int Editor::hoveredVertexAt(glm::dvec2 mouse) const {
+  const PickView* view = overUi(mouse) ? nullptr : viewAt(mouse);
+  if (!view || tool_ != Tool::Select || !sceneHasCage(scene_)) return -1;
+  return pickVertex(editedCageVertices(), nullptr, *view, mouse, kPickRadius * options_.uiScale,
+                    seenTest());
+}
+
 void Editor::setMode(EditMode mode) {
   if (mode == mode_) return;
   cancelTransform();
@@ -148,7 +155,8 @@ void Editor::viewportMouseMove(glm::dvec2 mouse) {
         transform_->mouseMove(mouse);
         updateTransform();
       }
-      return;  // the hover highlight is worked out when the overlays are drawn
+      if (!transform_) hoveredVertex_ = hoveredVertexAt(mouse);
+      return;
     case Drag::Pending:
       if (glm::length(mouse - dragStart_) < kDragThreshold) return;
       if (pressedVertex_ >= 0 && selection_.contains(pressedVertex_)) {
@@ -450,20 +458,16 @@ void Editor::updateCursorValue() {
 void Editor::drawViewOverlays() {
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const float scale = options_.uiScale;
-  // What a click would take: the cage vertex under the mouse (Select), or where a vertex would
-  // be inserted (Insert vertex).
+  // What a click would take: the cage vertex under the mouse (Select; found when the mouse
+  // moves), or where a vertex would be inserted (Insert vertex).
   const PickView* hover =
       (drag_ == Drag::None && !transform_ && !overUi(mouse_)) ? viewAt(mouse_) : nullptr;
-  if (hover && sceneHasCage(scene_) && tool_ == Tool::Select) {
-    const std::vector<glm::dvec3> vertices = editedCageVertices();
-    const int v =
-        pickVertex(vertices, nullptr, *hover, mouse_, kPickRadius * options_.uiScale, seenTest());
-    if (v >= 0) {
-      const glm::dvec3 p =
-          projectToPixel(hover->matrices, hover->viewport, vertices[std::size_t(v)]);
-      draw->AddCircle(ImVec2(float(p.x), float(p.y)), 7.5f * scale,
-                      colour(palette::kSelectedVertex, 0.9f), 0, 2.0f * scale);
-    }
+  if (hover && tool_ == Tool::Select && hoveredVertex_ >= 0 &&
+      hoveredVertex_ < editedVertexCount()) {
+    const glm::dvec3 p = projectToPixel(hover->matrices, hover->viewport,
+                                        editedCageVertices()[std::size_t(hoveredVertex_)]);
+    draw->AddCircle(ImVec2(float(p.x), float(p.y)), 7.5f * scale,
+                    colour(palette::kSelectedVertex, 0.9f), 0, 2.0f * scale);
   }
   if (hover && scene_.dim == 2 && sceneHasCage(scene_) && tool_ == Tool::InsertVertex) {
     const std::vector<glm::dvec3> vertices = editedCageVertices();
