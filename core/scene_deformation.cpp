@@ -81,7 +81,8 @@ void SceneDeformation::evaluateInto(const Scene& scene, DeformedModel& out, bool
         out.positions[i] = {p[i].x, p[i].y, scene.model.positions[i].z};
     }
     if (distortion) {
-      std::vector<glm::dmat2> J(n);
+      std::vector<glm::dmat2>& J = jacobians2_;
+      J.resize(n);
       d2_->jacobians(scene.deformedCage2, J.data());
       out.distortion.resize(n);
       for (std::size_t i = 0; i < n; ++i) out.distortion[i] = float(distortionRatio(J[i]));
@@ -94,7 +95,8 @@ void SceneDeformation::evaluateInto(const Scene& scene, DeformedModel& out, bool
         d3_->deform(scene.deformedCage3, out.positions.data());
     }
     if (distortion) {
-      std::vector<glm::dmat3> J(n);
+      std::vector<glm::dmat3>& J = jacobians3_;
+      J.resize(n);
       d3_->jacobians(scene.deformedCage3, J.data());
       out.distortion.resize(n);
       for (std::size_t i = 0; i < n; ++i) out.distortion[i] = float(distortionRatio(J[i]));

@@ -57,6 +57,9 @@ class SceneDeformation {
   std::unique_ptr<CageDeformer<2>> d2_;
   std::unique_ptr<CageDeformer<3>> d3_;
   std::vector<glm::dvec2> planar_;  ///< 2D: the previous result, for partial updates
+  /// The Jacobians of the last evaluation, kept so that a frame does not allocate them anew.
+  std::vector<glm::dmat2> jacobians2_;
+  std::vector<glm::dmat3> jacobians3_;
 };
 
 /// Model points outside the rest cage (winding number below 1/2). Green without exit faces sends
