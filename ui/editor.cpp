@@ -101,20 +101,22 @@ Editor::~Editor() {
 }
 
 void Editor::openInitial(const std::vector<std::string>& files) {
-  if (!files.empty()) {
-    try {
-      Scene scene = sceneFromFiles(files);
-      const bool sceneFile = files.size() == 1 && fileRoleOf(files[0]) == FileRole::Scene &&
-                             files[0].rfind("demo:", 0) != 0;
-      setScene(std::move(scene), sceneFile ? files[0] : "");
-      for (const auto& f : files)
-        if (f.rfind("demo:", 0) != 0) rememberRecent(f);
-      return;
-    } catch (const std::exception& e) {
-      reportError("could not open " + files[0], e);
-    }
+  if (files.empty() || !openNow(files)) setScene(makeDemoScene("l-checkerboard"), "");
+}
+
+bool Editor::openNow(const std::vector<std::string>& files) {
+  try {
+    Scene scene = sceneFromFiles(files);
+    const bool sceneFile = files.size() == 1 && fileRoleOf(files[0]) == FileRole::Scene &&
+                           files[0].rfind("demo:", 0) != 0;
+    setScene(std::move(scene), sceneFile ? files[0] : "");
+    for (const auto& f : files)
+      if (f.rfind("demo:", 0) != 0) rememberRecent(f);
+    return true;
+  } catch (const std::exception& e) {
+    reportError("could not open " + files[0], e);
+    return false;
   }
-  setScene(makeDemoScene("l-checkerboard"), "");
 }
 
 // ---- documents -------------------------------------------------------------------------------
@@ -169,18 +171,7 @@ void Editor::openFiles(const std::vector<std::string>& files) {
     loadCageFile(files[0]);
     return;
   }
-  guardUnsaved("open " + fs::path(files[0]).filename().string(), [this, files] {
-    try {
-      Scene scene = sceneFromFiles(files);
-      const bool sceneFile = files.size() == 1 && fileRoleOf(files[0]) == FileRole::Scene &&
-                             files[0].rfind("demo:", 0) != 0;
-      setScene(std::move(scene), sceneFile ? files[0] : "");
-      for (const auto& f : files)
-        if (f.rfind("demo:", 0) != 0) rememberRecent(f);
-    } catch (const std::exception& e) {
-      reportError("could not open " + files[0], e);
-    }
-  });
+  guardUnsaved("open " + fs::path(files[0]).filename().string(), [this, files] { openNow(files); });
 }
 
 void Editor::newImageScene(const std::string& model) {
@@ -406,7 +397,8 @@ void Editor::guardUnsaved(const std::string& what, std::function<void()> then) {
 }
 
 std::string Editor::windowTitle() const {
-  const std::string name = scenePath_.empty() ? scene_.name : fs::path(scenePath_).filename().string();
+  const std::string name =
+      scenePath_.empty() ? scene_.name : fs::path(scenePath_).filename().string();
   return (dirty_ ? "*" : "") + name + " - GreenCage";
 }
 

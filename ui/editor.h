@@ -157,6 +157,9 @@ class Editor {
   void setScene(Scene scene, const std::string& path);
   void openPath(const std::string& path);
   void openFiles(const std::vector<std::string>& files);
+  /// Opens the files as a new scene at once (no unsaved-changes question); false, with the error
+  /// logged, when they cannot be opened.
+  bool openNow(const std::vector<std::string>& files);
   void newImageScene(const std::string& model);
   void newMeshScene(const std::string& path);
   void loadCageFile(const std::string& path);
@@ -181,6 +184,7 @@ class Editor {
   void commitEdit(const std::string& description);
   void undo();
   void redo();
+  void stepHistory(bool forward);  ///< undo (false) or redo (true)
   void resetCage();
   void closeLoop();
   void flipCageVertically();

@@ -60,25 +60,22 @@ void Editor::commitEdit(const std::string& description) {
 }
 
 void Editor::undo() {
-  cancelTransform();
-  if (!history_->canUndo()) {
-    log_.info("nothing to undo");
-    return;
-  }
-  applyCage(history_->undo());
-  dirty_ = true;
-  log_.info("undone");
+  stepHistory(false);
 }
 
 void Editor::redo() {
+  stepHistory(true);
+}
+
+void Editor::stepHistory(bool forward) {
   cancelTransform();
-  if (!history_->canRedo()) {
-    log_.info("nothing to redo");
+  if (forward ? !history_->canRedo() : !history_->canUndo()) {
+    log_.info(forward ? "nothing to redo" : "nothing to undo");
     return;
   }
-  applyCage(history_->redo());
+  applyCage(forward ? history_->redo() : history_->undo());
   dirty_ = true;
-  log_.info("redone");
+  log_.info(forward ? "redone" : "undone");
 }
 
 void Editor::resetCage() {
