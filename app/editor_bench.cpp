@@ -1,11 +1,11 @@
 // The editor's frame times while dragging.
 #include "app/editor_bench.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
+#include "app/frame_report.h"
 #include "app/render_bench.h"
 #include "core/errors.h"
 #include "ui/editor.h"
@@ -13,16 +13,6 @@
 #include "ui/script_runner.h"
 
 namespace gc {
-
-namespace {
-
-std::pair<double, double> medianAndWorst(std::vector<double> v) {
-  if (v.empty()) return {0.0, 0.0};
-  std::sort(v.begin(), v.end());
-  return {v[v.size() / 2], v.back()};
-}
-
-}  // namespace
 
 void benchEditorDrag(const std::string& prefix, Scene scene, int frames, glm::ivec2 size) {
   EditorOptions options;
@@ -71,25 +61,16 @@ void benchEditorDrag(const std::string& prefix, Scene scene, int frames, glm::iv
   const std::size_t before = editor.frameTimes().size();
   runner.run(commands, "bench");
   // The mouse-move frames only (one frame each, after the click and the G key's frames).
-  const auto& all = editor.frameTimes();
   const std::size_t first = before + 1 + 3 + 2;  // run's first frame, click, G
-  std::vector<double> total, deform, draw, ui;
-  for (std::size_t i = first; i < first + std::size_t(frames) && i < all.size(); ++i) {
-    total.push_back(all[i].total);
-    deform.push_back(all[i].deform);
-    draw.push_back(all[i].scene);
-    ui.push_back(all[i].ui);
-  }
-  const auto [tm, tw] = medianAndWorst(total);
-  const auto [dm, dw] = medianAndWorst(deform);
-  const auto [rm, rw] = medianAndWorst(draw);
-  const auto [um, uw] = medianAndWorst(ui);
-  std::printf("%seditor_window: %dx%d\n", prefix.c_str(), size.x, size.y);
-  std::printf("%seditor_drag_frames: %zu\n", prefix.c_str(), total.size());
-  std::printf("%seditor_drag_frame_ms: median %.1f worst %.1f\n", prefix.c_str(), tm, tw);
-  std::printf("%seditor_drag_deform_ms: median %.1f worst %.1f\n", prefix.c_str(), dm, dw);
-  std::printf("%seditor_drag_draw_ms: median %.1f worst %.1f\n", prefix.c_str(), rm, rw);
-  std::printf("%seditor_drag_ui_ms: median %.1f worst %.1f\n", prefix.c_str(), um, uw);
+  const FrameSummary f = summarizeFrames(editor.frameTimes(), first, std::size_t(frames));
+  const char* p = prefix.c_str();
+  std::printf("%seditor_window: %dx%d\n", p, size.x, size.y);
+  std::printf("%seditor_drag_frames: %zu\n", p, f.frames);
+  std::printf("%seditor_drag_frame_ms: median %.1f worst %.1f\n", p, f.total.median, f.total.worst);
+  std::printf("%seditor_drag_deform_ms: median %.1f worst %.1f\n", p, f.deform.median,
+              f.deform.worst);
+  std::printf("%seditor_drag_draw_ms: median %.1f worst %.1f\n", p, f.draw.median, f.draw.worst);
+  std::printf("%seditor_drag_ui_ms: median %.1f worst %.1f\n", p, f.ui.median, f.ui.worst);
 }
 
 }  // namespace gc

@@ -11,13 +11,26 @@ namespace gc {
 
 namespace {
 
-std::pair<double, double> medianAndWorst(std::vector<double> v) {
-  if (v.empty()) return {0.0, 0.0};
+FramePartStats statsOf(std::vector<double> v) {
+  if (v.empty()) return {};
   std::sort(v.begin(), v.end());
   return {v[v.size() / 2], v.back()};
 }
 
 }  // namespace
+
+FrameSummary summarizeFrames(const std::vector<Editor::FrameTimes>& frames, std::size_t first,
+                             std::size_t count) {
+  std::vector<double> total, deform, draw, ui;
+  const std::size_t end = std::min(frames.size(), first + std::min(count, frames.size()));
+  for (std::size_t i = std::min(first, frames.size()); i < end; ++i) {
+    total.push_back(frames[i].total);
+    deform.push_back(frames[i].deform);
+    draw.push_back(frames[i].scene);
+    ui.push_back(frames[i].ui);
+  }
+  return {total.size(), statsOf(total), statsOf(deform), statsOf(draw), statsOf(ui)};
+}
 
 std::string writeFrameReport(const std::string& path, const std::vector<Editor::FrameTimes>& frames,
                              std::size_t skip) {
@@ -31,23 +44,14 @@ std::string writeFrameReport(const std::string& path, const std::vector<Editor::
     csv << row;
   }
   writeFileAtomically(path, csv.str());
-  std::vector<double> total, deform, draw, ui;
-  for (std::size_t i = std::min(skip, frames.size()); i < frames.size(); ++i) {
-    total.push_back(frames[i].total);
-    deform.push_back(frames[i].deform);
-    draw.push_back(frames[i].scene);
-    ui.push_back(frames[i].ui);
-  }
-  const auto [tm, tw] = medianAndWorst(total);
-  const auto [dm, dw] = medianAndWorst(deform);
-  const auto [rm, rw] = medianAndWorst(draw);
-  const auto [um, uw] = medianAndWorst(ui);
+  const FrameSummary f = summarizeFrames(frames, skip, frames.size());
   char line[320];
   std::snprintf(
       line, sizeof line,
       "%zu frames: total median %.1f ms, worst %.1f; deform %.1f / %.1f; draw %.1f / %.1f; "
       "UI %.1f / %.1f (median / worst)",
-      total.size(), tm, tw, dm, dw, rm, rw, um, uw);
+      f.frames, f.total.median, f.total.worst, f.deform.median, f.deform.worst, f.draw.median,
+      f.draw.worst, f.ui.median, f.ui.worst);
   return line;
 }
 
