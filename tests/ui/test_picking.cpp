@@ -5,6 +5,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "support/error_message.h"
+#include "support/pick_views.h"
 #include "ui/picking.h"
 
 namespace {
@@ -14,27 +15,12 @@ using gc::PickView;
 /// 2D: 2 world units over 600 px high (300 px per unit), the origin at the viewport's centre,
 /// the viewport at (10, 20) in the window: the origin is window pixel (410, 320).
 PickView view2d() {
-  gc::Camera camera;
-  camera.center = glm::dvec2(0.0);
-  camera.viewHeight = 2.0;
-  PickView v;
-  v.viewport = gc::Viewport{10, 20, 800, 600};
-  v.matrices = gc::viewMatrices(camera, 2, v.viewport.aspect());
-  return v;
+  return gc::test::orthoPickView(gc::Viewport{10, 20, 800, 600});
 }
 
 /// 3D orbit camera around the origin.
 PickView view3d(double yaw, double pitch, double distance = 6.0) {
-  gc::Camera camera;
-  camera.target = glm::dvec3(0.0);
-  camera.distance = distance;
-  camera.yaw = yaw;
-  camera.pitch = pitch;
-  camera.fovY = 40.0;
-  PickView v;
-  v.viewport = gc::Viewport{0, 0, 800, 600};
-  v.matrices = gc::viewMatrices(camera, 3, v.viewport.aspect());
-  return v;
+  return gc::test::orbitPickView(yaw, pitch, distance, gc::Viewport{0, 0, 800, 600});
 }
 
 glm::dvec2 pixelOf(const PickView& v, const glm::dvec3& p) {

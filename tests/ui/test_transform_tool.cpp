@@ -4,6 +4,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "support/error_message.h"
+#include "support/pick_views.h"
 #include "ui/transform_tool.h"
 
 namespace {
@@ -15,26 +16,11 @@ using gc::TransformTool;
 
 /// 2D: viewHeight 2 over 600 px, so 300 px per world unit; the origin at pixel (400, 300).
 PickView view2d() {
-  gc::Camera camera;
-  camera.center = glm::dvec2(0.0);
-  camera.viewHeight = 2.0;
-  PickView v;
-  v.viewport = gc::Viewport{0, 0, 800, 600};
-  v.matrices = gc::viewMatrices(camera, 2, v.viewport.aspect());
-  return v;
+  return gc::test::orthoPickView(gc::Viewport{0, 0, 800, 600});
 }
 
 PickView view3d(double yaw, double pitch, double distance = 5.0) {
-  gc::Camera camera;
-  camera.target = glm::dvec3(0.0);
-  camera.distance = distance;
-  camera.yaw = yaw;
-  camera.pitch = pitch;
-  camera.fovY = 40.0;
-  PickView v;
-  v.viewport = gc::Viewport{0, 0, 800, 600};
-  v.matrices = gc::viewMatrices(camera, 3, v.viewport.aspect());
-  return v;
+  return gc::test::orbitPickView(yaw, pitch, distance, gc::Viewport{0, 0, 800, 600});
 }
 
 void checkNear(const glm::dvec3& a, const glm::dvec3& b, double tol = 1e-9) {
