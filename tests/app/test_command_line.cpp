@@ -31,13 +31,8 @@ struct Workspace {
   std::string write(const std::string& name, const std::string& text) const {
     return folder.write(name, text);
   }
-  std::string read(const std::string& name) const {
-    std::ifstream in(path(name), std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  bool exists(const std::string& name) const { return fs::exists(path(name)); }
+  std::string read(const std::string& name) const { return folder.read(name); }
+  bool exists(const std::string& name) const { return folder.exists(name); }
   /// Files in the folder, to check that nothing (no temporary) was left behind.
   std::size_t fileCount() const {
     return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));

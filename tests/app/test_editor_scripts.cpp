@@ -9,9 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -53,13 +51,8 @@ struct Workspace {
   std::string write(const std::string& name, const std::string& text) const {
     return folder.write(name, text);
   }
-  std::string read(const std::string& name) const {
-    std::ifstream in(path(name), std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  bool exists(const std::string& name) const { return fs::exists(path(name)); }
+  std::string read(const std::string& name) const { return folder.read(name); }
+  bool exists(const std::string& name) const { return folder.exists(name); }
 
   /// Runs `PREFIX greencage ARGS` in the folder (GREENCAGE_HOME set, no standard input).
   Run command(const std::string& args, const std::string& prefix = "") const {

@@ -5,9 +5,9 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "support/temp_folder.h"
 
 namespace gc::test {
 
@@ -24,13 +24,7 @@ inline CommandResult runInFolder(const std::filesystem::path& folder,
   const std::string cmd = "cd '" + folder.string() + "' && " + commandLine + " > '" + out +
                           "' 2> '" + err + "' < /dev/null";
   const int raw = std::system(cmd.c_str());
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  CommandResult r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+  CommandResult r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readFileText(out), readFileText(err)};
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;

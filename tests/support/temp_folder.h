@@ -10,7 +10,19 @@
 #include <system_error>
 #include <vector>
 
+#include "core/atomic_file.h"
+#include "core/errors.h"
+
 namespace gc::test {
+
+/// The bytes of a file ("" when it cannot be read, for tests that check a file is there apart).
+inline std::string readFileText(const std::string& path) {
+  try {
+    return readFileBytes(path);
+  } catch (const IoError&) {
+    return "";
+  }
+}
 
 /// A fresh, empty folder under the system temporary folder, removed (with its contents) on
 /// destruction. Its name, greencage_<area>_<pid>_<n>, is unique within and across test runs.
@@ -21,8 +33,9 @@ struct TempFolder {
   /// Creates the folder; area names the tests that use it (as in "greencage_cage_...").
   explicit TempFolder(const std::string& area) {
     static int counter = 0;
-    path = std::filesystem::temp_directory_path() /
-           ("greencage_" + area + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    path =
+        std::filesystem::temp_directory_path() /
+        ("greencage_" + area + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
   }
@@ -44,6 +57,11 @@ struct TempFolder {
     std::ofstream(p, std::ios::binary) << text;
     return p;
   }
+
+  /// The bytes of the file `name` inside the folder ("" when it cannot be read).
+  std::string read(const std::string& name) const { return readFileText(file(name)); }
+
+  bool exists(const std::string& name) const { return std::filesystem::exists(file(name)); }
 
   /// The names of the entries directly in the folder, sorted.
   std::vector<std::string> entries() const {
