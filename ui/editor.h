@@ -189,6 +189,8 @@ class Editor {
   void closeLoop();
   void flipCageVertically();
   void deleteSelected();
+  /// 2D: the cage edge (as the edited cage is drawn) near `mouse` in `view`.
+  EdgePick cageEdgeAt(const PickView& view, glm::dvec2 mouse) const;
   void toggleExitFaceAt(glm::dvec2 mouse);
   void insertVertexAt(glm::dvec2 mouse);
   std::vector<glm::dvec3> editedCageVertices() const;  ///< the cage being edited, as 3D points

@@ -9,6 +9,7 @@
 
 namespace gc {
 
+
 CageState Editor::captureCage() const {
   CageState s;
   s.cage2.rest = scene_.restCage2;
@@ -20,6 +21,8 @@ CageState Editor::captureCage() const {
 }
 
 namespace {
+
+constexpr double kEdgePickRadius = 8.0;  ///< pixels (times the UI scale)
 
 bool sameRest(const CageState& a, const CageState& b) {
   return a.cage2.rest.vertices == b.cage2.rest.vertices &&
@@ -217,18 +220,17 @@ void Editor::deleteSelected() {
   if (scene_.restCage2.numFaces() == 0) tool_ = Tool::DrawLoop;
 }
 
+EdgePick Editor::cageEdgeAt(const PickView& view, glm::dvec2 mouse) const {
+  return pickEdge(editedCageVertices(), scene_.restCage2.faces, view, mouse,
+                  kEdgePickRadius * options_.uiScale);
+}
+
 void Editor::toggleExitFaceAt(glm::dvec2 mouse) {
   const PickView* view = viewAt(mouse);
   if (!view) return;
-  const std::vector<glm::dvec3> vertices = editedCageVertices();
-  int face = -1;
-  if (scene_.dim == 2) {
-    std::vector<std::array<int, 2>> edges(scene_.restCage2.faces.begin(),
-                                          scene_.restCage2.faces.end());
-    face = pickEdge(vertices, edges, *view, mouse, 8.0 * options_.uiScale).edge;
-  } else {
-    face = pickTriangle(vertices, scene_.restCage3.faces, *view, mouse);
-  }
+  const int face = scene_.dim == 2
+                       ? cageEdgeAt(*view, mouse).edge
+                       : pickTriangle(editedCageVertices(), scene_.restCage3.faces, *view, mouse);
   if (face < 0) {
     log_.info(scene_.dim == 2 ? "click on a cage edge to mark it as an exit face"
                               : "click on a cage triangle to mark it as an exit face");
@@ -250,10 +252,7 @@ void Editor::insertVertexAt(glm::dvec2 mouse) {
   if (scene_.dim != 2) return;
   const PickView* view = viewAt(mouse);
   if (!view) return;
-  const std::vector<glm::dvec3> vertices = editedCageVertices();
-  std::vector<std::array<int, 2>> edges(scene_.restCage2.faces.begin(),
-                                        scene_.restCage2.faces.end());
-  const EdgePick pick = pickEdge(vertices, edges, *view, mouse, 8.0 * options_.uiScale);
+  const EdgePick pick = cageEdgeAt(*view, mouse);
   if (pick.edge < 0) {
     log_.info("click on a cage edge to insert a vertex there");
     return;

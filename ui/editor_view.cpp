@@ -470,12 +470,10 @@ void Editor::drawViewOverlays() {
                     colour(palette::kSelectedVertex, 0.9f), 0, 2.0f * scale);
   }
   if (hover && scene_.dim == 2 && sceneHasCage(scene_) && tool_ == Tool::InsertVertex) {
-    const std::vector<glm::dvec3> vertices = editedCageVertices();
-    std::vector<std::array<int, 2>> edges(scene_.restCage2.faces.begin(),
-                                          scene_.restCage2.faces.end());
-    const EdgePick e = pickEdge(vertices, edges, *hover, mouse_, 8.0 * options_.uiScale);
+    const EdgePick e = cageEdgeAt(*hover, mouse_);
     if (e.edge >= 0) {
-      const auto& f = edges[std::size_t(e.edge)];
+      const std::vector<glm::dvec3> vertices = editedCageVertices();
+      const auto& f = scene_.restCage2.faces[std::size_t(e.edge)];
       const glm::dvec3 q = vertices[std::size_t(f[0])] +
                            (vertices[std::size_t(f[1])] - vertices[std::size_t(f[0])]) * e.t;
       const glm::dvec3 p = projectToPixel(hover->matrices, hover->viewport, q);
