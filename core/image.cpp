@@ -9,8 +9,7 @@
 
 namespace gc {
 
-Image readImageFile(const std::string& path) {
-  const std::string bytes = readFileBytes(path);
+Image decodeImage(std::string_view bytes, const std::string& path) {
   int w = 0, h = 0, channels = 0;
   unsigned char* data =
       stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
@@ -22,6 +21,8 @@ Image readImageFile(const std::string& path) {
   stbi_image_free(data);
   return image;
 }
+
+Image readImageFile(const std::string& path) { return decodeImage(readFileBytes(path), path); }
 
 std::string encodePng(const Image& image) {
   std::string out;

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gc {
@@ -18,6 +19,10 @@ struct Image {
   std::uint8_t* pixel(int x, int y) { return &rgba[4 * (std::size_t(y) * width + x)]; }
   const std::uint8_t* pixel(int x, int y) const { return &rgba[4 * (std::size_t(y) * width + x)]; }
 };
+
+/// Decodes PNG or JPEG bytes as RGBA8; `name` (a path) starts every message. InvalidInput when
+/// the bytes are not a readable image.
+Image decodeImage(std::string_view bytes, const std::string& name);
 
 /// Reads a PNG or JPEG file as RGBA8; IoError when unreadable, InvalidInput when not an image.
 Image readImageFile(const std::string& path);
