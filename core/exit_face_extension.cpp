@@ -15,7 +15,16 @@ namespace gc {
 template <int D>
 ExitFaceExtension<D>::ExitFaceExtension(std::unique_ptr<CoordinateKernel<D>> green,
                                         const Cage<D>& rest, std::vector<int> exitFaces)
-    : base_(std::move(green)), rest_(rest) {
+    : base_(std::move(green)), rest_(rest), unit_(rest) {
+  Vec lo = rest.vertices.at(0), hi = lo;
+  for (const Vec& v : rest.vertices) {
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  }
+  centre_ = 0.5 * lo + 0.5 * hi;
+  scale_ = cageDiameter(rest);
+  if (!(scale_ > 0.0) || !std::isfinite(scale_)) scale_ = 1.0;
+  for (Vec& v : unit_.vertices) v = (v - centre_) / scale_;
   std::set<int> seen;
   for (int l : exitFaces) {
     if (l < 0 || l >= static_cast<int>(rest.numFaces()))
@@ -33,12 +42,30 @@ ExitFaceExtension<D>::ExitFaceExtension(std::unique_ptr<CoordinateKernel<D>> gre
 
 template <int D>
 int ExitFaceExtension<D>::nearestExitFace(const Vec& eta) const {
-  int best = -1;
-  double bestDist = std::numeric_limits<double>::infinity();
+  if (exits_.empty()) return -1;
+  // eta - c scaled by m = max |component| of eta and c, so nothing overflows, whatever the units:
+  // w = (eta - c) / m, and eta in the unit frame is q = w (m / s).
+  double m = 0.0;
+  for (int k = 0; k < D; ++k) m = std::max({m, std::abs(eta[k]), std::abs(centre_[k])});
+  const Vec w = m > 0.0 ? eta / m - centre_ / m : Vec(0.0);
+  const double ratio = m / scale_, wLength = glm::length(w);
+  const bool support = wLength > 0.0 && wLength * ratio > kSupportDiameters;  // inf compares fine
+  const Vec q = support ? Vec(0.0) : w * ratio;
+  const Vec u = support ? w / wLength : Vec(0.0);
+  // key: the distance (near), or minus the face's support toward eta (far); smaller is nearer.
+  auto key = [&](int face) {
+    if (!support) return pointFaceDistance(unit_, face, q);
+    double reach = -std::numeric_limits<double>::infinity();
+    for (int k = 0; k < D; ++k)
+      reach = std::max(reach, glm::dot(u, unit_.vertices[unit_.faces[face][k]]));
+    return -reach;
+  };
+  int best = exits_.front().face;
+  double bestKey = key(best);
   for (const auto& e : exits_) {  // exits_ keeps the listed order; ties go to the lowest index
-    const double d = pointFaceDistance(rest_, e.face, eta);
-    if (d < bestDist || (d == bestDist && e.face < best)) {
-      bestDist = d;
+    const double d = key(e.face);
+    if (d < bestKey || (d == bestKey && e.face < best)) {
+      bestKey = d;
       best = e.face;
     }
   }
@@ -55,8 +82,8 @@ bool ExitFaceExtension<D>::evaluate(const Vec& eta, double* coeffs, double* grad
   const double weight = onCage ? 0.5 : (winding < 0.5 ? 1.0 : 0.0);
   if (weight == 0.0) return onCage;
   const int l = nearestExitFace(eta);
-  const auto& exit = *std::find_if(exits_.begin(), exits_.end(),
-                                   [&](const ExitFace& e) { return e.face == l; });
+  const auto& exit =
+      *std::find_if(exits_.begin(), exits_.end(), [&](const ExitFace& e) { return e.face == l; });
   const auto& f = rest_.faces[l];
   const Vec ab = exit.inverse * (eta - rest_.vertices[f[0]]);  // (alpha_1.., beta)
   double alpha0 = 1.0;
