@@ -27,9 +27,13 @@ namespace {
 constexpr double kNearPlane = 1e-3;
 /// Weight sums smaller than this fraction of sum |w| count as zero.
 constexpr double kZeroSum = 1e-250;
-/// Points farther than this (in diameters, from the centre) are pulled in to it (no underflow
-/// there).
-constexpr double kFarLimit = 1e30;
+/// Points farther than this from the centre (in diameters, largest coordinate) take the far-field
+/// rule: the cage lies within 1/2 of the centre, so every face is then at least 3.5 diameters away.
+constexpr double kFarField = 4.0;
+/// Gauss-Legendre points per direction of the far-field rule: the integrands are analytic with
+/// their nearest singularity >= 7 half-lengths from each integration segment, so the rule's
+/// relative error is below 14^-16 ~ 5e-19.
+constexpr int kFarOrder = 8;
 
 using std::atan2;
 using std::sqrt;
@@ -226,6 +230,38 @@ void edgeStates(const VertexState<Real>* vertex, const std::array<int, 2>* edges
     out[e] = edgeState(vertex[edges[e][0]], vertex[edges[e][1]], edgeVec[e]);
 }
 
+/// Gauss-Legendre nodes and weights on [0, 1] (Newton's iteration on the Legendre polynomial).
+struct GaussRule01 {
+  std::array<double, kFarOrder> x, w;
+};
+
+const GaussRule01& gaussLegendre01() {
+  static const GaussRule01 rule = [] {
+    GaussRule01 r;
+    const int n = kFarOrder;
+    const double pi = 3.14159265358979323846;
+    for (int i = 0; i < n; ++i) {
+      double t = std::cos(pi * (i + 0.75) / (n + 0.5)), dp = 1.0;
+      for (int iteration = 0; iteration < 100; ++iteration) {
+        double p0 = 1.0, p1 = t;
+        for (int k = 2; k <= n; ++k) {
+          const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
+          p0 = p1;
+          p1 = p2;
+        }
+        dp = n * (t * p1 - p0) / (t * t - 1.0);
+        const double step = p1 / dp;
+        t -= step;
+        if (std::abs(step) < 1e-17) break;
+      }
+      r.x[i] = 0.5 * (1.0 - t);
+      r.w[i] = 1.0 / ((1.0 - t * t) * dp * dp);  // 2 / ((1 - t^2) P_n'(t)^2), halved for [0, 1]
+    }
+    return r;
+  }();
+  return rule;
+}
+
 }  // namespace
 
 MeanValueCoordinates3D::MeanValueCoordinates3D(const Cage3& cage) : nv_(int(cage.numVertices())) {
@@ -338,16 +374,16 @@ template <typename Real>
 bool MeanValueCoordinates3D::evaluate_(const Vec& eta, double* coeffs, double* grads) const {
   const int nv = nv_;
   if (nv == 0) return false;
-  // Normalised point; far points are pulled in along their direction (then constant).
-  glm::dvec3 xn = (eta - centre_) / scale_;
-  double seed = 1.0 / scale_;
-  const double largest = maxAbs(xn);
-  if (!(largest <= kFarLimit)) {
-    xn = glm::normalize(xn / largest) * kFarLimit;
-    seed = 0.0;
-  }
+  // Normalised point; far points take the far-field rule.
+  const glm::dvec3 xn = (eta - centre_) / scale_;
+  const double seed = 1.0 / scale_;
   const Vec3<Real> x = {variable<Real>(xn.x, 0, seed), variable<Real>(xn.y, 1, seed),
                         variable<Real>(xn.z, 2, seed)};
+  if (!(maxAbs(xn) <= kFarField)) {
+    const Real xr[3] = {x.x, x.y, x.z};
+    farField_(xr, coeffs, grads);
+    return false;
+  }
 
   Scratch<Real>& s = scratch<Real>();
   s.vertex.resize(nv);
@@ -418,6 +454,69 @@ bool MeanValueCoordinates3D::evaluate_(const Vec& eta, double* coeffs, double* g
   return false;
 }
 
+template <typename Real>
+void MeanValueCoordinates3D::farField_(const Real* xr, double* coeffs, double* grads) const {
+  // In units of M = max |x_k| (so that nothing overflows at any finite distance), with
+  // rho = (y - x) / M for a cage point y:
+  //   w_i = integral over the cage of hat_i(y) n.(y - x) / |y - x|^4 dA   (Ju et al.'s weights
+  //         written on the faces: the solid angle element is n.(y - x) / |y - x|^3 dA)
+  //       = M^-3 W_i,  W_i = integral of hat_i n.rho / |rho|^4 dA,
+  //   sum_i w_i = - integral over the cage's volume of |y - x|^-4 dV   (divergence theorem; x is
+  //         outside, and div(r / |r|^4) = -1 / |r|^4) = -M^-4 V,  V = integral of |rho|^-4 dV,
+  // so lambda_i = -M W_i / V, with no cancellation in the denominator. The faces are integrated
+  // in collapsed coordinates y = a + v (b - a) + v w (c - b) (Jacobian 2 A v, hats 1 - v,
+  // v (1 - w), v w) and the volume as signed tetrahedra from the centre, y = u P(v, w) (Jacobian
+  // u^2 v det[a, b, c]), both with a kFarOrder-point Gauss rule per direction.
+  const int nv = nv_;
+  const double M =
+      std::max({std::abs(value(xr[0])), std::abs(value(xr[1])), std::abs(value(xr[2]))});
+  const Vec3<Real> z = {xr[0] / M, xr[1] / M, xr[2] / M};
+  Scratch<Real>& s = scratch<Real>();
+  s.w.assign(nv, Real(0.0));
+  Real volume(0.0);
+  const GaussRule01& g = gaussLegendre01();
+  auto inverseFourth = [&](const glm::dvec3& y) {  // |rho|^-4 and rho for the cage point y
+    const Vec3<Real> rho = {y.x / M - z.x, y.y / M - z.y, y.z / M - z.z};
+    const Real r2 = dot(rho, rho);
+    return std::make_pair(Real(1.0) / (r2 * r2), rho);
+  };
+  for (const FaceData& f : faces_) {
+    const glm::dvec3 &a = verts_[f.corner[0]], &b = verts_[f.corner[1]], &c = verts_[f.corner[2]];
+    const double twoArea = 0.5 / f.inv4Area, det = glm::dot(a, glm::cross(b, c));
+    Real wa(0.0), wb(0.0), wc(0.0), vol(0.0);
+    for (int iv = 0; iv < kFarOrder; ++iv) {
+      const double v = g.x[iv];
+      for (int iw = 0; iw < kFarOrder; ++iw) {
+        const double w = g.x[iw], weight = g.w[iv] * g.w[iw] * v;
+        const glm::dvec3 P = a + v * (b - a) + (v * w) * (c - b);
+        const auto [inv4, rho] = inverseFourth(P);
+        const Real term = (weight * twoArea) * dot(f.n, rho) * inv4;
+        wa += (1.0 - v) * term;
+        wb += (v * (1.0 - w)) * term;
+        wc += (v * w) * term;
+        Real cone(0.0);
+        for (int iu = 0; iu < kFarOrder; ++iu) {
+          const double u = g.x[iu];
+          cone += (g.w[iu] * u * u) * inverseFourth(u * P).first;
+        }
+        vol += weight * cone;
+      }
+    }
+    s.w[f.corner[0]] += wa;
+    s.w[f.corner[1]] += wb;
+    s.w[f.corner[2]] += wc;
+    volume += det * vol;
+  }
+  const Real inverseVolume = Real(1.0) / volume;
+  for (int i = 0; i < nv; ++i) {
+    const Real lambda = (s.w[i] * inverseVolume) * -M;  // in this order: M / V may overflow
+    coeffs[i] = value(lambda);
+    if (grads) storeGradient(lambda, grads + std::size_t(i) * 3);
+  }
+}
+
+template void MeanValueCoordinates3D::farField_<double>(const double*, double*, double*) const;
+template void MeanValueCoordinates3D::farField_<Dual<3>>(const Dual<3>*, double*, double*) const;
 template bool MeanValueCoordinates3D::nearFace_<double>(const FaceData&, const double*,
                                                         double*) const;
 template bool MeanValueCoordinates3D::nearFace_<Dual<3>>(const FaceData&, const Dual<3>*,
@@ -530,7 +629,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512_(const Vec* etas, int count, dou
     __mmask8 special = 0;
     for (int l = 0; l < 8; ++l) {
       glm::dvec3 xn = (etas[first + std::min(l, lanes - 1)] - centre_) / scale_;
-      if (!(maxAbs(xn) <= kFarLimit)) {  // redone by the scalar path; keep the lane finite
+      if (!(maxAbs(xn) <= kFarField)) {  // redone by the scalar path; keep the lane finite
         special |= __mmask8(1u << l);
         xn = glm::dvec3(0.0);
       }

@@ -33,11 +33,15 @@ namespace gc {
 ///    leaves a relative error near 1e-12 of that (small) contribution.
 /// Outside the cage the same formula holds (the weights change sign there): partition of unity and
 /// linear precision hold wherever sum w is not 0, and the coefficients grow like the distance (far
-/// away lambda ~ R / diameter; their absolute accuracy degrades like eps (R / face size)^3, about
-/// 1e-11 at one diameter from the centre of the torus test cage, 2e-9 at five, 1e-8 at ten). On the
+/// away lambda ~ R / diameter, as linear precision demands). The formula's absolute accuracy
+/// degrades like eps (R / face size)^3 (about 1e-11 at one diameter from the centre of the torus
+/// test cage, 2e-9 at five), so beyond 4 diameters (largest coordinate from the centre) a far-field
+/// rule takes over: the same weights written as integrals over the faces, with their sum from the
+/// divergence theorem as a volume integral (no cancellation), both by Gauss quadrature (see
+/// farField_); there the coefficients are exact to a few ulps of max |lambda_i| at any finite
+/// distance (sum lambda - 1 and sum lambda_i v_i - eta are then rounding of numbers ~ R). On the
 /// surface where sum w vanishes (|sum w| <= 1e-250 sum |w|) the coefficients are w_i / sum |w|
-/// instead: finite, without those properties. Points beyond 1e30 diameters are evaluated at that
-/// distance in their direction.
+/// instead: finite, without those properties.
 class MeanValueCoordinates3D final : public CoordinateKernel<3> {
  public:
   /// Precomputes the undirected edges and per-face constants of cage (copied, not referenced).
@@ -57,7 +61,7 @@ class MeanValueCoordinates3D final : public CoordinateKernel<3> {
   /// returns. Vectorised over 8 points at a time where the CPU has AVX-512: the same formula as
   /// evaluate() (agreeing to about 1e-14 inside; outside, where the formula amplifies rounding, to
   /// about 1e-11 at a diameter). Faces near their plane are patched in by the scalar code; points
-  /// on the cage, at a vertex, on an edge's line or beyond 1e30 diameters are redone by evaluate().
+  /// on the cage, at a vertex, on an edge's line or beyond 4 diameters are redone by evaluate().
   void evaluateMany(const Vec* etas, int count, double* coeffs, bool* onCage) const override;
 
  private:
@@ -77,6 +81,11 @@ class MeanValueCoordinates3D final : public CoordinateKernel<3> {
   bool nearFace_(const FaceData& f, const Real* x, Real* out) const;
   template <typename Real>
   bool evaluate_(const Vec& eta, double* coeffs, double* grads) const;
+  /// Coefficients (and gradients) at the normalised point x, farther than 4 diameters: lambda_i =
+  /// -M W_i / V with W_i the face integrals of hat_i n.rho / |rho|^4 and V the volume integral of
+  /// |rho|^-4, rho = (y - x) / M, M = max |x_k| (so nothing overflows).
+  template <typename Real>
+  void farField_(const Real* x, double* coeffs, double* grads) const;
   void evaluateManyAvx512_(const Vec* etas, int count, double* coeffs, bool* onCage) const;
 
   int nv_ = 0;
