@@ -2,15 +2,18 @@
 // that full deformations stream it once and partial updates read contiguous 1-2 KB runs per column.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
 namespace gc {
 
-/// rows = points, cols = coefficients. Element (p, c) lives at
-/// data[((p / kTile) * cols + c) * kTile + p % kTile]; the last tile is zero-padded. Weights use
-/// 256-point tiles (partial updates read 1 KB runs per column); gradients, which are only ever
-/// combined in full, use 16-point tiles so the Jacobian accumulators stay in registers.
+/// rows = points, cols = coefficients. Full tiles hold kTile points: element (p, c) lives at
+/// data[((p / kTile) * cols + c) * kTile + p % kTile]. The last tile, when partial, holds only its
+/// r = rows % kTile points (column stride r), so storage is exactly rows x cols values whatever
+/// the point count (one point in a million-face cage takes a million values, not 256 times that).
+/// Weights use 256-point tiles (partial updates read 1 KB runs per column); gradients, which are
+/// only ever combined in full, use 16-point tiles so the Jacobian accumulators stay in registers.
 template <typename Real, std::size_t Tile = 256>
 class CoordinateMatrix {
  public:
@@ -18,36 +21,36 @@ class CoordinateMatrix {
 
   CoordinateMatrix() = default;
   CoordinateMatrix(std::size_t rows, std::size_t cols)
-      : rows_(rows), cols_(cols), data_(numTilesFor(rows) * cols * kTile, Real(0)) {}
+      : rows_(rows), cols_(cols), data_(rows * cols, Real(0)) {}
 
   std::size_t rows() const { return rows_; }
   std::size_t cols() const { return cols_; }
-  std::size_t numTiles() const { return numTilesFor(rows_); }
-  /// Bytes held by the coefficients (padding included).
+  std::size_t numTiles() const { return (rows_ + kTile - 1) / kTile; }
+  /// Points held by tile t: kTile, or fewer in the last tile.
+  std::size_t tileRows(std::size_t t) const { return std::min(kTile, rows_ - t * kTile); }
+  /// Bytes held by the coefficients.
   std::size_t bytes() const { return data_.size() * sizeof(Real); }
   bool empty() const { return rows_ == 0; }
 
   Real get(std::size_t p, std::size_t c) const { return data_[index(p, c)]; }
   void set(std::size_t p, std::size_t c, double value) { data_[index(p, c)] = Real(value); }
   /// Stores row p from cols() doubles.
-  void setRow(std::size_t p, const double* values) {
-    Real* base = &data_[(p / kTile) * cols_ * kTile + p % kTile];
-    for (std::size_t c = 0; c < cols_; ++c) base[c * kTile] = Real(values[c]);
-  }
+  void setRow(std::size_t p, const double* values) { setRowStrided(p, values, 1); }
   /// Stores row p from values with the given stride between consecutive coefficients.
   void setRowStrided(std::size_t p, const double* values, std::size_t stride) {
-    Real* base = &data_[(p / kTile) * cols_ * kTile + p % kTile];
-    for (std::size_t c = 0; c < cols_; ++c) base[c * kTile] = Real(values[c * stride]);
+    const std::size_t t = p / kTile, n = tileRows(t);
+    Real* base = &data_[t * cols_ * kTile + p % kTile];
+    for (std::size_t c = 0; c < cols_; ++c) base[c * n] = Real(values[c * stride]);
   }
-  /// The kTile values of column c in tile t.
+  /// The tileRows(t) values of column c in tile t.
   const Real* tileColumn(std::size_t t, std::size_t c) const {
-    return &data_[(t * cols_ + c) * kTile];
+    return &data_[t * cols_ * kTile + c * tileRows(t)];
   }
 
  private:
-  static std::size_t numTilesFor(std::size_t rows) { return (rows + kTile - 1) / kTile; }
   std::size_t index(std::size_t p, std::size_t c) const {
-    return ((p / kTile) * cols_ + c) * kTile + p % kTile;
+    const std::size_t t = p / kTile;
+    return t * cols_ * kTile + c * tileRows(t) + p % kTile;
   }
   std::size_t rows_ = 0, cols_ = 0;
   std::vector<Real> data_;

@@ -21,14 +21,19 @@ constexpr std::size_t kTilesPerChunk = 16;
 template <typename Real, int D>
 void accumulateTile(const CoordinateMatrix<Real>& W, std::size_t t, const std::size_t* columns,
                     std::size_t numColumns, const glm::vec<D, double>* coeffs, double (*acc)[kT]) {
+  const std::size_t n = W.tileRows(t);  // kT except in a partial last tile
   for (std::size_t k = 0; k < numColumns; ++k) {
     const Real* w = W.tileColumn(t, columns ? columns[k] : k);
     const glm::vec<D, double> c = coeffs[k];
     for (int d = 0; d < D; ++d) {
       const double cd = c[d];
       double* a = acc[d];
+      if (n == kT) {
 #pragma GCC ivdep
-      for (std::size_t l = 0; l < kT; ++l) a[l] += static_cast<double>(w[l]) * cd;
+        for (std::size_t l = 0; l < kT; ++l) a[l] += static_cast<double>(w[l]) * cd;
+      } else {
+        for (std::size_t l = 0; l < n; ++l) a[l] += static_cast<double>(w[l]) * cd;
+      }
     }
   }
 }
@@ -80,29 +85,41 @@ void jacobianTile16(const float* g0, const float* g1, const float* g2, std::size
 }
 #endif
 
+/// acc[k][d][l] += sum_c G_k(l, c) C[c][d] over the tileRows(t) points of gradient tile t.
+template <typename Real, typename Vec, std::size_t D>
+void accumulateJacobianTile(const std::array<GradientMatrix<Real>, D>& G, const std::vector<Vec>& C,
+                            std::size_t t, double (*acc)[D][GradientMatrix<Real>::kTile]) {
+  const std::size_t n = G[0].tileRows(t);
+  for (std::size_t c = 0; c < G[0].cols(); ++c) {
+    const Vec cc = C[c];
+    for (std::size_t k = 0; k < D; ++k) {
+      const Real* w = G[k].tileColumn(t, c);
+      for (std::size_t d = 0; d < D; ++d)
+        for (std::size_t l = 0; l < n; ++l) acc[k][d][l] += static_cast<double>(w[l]) * cc[d];
+    }
+  }
+}
+
 template <typename Real, typename Vec, typename Mat, std::size_t D>
 void combineJacobians(const std::array<GradientMatrix<Real>, D>& G, const std::vector<Vec>& C,
                       Mat* out, int threads) {
   constexpr std::size_t kG = GradientMatrix<Real>::kTile;
-  const std::size_t rows = G[0].rows(), cols = G[0].cols();
+  const std::size_t rows = G[0].rows();
+  [[maybe_unused]] const std::size_t cols = G[0].cols();
   parallelFor(G[0].numTiles(), 256, threads, [&](std::size_t t0, std::size_t t1) {
     for (std::size_t t = t0; t < t1; ++t) {
       alignas(64) double acc[D][D][kG] = {};
 #if defined(__AVX512F__)
       if constexpr (std::is_same_v<Real, float> && D == 3) {
-        jacobianTile16(G[0].tileColumn(t, 0), G[1].tileColumn(t, 0), G[2].tileColumn(t, 0), cols,
-                       C.data(), acc);
+        if (G[0].tileRows(t) == kG)
+          jacobianTile16(G[0].tileColumn(t, 0), G[1].tileColumn(t, 0), G[2].tileColumn(t, 0), cols,
+                         C.data(), acc);
+        else
+          accumulateJacobianTile<Real, Vec, D>(G, C, t, acc);
       } else
 #endif
       {
-        for (std::size_t c = 0; c < cols; ++c) {
-          const Vec cc = C[c];
-          for (std::size_t k = 0; k < D; ++k) {
-            const Real* w = G[k].tileColumn(t, c);
-            for (std::size_t d = 0; d < D; ++d)
-              for (std::size_t l = 0; l < kG; ++l) acc[k][d][l] += static_cast<double>(w[l]) * cc[d];
-          }
-        }
+        accumulateJacobianTile<Real, Vec, D>(G, C, t, acc);
       }
       const std::size_t p0 = t * kG, n = std::min(kG, rows - p0);
       for (std::size_t l = 0; l < n; ++l)
@@ -121,25 +138,24 @@ template <typename Real, typename Vec>
 void combineColumns(const CoordinateMatrix<Real>& W, const std::vector<std::size_t>& columns,
                     const std::vector<Vec>& deltas, Vec* out, int threads) {
   if (columns.empty()) return;
-  combine<Real, Vec::length()>(W, columns.data(), columns.size(), deltas.data(), out, true, threads);
+  combine<Real, Vec::length()>(W, columns.data(), columns.size(), deltas.data(), out, true,
+                               threads);
 }
 
-#define GC_INSTANTIATE(Real, Vec)                                                           \
+#define GC_INSTANTIATE(Real, Vec)                                                             \
   template void combineAll<Real, Vec>(const CoordinateMatrix<Real>&, const std::vector<Vec>&, \
-                                      Vec*, int);                                          \
-  template void combineColumns<Real, Vec>(const CoordinateMatrix<Real>&,                   \
-                                          const std::vector<std::size_t>&,                 \
+                                      Vec*, int);                                             \
+  template void combineColumns<Real, Vec>(const CoordinateMatrix<Real>&,                      \
+                                          const std::vector<std::size_t>&,                    \
                                           const std::vector<Vec>&, Vec*, int);
 template void combineJacobians<float, glm::dvec2, glm::dmat2, 2>(
     const std::array<GradientMatrix<float>, 2>&, const std::vector<glm::dvec2>&, glm::dmat2*, int);
 template void combineJacobians<float, glm::dvec3, glm::dmat3, 3>(
     const std::array<GradientMatrix<float>, 3>&, const std::vector<glm::dvec3>&, glm::dmat3*, int);
 template void combineJacobians<double, glm::dvec2, glm::dmat2, 2>(
-    const std::array<GradientMatrix<double>, 2>&, const std::vector<glm::dvec2>&, glm::dmat2*,
-    int);
+    const std::array<GradientMatrix<double>, 2>&, const std::vector<glm::dvec2>&, glm::dmat2*, int);
 template void combineJacobians<double, glm::dvec3, glm::dmat3, 3>(
-    const std::array<GradientMatrix<double>, 3>&, const std::vector<glm::dvec3>&, glm::dmat3*,
-    int);
+    const std::array<GradientMatrix<double>, 3>&, const std::vector<glm::dvec3>&, glm::dmat3*, int);
 GC_INSTANTIATE(float, glm::dvec2)
 GC_INSTANTIATE(float, glm::dvec3)
 GC_INSTANTIATE(double, glm::dvec2)
