@@ -37,8 +37,18 @@ target_compile_options(greencage_imgui_gl PRIVATE -include glad/gl.h -w)
 target_include_directories(greencage_imgui_gl PRIVATE /usr/include/imgui/backends)
 target_link_libraries(greencage_imgui_gl PUBLIC greencage_glad PkgConfig::IMGUI)
 
+# The GLSL files of assets/shaders, embedded as strings (render/shader_sources.h looks them up).
+file(GLOB GREENCAGE_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/shaders/*.vert
+  ${PROJECT_SOURCE_DIR}/assets/shaders/*.geom ${PROJECT_SOURCE_DIR}/assets/shaders/*.frag)
+set(GREENCAGE_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+add_custom_command(OUTPUT ${GREENCAGE_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${GREENCAGE_SHADERS}" -DOUTPUT=${GREENCAGE_EMBEDDED_SHADERS}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${GREENCAGE_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding assets/shaders" VERBATIM)
+
 file(GLOB GREENCAGE_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(greencage_render STATIC ${GREENCAGE_RENDER_SOURCES})
+add_library(greencage_render STATIC ${GREENCAGE_RENDER_SOURCES} ${GREENCAGE_EMBEDDED_SHADERS})
 target_include_directories(greencage_render PRIVATE ${EGL_INCLUDE_DIR} ${OSMESA_INCLUDE_DIR})
 # OSMesa and EGL are opened at run time (dlopen), so windowed runs never load LLVM.
 target_link_libraries(greencage_render PUBLIC greencage_core greencage_glad greencage_imgui_gl

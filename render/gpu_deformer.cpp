@@ -4,25 +4,9 @@
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/shader_program.h"
+#include "render/shader_sources.h"
 
 namespace gc {
-namespace {
-
-const char* kVertexShader = R"(#version 330 core
-uniform samplerBuffer weights;  // numPoints x numCoefficients floats, row-major
-uniform samplerBuffer cage;     // numCoefficients vec3: vertices, then s_j n_j (Green)
-uniform int numCoefficients;
-out vec3 deformed;
-void main() {
-  int base = gl_VertexID * numCoefficients;
-  vec3 p = vec3(0.0);
-  for (int c = 0; c < numCoefficients; ++c)
-    p += texelFetch(weights, base + c).r * texelFetch(cage, c).xyz;
-  deformed = p;
-}
-)";
-
-}  // namespace
 
 bool GpuDeformer::fits(std::size_t points, std::size_t coefficients, std::string* why) {
   GLint maxTexels = 0;
@@ -53,8 +37,7 @@ GpuDeformer::GpuDeformer(const CageDeformer<D>& deformer)
 }
 
 void GpuDeformer::upload(const std::vector<float>& rowMajor) {
-  ShaderSources sources;
-  sources.vertex = kVertexShader;
+  ShaderSources sources = shaderFiles("gpu_deform.vert", "", "");
   sources.feedbackVaryings = {"deformed"};
   program_ = std::make_unique<ShaderProgram>("gpu deformation", sources);
   program_->use();

@@ -12,189 +12,10 @@
 #include "render/colour_map.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
+#include "render/shader_sources.h"
 
 namespace gc {
 namespace {
-
-// ---------------------------------------------------------------------------------------------
-// Shaders
-
-const char* kModelVertex = R"(#version 330 core
-layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-layout(location = 2) in vec3 aColour;
-layout(location = 3) in vec2 aTexcoord;
-layout(location = 4) in float aDistortion;
-uniform mat4 uView;
-uniform mat4 uProjection;
-uniform float uLogMax;
-out vec3 vViewPosition;
-out vec3 vNormal;
-out vec3 vColour;
-out vec2 vTexcoord;
-out float vMapT;
-void main() {
-  vec4 p = uView * vec4(aPosition, 1.0);
-  vViewPosition = p.xyz;
-  vNormal = mat3(uView) * aNormal;
-  vColour = aColour;
-  vTexcoord = aTexcoord;
-  vMapT = aDistortion < 0.0 ? -1.0 : log(max(aDistortion, 1.0)) / uLogMax;
-  gl_Position = uProjection * p;
-}
-)";
-
-// Colour modes: 0 material, 1 vertex colours, 2 texture, 3 distortion. Output is premultiplied.
-const char* kModelFragment = R"(#version 330 core
-in vec3 vViewPosition;
-in vec3 vNormal;
-in vec3 vColour;
-in vec2 vTexcoord;
-in float vMapT;
-uniform int uColourMode;
-uniform int uTextureAlpha;
-uniform int uLit;
-uniform int uScreenNormals;
-uniform vec3 uMaterial;
-uniform vec3 uFillDirection;
-uniform vec3 uMap[9];
-uniform sampler2D uTexture;
-out vec4 fragColour;
-vec3 colourMap(float t) {
-  float x = clamp(t, 0.0, 1.0) * 8.0;
-  int i = min(int(x), 7);
-  return mix(uMap[i], uMap[i + 1], x - float(i));
-}
-void main() {
-  vec4 base = vec4(uMaterial, 1.0);
-  if (uColourMode == 1) {
-    base.rgb = vColour;
-  } else if (uColourMode == 2) {
-    base = texture(uTexture, vTexcoord);
-  } else if (uColourMode == 3) {
-    base.rgb = vMapT < 0.0 ? vec3(0.5) : colourMap(vMapT);
-    if (uTextureAlpha == 1) base *= texture(uTexture, vTexcoord).a;
-  }
-  if (base.a < 0.002) discard;
-  if (uLit == 1) {
-    vec3 n = uScreenNormals == 1 ? cross(dFdx(vViewPosition), dFdy(vViewPosition)) : vNormal;
-    float len = length(n);
-    n = len > 1e-30 ? n / len : vec3(0.0, 0.0, 1.0);
-    vec3 toEye = normalize(-vViewPosition);
-    if (dot(n, toEye) < 0.0) n = -n;
-    float head = max(dot(n, toEye), 0.0);
-    float fill = max(dot(n, uFillDirection), 0.0);
-    float specular = pow(head, 40.0);
-    // Distortion colours keep closer to the legend (more ambient, a little less contrast), yet
-    // shaded enough for the shape to read.
-    if (uColourMode == 3) {
-      // Viridis' low end is dark, so the shape reads by a light rim and highlight in white too.
-      float rim = pow(1.0 - head, 3.0);
-      base.rgb = base.rgb * (0.30 + 0.70 * head + 0.20 * fill) +
-                 vec3(0.10 * specular + 0.22 * rim) * base.a;
-    }
-    else
-      base.rgb = base.rgb * (0.26 + 0.62 * head + 0.24 * fill) + vec3(0.12 * specular) * base.a;
-  }
-  fragColour = base;
-}
-)";
-
-const char* kFlatVertex = R"(#version 330 core
-layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec4 aColour;
-uniform mat4 uMatrix;
-uniform vec4 uTint;
-out vec4 vColour;
-void main() {
-  vColour = aColour * uTint;
-  gl_Position = uMatrix * vec4(aPosition, 1.0);
-}
-)";
-
-const char* kFlatFragment = R"(#version 330 core
-in vec4 vColour;
-out vec4 fragColour;
-void main() { fragColour = vColour; }
-)";
-
-const char* kLineVertex = R"(#version 330 core
-layout(location = 0) in vec3 aPosition;
-uniform mat4 uMatrix;
-void main() { gl_Position = uMatrix * vec4(aPosition, 1.0); }
-)";
-
-// Each line becomes a screen-aligned quad uHalfWidth pixels either side (plus one pixel that fades
-// out), extended by the half width at both ends so that joints close.
-const char* kLineGeometry = R"(#version 330 core
-layout(lines) in;
-layout(triangle_strip, max_vertices = 4) out;
-uniform vec2 uViewportSize;
-uniform float uHalfWidth;
-out float gDistance;
-void main() {
-  vec4 p0 = gl_in[0].gl_Position;
-  vec4 p1 = gl_in[1].gl_Position;
-  if (p0.w <= 0.0 || p1.w <= 0.0) return;
-  vec2 s0 = p0.xy / p0.w * 0.5 * uViewportSize;
-  vec2 s1 = p1.xy / p1.w * 0.5 * uViewportSize;
-  vec2 d = s1 - s0;
-  float len = length(d);
-  vec2 dir = len > 1e-6 ? d / len : vec2(1.0, 0.0);
-  vec2 side = vec2(-dir.y, dir.x);
-  float h = uHalfWidth + 1.0;
-  vec2 toNdc = 2.0 / uViewportSize;
-  vec2 a = (-dir * uHalfWidth + side * h) * toNdc;
-  vec2 b = (-dir * uHalfWidth - side * h) * toNdc;
-  vec2 c = (dir * uHalfWidth + side * h) * toNdc;
-  vec2 e = (dir * uHalfWidth - side * h) * toNdc;
-  gl_Position = vec4(p0.xy + a * p0.w, p0.zw); gDistance = h; EmitVertex();
-  gl_Position = vec4(p0.xy + b * p0.w, p0.zw); gDistance = -h; EmitVertex();
-  gl_Position = vec4(p1.xy + c * p1.w, p1.zw); gDistance = h; EmitVertex();
-  gl_Position = vec4(p1.xy + e * p1.w, p1.zw); gDistance = -h; EmitVertex();
-  EndPrimitive();
-}
-)";
-
-const char* kLineFragment = R"(#version 330 core
-in float gDistance;
-uniform float uHalfWidth;
-uniform vec4 uColour;
-out vec4 fragColour;
-void main() {
-  float coverage = clamp(uHalfWidth + 0.5 - abs(gDistance), 0.0, 1.0);
-  if (coverage <= 0.0) discard;
-  fragColour = vec4(uColour.rgb, uColour.a * coverage);
-}
-)";
-
-const char* kPointVertex = R"(#version 330 core
-layout(location = 0) in vec3 aPosition;
-uniform mat4 uMatrix;
-uniform float uPointSize;
-void main() {
-  gl_Position = uMatrix * vec4(aPosition, 1.0);
-  gl_PointSize = uPointSize;
-}
-)";
-
-// A disc with an anti-aliased rim and an outline ring.
-const char* kPointFragment = R"(#version 330 core
-uniform float uPointSize;
-uniform float uOutlineWidth;
-uniform vec4 uFill;
-uniform vec4 uOutline;
-out vec4 fragColour;
-void main() {
-  float r = length(gl_PointCoord - vec2(0.5)) * uPointSize;
-  float radius = 0.5 * uPointSize - 0.5;
-  float coverage = clamp(radius + 0.5 - r, 0.0, 1.0);
-  if (coverage <= 0.0) discard;
-  float ring = clamp(r - (radius - uOutlineWidth) + 0.5, 0.0, 1.0);
-  vec4 c = mix(uFill, uOutline, ring);
-  fragColour = vec4(c.rgb, c.a * coverage);
-}
-)";
 
 // ---------------------------------------------------------------------------------------------
 // Small geometry helpers
@@ -447,10 +268,10 @@ bool SceneRenderer::ModelKey::operator==(const ModelKey& o) const {
 }
 
 SceneRenderer::SceneRenderer(const std::string& fontPath)
-    : modelProgram_("model", ShaderSources{kModelVertex, "", kModelFragment, {}}),
-      flatProgram_("flat", ShaderSources{kFlatVertex, "", kFlatFragment, {}}),
-      lineProgram_("line", ShaderSources{kLineVertex, kLineGeometry, kLineFragment, {}}),
-      pointProgram_("point", ShaderSources{kPointVertex, "", kPointFragment, {}}) {
+    : modelProgram_("model", shaderFiles("model.vert", "", "model.frag")),
+      flatProgram_("flat", shaderFiles("flat.vert", "", "flat.frag")),
+      lineProgram_("line", shaderFiles("line.vert", "line.geom", "line.frag")),
+      pointProgram_("point", shaderFiles("point.vert", "", "point.frag")) {
   try {
     text_ = std::make_unique<TextRenderer>(fontPath);
   } catch (const Error& e) {

@@ -29,7 +29,7 @@ std::string programLog(GLuint program) {
 }
 
 GLuint compileStage(const std::string& name, GLenum stage, const char* stageName,
-                    const std::string& source) {
+                    const std::string& source, const std::string& file) {
   const GLuint shader = glCreateShader(stage);
   const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);
@@ -39,7 +39,9 @@ GLuint compileStage(const std::string& name, GLenum stage, const char* stageName
   if (ok != GL_TRUE) {
     const std::string log = shaderLog(shader);
     glDeleteShader(shader);
-    throw GlError("shader '" + name + "' (" + stageName + "): " + log);
+    // The log's "0:LINE(COLUMN)" positions count lines of the file named here.
+    throw GlError("shader '" + name + "' (" + stageName + (file.empty() ? "" : ", " + file) +
+                  "): " + log);
   }
   return shader;
 }
@@ -49,11 +51,14 @@ GLuint compileStage(const std::string& name, GLenum stage, const char* stageName
 ShaderProgram::ShaderProgram(const std::string& name, const ShaderSources& sources) : name_(name) {
   std::vector<GLuint> shaders;
   try {
-    shaders.push_back(compileStage(name, GL_VERTEX_SHADER, "vertex", sources.vertex));
+    shaders.push_back(
+        compileStage(name, GL_VERTEX_SHADER, "vertex", sources.vertex, sources.vertexFile));
     if (!sources.geometry.empty())
-      shaders.push_back(compileStage(name, GL_GEOMETRY_SHADER, "geometry", sources.geometry));
+      shaders.push_back(compileStage(name, GL_GEOMETRY_SHADER, "geometry", sources.geometry,
+                                     sources.geometryFile));
     if (!sources.fragment.empty())
-      shaders.push_back(compileStage(name, GL_FRAGMENT_SHADER, "fragment", sources.fragment));
+      shaders.push_back(compileStage(name, GL_FRAGMENT_SHADER, "fragment", sources.fragment,
+                                     sources.fragmentFile));
   } catch (...) {
     for (GLuint s : shaders) glDeleteShader(s);
     throw;

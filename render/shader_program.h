@@ -16,6 +16,8 @@ struct ShaderSources {
   std::string fragment;
   /// Varyings captured by transform feedback (interleaved into one buffer), set before linking.
   std::vector<std::string> feedbackVaryings;
+  /// Where each stage comes from (e.g. "assets/shaders/model.frag"), named in compile errors.
+  std::string vertexFile, geometryFile, fragmentFile;
 };
 
 /// An OpenGL program object. Needs a current context with GL loaded; not copyable, movable.

@@ -15,32 +15,10 @@
 
 #include "core/errors.h"
 #include "render/gl.h"
+#include "render/shader_sources.h"
 
 namespace gc {
 namespace {
-
-const char* kTextVertex = R"(#version 330 core
-layout(location = 0) in vec2 aPixel;
-layout(location = 1) in vec2 aUv;
-uniform vec2 uFrameSize;
-out vec2 vUv;
-void main() {
-  vUv = aUv;
-  gl_Position = vec4(aPixel.x / uFrameSize.x * 2.0 - 1.0, 1.0 - aPixel.y / uFrameSize.y * 2.0, 0.0, 1.0);
-}
-)";
-
-const char* kTextFragment = R"(#version 330 core
-in vec2 vUv;
-uniform sampler2D uAtlas;
-uniform vec4 uColour;
-out vec4 fragColour;
-void main() {
-  float coverage = texture(uAtlas, vUv).r;
-  if (coverage <= 0.0) discard;
-  fragColour = vec4(uColour.rgb, uColour.a * coverage);
-}
-)";
 
 /// Codepoints beyond printable ASCII that labels use.
 const int kExtraCodepoints[] = {0x03C3, 0x00D7, 0x00B7, 0x2013, 0x2248, 0x2265, 0x2264};
@@ -92,8 +70,7 @@ struct TextRenderer::Atlas {
 };
 
 TextRenderer::TextRenderer(const std::string& fontPath)
-    : font_(std::make_unique<Font>()),
-      program_("text", ShaderSources{kTextVertex, "", kTextFragment, {}}) {
+    : font_(std::make_unique<Font>()), program_("text", shaderFiles("text.vert", "", "text.frag")) {
   std::ifstream in(fontPath, std::ios::binary);
   if (!in)
     throw IoError(fontPath + ": cannot read the label font (apt-get install fonts-dejavu-core)");

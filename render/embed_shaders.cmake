@@ -1,0 +1,18 @@
+# Writes OUTPUT, a C++ file holding each GLSL file of INPUTS (a ;-list) as a string, looked up by
+# its file name through render/shader_sources.h. Run by cmake -P at build time (see CMakeLists.txt).
+set(body "// Generated from assets/shaders by render/embed_shaders.cmake: do not edit.\n")
+string(APPEND body "#include \"render/shader_sources.h\"\n\nnamespace gc {\n\n")
+string(APPEND body "const std::vector<EmbeddedShader>& embeddedShaders() {\n")
+string(APPEND body "  static const std::vector<EmbeddedShader> shaders = {\n")
+foreach(input IN LISTS INPUTS)
+  get_filename_component(name ${input} NAME)
+  file(READ ${input} text)
+  string(FIND "${text}" ")glsl\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${input} contains the raw-string delimiter )glsl\"")
+  endif()
+  string(APPEND body "      {\"${name}\", R\"glsl(${text})glsl\"},\n")
+endforeach()
+string(APPEND body "  };\n  return shaders;\n}\n\n}  // namespace gc\n")
+file(WRITE ${OUTPUT}.tmp "${body}")
+file(RENAME ${OUTPUT}.tmp ${OUTPUT})
