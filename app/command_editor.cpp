@@ -1,6 +1,7 @@
 // `greencage [FILE...]`: the editor, in a GLFW window or headless, interactive or driven by an
 // input script.
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,8 +36,12 @@ void reportFrames(const Editor& editor, const std::string& path) {
 
 int runScripted(Editor& editor, const std::vector<ScriptCommand>& commands, const std::string& name,
                 std::function<glm::ivec2()> size, std::function<void()> present,
-                const std::string& frameReport) {
-  ScriptRunner runner(editor, std::move(size), std::move(present));
+                const std::string& frameReport, std::function<void(const std::string&)> title) {
+  // The window title (a '*' while something is unsaved) is echoed with the log.
+  ScriptRunner runner(editor, std::move(size), std::move(present), [title](const std::string& t) {
+    std::fprintf(stderr, "greencage: title: %s\n", t.c_str());
+    if (title) title(t);
+  });
   try {
     runner.run(commands, name);
   } catch (const InvalidInput& e) {
@@ -65,7 +70,7 @@ int runEditor(const EditorCommandOptions& opt) {
     Editor editor(options);
     editor.openInitial(opt.files);
     return runScripted(
-        editor, commands, opt.script, [size] { return size; }, nullptr, opt.frameReport);
+        editor, commands, opt.script, [size] { return size; }, nullptr, opt.frameReport, nullptr);
   }
 
   std::unique_ptr<GlfwContext> window;
@@ -94,7 +99,8 @@ int runEditor(const EditorCommandOptions& opt) {
     input.take();  // a scripted run ignores the real input
   };
   if (!commands.empty() || !opt.script.empty())
-    return runScripted(editor, commands, opt.script, frameSize, present, opt.frameReport);
+    return runScripted(editor, commands, opt.script, frameSize, present, opt.frameReport,
+                       [&window](const std::string& t) { window->setTitle(t); });
 
   std::string title;
   while (!editor.shouldQuit()) {

@@ -97,7 +97,14 @@ void setSceneCage(Scene& scene, const std::string& cagePath, std::vector<std::st
   scene.deformedCagePath.clear();
 }
 
-Scene sceneFromFiles(const std::vector<std::string>& files) {
+namespace {
+
+/// The files by the FILE rules: a scene file alone, or a model and at most one cage.
+struct NamedFiles {
+  std::string scene, model, cage;
+};
+
+NamedFiles classifyFiles(const std::vector<std::string>& files) {
   if (files.empty()) throw InvalidInput("no file to open");
   std::vector<std::string> models, cages;
   for (const std::string& f : files) {
@@ -105,7 +112,7 @@ Scene sceneFromFiles(const std::vector<std::string>& files) {
       case FileRole::Scene:
         if (files.size() > 1)
           throw InvalidInput(f + ": a scene opens on its own (it names its model and cage)");
-        return loadScene(f);
+        return {f, "", ""};
       case FileRole::Picture:
         if (!models.empty())
           throw InvalidInput(f + ": a picture is a model, and '" + models[0] +
@@ -126,14 +133,60 @@ Scene sceneFromFiles(const std::vector<std::string>& files) {
   }
   if (models.empty()) throw InvalidInput(cages[0] + ": a cage needs a model to open with");
   if (cages.size() > 1) throw InvalidInput(cages[1] + ": one model and one cage at most");
+  return {"", models[0], cages.empty() ? "" : cages[0]};
+}
+
+}  // namespace
+
+Scene sceneFromFiles(const std::vector<std::string>& files) {
+  const NamedFiles named = classifyFiles(files);
+  if (!named.scene.empty()) return loadScene(named.scene);
   int dim = 0;
-  if (!cages.empty()) {
+  if (!named.cage.empty()) {
     std::vector<std::string> ignored;
-    dim = loadCage(cages[0], ignored).dim;
+    dim = loadCage(named.cage, ignored).dim;
   }
-  Scene scene = makeModelScene(models[0], dim);
-  if (!cages.empty()) setSceneCage(scene, cages[0], scene.warnings);
+  Scene scene = makeModelScene(named.model, dim);
+  if (!named.cage.empty()) setSceneCage(scene, named.cage, scene.warnings);
   return scene;
+}
+
+OpenedFiles sceneFromFilesKeepingModel(const std::vector<std::string>& files) {
+  const NamedFiles named = classifyFiles(files);
+  OpenedFiles opened;
+  if (!named.scene.empty()) {
+    opened.scene = loadScene(named.scene);
+    return opened;
+  }
+  opened.cagePath = named.cage;
+  auto leaveOutCage = [&opened](const Error& e) { opened.cageError = e.what(); };
+  int dim = 0;
+  if (!named.cage.empty()) {
+    try {
+      std::vector<std::string> ignored;
+      dim = loadCage(named.cage, ignored).dim;
+    } catch (const Error& e) {
+      leaveOutCage(e);
+    }
+  }
+  try {
+    opened.scene = makeModelScene(named.model, dim);
+  } catch (const InvalidInput& e) {
+    if (dim == 0) throw;
+    // The model cannot take this cage (a 2D cage for a mesh in no plane): the model alone.
+    opened.scene = makeModelScene(named.model);
+    leaveOutCage(e);
+  }
+  if (!named.cage.empty() && opened.cageError.empty()) {
+    try {
+      std::vector<std::string> warnings;
+      setSceneCage(opened.scene, named.cage, warnings);
+      opened.scene.warnings.insert(opened.scene.warnings.end(), warnings.begin(), warnings.end());
+    } catch (const Error& e) {
+      leaveOutCage(e);
+    }
+  }
+  return opened;
 }
 
 }  // namespace gc

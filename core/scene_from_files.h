@@ -34,4 +34,16 @@ FileRole fileRoleOf(const std::string& path);
 /// cage, an unknown kind of file, or a cage without a model.
 Scene sceneFromFiles(const std::vector<std::string>& files);
 
+/// What the editor's command line opens: the scene, and when the cage could not be used, why.
+struct OpenedFiles {
+  Scene scene;
+  std::string cagePath;   ///< the cage file named ("" when none)
+  std::string cageError;  ///< why that cage was left out ("" when it loaded, or none was named)
+};
+
+/// As sceneFromFiles, but a cage that cannot be read, or does not fit the model, leaves the model
+/// alone (opened as it opens without a cage) with the cage's error in `cageError`. Errors of the
+/// model itself, and file lists the FILE rules refuse, still throw (IoError / InvalidInput).
+OpenedFiles sceneFromFilesKeepingModel(const std::vector<std::string>& files);
+
 }  // namespace gc

@@ -100,16 +100,44 @@ Editor::~Editor() {
   ImGui::DestroyContext(imgui_);
 }
 
+namespace {
+
+/// The scene file that files open from, when they are one ("" for a demo or a model).
+std::string sceneFileOf(const std::vector<std::string>& files) {
+  const bool sceneFile = files.size() == 1 && fileRoleOf(files[0]) == FileRole::Scene &&
+                         files[0].rfind("demo:", 0) != 0;
+  return sceneFile ? files[0] : "";
+}
+
+}  // namespace
+
 void Editor::openInitial(const std::vector<std::string>& files) {
-  if (files.empty() || !openNow(files)) setScene(makeDemoScene("l-checkerboard"), "");
+  if (files.empty()) {
+    setScene(makeDemoScene("l-checkerboard"), "");
+    return;
+  }
+  try {
+    OpenedFiles opened = sceneFromFilesKeepingModel(files);
+    setScene(std::move(opened.scene), sceneFileOf(files));
+    const bool cageFailed = !opened.cageError.empty();
+    for (const auto& f : files)
+      if (f.rfind("demo:", 0) != 0 && !(cageFailed && f == opened.cagePath)) rememberRecent(f);
+    // Logged after the scene's own messages, so that the status bar shows it.
+    if (cageFailed)
+      log_.error("could not load the cage " + opened.cagePath + ": " + opened.cageError +
+                 " (the model is opened without a cage)");
+  } catch (const std::exception& e) {
+    // Nothing of the files could be opened: the demo, with the error shown last.
+    setScene(makeDemoScene("l-checkerboard"), "");
+    reportError("could not open " + files[0], e);
+  }
 }
 
 bool Editor::openNow(const std::vector<std::string>& files) {
   try {
+    // Loaded in full before the document is replaced: a failure leaves it as it was.
     Scene scene = sceneFromFiles(files);
-    const bool sceneFile = files.size() == 1 && fileRoleOf(files[0]) == FileRole::Scene &&
-                           files[0].rfind("demo:", 0) != 0;
-    setScene(std::move(scene), sceneFile ? files[0] : "");
+    setScene(std::move(scene), sceneFileOf(files));
     for (const auto& f : files)
       if (f.rfind("demo:", 0) != 0) rememberRecent(f);
     return true;
@@ -135,6 +163,9 @@ void Editor::setScene(Scene scene, const std::string& path) {
   scene_ = std::move(scene);  // its camera as saved (autoFrame: framed on the first frame)
   scenePath_ = path;
   dirty_ = false;
+  // The replaced document's autosave goes with it (the user saved or discarded its changes);
+  // only now, when the new document is in place.
+  discardOwnRecovery();
   ++modelVersion_;
   ++restVersion_;
   ++deformVersion_;
@@ -342,14 +373,17 @@ void Editor::autosaveIfDue() {
   }
 }
 
-void Editor::discardRecoveryFile() {
+bool Editor::discardRecoveryFile() {
   try {
     discardRecovery();
   } catch (const std::exception& e) {
+    // Still there: still offered (and still this session's when it wrote it).
     reportError("could not remove the autosave", e);
+    return false;
   }
   recovery_.reset();
   wroteRecovery_ = false;
+  return true;
 }
 
 void Editor::discardOwnRecovery() {
@@ -379,11 +413,14 @@ void Editor::recoverFromAutosave() {
     setScene(std::move(scene), info.originalPath);
     dirty_ = true;          // recovered work is not saved anywhere but the autosave
     wroteRecovery_ = true;  // this session now owns it: saving removes it
+    recovery_.reset();
     log_.info("recovered the autosave from " + info.savedAt);
   } catch (const std::exception& e) {
-    reportError("could not recover the autosave", e);
+    // The document, its unsaved state and the autosave stay as they were; the autosave is still
+    // offered (and autosaving still waits), so that nothing writes over it.
+    reportError("could not recover the autosave (it is kept: File > Discard autosave removes it)",
+                e);
   }
-  recovery_.reset();
 }
 
 void Editor::guardUnsaved(const std::string& what, std::function<void()> then) {

@@ -87,7 +87,8 @@ class Editor {
   Editor& operator=(const Editor&) = delete;
 
   /// Opens files by the FILE rules (core/scene_from_files.h), or demo:l-checkerboard when empty.
-  /// A failure is logged and the demo opened instead.
+  /// A cage that cannot be used leaves the model open without one; when nothing can be opened the
+  /// demo is. Either error is logged last (the status bar shows it).
   void openInitial(const std::vector<std::string>& files);
   /// Opens a scene made in code (benchmarks, tests); nothing is unsaved afterwards.
   void openScene(Scene scene) { setScene(std::move(scene), ""); }
@@ -109,8 +110,9 @@ class Editor {
   void quitNow() { quit_ = true; }
 
   // ---- for scripts and tests -----------------------------------------------------------------
-  /// Runs a menu command as the menu does (`path` given: used instead of asking). InvalidInput for
-  /// an unknown or disabled item.
+  /// Runs a menu command as the menu does (`path` given: used instead of asking). "File/Recent/N"
+  /// opens the Recent menu's N-th file (1: the newest). InvalidInput for an unknown or disabled
+  /// item.
   void runMenuItem(const std::string& item, const std::string& path);
   /// Where cage vertex `vertex` is drawn in the window (the first view), or nullopt with the reason
   /// when it is not visible (no such vertex, outside the view, hidden, or under a panel).
@@ -154,8 +156,12 @@ class Editor {
   enum class Prompt { None, Unsaved, Recovery };
 
   // documents (editor.cpp)
+  /// Replaces the document by `scene`, loaded in full (nothing unsaved afterwards; the replaced
+  /// document's own autosave is removed).
   void setScene(Scene scene, const std::string& path);
   void openPath(const std::string& path);
+  /// The Recent menu's `index`-th file (0: the newest), opened as File > Open opens it.
+  void openRecent(std::size_t index);
   void openFiles(const std::vector<std::string>& files);
   /// Opens the files as a new scene at once (no unsaved-changes question); false, with the error
   /// logged, when they cannot be opened.
@@ -168,11 +174,15 @@ class Editor {
   void exportCage(const std::string& path);
   void generateBoxCage(const std::array<int, 3>& n, double margin);
   void autosaveIfDue();
-  void discardRecoveryFile();
+  /// Removes the autosave (an earlier session's or this one's); false, logged, when it cannot be
+  /// removed (it is then still offered).
+  bool discardRecoveryFile();
   /// Removes the autosave when this session wrote (or recovered) it; an earlier session's stays.
   void discardOwnRecovery();
   void recoverFromAutosave();
-  /// Runs `then` now when nothing is unsaved, else after the user saved or discarded.
+  /// Runs `then` now when nothing is unsaved, else after the user saved or chose Don't save. Don't
+  /// save changes nothing by itself: `then` replacing the document (setScene) drops the changes
+  /// and their autosave, and a `then` that fails leaves them as they were.
   void guardUnsaved(const std::string& what, std::function<void()> then);
   void reportError(const std::string& what, const std::exception& e);
   /// Adds a file to the recent list; a list that cannot be written is a warning, not a failure.

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "core/demo_scenes.h"
 #include "core/errors.h"
@@ -109,8 +110,7 @@ void Editor::buildActions() {
        [this](const std::string&) { guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); }); }});
   add({"File/Discard autosave", "", false, {}, {}, false, [this] { return recovery_.has_value(); }, nullptr,
        [this](const std::string&) {
-         discardRecoveryFile();
-         log_.info("the autosave was discarded");
+         if (discardRecoveryFile()) log_.info("the autosave was discarded");
        }});
   add({"File/Quit", "Ctrl+Q", false, {}, {}, true, nullptr, nullptr,
        [this](const std::string&) { requestQuit(); }});
@@ -273,7 +273,26 @@ void Editor::runAction(const EditorAction& action, const std::string& path) {
   }
 }
 
+void Editor::openRecent(std::size_t index) {
+  if (index >= recent_.paths().size())
+    throw InvalidInput("no recent file " + std::to_string(index + 1) + " (the list has " +
+                       std::to_string(recent_.paths().size()) + ")");
+  const std::string path = recent_.paths()[index];  // a copy: opening reorders the list
+  openPath(path);
+}
+
 void Editor::runMenuItem(const std::string& item, const std::string& path) {
+  // The Recent submenu lists files, not actions: "File/Recent/N" is its N-th (1: the newest).
+  const std::string normal = normalisedItem(item);
+  const std::string recent = "file/recent/";
+  if (normal.rfind(recent, 0) == 0) {
+    const std::string n = normal.substr(recent.size());
+    if (n.empty() || n.size() > 3 || n.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoi(n) < 1)
+      throw InvalidInput("'" + item + "': File/Recent/N takes N = 1 for the newest file");
+    openRecent(std::size_t(std::stoi(n) - 1));
+    return;
+  }
   const EditorAction* action = findAction(item);
   if (!action) throw InvalidInput("no menu item '" + item + "'");
   if (action->enabled && !action->enabled())
@@ -330,9 +349,12 @@ void Editor::drawMenuBar() {
       if (std::string(top) == "File" && a.item == "File/Save scene") {
         // Recent files, before saving.
         if (ImGui::BeginMenu("Recent", !recent_.paths().empty())) {
-          for (const auto& p : recent_.paths())
-            if (ImGui::MenuItem(p.c_str())) openPath(p);
+          // Opened after the loop: opening a file reorders the list being drawn.
+          std::optional<std::size_t> chosen;
+          for (std::size_t k = 0; k < recent_.paths().size(); ++k)
+            if (ImGui::MenuItem(recent_.paths()[k].c_str())) chosen = k;
           ImGui::EndMenu();
+          if (chosen) openRecent(*chosen);
         }
       }
       const std::string label =

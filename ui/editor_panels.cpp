@@ -390,8 +390,8 @@ void Editor::drawPrompts() {
                        });
           }
         } else if (discard) {
-          discardOwnRecovery();
-          dirty_ = false;
+          // The changes go only when `then` replaces the document (setScene): a file that fails
+          // to open leaves them, their unsaved state and their autosave as they were.
           then();
         } else {
           log_.info("cancelled");
@@ -420,8 +420,7 @@ void Editor::drawRecoveryBanner() {
     }
     ImGui::SameLine();
     if (ImGui::Button("Discard")) {
-      discardRecoveryFile();
-      log_.info("the autosave was discarded");
+      if (discardRecoveryFile()) log_.info("the autosave was discarded");
     }
     const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
     floatingRects_.push_back({p.x, p.y, s.x, s.y});

@@ -21,12 +21,22 @@ constexpr double kIdleTimeoutSeconds = 600.0;
 }  // namespace
 
 ScriptRunner::ScriptRunner(Editor& editor, std::function<glm::ivec2()> frameSize,
-                           std::function<void()> present)
-    : editor_(editor), frameSize_(std::move(frameSize)), present_(std::move(present)) {}
+                           std::function<void()> present,
+                           std::function<void(const std::string&)> titleChanged)
+    : editor_(editor),
+      frameSize_(std::move(frameSize)),
+      present_(std::move(present)),
+      titleChanged_(std::move(titleChanged)) {}
 
 void ScriptRunner::frame() {
   const glm::ivec2 size = frameSize_();
   editor_.frame(size.x, size.y);
+  if (titleChanged_) {
+    const std::string title = editor_.windowTitle();
+    if (!titleSent_ || title != title_) titleChanged_(title);
+    title_ = title;
+    titleSent_ = true;
+  }
   if (present_) present_();
   ++frames_;
 }
@@ -76,7 +86,10 @@ void ScriptRunner::pressKey(Key key, unsigned modifiers) {
     }
   }
   frame();
+  // The key is let go with its modifiers: what follows (`type`, say) is not typed with Ctrl held,
+  // which ImGui's text fields would ignore.
   e.type = InputEvent::Type::KeyUp;
+  e.modifiers = 0;
   send(e);
   frame();
 }

@@ -16,9 +16,10 @@ class Editor;
 class ScriptRunner {
  public:
   /// `frameSize` gives the window's framebuffer size for each frame; `present` is called after
-  /// each frame (a window shows it and polls its events; headless: nothing).
-  ScriptRunner(Editor& editor, std::function<glm::ivec2()> frameSize,
-               std::function<void()> present);
+  /// each frame (a window shows it and polls its events; headless: nothing); `titleChanged`, when
+  /// given, with the editor's window title at the start and after each frame that changed it.
+  ScriptRunner(Editor& editor, std::function<glm::ivec2()> frameSize, std::function<void()> present,
+               std::function<void(const std::string&)> titleChanged = nullptr);
 
   /// Runs the commands until the end, `quit`, or the editor quitting. A failing line (a vertex not
   /// visible, an unknown or disabled menu item, a screenshot that cannot be written) throws
@@ -41,6 +42,9 @@ class ScriptRunner {
   Editor& editor_;
   std::function<glm::ivec2()> frameSize_;
   std::function<void()> present_;
+  std::function<void(const std::string&)> titleChanged_;
+  std::string title_;
+  bool titleSent_ = false;
   long frames_ = 0;
 };
 

@@ -712,6 +712,169 @@ TEST_CASE("a scene saved after recovering the autosave opens with the edited cag
           1e-9);
 }
 
+namespace {
+
+/// Drags cage vertex 2 of the demo: an unsaved change.
+const char* kDragVertex =
+    "click-cage-vertex 2\n"
+    "mouse-down\n"
+    "mouse-move 230 170\n"
+    "mouse-move 220 160\n"
+    "mouse-up\n";
+
+/// The end of a script that checks that something is unsaved: Ctrl+Q asks first (quitting at once
+/// would end the script before asked.png), Escape cancels, and `quit` leaves any autosave.
+const char* kQuitAsks =
+    "key CTRL+Q\n"
+    "screenshot asked.png\n"
+    "key ESCAPE\n"
+    "quit\n";
+
+/// The lines a scripted run wrote to stderr that start with `prefix`.
+std::vector<std::string> linesStarting(const std::string& err, const std::string& prefix) {
+  std::vector<std::string> lines;
+  std::size_t at = 0;
+  while (at < err.size()) {
+    std::size_t end = err.find('\n', at);
+    if (end == std::string::npos) end = err.size();
+    const std::string line = err.substr(at, end - at);
+    if (line.rfind(prefix, 0) == 0) lines.push_back(line.substr(prefix.size()));
+    at = end + 1;
+  }
+  return lines;
+}
+
+/// The last window title a scripted run echoed ("greencage: title: ..."), "" when none.
+std::string lastTitle(const std::string& err) {
+  const std::vector<std::string> titles = linesStarting(err, "greencage: title: ");
+  return titles.empty() ? "" : titles.back();
+}
+
+/// The log's last line (what the status bar shows), the echoed titles left out.
+std::string lastLogLine(const std::string& err) {
+  std::string last;
+  for (const std::string& line : linesStarting(err, "greencage: "))
+    if (line.rfind("title: ", 0) != 0) last = line;
+  return last;
+}
+
+}  // namespace
+
+TEST_CASE("a file that fails to open leaves the document with its unsaved state and autosave",
+          "[ui][editor]") {
+  // Edited (autosaved at once), then a replacement that fails after the unsaved-changes prompt
+  // was answered D (Don't save): the edit is still unsaved, its autosave still there, and Ctrl+Q
+  // still asks.
+  Workspace w;
+  const std::string bad = w.write("bad.obj", "this is a text file, not a mesh\n");
+  w.write("bad.png", "not a picture either\n");
+  const std::string autosave = w.home + "/state/recovery/autosave.json";
+  std::string action, error = "error: could not open";
+  SECTION("File > Open (Ctrl+O, the file chosen in the browser)") {
+    action = "key CTRL+O\ntype bad.obj\nkey ENTER\nkey D\n";
+  }
+  SECTION("File > Open with the path") {
+    action = "menu \"File/Open\" bad.obj\nkey D\n";
+  }
+  SECTION("File > Recent") {
+    w.write("home/config/recent-files.txt", bad + "\n");
+    action = "menu \"File/Recent/1\"\nkey D\n";
+  }
+  SECTION("File > New 3D scene from mesh") {
+    action = "menu \"File/New 3D scene from mesh\" bad.obj\nkey D\n";
+    error = "error: could not start a 3D scene from";
+  }
+  SECTION("File > New 2D scene from image") {
+    action = "menu \"File/New 2D scene from image\" bad.png\nkey D\n";
+    error = "error: could not start a 2D scene from";
+  }
+  SECTION("a dropped file") {
+    action = "drop bad.obj\nkey D\n";
+  }
+  SECTION("a failed Save scene as") {
+    w.write("a-file", "a file, not a folder\n");
+    action = "menu \"File/Save scene as\" a-file/scene.json\n";
+    error = "error: could not save";
+  }
+  const Run r = w.script("fail.txt",
+                         std::string(kDragVertex) + "wait 2\nscreenshot edited.png\n" + action +
+                             "wait 2\nscreenshot failed.png\n" + kQuitAsks,
+                         "", "--headless --autosave-seconds 0.001");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("autosaved to"));
+  CHECK_THAT(r.err, Contains(error));
+  // The edited scene is still shown, still unsaved.
+  CHECK(samePicture(w.view("edited.png"), w.view("failed.png")));
+  CHECK(lastTitle(r.err) == "*demo:l-checkerboard - GreenCage");
+  CHECK(fs::exists(autosave));
+  CHECK(w.exists("asked.png"));
+  CHECK_FALSE(w.exists("scene.json"));
+}
+
+TEST_CASE("an autosave that fails to recover leaves the document and the autosave",
+          "[ui][editor]") {
+  Workspace w;
+  const std::string autosave = w.home + "/state/recovery/autosave.json";
+  // Run 1 leaves an autosave; it is then damaged.
+  const Run first = w.script("edit.txt", std::string(kDragVertex) + "wait 3\nquit\n", "",
+                             "--headless --autosave-seconds 0.001");
+  INFO(first.err);
+  REQUIRE(first.status == 0);
+  REQUIRE(fs::exists(autosave));
+  const std::string damaged = "{ this is not a scene";
+  w.write("home/state/recovery/autosave.json", damaged);
+  // Run 2 edits (wireframe on), answers D to recovering, and edits again: the edits stay unsaved,
+  // and the autosave stays offered, so that autosaving does not write over it.
+  const Run r = w.script("recover.txt",
+                         "menu \"View/Wireframe\"\n"
+                         "menu \"File/Recover autosave\"\n"
+                         "key D\n"
+                         "menu \"View/Wireframe\"\n"
+                         "wait 3\n" +
+                             std::string(kQuitAsks),
+                         "", "--headless --autosave-seconds 0.001");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("error: could not recover the autosave"));
+  CHECK(lastTitle(r.err) == "*demo:l-checkerboard - GreenCage");
+  CHECK(w.exists("asked.png"));
+  CHECK(w.read("home/state/recovery/autosave.json") == damaged);
+  // Still offered: Discard autosave is enabled, and removes it.
+  const Run third = w.script("discard.txt", "menu \"File/Discard autosave\"\nquit\n");
+  INFO(third.err);
+  REQUIRE(third.status == 0);
+  CHECK_THAT(third.err, Contains("the autosave was discarded"));
+  CHECK_FALSE(fs::exists(autosave));
+}
+
+TEST_CASE("a model with a cage that fails to load opens without the cage", "[ui][editor]") {
+  Workspace w;
+  w.write("sphere.obj", makeSphere(24, 12).obj);
+  w.write("bad_cage.obj", "this is a text file, not a cage\n");
+  SECTION("on the command line: the model opens, the cage's error is shown last") {
+    const Run r = w.script("start.txt", "screenshot start.png\n", "sphere.obj bad_cage.obj");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("opened sphere.obj"));
+    CHECK_THAT(r.err, !Contains("opened demo:"));
+    CHECK_THAT(r.err, Contains("error: could not load the cage bad_cage.obj"));
+    // The status bar shows the log's last line.
+    CHECK_THAT(lastLogLine(r.err), Contains("error: could not load the cage bad_cage.obj"));
+    CHECK(lastTitle(r.err) == "sphere.obj - GreenCage");
+    // The model is drawn: the view is not the empty background of a scene without a model.
+    CHECK(w.exists("start.png"));
+  }
+  SECTION("Cage > Open cage: the model stays") {
+    const Run r = w.script("cage.txt", "menu \"Cage/Open cage\" bad_cage.obj\n", "sphere.obj");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("opened sphere.obj"));
+    CHECK_THAT(r.err, Contains("error: could not load the cage"));
+    CHECK(lastTitle(r.err) == "sphere.obj - GreenCage");
+  }
+}
+
 TEST_CASE("without a display the editor says to use greencage render", "[ui][editor]") {
   Workspace w;
   const std::string noDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";

@@ -100,3 +100,51 @@ TEST_CASE("file lists the editor cannot open are refused with the reason",
              Contains("does not fit the 2D model"));
   CHECK_FALSE(gc::sceneHasCage(p));
 }
+
+TEST_CASE("a cage that cannot be used leaves the model opened alone, with the cage's error",
+          "[core][scene-from-files]") {
+  gc::test::TempFolder dir("scene_from_files");
+  const std::string model = dir.write("model.obj", kInnerMesh);
+  const std::string cage = dir.write("cage.obj", kCube);
+  const std::string badCage = dir.write("bad_cage.obj", "this is a text file, not a cage\n");
+
+  // A good pair: as sceneFromFiles.
+  const gc::OpenedFiles good = gc::sceneFromFilesKeepingModel({model, cage});
+  CHECK(good.cageError.empty());
+  CHECK(good.cagePath == cage);
+  CHECK(gc::sceneHasCage(good.scene));
+
+  // A cage that cannot be read: the model as it opens alone.
+  const gc::OpenedFiles bad = gc::sceneFromFilesKeepingModel({model, badCage});
+  CHECK(bad.cagePath == badCage);
+  CHECK_THAT(bad.cageError, Contains("bad_cage.obj"));
+  CHECK(bad.scene.dim == 3);
+  CHECK(bad.scene.model.positions.size() == 3);
+  CHECK_FALSE(gc::sceneHasCage(bad.scene));
+  CHECK(bad.scene.name == "model.obj");
+  CHECK_THROWS_AS(gc::sceneFromFiles({model, badCage}), gc::Error);
+
+  // A 2D cage that a mesh in no coordinate plane cannot take: the mesh, 3D, alone.
+  const std::string tilted = dir.write("tilted.obj", "v 0 0 0\nv 1 1 0\nv 0 1 1\nf 1 2 3\n");
+  const std::string square = dir.write("square.cage2", "-1 -1\n40 -1\n40 40\n-1 40\n");
+  const gc::OpenedFiles plane = gc::sceneFromFilesKeepingModel({tilted, square});
+  CHECK_THAT(plane.cageError, Contains("not in the x-y plane"));
+  CHECK(plane.scene.dim == 3);
+  CHECK_FALSE(gc::sceneHasCage(plane.scene));
+
+  // A 3D cage for a picture: the picture alone.
+  const gc::OpenedFiles picture = gc::sceneFromFilesKeepingModel({"checkerboard:2x2", cage});
+  CHECK_THAT(picture.cageError, Contains("does not fit the 2D model"));
+  CHECK(picture.scene.dim == 2);
+  CHECK_FALSE(gc::sceneHasCage(picture.scene));
+
+  // The model's own errors and the FILE rules still throw.
+  const std::string badModel = dir.write("bad_model.obj", "v 0 0 0\nv 1 0 0\nf 1 2 x\n");
+  CHECK_THROWS_AS(gc::sceneFromFilesKeepingModel({badModel, cage}), gc::Error);
+  CHECK_THAT(gc::test::invalidInputMessage([&] {
+               gc::sceneFromFilesKeepingModel({model, cage, square});
+             }),
+             Contains("one model and one cage"));
+  // A scene file opens as itself.
+  CHECK(gc::sceneFromFilesKeepingModel({"demo:torus"}).cageError.empty());
+}
