@@ -123,9 +123,11 @@ void Editor::openInitial(const std::vector<std::string>& files) {
     for (const auto& f : files)
       if (f.rfind("demo:", 0) != 0 && !(cageFailed && f == opened.cagePath)) rememberRecent(f);
     // Logged after the scene's own messages, so that the status bar shows it.
-    if (cageFailed)
-      log_.error("could not load the cage " + opened.cagePath + ": " + opened.cageError +
-                 " (the model is opened without a cage)");
+    if (cageFailed) {
+      std::string why = opened.cageError;  // it usually starts with the cage's name already
+      if (why.rfind(opened.cagePath + ":", 0) != 0) why = opened.cagePath + ": " + why;
+      log_.error("could not load the cage " + why + " (the model is opened without a cage)");
+    }
   } catch (const std::exception& e) {
     // Nothing of the files could be opened: the demo, with the error shown last.
     setScene(makeDemoScene("l-checkerboard"), "");
