@@ -8,8 +8,8 @@
 #include <limits>
 #include <utility>
 
+#include "core/distortion_scale.h"
 #include "core/errors.h"
-#include "render/colour_map.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/shader_sources.h"
@@ -82,25 +82,6 @@ std::string formatCount(double v) {
   if (v >= 1e6) return formatTick(v / 1e6) + "M";
   if (v >= 1e3) return formatTick(v / 1e3) + "k";
   return formatTick(v);
-}
-
-double sanitisedMax(double distortionMax) {
-  if (!std::isfinite(distortionMax) || !(distortionMax > 1.0)) return 10.0;
-  return std::max(distortionMax, 1.01);
-}
-
-/// Tick values on the log distortion axis 1..maxRatio: 1, 3, 10, 30, ... and maxRatio itself,
-/// leaving out nice values too close (in log distance) to the top.
-std::vector<double> distortionTicks(double maxRatio) {
-  const double logMax = std::log(maxRatio);
-  std::vector<double> ticks;
-  for (double decade = 1.0; decade <= maxRatio * (1 + 1e-9); decade *= 10.0)
-    for (double m : {1.0, 3.0}) {
-      const double v = decade * m;
-      if (v <= maxRatio * (1 + 1e-9) && std::log(maxRatio / v) > 0.18 * logMax) ticks.push_back(v);
-    }
-  ticks.push_back(maxRatio);
-  return ticks;
 }
 
 int labelFontSize(int frameHeight) {
@@ -380,13 +361,14 @@ glm::ivec2 SceneRenderer::labelBoxSize(const std::string& label, int frameHeight
                     int(std::ceil(ascent + descent + pad)));
 }
 
-SceneRenderer::LegendGeometry SceneRenderer::legendGeometry(double maxRatio, glm::ivec2 frame,
+SceneRenderer::LegendGeometry SceneRenderer::legendGeometry(const DistortionScale& scale,
+                                                            glm::ivec2 frame,
                                                             bool horizontal) const {
   LegendGeometry g;
   g.fontSize = tickFontSize(frame.y);
   const int f = g.fontSize;
   const float s = uiScale(frame.y);
-  g.ticks = distortionTicks(maxRatio);
+  g.ticks = scale.ticks();
   g.pad = std::round(5.0f * s);
   g.ascent = text_ ? std::ceil(text_->ascent(f)) : 0.0f;
   const float descent = text_ ? std::ceil(text_->descent(f)) : 0.0f;
@@ -485,7 +467,7 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
   const bool histogram = scene.display.histogram;
   const glm::ivec2 frame(width, height);
   const int gap = panelGap(height);
-  const double maxRatio = sanitisedMax(scene.display.distortionMax);
+  const DistortionScale scale(scene.display.distortionMax);
 
   // Panel sizes.
   const glm::ivec2 labelSize[2] = {labelBoxSize("Green", height), labelBoxSize("MVC", height)};
@@ -493,8 +475,8 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
   const int labelW = std::max(labelSize[0].x, labelSize[1].x);
   const int labelH = std::max(labelSize[0].y, labelSize[1].y);
   const int stripH = labels ? labelH + 2 * gap : 0;
-  const glm::ivec2 legendV = legend ? legendGeometry(maxRatio, frame, false).size : glm::ivec2(0);
-  const glm::ivec2 legendH = legend ? legendGeometry(maxRatio, frame, true).size : glm::ivec2(0);
+  const glm::ivec2 legendV = legend ? legendGeometry(scale, frame, false).size : glm::ivec2(0);
+  const glm::ivec2 legendH = legend ? legendGeometry(scale, frame, true).size : glm::ivec2(0);
   const glm::ivec2 histSize =
       histogram ? glm::ivec2(int(std::round(std::clamp(0.32f * width, 120.0f, 380.0f))),
                              int(std::round(std::clamp(0.30f * height, 72.0f, 230.0f))))
@@ -732,7 +714,7 @@ void SceneRenderer::render(const FrameInput& in, unsigned framebuffer, int width
               parts.labels[k], frame);
   }
   if (parts.legend.width > 0)
-    drawLegend(sanitisedMax(scene.display.distortionMax), parts.legend, parts.legendHorizontal,
+    drawLegend(DistortionScale(scene.display.distortionMax), parts.legend, parts.legendHorizontal,
                frame);
   if (parts.histogram.width > 0) drawHistogram(in, parts.histogram, frame);
   glBindVertexArray(0);
@@ -846,7 +828,7 @@ void SceneRenderer::drawModel(const FrameInput& in, const ViewLayout& view) {
   modelProgram_.use();
   modelProgram_.setMat4("uView", viewMatrix);
   modelProgram_.setMat4("uProjection", projection);
-  modelProgram_.setFloat("uLogMax", float(std::log(sanitisedMax(scene.display.distortionMax))));
+  modelProgram_.setFloat("uLogMax", float(DistortionScale(scene.display.distortionMax).logTop()));
   modelProgram_.setInt("uColourMode", colourMode);
   modelProgram_.setInt("uTextureAlpha", textured ? 1 : 0);
   modelProgram_.setInt("uLit", is3d ? 1 : 0);
@@ -854,7 +836,7 @@ void SceneRenderer::drawModel(const FrameInput& in, const ViewLayout& view) {
   modelProgram_.setVec3("uMaterial", palette::kMaterial);
   modelProgram_.setVec3("uFillDirection", glm::normalize(glm::vec3(-0.55f, 0.75f, 0.35f)));
   glm::vec3 stops[9];
-  for (int i = 0; i < 9; ++i) stops[i] = viridis(i / 8.0);
+  for (int i = 0; i < 9; ++i) stops[i] = distortionColourStops()[std::size_t(i)];
   modelProgram_.setVec3Array("uMap", stops, 9);
   modelProgram_.setInt("uTexture", 0);
   glActiveTexture(GL_TEXTURE0);
@@ -997,22 +979,23 @@ void SceneRenderer::drawLabel(const std::string& label, const glm::vec3& colour,
               rgba(palette::kText, 1.0f), frame);
 }
 
-void SceneRenderer::drawLegend(double distortionMax, const Viewport& where, bool horizontal,
+void SceneRenderer::drawLegend(const DistortionScale& scale, const Viewport& where, bool horizontal,
                                glm::ivec2 frame) {
-  const LegendGeometry g = legendGeometry(distortionMax, frame, horizontal);
+  const LegendGeometry g = legendGeometry(scale, frame, horizontal);
   const float x0 = float(where.x), y0 = float(where.y);
   const float x1 = x0 + float(g.size.x), y1 = y0 + float(g.size.y);
   const float barX0 = x0 + g.barX0, barX1 = x0 + g.barX1;
   const float barY0 = y0 + g.barY0, barY1 = y0 + g.barY1;
   const glm::vec4 axis(0.25f, 0.27f, 0.32f, 1.0f);
-  const double logMax = std::log(distortionMax);
 
   FlatBatch panel;
   panel.rect(x0, y0, x1, y1, glm::vec4(1.0f, 1.0f, 1.0f, 0.78f));
   panel.outline(x0, y0, x1, y1, 1.0f, glm::vec4(0.45f, 0.48f, 0.55f, 0.5f));
   // The map is linear between its nine stops, so eight gradient quads reproduce it exactly.
   for (int i = 0; i < 8; ++i) {
-    const glm::vec4 a = rgba(viridis(i / 8.0), 1.0f), b = rgba(viridis((i + 1) / 8.0), 1.0f);
+    const auto& stops = distortionColourStops();
+    const glm::vec4 a = rgba(stops[std::size_t(i)], 1.0f),
+                    b = rgba(stops[std::size_t(i) + 1], 1.0f);
     if (!horizontal) {
       const float ya = barY1 - (barY1 - barY0) * (i + 1) / 8.0f;
       const float yb = barY1 - (barY1 - barY0) * i / 8.0f;
@@ -1032,7 +1015,7 @@ void SceneRenderer::drawLegend(double distortionMax, const Viewport& where, bool
   panel.outline(barX0 - 1, barY0 - 1, barX1 + 1, barY1 + 1, 1.0f, axis);
   std::vector<float> tickPos;
   for (double t : g.ticks) {
-    const float f = float(std::log(t) / logMax);
+    const float f = float(scale.position(t));
     if (!horizontal) {
       const float y = std::round(barY1 - (barY1 - barY0) * f);
       tickPos.push_back(y);
@@ -1063,7 +1046,7 @@ void SceneRenderer::drawLegend(double distortionMax, const Viewport& where, bool
 
 void SceneRenderer::drawHistogram(const FrameInput& in, const Viewport& where, glm::ivec2 frame) {
   const Scene& scene = *in.scene;
-  const double maxRatio = sanitisedMax(scene.display.distortionMax);
+  const DistortionScale scale(scene.display.distortionMax);
   const int fontSize = tickFontSize(frame.y);
   const float s = uiScale(frame.y);
   const float pad = std::round(5.0f * s);
@@ -1089,14 +1072,13 @@ void SceneRenderer::drawHistogram(const FrameInput& in, const Viewport& where, g
   if (plotX1 - plotX0 < 10.0f || plotY1 - plotY0 < 10.0f) return;
 
   const int bins = std::clamp(int((plotX1 - plotX0) / (5.0f * s)), 8, 32);
-  const double logMax = std::log(maxRatio);
   std::vector<std::vector<double>> counts(series.size(), std::vector<double>(bins, 0.0));
   double maxCount = 1.0;
   for (std::size_t k = 0; k < series.size(); ++k) {
     for (float v : *series[k].values) {
       if (std::isnan(v)) continue;
-      const double t = v > 1.0f ? std::log(double(v)) / logMax : 0.0;
-      const int b = std::clamp(int(t * bins), 0, bins - 1);
+      const double t = scale.position(double(v));
+      const int b = std::clamp(int(std::min(t, 1.0) * bins), 0, bins - 1);  // inf: the top bin
       counts[k][b] += 1.0;
     }
     for (double c : counts[k]) maxCount = std::max(maxCount, c);
@@ -1120,9 +1102,9 @@ void SceneRenderer::drawHistogram(const FrameInput& in, const Viewport& where, g
     panel.rect(plotX0, y, plotX1, y + 1.0f, grid);
     panel.rect(plotX0 - 3.0f * s, y, plotX0, y + 1.0f, axis);
   }
-  const std::vector<double> xTicks = distortionTicks(maxRatio);
+  const std::vector<double> xTicks = scale.ticks();
   for (double t : xTicks) {
-    const float x = std::round(float(plotX0 + (plotX1 - plotX0) * std::log(t) / logMax));
+    const float x = std::round(float(plotX0 + (plotX1 - plotX0) * scale.position(t)));
     panel.rect(x, plotY1, x + 1.0f, plotY1 + 3.0f * s, axis);
   }
   for (std::size_t k = 0; k < series.size(); ++k)
@@ -1166,7 +1148,7 @@ void SceneRenderer::drawHistogram(const FrameInput& in, const Viewport& where, g
   for (double t : xTicks) {
     const std::string label = formatTick(t);
     const float w = text_->measure(label, fontSize);
-    const float x = float(plotX0 + (plotX1 - plotX0) * std::log(t) / logMax);
+    const float x = float(plotX0 + (plotX1 - plotX0) * scale.position(t));
     const float left = std::clamp(std::round(x - 0.5f * w), x0 + 2.0f, x1 - 2.0f - w);
     text_->draw(label, {left, plotY1 + std::round(3.0f * s) + ascent}, fontSize, ink, frame);
   }

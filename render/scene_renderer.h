@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/distortion_scale.h"
 #include "core/scene.h"
 #include "render/camera.h"
 #include "render/framebuffer.h"
@@ -156,7 +157,8 @@ class SceneRenderer {
   struct LegendGeometry;
 
   glm::ivec2 labelBoxSize(const std::string& label, int frameHeight) const;
-  LegendGeometry legendGeometry(double maxRatio, glm::ivec2 frame, bool horizontal) const;
+  LegendGeometry legendGeometry(const DistortionScale& scale, glm::ivec2 frame,
+                                bool horizontal) const;
   /// The finite points of the shown models (every k-th when maxModelPoints > 0, about that many)
   /// and the shown cages' vertices.
   std::vector<glm::dvec3> shownPoints(const FrameInput& in, std::size_t maxModelPoints) const;
@@ -167,7 +169,8 @@ class SceneRenderer {
                  const CageGeometry& deformed, glm::ivec2 frame);
   void drawLabel(const std::string& label, const glm::vec3& colour, const Viewport& box,
                  glm::ivec2 frame);
-  void drawLegend(double distortionMax, const Viewport& panel, bool horizontal, glm::ivec2 frame);
+  void drawLegend(const DistortionScale& scale, const Viewport& panel, bool horizontal,
+                  glm::ivec2 frame);
   void drawHistogram(const FrameInput& in, const Viewport& panel, glm::ivec2 frame);
 
   void stream(const std::vector<glm::vec3>& points, const std::vector<glm::vec4>* colours,

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/distortion_scale.h"
 #include "core/scene_from_files.h"
-#include "render/colour_map.h"
 #include "ui/editor.h"
 
 namespace gc {
@@ -232,8 +232,8 @@ void Editor::drawDistortionPanel() {
   float top = float(scene_.display.distortionMax);
   ImGui::SetNextItemWidth(-90.0f * options_.uiScale);
   if (ImGui::SliderFloat("scale top", &top, 1.5f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic))
-    scene_.display.distortionMax = std::max(1.01, double(top));
-  // The legend: viridis of log(ratio) / log(top).
+    scene_.display.distortionMax = DistortionScale::clampTop(double(top));
+  // The legend: the scale's colours from position 0 to 1.
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float w = ImGui::GetContentRegionAvail().x, h = 12.0f * options_.uiScale;

@@ -9,7 +9,7 @@
 
 #include "core/scene.h"
 #include "render/camera.h"
-#include "render/colour_map.h"
+#include "core/distortion_scale.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
