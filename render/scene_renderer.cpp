@@ -470,36 +470,30 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
   const DistortionScale scale(scene.display.distortionMax);
 
   // Panel sizes.
-  const glm::ivec2 labelSize[2] = {labelBoxSize("Green", height), labelBoxSize("MVC", height)};
-  const bool labels = sideBySide && text_;
-  const int labelW = std::max(labelSize[0].x, labelSize[1].x);
-  const int labelH = std::max(labelSize[0].y, labelSize[1].y);
-  const int stripH = labels ? labelH + 2 * gap : 0;
-  const glm::ivec2 legendV = legend ? legendGeometry(scale, frame, false).size : glm::ivec2(0);
-  const glm::ivec2 legendH = legend ? legendGeometry(scale, frame, true).size : glm::ivec2(0);
-  const glm::ivec2 histSize =
-      histogram ? glm::ivec2(int(std::round(std::clamp(0.32f * width, 120.0f, 380.0f))),
-                             int(std::round(std::clamp(0.30f * height, 72.0f, 230.0f))))
-                : glm::ivec2(0);
-
-  struct Option {
-    bool stacked, labelColumn, legendInBand;
-  };
-  std::vector<Option> options;
-  for (bool stacked : sideBySide ? std::vector<bool>{false, true} : std::vector<bool>{false})
-    for (bool labelColumn :
-         stacked&& labels ? std::vector<bool>{true, false} : std::vector<bool>{false})
-      for (bool inBand :
-           legend ? (histogram ? std::vector<bool>{true, false} : std::vector<bool>{false, true})
-                  : std::vector<bool>{false})
-        options.push_back({stacked, labelColumn, inBand});
+  FramePanels panels;
+  panels.width = width;
+  panels.height = height;
+  panels.views = int(methods.size());
+  panels.gap = gap;
+  if (sideBySide && text_)
+    panels.labels = {labelBoxSize("Green", height), labelBoxSize("MVC", height)};
+  panels.legend = legend;
+  if (legend) {
+    panels.legendVertical = legendGeometry(scale, frame, false).size;
+    panels.legendHorizontal = legendGeometry(scale, frame, true).size;
+  }
+  panels.histogram = histogram;
+  if (histogram)
+    panels.histogramSize = glm::ivec2(int(std::round(std::clamp(0.32f * width, 120.0f, 380.0f))),
+                                      int(std::round(std::clamp(0.30f * height, 72.0f, 230.0f))));
 
   // The points to frame: all of them for autoFrame; otherwise only to choose the arrangement, and
   // then a sample of the model's points is enough (and none when there is no choice).
+  const bool choice = viewGrids(panels.views).size() > 1 || legend;
   std::vector<glm::dvec3> points;
   if (scene.camera.autoFrame)
     points = shownPoints(in, 0);
-  else if (options.size() > 1)
+  else if (choice)
     points = shownPoints(in, 4096);
   const bool haveBounds = !points.empty();
   // How large the content appears (pixels per world unit, up to a constant) in a view this size.
@@ -508,101 +502,10 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
     const Camera c = framePoints(scene.camera, scene.dim, points, v.aspect(), 1.15);
     return scene.dim == 2 ? v.height / c.viewHeight : v.height / c.distance;
   };
-
-  const int minView = 24;
-  auto build = [&](const Option& o, FrameLayout& out) {
-    out = FrameLayout();
-    out.stacked = o.stacked;
-    const bool band = histogram || (legend && o.legendInBand);
-    const int top = sideBySide && !o.stacked ? stripH : 0;
-    const int left = o.stacked && o.labelColumn ? labelW + 2 * gap : 0;
-    const int right = legend && !o.legendInBand ? legendV.x + 2 * gap : 0;
-    const int bandH =
-        band ? std::max(histSize.y, legend && o.legendInBand ? legendH.y : 0) + 2 * gap : 0;
-    const Viewport area{left, top, width - left - right, height - top - bandH};
-    if (area.width < minView || area.height < minView) return false;
-    if (band && gap + (histogram ? histSize.x + gap : 0) +
-                        (legend && o.legendInBand ? legendH.x + gap : 0) >
-                    width)
-      return false;
-    if (legend && !o.legendInBand && legendV.y + 2 * gap > height - bandH) return false;
-
-    std::vector<Viewport> rows;  // a view's whole rectangle (with its label strip when stacked)
-    if (!sideBySide) {
-      rows = {area};
-    } else if (!o.stacked) {
-      const int w0 = area.width / 2;
-      rows = {{area.x, area.y, w0, area.height},
-              {area.x + w0, area.y, area.width - w0, area.height}};
-    } else {
-      const int h0 = area.height / 2;
-      rows = {{area.x, area.y, area.width, h0},
-              {area.x, area.y + h0, area.width, area.height - h0}};
-    }
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      Viewport v = rows[k];
-      if (o.stacked && !o.labelColumn) {
-        v.y += stripH;
-        v.height -= stripH;
-      }
-      if (v.width < minView || v.height < minView) return false;
-      out.views.push_back({methods[k], v, scene.camera, {}});
-      if (!labels) continue;
-      const glm::ivec2 box = labelSize[k];
-      if (!o.stacked)
-        out.labels.push_back({v.x + (v.width - box.x) / 2, (stripH - box.y) / 2, box.x, box.y});
-      else if (o.labelColumn)
-        out.labels.push_back({gap, v.y + (v.height - box.y) / 2, box.x, box.y});
-      else
-        out.labels.push_back(
-            {v.x + (v.width - box.x) / 2, rows[k].y + (stripH - box.y) / 2, box.x, box.y});
-    }
-    if (histogram)
-      out.histogram = {gap, height - bandH + (bandH - histSize.y) / 2, histSize.x, histSize.y};
-    if (legend && o.legendInBand) {
-      const int x0 = histogram ? 2 * gap + histSize.x : 0;
-      out.legend = {x0 + (width - (histogram ? gap : 0) - x0 - legendH.x) / 2,
-                    height - bandH + (bandH - legendH.y) / 2, legendH.x, legendH.y};
-      out.legendHorizontal = true;
-    } else if (legend) {
-      out.legend = {width - gap - legendV.x, (height - bandH - legendV.y) / 2, legendV.x,
-                    legendV.y};
-    }
-    return true;
-  };
-
-  FrameLayout best;
-  double bestScale = -1.0;
-  for (const Option& o : options) {
-    FrameLayout candidate;
-    if (!build(o, candidate)) continue;
-    double scale = std::numeric_limits<double>::infinity();
-    for (const ViewLayout& v : candidate.views) scale = std::min(scale, scaleIn(v.viewport));
-    // A later arrangement must be clearly better to be taken.
-    if (bestScale < 0.0 || scale > 1.02 * bestScale) {
-      best = std::move(candidate);
-      bestScale = scale;
-    }
-  }
-  if (bestScale < 0.0) {
-    // Too small for margins: the views take the frame and the panels go over them.
-    best = FrameLayout();
-    best.overlapping = true;
-    const int w0 = sideBySide ? width / 2 : width;
-    best.views.push_back({methods[0], Viewport{0, 0, w0, height}, scene.camera, {}});
-    if (sideBySide)
-      best.views.push_back({methods[1], Viewport{w0, 0, width - w0, height}, scene.camera, {}});
-    if (labels)
-      for (std::size_t k = 0; k < best.views.size(); ++k) {
-        const Viewport& v = best.views[k].viewport;
-        best.labels.push_back(
-            {v.x + (v.width - labelSize[k].x) / 2, gap, labelSize[k].x, labelSize[k].y});
-      }
-    if (legend)
-      best.legend = {width - gap - legendV.x, (height - legendV.y) / 2, legendV.x, legendV.y};
-    if (histogram)
-      best.histogram = {gap, height - gap - histSize.y, std::min(histSize.x, width - 2 * gap),
-                        std::min(histSize.y, height - 2 * gap)};
+  FrameLayout best = arrangeFrame(panels, scaleIn);
+  for (std::size_t k = 0; k < best.views.size(); ++k) {
+    best.views[k].method = methods[k];
+    best.views[k].camera = scene.camera;
   }
 
   if (scene.camera.autoFrame && haveBounds) {

@@ -10,6 +10,7 @@
 #include "core/distortion_scale.h"
 #include "core/scene.h"
 #include "render/camera.h"
+#include "render/frame_layout.h"
 #include "render/framebuffer.h"
 #include "render/model_buffers.h"
 #include "render/shader_program.h"
@@ -39,32 +40,6 @@ struct FrameInput {
   /// (normalize(cross(dFdx(p), dFdy(p))): flat per pixel, turned to face the viewer) instead of the
   /// per-vertex normals recomputed on the CPU from ModelFrame::positions.
   bool gpuPositions = false;
-};
-
-/// One view of a frame as render() lays it out: the method, its rectangle, and the camera after
-/// autoFrame (a UI can copy it into the scene and turn autoFrame off to keep the view still).
-struct ViewLayout {
-  ViewMode method = ViewMode::Green;  ///< Green or Mvc
-  Viewport viewport;
-  Camera camera;
-  ViewMatrices matrices;
-};
-
-/// Where render() puts the parts of a frame. The views hold the model and the cages; the panels
-/// (method labels, distortion legend, histogram) sit in margins beside them, so that they never
-/// cover the model (unless the frame is too small for margins: then `overlapping` is set and the
-/// panels are drawn over the views, as a last resort). A rectangle of width 0 is not drawn.
-struct FrameLayout {
-  std::vector<ViewLayout> views;
-  /// Side-by-side with Green above MVC (chosen when stacking shows the content larger than placing
-  /// the views left and right, e.g. a long bar).
-  bool stacked = false;
-  /// One method label box per view in side-by-side (none without the font or in a single view).
-  std::vector<Viewport> labels;
-  Viewport legend;  ///< the distortion colour bar's panel
-  bool legendHorizontal = false;
-  Viewport histogram;  ///< the distortion histogram's panel
-  bool overlapping = false;
 };
 
 /// The renderer's colours (RGB in [0, 1]), for tests and for UI elements that should match.
