@@ -41,6 +41,22 @@ const std::vector<MethodInfo>& deformationMethods() {
   return infos;
 }
 
+namespace {
+
+std::string knownMethods() {
+  std::string known;
+  for (const auto& e : registry()) known += (known.empty() ? "" : ", ") + e.info.name;
+  return known;
+}
+
+}  // namespace
+
+const MethodInfo& methodInfo(const std::string& name) {
+  for (const auto& e : registry())
+    if (e.info.name == name) return e.info;
+  throw InvalidInput("unknown method '" + name + "' (known: " + knownMethods() + ")");
+}
+
 template <int D>
 std::unique_ptr<DeformationMethod<D>> makeDeformationMethod(const std::string& name,
                                                             const MethodOptions& options) {
@@ -55,9 +71,7 @@ std::unique_ptr<DeformationMethod<D>> makeDeformationMethod(const std::string& n
     else
       return e.make3(options);
   }
-  std::string known;
-  for (const auto& e : registry()) known += (known.empty() ? "" : ", ") + e.info.name;
-  throw InvalidInput("unknown method '" + name + "' (known: " + known + ")");
+  throw InvalidInput("unknown method '" + name + "' (known: " + knownMethods() + ")");
 }
 
 template std::unique_ptr<DeformationMethod<2>> makeDeformationMethod<2>(const std::string&,

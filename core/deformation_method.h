@@ -1,6 +1,7 @@
 // The deformation-method contract (what a coordinate kind contributes) and the method registry.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,13 +11,31 @@
 
 namespace gc {
 
-/// What the UI and the command line need to know about a method, from the registry.
+/// A method's bind cost, for estimates before a bind starts: about points x faces x
+/// secondsPerPointFace on one thread, times gradientFactor when the gradients are bound too. The
+/// defaults: Green and MVC bind about 80 million point-face pairs per second and thread on the
+/// reference machine (README), taken at half that since the editor draws meanwhile; the
+/// separate gradient pass costs about six times the coordinates.
+struct BindCost {
+  double secondsPerPointFace = 25e-9;
+  double gradientFactor = 7.0;
+};
+
+/// Everything a layer needs to know about a method, from the registry (one entry per method).
 struct MethodInfo {
-  std::string name;         ///< command-line name: "green", "mvc"
+  std::string name;         ///< command-line and scene-file name: "green", "mvc"
   std::string label;        ///< human-readable: "Green Coordinates"
+  std::string shortLabel;   ///< in view labels, legends and panels: "Green", "MVC"
   std::string description;  ///< one sentence
-  bool supportsScaleBlend;  ///< accepts the s_j blend t (paper figure 7)
-  bool supportsExitFaces;   ///< accepts exit faces (paper section 4)
+  glm::vec3 colour{0.5f};   ///< the method's colour in view labels and histograms (RGB in [0, 1])
+  bool supports2d = true;   ///< defined for 2D cages
+  bool supports3d = true;   ///< defined for 3D cages
+  /// Defined outside the cage (Green's exterior through exit faces, MVC's extrapolation); a method
+  /// that is not leaves points outside at their rest position.
+  bool definedOutside = true;
+  bool supportsScaleBlend = false;  ///< accepts the s_j blend t (paper figure 7)
+  bool supportsExitFaces = false;   ///< accepts exit faces (paper section 4)
+  BindCost cost;
 };
 
 /// Method parameters; unset means the default. Setting one the method does not support is an error.
@@ -42,6 +61,9 @@ class DeformationMethod {
 
 /// Every registered method, in menu order.
 const std::vector<MethodInfo>& deformationMethods();
+
+/// The registered method called `name`; throws InvalidInput naming the known ones otherwise.
+const MethodInfo& methodInfo(const std::string& name);
 
 /// Creates the named method; throws InvalidInput for an unknown name, an option the method does not
 /// support ("--scale-blend is for green only"), or an option value out of range.

@@ -13,10 +13,19 @@ namespace gc {
 
 template <int D>
 const MethodInfo& GreenMethod<D>::staticInfo() {
-  static const MethodInfo info{"green", "Green Coordinates",
-                               "Shape-preserving: conformal in 2D, quasi-conformal in 3D "
-                               "(vertices plus stretched face normals).",
-                               true, true};
+  static const MethodInfo info = [] {
+    MethodInfo i;
+    i.name = "green";
+    i.label = "Green Coordinates";
+    i.shortLabel = "Green";
+    i.description =
+        "Shape-preserving: conformal in 2D, quasi-conformal in 3D (vertices plus stretched face "
+        "normals).";
+    i.colour = {0.10f, 0.58f, 0.30f};
+    i.supportsScaleBlend = true;
+    i.supportsExitFaces = true;
+    return i;
+  }();
   return info;
 }
 

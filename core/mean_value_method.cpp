@@ -8,10 +8,17 @@ namespace gc {
 
 template <int D>
 const MethodInfo& MeanValueMethod<D>::staticInfo() {
-  static const MethodInfo info{"mvc", "Mean Value Coordinates",
-                               "Interpolating barycentric coordinates (weights times cage "
-                               "vertices); shears where Green stays conformal.",
-                               false, false};
+  static const MethodInfo info = [] {
+    MethodInfo i;
+    i.name = "mvc";
+    i.label = "Mean Value Coordinates";
+    i.shortLabel = "MVC";
+    i.description =
+        "Interpolating barycentric coordinates (weights times cage vertices); shears where Green "
+        "stays conformal.";
+    i.colour = {0.62f, 0.25f, 0.75f};
+    return i;
+  }();
   return info;
 }
 

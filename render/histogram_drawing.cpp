@@ -1,4 +1,5 @@
 // The distortion histogram panel: log-count bars and step outlines per method (paper figure 13).
+#include "core/deformation_method.h"
 #include "render/scene_drawing.h"
 
 namespace gc {
@@ -21,8 +22,10 @@ void SceneRenderer::drawHistogram(const FrameInput& in, const Viewport& where, g
     const char* name;
   };
   std::vector<Series> series;
-  if (in.green.distortion) series.push_back({in.green.distortion, palette::kGreenMethod, "Green"});
-  if (in.mvc.distortion) series.push_back({in.mvc.distortion, palette::kMvcMethod, "MVC"});
+  const MethodInfo &green = methodInfo("green"), &mvc = methodInfo("mvc");
+  if (in.green.distortion)
+    series.push_back({in.green.distortion, green.colour, green.shortLabel.c_str()});
+  if (in.mvc.distortion) series.push_back({in.mvc.distortion, mvc.colour, mvc.shortLabel.c_str()});
 
   // Axis label widths decide the plot rectangle.
   const float legendH = ascent + pad;

@@ -39,7 +39,7 @@ OffscreenFrame renderOffscreen(const Scene& scene, SceneRenderer& renderer,
   std::vector<std::unique_ptr<SceneDeformation>> deformations;
   for (ViewMode m : methods) {
     deformations.push_back(std::make_unique<SceneDeformation>(
-        scene, m == ViewMode::Green ? "green" : "mvc", withDistortion, BindOptions{}));
+        scene, viewModeName(m), withDistortion, BindOptions{}));
     const std::size_t coeffs = scene.dim == 2 ? deformations.back()->deformer2()->numCoefficients()
                                               : deformations.back()->deformer3()->numCoefficients();
     std::string why;

@@ -9,6 +9,7 @@
 #include <limits>
 #include <utility>
 
+#include "core/deformation_method.h"
 #include "core/distortion_scale.h"
 #include "core/errors.h"
 #include "render/gl.h"
@@ -197,7 +198,8 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
   panels.views = int(methods.size());
   panels.gap = gap;
   if (sideBySide && text_)
-    panels.labels = {labelBoxSize("Green", height), labelBoxSize("MVC", height)};
+    for (ViewMode m : methods)
+      panels.labels.push_back(labelBoxSize(methodInfo(viewModeName(m)).shortLabel, height));
   panels.legend = legend;
   if (legend) {
     panels.legendVertical = legendGeometry(scale, frame, false).size;
@@ -254,7 +256,7 @@ void SceneRenderer::render(const FrameInput& in, unsigned framebuffer, int width
   const std::size_t n = scene.model.positions.size();
   for (ViewMode m : {ViewMode::Green, ViewMode::Mvc}) {
     const ModelFrame& f = frameOf(in, m);
-    const char* name = m == ViewMode::Mvc ? "mvc" : "green";
+    const std::string name = viewModeName(m);
     if (f.positions && !in.gpuPositions && f.positions->size() != n)
       throw InvalidInput(std::string("render: the ") + name + " model has " +
                          std::to_string(f.positions->size()) + " positions, the scene model " +
@@ -333,9 +335,8 @@ void SceneRenderer::render(const FrameInput& in, unsigned framebuffer, int width
     drawRects(separator, frame);
   }
   for (std::size_t k = 0; k < parts.labels.size() && k < views.size(); ++k) {
-    const bool mvc = views[k].method == ViewMode::Mvc;
-    drawLabel(mvc ? "MVC" : "Green", mvc ? palette::kMvcMethod : palette::kGreenMethod,
-              parts.labels[k], frame);
+    const MethodInfo& method = methodInfo(viewModeName(views[k].method));
+    drawLabel(method.shortLabel, method.colour, parts.labels[k], frame);
   }
   if (parts.legend.width > 0)
     drawLegend(DistortionScale(scene.display.distortionMax), parts.legend, parts.legendHorizontal,

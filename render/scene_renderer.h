@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/deformation_method.h"
 #include "core/distortion_scale.h"
 #include "core/scene.h"
 #include "render/camera.h"
@@ -52,8 +53,8 @@ inline const glm::vec3 kCageVertex{0.16f, 0.42f, 0.85f};
 inline const glm::vec3 kSelectedVertex{0.95f, 0.18f, 0.12f};
 inline const glm::vec3 kExitFace{1.00f, 0.55f, 0.10f};  ///< drawn translucent
 inline const glm::vec3 kRestCage{0.35f, 0.37f, 0.42f};  ///< drawn faint
-inline const glm::vec3 kGreenMethod{0.10f, 0.58f, 0.30f};
-inline const glm::vec3 kMvcMethod{0.62f, 0.25f, 0.75f};
+inline const glm::vec3 kGreenMethod = methodInfo("green").colour;  ///< from the method registry
+inline const glm::vec3 kMvcMethod = methodInfo("mvc").colour;
 inline const glm::vec3 kText{0.10f, 0.11f, 0.14f};
 }  // namespace palette
 

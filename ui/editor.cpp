@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "core/deformation_method.h"
 #include "core/atomic_file.h"
 #include "core/box_cage.h"
 #include "core/cage_io.h"
@@ -310,7 +311,7 @@ void Editor::exportModel(const std::string& path) {
           path, encodePlainGltf(positions, scene_.model.triangles, normals, ext == ".glb"));
     else
       throw InvalidInput(path + ": export as .obj, .gltf or .glb");
-    log_.info("exported the " + std::string(s.method == "green" ? "Green" : "MVC") +
+    log_.info("exported the " + methodInfo(s.method).shortLabel +
               " deformed model to " + path);
   } catch (const std::exception& e) {
     reportError("could not export " + path, e);

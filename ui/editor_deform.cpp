@@ -2,6 +2,7 @@
 // models, by a button for large ones), and the per-frame evaluation on the CPU or the GPU.
 #include <chrono>
 
+#include "core/deformation_method.h"
 #include "core/scene_from_files.h"
 #include "ui/editor.h"
 
@@ -9,12 +10,6 @@ namespace gc {
 
 namespace {
 
-/// Measured on the reference machine (README): about 80 million point-face pairs per second and
-/// thread for Green / MVC coordinates when nothing else runs; the gradient pass costs about six
-/// times more.
-constexpr double kPairsPerSecondPerThread =
-    40e6;  // half the bench figure: the view draws meanwhile
-constexpr double kGradientCostFactor = 6.0;
 /// Binds estimated to take longer than this wait for the Bind button.
 constexpr double kAutoBindSeconds = 1.5;
 
@@ -33,8 +28,14 @@ double Editor::estimatedBindSeconds(bool gradients) const {
   const double faces =
       double(scene_.dim == 2 ? scene_.restCage2.numFaces() : scene_.restCage3.numFaces());
   const double pairs = faces * double(scene_.model.positions.size());
-  return pairs / (kPairsPerSecondPerThread * bindThreads_) *
-         (gradients ? 1.0 + kGradientCostFactor : 1.0);
+  // The costliest of the methods shown (the registry's costs are per thread).
+  double seconds = 0.0;
+  for (const MethodSlot& s : slots_) {
+    const BindCost& cost = methodInfo(s.method).cost;
+    seconds = std::max(seconds, pairs * cost.secondsPerPointFace / bindThreads_ *
+                                    (gradients ? cost.gradientFactor : 1.0));
+  }
+  return seconds;
 }
 
 bool Editor::bindUsable(const MethodSlot& s) const {
@@ -86,7 +87,7 @@ void Editor::updateBinds(bool force) {
     if (job->cancelled()) {
       s.cancelledModel = s.jobModel;
       s.cancelledRest = s.jobRest;
-      log_.info("the " + std::string(s.method == "green" ? "Green" : "MVC") +
+      log_.info("the " + methodInfo(s.method).shortLabel +
                 " bind was cancelled; the previous binding is kept");
       continue;
     }
@@ -133,7 +134,7 @@ void Editor::updateBinds(bool force) {
     }
     char line[160];
     std::snprintf(line, sizeof line, "bound %s in %.2f s (%zu points%s)",
-                  s.method == "green" ? "Green" : "MVC", s.bindSeconds,
+                  methodInfo(s.method).shortLabel.c_str(), s.bindSeconds,
                   scene_.model.positions.size(), s.boundGradients ? ", with gradients" : "");
     log_.info(line);
   }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/deformation_method.h"
 #include "core/distortion_scale.h"
 #include "core/scene_from_files.h"
 #include "ui/editor.h"
@@ -100,9 +101,11 @@ void Editor::drawDeformerPanel() {
   int view = int(scene_.view);
   ImGui::TextUnformatted("Method");
   ImGui::SameLine();
-  if (ImGui::RadioButton("Green", view == int(ViewMode::Green))) view = int(ViewMode::Green);
+  if (ImGui::RadioButton(methodInfo("green").shortLabel.c_str(), view == int(ViewMode::Green)))
+    view = int(ViewMode::Green);
   ImGui::SameLine();
-  if (ImGui::RadioButton("MVC", view == int(ViewMode::Mvc))) view = int(ViewMode::Mvc);
+  if (ImGui::RadioButton(methodInfo("mvc").shortLabel.c_str(), view == int(ViewMode::Mvc)))
+    view = int(ViewMode::Mvc);
   ImGui::SameLine();
   if (ImGui::RadioButton("Both", view == int(ViewMode::SideBySide)))
     view = int(ViewMode::SideBySide);
@@ -135,7 +138,7 @@ void Editor::drawDeformerPanel() {
   for (int k = 0; k < 2; ++k) {
     MethodSlot& s = slots_[std::size_t(k)];
     if (!methodShown(k) && !s.deformation && !s.job) continue;
-    const char* name = k == 0 ? "Green" : "MVC";
+    const char* name = methodInfo(s.method).shortLabel.c_str();
     ImGui::PushID(k);
     if (s.job) {
       char label[64];
@@ -258,11 +261,12 @@ void Editor::drawDistortionPanel() {
     if (s.model.distortion.empty()) {
       ImGui::TextColored(kDimColour,
                          s.job ? "%s: binding gradients..." : "%s: needs a bind with gradients",
-                         k == 0 ? "Green" : "MVC");
+                         methodInfo(s.method).shortLabel.c_str());
       continue;
     }
     const auto [median, maximum] = medianAndMax(s.model.distortion);
-    ImGui::Text("%s: median %.3f, max %.3f", k == 0 ? "Green" : "MVC", median, maximum);
+    ImGui::Text("%s: median %.3f, max %.3f", methodInfo(s.method).shortLabel.c_str(), median,
+                maximum);
   }
   ImGui::Text("Under the cursor: %s", cursorValue_.empty() ? "-" : cursorValue_.c_str());
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/deformation_method.h"
 #include "core/errors.h"
 #include "core/scene_from_files.h"
 #include "ui/editor.h"
@@ -449,8 +450,9 @@ void Editor::updateCursorValue() {
     }
     if (bestIndex == pts.size()) return;
     char line[128];
-    std::snprintf(line, sizeof line, "%s: %.3f at model vertex %zu", slot == 0 ? "Green" : "MVC",
-                  double(s.model.distortion[bestIndex]), bestIndex);
+    std::snprintf(line, sizeof line, "%s: %.3f at model vertex %zu",
+                  methodInfo(s.method).shortLabel.c_str(), double(s.model.distortion[bestIndex]),
+                  bestIndex);
     cursorValue_ = line;
   }
 }
