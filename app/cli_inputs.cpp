@@ -36,7 +36,8 @@ std::vector<int> parseExitFaces(const std::string& list) {
     int value = -1;
     const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), value);
     if (item.empty() || ec != std::errc() || end != item.data() + item.size() || value < 0)
-      throw InvalidInput("--exit-faces: '" + item + "' is not a zero-based face index (expected "
+      throw InvalidInput("--exit-faces: '" + item +
+                         "' is not a zero-based face index (expected "
                          "a list like 3,7)");
     out.push_back(value);
     start = comma + 1;
@@ -49,13 +50,10 @@ void printWarnings(const std::vector<std::string>& warnings) {
 }
 
 template <int D>
-void reportBindWarnings(const CageDeformer<D>& deformer, const MethodOptions& options) {
+void countBindWarnings(const CageDeformer<D>& deformer, const MethodOptions& options,
+                       BindWarningCounts& counts) {
   const std::size_t onCage = deformer.stats().pointsOnCage;
-  if (onCage > 0)
-    std::fprintf(stderr,
-                 "greencage: warning: %zu point(s) lie on the cage; they get the principal value "
-                 "(the boundary rule)\n",
-                 onCage);
+  counts.onCage += onCage;
   if (deformer.method().info().name != "green" || !options.exitFaces.empty()) return;
   const std::size_t nv = deformer.restCage().numVertices();
   std::vector<double> row(deformer.numCoefficients());
@@ -66,14 +64,42 @@ void reportBindWarnings(const CageDeformer<D>& deformer, const MethodOptions& op
     for (std::size_t i = 0; i < nv; ++i) winding += row[i];
     outside += winding < 0.5 - 1e-9 ? 1 : 0;
   }
-  if (outside > onCage)
+  counts.outside += outside;
+}
+
+void reportBindWarnings(const BindWarningCounts& counts) {
+  if (counts.onCage > 0)
+    std::fprintf(stderr,
+                 "greencage: warning: %zu point(s) lie on the cage; they get the principal value "
+                 "(the boundary rule)\n",
+                 counts.onCage);
+  if (counts.outside > counts.onCage)
     std::fprintf(stderr,
                  "greencage: warning: %zu point(s) lie outside the cage; without --exit-faces "
                  "they get the plain formula, which maps them to 0 at rest\n",
-                 outside - onCage);
+                 counts.outside - counts.onCage);
 }
 
-template void reportBindWarnings<2>(const CageDeformer<2>&, const MethodOptions&);
-template void reportBindWarnings<3>(const CageDeformer<3>&, const MethodOptions&);
+template <int D>
+std::size_t coefficientCount(const DeformationMethod<D>& method, const Cage<D>& rest) {
+  return static_cast<std::size_t>(method.makeKernel(rest)->numCoefficients());
+}
+
+void addMaxMemoryOption(CLI::App* cmd, std::string& value) {
+  cmd->add_option("--max-memory", value,
+                  "Refuse the job when it needs more memory than SIZE (e.g. 8G, 512M; default: "
+                  "what the system reports available)");
+}
+
+void addBlockPointsOption(CLI::App* cmd, std::size_t& value) {
+  cmd->add_option("--block-points", value, "Points bound at a time")->group("");
+}
+
+template void countBindWarnings<2>(const CageDeformer<2>&, const MethodOptions&,
+                                   BindWarningCounts&);
+template void countBindWarnings<3>(const CageDeformer<3>&, const MethodOptions&,
+                                   BindWarningCounts&);
+template std::size_t coefficientCount<2>(const DeformationMethod<2>&, const Cage2&);
+template std::size_t coefficientCount<3>(const DeformationMethod<3>&, const Cage3&);
 
 }  // namespace gc

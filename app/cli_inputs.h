@@ -1,6 +1,9 @@
-// Command-line helpers shared by the commands: model points, exit-face lists, warnings.
+// Command-line helpers shared by the commands: model points, exit-face lists, warnings, memory
+// and block options.
 #pragma once
 
+#include <CLI/CLI.hpp>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -21,9 +24,31 @@ std::vector<int> parseExitFaces(const std::string& list);
 /// Prints each warning to stderr as "greencage: warning: ...".
 void printWarnings(const std::vector<std::string>& warnings);
 
+/// What a bind found worth a warning, summed over the blocks of a job.
+struct BindWarningCounts {
+  std::size_t onCage = 0;   ///< points on the cage
+  std::size_t outside = 0;  ///< winding below 1/2 (counted for Green without exit faces only)
+};
+
+/// Adds the points of `deformer`'s current binding that lie on the cage and, for Green without
+/// exit faces, outside it, to `counts`.
+template <int D>
+void countBindWarnings(const CageDeformer<D>& deformer, const MethodOptions& options,
+                       BindWarningCounts& counts);
+
 /// Warns about points on the cage (valid input, principal value) and, for Green without exit
 /// faces, about exterior points (the plain formula sends them to 0 at rest).
+void reportBindWarnings(const BindWarningCounts& counts);
+
+/// The number of coefficients per point of `method` for the cage `rest` (green: nv + nf, mvc: nv).
 template <int D>
-void reportBindWarnings(const CageDeformer<D>& deformer, const MethodOptions& options);
+std::size_t coefficientCount(const DeformationMethod<D>& method, const Cage<D>& rest);
+
+/// The `--max-memory SIZE` option (into `value`).
+void addMaxMemoryOption(CLI::App* cmd, std::string& value);
+
+/// The hidden `--block-points N` option (points bound at a time by streaming commands; tests use
+/// it to check that blocked results equal unblocked ones).
+void addBlockPointsOption(CLI::App* cmd, std::size_t& value);
 
 }  // namespace gc

@@ -1,36 +1,59 @@
-// `greencage coords`: the coordinates of points with respect to a cage, as CSV.
+// `greencage coords`: the coordinates of points with respect to a cage, as CSV, computed and
+// written block by block.
 #include <cstdio>
-#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "app/cli_inputs.h"
 #include "app/command.h"
+#include "core/block_binding.h"
 #include "core/cage_deformer.h"
+#include "core/memory_budget.h"
+#include "core/output_files.h"
 #include "core/points_io.h"
 
 namespace gc {
 namespace {
 
 struct CoordsOptions {
-  std::string cage, points, method, exitFaces, out;
+  std::string cage, points, method, exitFaces, out = "-", maxMemory;
   int threads = 0;
+  std::size_t blockPoints = kDefaultBlockPoints;
 };
 
 template <int D>
-void computeCoords(const Cage<D>& cage, const std::vector<typename Cage<D>::Vec>& points,
-                   const CoordsOptions& opt, std::vector<double>& table, std::size_t& columns) {
+void writeCoords(const Cage<D>& cage, const std::vector<typename Cage<D>::Vec>& points,
+                 const CoordsOptions& opt) {
   MethodOptions mopt;
   mopt.exitFaces = parseExitFaces(opt.exitFaces);
   CageDeformer<D> deformer(makeDeformationMethod<D>(opt.method, mopt));
+  const std::size_t columns = coefficientCount(deformer.method(), cage);
+  const std::size_t block =
+      std::min(roundBlockPoints(opt.blockPoints), roundBlockPoints(points.size()));
+  MemoryEstimate memory;
+  memory.add("input points", double(points.size()) * (sizeof(glm::dvec3) + (D == 2 ? 16 : 0)));
+  memory.add("coordinates (" + std::to_string(block) + " points x " + std::to_string(columns) +
+                 " coefficients at a time)",
+             boundBytes(block, columns, D, false));
+  memory.add("output rows", double(block) * double(columns) * (8 + 25));
+  checkMemory(memory, opt.maxMemory, "coords");
+
+  OutputFiles outputs;
+  std::ostream& out = outputs.open(opt.out);
   BindOptions bind;
   bind.threads = opt.threads;
-  deformer.bind(cage, points, bind);
-  columns = deformer.numCoefficients();
-  table.resize(points.size() * columns);
-  for (std::size_t p = 0; p < points.size(); ++p) deformer.coordinateRow(p, &table[p * columns]);
-  reportBindWarnings(deformer, mopt);
+  BindWarningCounts warnings;
+  std::vector<double> table;
+  bindInBlocks(deformer, cage, points, bind, block, [&](std::size_t, std::size_t count) {
+    table.resize(count * columns);
+    for (std::size_t p = 0; p < count; ++p) deformer.coordinateRow(p, &table[p * columns]);
+    writeCsv(out, table.data(), count, columns);
+    countBindWarnings(deformer, mopt, warnings);
+    if (!out) outputs.commit();  // a write failed: stop now (commit throws the reason)
+  });
+  outputs.commit();
+  reportBindWarnings(warnings);
 }
 
 int runCoords(const CoordsOptions& opt) {
@@ -38,16 +61,10 @@ int runCoords(const CoordsOptions& opt) {
   const LoadedCage cage = loadCage(opt.cage, warnings);
   const std::vector<glm::dvec3> points = readPointsFile(opt.points, cage.dim);
   printWarnings(warnings);
-  std::vector<double> table;
-  std::size_t columns = 0;
   if (cage.dim == 2)
-    computeCoords<2>(cage.cage2, toPlanar(points), opt, table, columns);
+    writeCoords<2>(cage.cage2, toPlanar(points), opt);
   else
-    computeCoords<3>(cage.cage3, points, opt, table, columns);
-  if (opt.out.empty())
-    writeCsv(std::cout, table.data(), points.size(), columns);
-  else
-    writeCsvFile(opt.out, table.data(), points.size(), columns);
+    writeCoords<3>(cage.cage3, points, opt);
   return 0;
 }
 
@@ -66,7 +83,9 @@ Command addCoordsCommand(CLI::App& app) {
                   "Comma-separated zero-based exit faces (green): exterior points take the "
                   "extension through the nearest");
   cmd->add_option("--threads", opt->threads, "Threads (0: all)")->capture_default_str();
-  cmd->add_option("--out", opt->out, "Output CSV (default: standard output)");
+  cmd->add_option("--out", opt->out, "Output CSV (default and '-': standard output)");
+  addMaxMemoryOption(cmd, opt->maxMemory);
+  addBlockPointsOption(cmd, opt->blockPoints);
   return {cmd, [opt] { return runCoords(*opt); }};
 }
 

@@ -1,4 +1,5 @@
-// `greencage deform`: deform points or a mesh by a deformed cage, optionally with distortion.
+// `greencage deform`: deform points or a mesh by a deformed cage, optionally with distortion,
+// block by block, every output committed only when all were written.
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -7,26 +8,32 @@
 
 #include "app/cli_inputs.h"
 #include "app/command.h"
+#include "core/block_binding.h"
 #include "core/cage_deformer.h"
 #include "core/distortion.h"
 #include "core/errors.h"
+#include "core/memory_budget.h"
 #include "core/mesh.h"
+#include "core/output_files.h"
 #include "core/points_io.h"
 
 namespace gc {
 namespace {
 
 struct DeformOptions {
-  std::string cage, deformedCage, points, mesh, method, exitFaces, distortionOut, out;
+  std::string cage, deformedCage, points, mesh, method, exitFaces, distortionOut, out, maxMemory;
   std::optional<double> scaleBlend;
   int threads = 0;
+  std::size_t blockPoints = kDefaultBlockPoints;
 };
 
-/// Deforms `points` (z ignored in 2D) and fills the distortion table when asked for.
+/// Deforms `points` (z ignored in 2D) block by block and writes the results: the points file
+/// (or, for a mesh, `model` encoded with the deformed points) and the distortion table when asked
+/// for. Every output is committed only when all of them were written.
 template <int D>
-std::vector<glm::dvec3> deformPoints(const Cage<D>& rest, const Cage<D>& deformed,
-                                     const std::vector<glm::dvec3>& points,
-                                     const DeformOptions& opt, std::vector<double>& distortion) {
+void deformAndWrite(const Cage<D>& rest, const Cage<D>& deformed,
+                    const std::vector<glm::dvec3>& points, const Mesh* model,
+                    const DeformOptions& opt) {
   using Vec = typename Cage<D>::Vec;
   MethodOptions mopt;
   mopt.scaleBlend = opt.scaleBlend;
@@ -35,29 +42,69 @@ std::vector<glm::dvec3> deformPoints(const Cage<D>& rest, const Cage<D>& deforme
   BindOptions bind;
   bind.threads = opt.threads;
   bind.gradients = !opt.distortionOut.empty();
-  std::vector<Vec> in;
-  if constexpr (D == 2)
-    in = toPlanar(points);
-  else
-    in = points;
-  deformer.bind(rest, in, bind);
-  reportBindWarnings(deformer, mopt);
-  std::vector<Vec> out(in.size());
-  deformer.deform(deformed, out.data());
-  std::vector<glm::dvec3> result = points;
-  for (std::size_t i = 0; i < out.size(); ++i)
-    for (int k = 0; k < D; ++k) result[i][k] = out[i][k];
-  if (bind.gradients) {
-    std::vector<typename CageDeformer<D>::Mat> J(in.size());
-    deformer.jacobians(deformed, J.data());
-    const std::size_t cols = D == 2 ? 2 : 1;
-    distortion.resize(J.size() * cols);
-    for (std::size_t i = 0; i < J.size(); ++i) {
-      distortion[i * cols] = distortionRatio(J[i]);
-      if constexpr (D == 2) distortion[i * cols + 1] = conformalityResidual(J[i]);
+  std::vector<Vec> planar;
+  if constexpr (D == 2) planar = toPlanar(points);
+  const std::vector<Vec>& in = [&]() -> const std::vector<Vec>& {
+    if constexpr (D == 2)
+      return planar;
+    else
+      return points;
+  }();
+  const std::size_t n = in.size(), columns = coefficientCount(deformer.method(), rest);
+  const std::size_t block = std::min(roundBlockPoints(opt.blockPoints), roundBlockPoints(n));
+  const std::size_t distortionColumns = D == 2 ? 2 : 1;
+
+  MemoryEstimate memory;
+  memory.add("input points", double(n) * (sizeof(glm::dvec3) + (D == 2 ? sizeof(Vec) : 0)));
+  memory.add(std::string(bind.gradients ? "coordinates and gradients" : "coordinates") + " (" +
+                 std::to_string(block) + " points x " + std::to_string(columns) +
+                 " coefficients at a time)",
+             boundBytes(block, columns, D, bind.gradients));
+  memory.add("block results",
+             double(block) * (sizeof(Vec) + (bind.gradients ? sizeof(glm::dmat3) : 0) +
+                              (D + distortionColumns) * 8.0 * 4));
+  // A mesh is encoded whole: its deformed points and the file text (about 3 x 25 bytes a point).
+  if (model) memory.add("output mesh", double(n) * (sizeof(glm::dvec3) + 3 * 25.0));
+  checkMemory(memory, opt.maxMemory, "deform");
+
+  OutputFiles outputs;
+  std::ostream* distortionOut = bind.gradients ? &outputs.open(opt.distortionOut) : nullptr;
+  std::ostream& out = outputs.open(opt.out);
+  std::vector<glm::dvec3> result;
+  if (model) result = points;
+  BindWarningCounts warnings;
+  std::vector<Vec> moved(block);
+  std::vector<typename CageDeformer<D>::Mat> J(bind.gradients ? block : 0);
+  std::vector<double> rows;
+  bindInBlocks(deformer, rest, in, bind, block, [&](std::size_t begin, std::size_t count) {
+    countBindWarnings(deformer, mopt, warnings);
+    deformer.deform(deformed, moved.data());
+    if (model) {
+      for (std::size_t i = 0; i < count; ++i)
+        for (int k = 0; k < D; ++k) result[begin + i][k] = moved[i][k];
+    } else {
+      rows.resize(count * D);
+      for (std::size_t i = 0; i < count; ++i)
+        for (int k = 0; k < D; ++k) rows[i * D + k] = moved[i][k];
+      writeTable(out, rows.data(), count, D, ' ');
     }
+    if (distortionOut) {
+      deformer.jacobians(deformed, J.data());
+      rows.resize(count * distortionColumns);
+      for (std::size_t i = 0; i < count; ++i) {
+        rows[i * distortionColumns] = distortionRatio(J[i]);
+        if constexpr (D == 2) rows[i * distortionColumns + 1] = conformalityResidual(J[i]);
+      }
+      writeTable(*distortionOut, rows.data(), count, distortionColumns, ' ');
+    }
+    if (!out || (distortionOut && !*distortionOut)) outputs.commit();  // throws the write error
+  });
+  if (model) {
+    const std::string bytes = model->encode(meshFileFormatOf(opt.out), result);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   }
-  return result;
+  outputs.commit();
+  reportBindWarnings(warnings);
 }
 
 int runDeform(const DeformOptions& opt) {
@@ -77,16 +124,10 @@ int runDeform(const DeformOptions& opt) {
     points = readPointsFile(opt.points, rest.dim);
   }
   printWarnings(warnings);
-  std::vector<double> distortion;
-  const std::vector<glm::dvec3> result =
-      rest.dim == 2 ? deformPoints<2>(rest.cage2, deformed.cage2, points, opt, distortion)
-                    : deformPoints<3>(rest.cage3, deformed.cage3, points, opt, distortion);
-  if (!opt.distortionOut.empty())
-    writeTableFile(opt.distortionOut, distortion.data(), result.size(), rest.dim == 2 ? 2 : 1, ' ');
-  if (model)
-    model->write(opt.out, result);
+  if (rest.dim == 2)
+    deformAndWrite<2>(rest.cage2, deformed.cage2, points, model.get(), opt);
   else
-    writePointsFile(opt.out, result, rest.dim);
+    deformAndWrite<3>(rest.cage3, deformed.cage3, points, model.get(), opt);
   return 0;
 }
 
@@ -100,17 +141,21 @@ Command addDeformCommand(CLI::App& app) {
   cmd->add_option("--deformed-cage", opt->deformedCage, "Deformed cage, same vertex and face count")
       ->required();
   cmd->add_option("--points", opt->points, "Points file (output: one point per line)");
-  cmd->add_option("--mesh", opt->mesh, "Mesh (OBJ, glTF); output keeps every element, format by "
-                                       "the --out extension");
+  cmd->add_option("--mesh", opt->mesh,
+                  "Mesh (OBJ, glTF); output keeps every element, format by "
+                  "the --out extension");
   cmd->add_option("--method", opt->method, "green or mvc")->required();
-  cmd->add_option("--scale-blend", opt->scaleBlend,
-                  "Blend t of the stretch factors, s = t s_j + (1 - t), in [0, 1] (green; default 1)");
+  cmd->add_option(
+      "--scale-blend", opt->scaleBlend,
+      "Blend t of the stretch factors, s = t s_j + (1 - t), in [0, 1] (green; default 1)");
   cmd->add_option("--exit-faces", opt->exitFaces, "Comma-separated zero-based exit faces (green)");
   cmd->add_option("--distortion-out", opt->distortionOut,
                   "Per point: sigma_max/sigma_min of the Jacobian (2D: then the conformality "
-                  "residual)");
+                  "residual; '-': standard output)");
   cmd->add_option("--threads", opt->threads, "Threads (0: all)")->capture_default_str();
-  cmd->add_option("--out", opt->out, "Output file")->required();
+  cmd->add_option("--out", opt->out, "Output file ('-': standard output)")->required();
+  addMaxMemoryOption(cmd, opt->maxMemory);
+  addBlockPointsOption(cmd, opt->blockPoints);
   return {cmd, [opt] { return runDeform(*opt); }};
 }
 

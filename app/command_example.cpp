@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "app/command.h"
-#include "core/atomic_file.h"
 #include "core/cage_deformer.h"
 #include "core/distortion.h"
 #include "core/errors.h"
+#include "core/image.h"
 #include "core/obj_io.h"
+#include "core/output_files.h"
 #include "core/points_io.h"
 #include "core/procedural_shapes.h"
 #include "core/scene.h"
@@ -27,27 +28,62 @@ struct ExampleOptions {
   int threads = 0;
 };
 
-void writeObj(const std::string& path, const Cage3& mesh, const std::vector<glm::dvec3>& positions) {
-  writeFileAtomically(path, encodePlainObj(positions, mesh.faces));
+void writeBytes(OutputFiles& outputs, const std::string& path, const std::string& bytes) {
+  outputs.openFile(path).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
+
+void writeObj(OutputFiles& outputs, const std::string& path, const Cage3& mesh,
+              const std::vector<glm::dvec3>& positions) {
+  writeBytes(outputs, path, encodePlainObj(positions, mesh.faces));
+}
+
+/// Creates `folder` and the missing folders above it; remove() takes back the ones it created
+/// (when they are still empty), so that a failed job leaves no new folder.
+class CreatedFolders {
+ public:
+  explicit CreatedFolders(const std::string& folder) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    for (fs::path p = fs::path(folder).lexically_normal(); !p.empty() && !fs::exists(p, ec);
+         p = p.parent_path()) {
+      created_.push_back(p);
+      if (p == p.parent_path()) break;
+    }
+    fs::create_directories(folder, ec);
+    if (ec) {
+      remove();
+      throw IoError(folder + ": cannot create the folder: " + ec.message());
+    }
+  }
+  void keep() { created_.clear(); }
+  void remove() {
+    std::error_code ec;
+    for (const auto& p : created_) std::filesystem::remove(p, ec);  // deepest first; empty only
+    created_.clear();
+  }
+  ~CreatedFolders() { remove(); }
+
+ private:
+  std::vector<std::filesystem::path> created_;
+};
 
 int runExample(const ExampleOptions& opt) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(opt.out, ec);
-  if (ec) throw IoError(opt.out + ": cannot create the folder: " + ec.message());
+  CreatedFolders folders(opt.out);
+  OutputFiles outputs;
   const double length = 8.0;
   const Cage3 bar = makeBoxCage({0, -0.5, -0.5}, {length, 0.5, 0.5}, {64, 8, 8});
   const Cage3 cage = makeBoxCage({-0.1, -0.6, -0.6}, {length + 0.1, 0.6, 0.6}, {4, 1, 1});
   Cage3 twisted = cage;
   twistAboutX(twisted.vertices, -0.1, length + 0.1, 1.0);  // 2 pi in four quarter turns
   const std::string dir = fs::path(opt.out).string() + "/";
-  writeObj(dir + "bar.obj", bar, bar.vertices);
-  writeObj(dir + "cage.obj", cage, cage.vertices);
-  writeObj(dir + "cage_twisted.obj", twisted, twisted.vertices);
-  std::printf("The twisted bar of Lipman et al. 2008, figure 8: a %zu-vertex bar in a %zu-vertex "
-              "cage, twisted by 2 pi in four quarter turns.\n",
-              bar.numVertices(), cage.numVertices());
+  writeObj(outputs, dir + "bar.obj", bar, bar.vertices);
+  writeObj(outputs, dir + "cage.obj", cage, cage.vertices);
+  writeObj(outputs, dir + "cage_twisted.obj", twisted, twisted.vertices);
+  std::printf(
+      "The twisted bar of Lipman et al. 2008, figure 8: a %zu-vertex bar in a %zu-vertex "
+      "cage, twisted by 2 pi in four quarter turns.\n",
+      bar.numVertices(), cage.numVertices());
   for (const std::string method : {"green", "mvc"}) {
     CageDeformer<3> deformer(makeDeformationMethod<3>(method, {}));
     BindOptions bind;
@@ -60,12 +96,14 @@ int runExample(const ExampleOptions& opt) {
     deformer.jacobians(twisted, J.data());
     std::vector<double> ratios(J.size());
     for (std::size_t i = 0; i < J.size(); ++i) ratios[i] = distortionRatio(J[i]);
-    writeObj(dir + "bar_" + method + ".obj", bar, out);
-    writeTableFile(dir + "distortion_" + method + ".txt", ratios.data(), ratios.size(), 1, ' ');
+    writeObj(outputs, dir + "bar_" + method + ".obj", bar, out);
+    writeTable(outputs.openFile(dir + "distortion_" + method + ".txt"), ratios.data(),
+               ratios.size(), 1, ' ');
     std::vector<double> sorted = ratios;
     std::sort(sorted.begin(), sorted.end());
     std::printf("  %-5s bind %.3f s, sigma_max/sigma_min median %.3f, max %.3f -> %sbar_%s.obj\n",
-                method.c_str(), deformer.stats().coordinateSeconds + deformer.stats().gradientSeconds,
+                method.c_str(),
+                deformer.stats().coordinateSeconds + deformer.stats().gradientSeconds,
                 sorted[sorted.size() / 2], sorted.back(), dir.c_str(), method.c_str());
   }
   // A picture of both results, when a headless GL context can be opened.
@@ -85,19 +123,23 @@ int runExample(const ExampleOptions& opt) {
     std::unique_ptr<GlContext> context = createHeadlessContext("auto");
     const std::string rendererString = loadGl(*context);
     SceneRenderer renderer;
-    writePngFile(dir + "bar_side_by_side.png",
-                 renderOffscreen(scene, renderer, rendererString, {1280, 720}, DeformOn::Auto).image);
+    writeBytes(
+        outputs, dir + "bar_side_by_side.png",
+        encodePng(
+            renderOffscreen(scene, renderer, rendererString, {1280, 720}, DeformOn::Auto).image));
     std::printf("  picture: %sbar_side_by_side.png (Green above MVC, coloured by distortion)\n",
                 dir.c_str());
   } catch (const GlUnavailable& e) {
     std::printf("  (no picture: %s)\n", e.what());
   }
-  std::printf("Inputs: %sbar.obj, %scage.obj, %scage_twisted.obj; distortion per vertex in "
-              "%sdistortion_{green,mvc}.txt.\nThe same job by hand:\n  greencage deform --cage "
-              "%scage.obj --deformed-cage %scage_twisted.obj --mesh %sbar.obj --method green "
-              "--distortion-out d.txt --out bar_green.obj\n",
-              dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(),
-              dir.c_str());
+  std::printf(
+      "Inputs: %sbar.obj, %scage.obj, %scage_twisted.obj; distortion per vertex in "
+      "%sdistortion_{green,mvc}.txt.\nThe same job by hand:\n  greencage deform --cage "
+      "%scage.obj --deformed-cage %scage_twisted.obj --mesh %sbar.obj --method green "
+      "--distortion-out d.txt --out bar_green.obj\n",
+      dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str());
+  outputs.commit();
+  folders.keep();
   return 0;
 }
 

@@ -6,6 +6,8 @@
 #include "app/command.h"
 #include "app/image_size.h"
 #include "core/errors.h"
+#include "core/image.h"
+#include "core/output_files.h"
 #include "core/scene_deformation.h"
 #include "core/scene_file.h"
 #include "render/gl_context.h"
@@ -45,9 +47,13 @@ int runRender(const RenderOptions& opt) {
   const OffscreenFrame result =
       renderOffscreen(scene, sceneRenderer, renderer, size, parseDeformOn(opt.deformOn));
   if (!result.note.empty()) std::fprintf(stderr, "greencage: %s\n", result.note.c_str());
-  writePngFile(opt.out, result.image);
+  OutputFiles outputs;
+  const std::string png = encodePng(result.image);
+  outputs.open(opt.out).write(png.data(), static_cast<std::streamsize>(png.size()));
+  outputs.commit();
   std::fprintf(stderr, "greencage: rendered %s (%s, deformation on the %s) -> %s\n",
-               scene.name.c_str(), renderer.c_str(), result.deformedOnGpu ? "GPU" : "CPU", opt.out.c_str());
+               scene.name.c_str(), renderer.c_str(), result.deformedOnGpu ? "GPU" : "CPU",
+               outputName(opt.out).c_str());
   return 0;
 }
 
@@ -58,13 +64,13 @@ Command addRenderCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Render a scene (a .json scene file or demo:NAME) headless into a PNG.");
   cmd->add_option("scene", opt->scene, "Scene file or demo:NAME")->required();
-  cmd->add_option("--out", opt->out, "Output PNG")->required();
+  cmd->add_option("--out", opt->out, "Output PNG ('-': standard output)")->required();
   cmd->add_option("--size", opt->size, "Image size WxH")->capture_default_str();
   cmd->add_option("--view", opt->view, "green, mvc or side-by-side (default: the scene's)");
   cmd->add_flag("--distortion", opt->distortion, "Colour the model by sigma_max/sigma_min");
   cmd->add_flag("--histogram", opt->histogram, "Draw the distortion histogram");
-  cmd->add_option("--deform-on", opt->deformOn,
-                  "auto (the faster path for this GL), cpu or gpu")->capture_default_str();
+  cmd->add_option("--deform-on", opt->deformOn, "auto (the faster path for this GL), cpu or gpu")
+      ->capture_default_str();
   cmd->add_option("--gl-backend", opt->glBackend, "auto, osmesa or egl")->capture_default_str();
   return {cmd, [opt] { return runRender(*opt); }};
 }

@@ -1,13 +1,33 @@
 // greencage: the editor and the command line (coords, deform, render, bench, example); exit
 // statuses as in DESIGN.md.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <iostream>
 #include <string>
 #include <vector>
 
 #include "app/command.h"
 #include "core/errors.h"
 #include "render/gl_context.h"
+
+namespace {
+
+/// Flushes and closes standard output, checking each step: a full disk or a closed pipe must not
+/// pass for success. Throws IoError.
+void closeStandardOutput() {
+  const auto fail = [](int err) {
+    return gc::IoError(std::string("standard output: cannot write: ") +
+                       (err != 0 ? std::strerror(err) : "write error"));
+  };
+  errno = 0;
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) throw fail(errno);
+  if (std::fclose(stdout) != 0) throw fail(errno);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -35,9 +55,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    int status = -1;
     for (const auto& c : commands)
-      if (c.parser->parsed()) return c.run();
-    return editor.run();
+      if (status < 0 && c.parser->parsed()) status = c.run();
+    if (status < 0) status = editor.run();
+    closeStandardOutput();
+    return status;
   } catch (const gc::GlUnavailable& e) {
     std::fprintf(stderr, "greencage: %s\n", e.what());
     return 3;

@@ -14,7 +14,10 @@ namespace gc {
 /// temporary cannot be created, a write fails, the rename fails, or `writer` throws) the temporary
 /// is removed and `path` is left as it was: an IoError is thrown for IO failures, and an exception
 /// thrown by `writer` propagates unchanged. An existing file's permission bits are kept; a symbolic
-/// link at `path` is replaced by the new file (not followed).
+/// link at `path` to a regular file (or to nothing) is replaced by the new file (not followed).
+/// A target that is not a regular file (a FIFO, a character device, or a link to one) is written
+/// directly, never replaced. The temporary is removed on SIGINT/SIGTERM, and stale temporaries of
+/// dead processes in the folder are swept first (see core/temporary_files.h, core/output_files.h).
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& writer);
 
 /// Writes `bytes` to `path` atomically (see the stream overload).

@@ -1,0 +1,36 @@
+// Binding in blocks: a deformer bound to a few thousand points at a time, so that a job's
+// coordinate storage stays bounded whatever its point count.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "core/cage_deformer.h"
+
+namespace gc {
+
+/// The command line's default block: 32K points (with 3D gradients of a 100-coefficient cage,
+/// about 100 MB of storage).
+constexpr std::size_t kDefaultBlockPoints = 32768;
+
+/// `blockPoints` rounded up to whole 256-point coordinate tiles (at least one tile). Blocks on
+/// tile boundaries are evaluated and combined exactly as in one bind of every point, so blocked
+/// results are bit-identical to unblocked ones.
+std::size_t roundBlockPoints(std::size_t blockPoints);
+
+/// Binds `points` to `rest` block by block (roundBlockPoints(blockPoints) points each, the last
+/// one shorter) with `options`, and after each block's bind calls visit(begin, count): `deformer`
+/// is then bound to points [begin, begin + count) (deform(), jacobians() and coordinateRow() give
+/// that block's results).
+template <int D>
+void bindInBlocks(CageDeformer<D>& deformer, const Cage<D>& rest,
+                  const std::vector<typename Cage<D>::Vec>& points, const BindOptions& options,
+                  std::size_t blockPoints,
+                  const std::function<void(std::size_t begin, std::size_t count)>& visit);
+
+/// The bytes a deformer bound to `points` points holds: `coefficients` doubles per point for the
+/// coordinates, D times that for gradients (tiles padded), plus the binding's scratch.
+double boundBytes(std::size_t points, std::size_t coefficients, int dim, bool gradients);
+
+}  // namespace gc
