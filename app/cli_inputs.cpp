@@ -1,8 +1,10 @@
 // Command-line input helpers.
 #include "app/cli_inputs.h"
 
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 
 #include "core/errors.h"
 #include "core/mesh.h"
@@ -83,6 +85,13 @@ void reportBindWarnings(const BindWarningCounts& counts) {
 template <int D>
 std::size_t coefficientCount(const DeformationMethod<D>& method, const Cage<D>& rest) {
   return static_cast<std::size_t>(method.makeKernel(rest)->numCoefficients());
+}
+
+void checkStandardOutput() {
+  errno = 0;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout))
+    throw IoError(std::string("standard output: cannot write: ") +
+                  (errno != 0 ? std::strerror(errno) : "write error"));
 }
 
 void addMaxMemoryOption(CLI::App* cmd, std::string& value) {

@@ -44,6 +44,10 @@ void reportBindWarnings(const BindWarningCounts& counts);
 template <int D>
 std::size_t coefficientCount(const DeformationMethod<D>& method, const Cage<D>& rest);
 
+/// Flushes standard output and throws IoError when anything written to it failed (call it before
+/// committing files, so that a job whose printed report failed leaves no new file).
+void checkStandardOutput();
+
 /// The `--max-memory SIZE` option (into `value`).
 void addMaxMemoryOption(CLI::App* cmd, std::string& value);
 

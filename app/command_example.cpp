@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_inputs.h"
 #include "app/command.h"
 #include "core/cage_deformer.h"
 #include "core/distortion.h"
@@ -138,6 +139,7 @@ int runExample(const ExampleOptions& opt) {
       "%scage.obj --deformed-cage %scage_twisted.obj --mesh %sbar.obj --method green "
       "--distortion-out d.txt --out bar_green.obj\n",
       dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str());
+  checkStandardOutput();
   outputs.commit();
   folders.keep();
   return 0;

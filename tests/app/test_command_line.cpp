@@ -1,15 +1,26 @@
 // The command-line contract of DESIGN.md, exercised by running build/greencage as a user would.
-#include <catch2/catch.hpp>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
-
+#include "core/obj_io.h"
+#include "core/points_io.h"
+#include "core/procedural_shapes.h"
+#include "core/temporary_files.h"
 #include "support/run_in_folder.h"
 #include "support/temp_folder.h"
 
@@ -17,6 +28,13 @@ namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
+
+/// The executable under test: GREENCAGE_TEST_EXECUTABLE when set (to run these tests against
+/// another build), else the one built with the tests.
+std::string executable() {
+  const char* other = std::getenv("GREENCAGE_TEST_EXECUTABLE");
+  return other != nullptr && *other != '\0' ? other : GREENCAGE_EXECUTABLE;
+}
 
 struct Result {
   int status;
@@ -35,12 +53,12 @@ struct Workspace {
   bool exists(const std::string& name) const { return folder.exists(name); }
   /// Files in the folder, to check that nothing (no temporary) was left behind.
   std::size_t fileCount() const {
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+    return static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
   }
 
   Result run(const std::string& args) const {
-    const gc::test::CommandResult r =
-        gc::test::runInFolder(dir, "'" GREENCAGE_EXECUTABLE "' " + args);
+    const gc::test::CommandResult r = gc::test::runInFolder(dir, "'" + executable() + "' " + args);
     return {r.status, r.out, r.err};
   }
 };
@@ -65,7 +83,9 @@ std::vector<std::vector<double>> parseRows(const std::string& text, char sep) {
   return rows;
 }
 
-int countLines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+int countLines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 }  // namespace
 
@@ -91,7 +111,8 @@ TEST_CASE("coords: Green on the cube reproduces the points", "[cli]") {
   CHECK(r.err.empty());
   const auto rows = parseRows(w.read("c.csv"), ',');
   REQUIRE(rows.size() == 4);
-  const double pts[4][3] = {{0.5, 0.5, 0.5}, {0.3, 0.2, 0.7}, {0.25, 0.25, 0.25}, {0.5, 0.5, 0.999}};
+  const double pts[4][3] = {
+      {0.5, 0.5, 0.5}, {0.3, 0.2, 0.7}, {0.25, 0.25, 0.25}, {0.5, 0.5, 0.999}};
   for (std::size_t i = 0; i < rows.size(); ++i) {
     REQUIRE(rows[i].size() == 20);
     double sum = 0;
@@ -99,9 +120,10 @@ TEST_CASE("coords: Green on the cube reproduces the points", "[cli]") {
     CHECK(sum == Approx(1.0).margin(1e-12));
   }
   // Reproduction: sum phi v + sum psi n = eta (normals of the 12 faces, per the file's order).
-  const double v[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
-  const double n[12][3] = {{0, 0, -1}, {0, 0, -1}, {0, 0, 1}, {0, 0, 1}, {0, -1, 0}, {0, -1, 0},
-                           {0, 1, 0},  {0, 1, 0},  {-1, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {1, 0, 0}};
+  const double v[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
+                          {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+  const double n[12][3] = {{0, 0, -1}, {0, 0, -1}, {0, 0, 1},  {0, 0, 1},  {0, -1, 0}, {0, -1, 0},
+                           {0, 1, 0},  {0, 1, 0},  {-1, 0, 0}, {-1, 0, 0}, {1, 0, 0},  {1, 0, 0}};
   for (std::size_t i = 0; i < rows.size(); ++i)
     for (int k = 0; k < 3; ++k) {
       double x = 0;
@@ -135,12 +157,12 @@ TEST_CASE("deform: points, meshes and distortion", "[cli]") {
   Workspace w;
   w.write("cube.obj", kCube);
   // The deformed cage: the cube scaled by 2 (same faces).
-  w.write("cube2.obj",
-          "v 0 0 0\nv 2 0 0\nv 0 2 0\nv 2 2 0\nv 0 0 2\nv 2 0 2\nv 0 2 2\nv 2 2 2\n" +
-              std::string(kCube).substr(std::string(kCube).find("f ")));
+  w.write("cube2.obj", "v 0 0 0\nv 2 0 0\nv 0 2 0\nv 2 2 0\nv 0 0 2\nv 2 0 2\nv 0 2 2\nv 2 2 2\n" +
+                           std::string(kCube).substr(std::string(kCube).find("f ")));
   w.write("p.txt", "0.5 0.5 0.5\n0.1 0.2 0.3\n");
-  Result r = w.run("deform --cage cube.obj --deformed-cage cube2.obj --points p.txt --method green "
-                   "--distortion-out d.txt --out o.txt");
+  Result r = w.run(
+      "deform --cage cube.obj --deformed-cage cube2.obj --points p.txt --method green "
+      "--distortion-out d.txt --out o.txt");
   REQUIRE(r.status == 0);
   auto rows = parseRows(w.read("o.txt"), ' ');
   REQUIRE(rows.size() == 2);
@@ -152,9 +174,11 @@ TEST_CASE("deform: points, meshes and distortion", "[cli]") {
   CHECK(dist[0][0] == Approx(1.0).margin(1e-9));
 
   // A mesh with normals and texture coordinates keeps every element.
-  w.write("tri.obj", "# a model\nv 0.2 0.2 0.2\nv 0.8 0.2 0.2\nv 0.2 0.8 0.2\nvt 0 0\nvt 1 0\nvt 0 1\n"
-                     "vn 0 0 1\nusemtl skin\nf 1/1/1 2/2/1 3/3/1\n");
-  r = w.run("deform --cage cube.obj --deformed-cage cube2.obj --mesh tri.obj --method mvc --out t2.obj");
+  w.write("tri.obj",
+          "# a model\nv 0.2 0.2 0.2\nv 0.8 0.2 0.2\nv 0.2 0.8 0.2\nvt 0 0\nvt 1 0\nvt 0 1\n"
+          "vn 0 0 1\nusemtl skin\nf 1/1/1 2/2/1 3/3/1\n");
+  r = w.run(
+      "deform --cage cube.obj --deformed-cage cube2.obj --mesh tri.obj --method mvc --out t2.obj");
   REQUIRE(r.status == 0);
   const std::string t2 = w.read("t2.obj");
   CHECK_THAT(t2, Contains("# a model") && Contains("vt 1 0") && Contains("usemtl skin") &&
@@ -163,7 +187,9 @@ TEST_CASE("deform: points, meshes and distortion", "[cli]") {
                      Contains("v 1.6 0.4 0.4") || Contains("v 1.6000000000000001 0.4"));
 
   // glTF output by extension.
-  r = w.run("deform --cage cube.obj --deformed-cage cube2.obj --mesh tri.obj --method green --out t2.glb");
+  r = w.run(
+      "deform --cage cube.obj --deformed-cage cube2.obj --mesh tri.obj --method green --out "
+      "t2.glb");
   CHECK(r.status == 0);
   CHECK(w.exists("t2.glb"));
 }
@@ -173,8 +199,9 @@ TEST_CASE("deform 2D: distortion has the conformality residual, Green conformal"
   w.write("l.cage2", "0 0\n2 0\n2 1\n1 1\n1 2\n0 2\n");
   w.write("l2.cage2", "0 0\n2.2 0.1\n2 1.2\n1 1\n1.1 2\n-0.1 2\n");
   w.write("p.txt", "0.5 0.5\n1.5 0.5\n0.5 1.5\n");
-  const Result r = w.run("deform --cage l.cage2 --deformed-cage l2.cage2 --points p.txt "
-                         "--method green --distortion-out d.txt --out o.txt");
+  const Result r = w.run(
+      "deform --cage l.cage2 --deformed-cage l2.cage2 --points p.txt "
+      "--method green --distortion-out d.txt --out o.txt");
   REQUIRE(r.status == 0);
   const auto d = parseRows(w.read("d.txt"), ' ');
   REQUIRE(d.size() == 3);
@@ -202,8 +229,8 @@ TEST_CASE("points on the cage are valid input: a warning with their count", "[cl
     s0 += rows[0][k];
     s1 += rows[1][k];
   }
-  CHECK(s0 == Approx(0.5).margin(1e-12));   // on a face
-  CHECK(s1 == Approx(0.125).margin(1e-12)); // at a corner: the solid-angle fraction
+  CHECK(s0 == Approx(0.5).margin(1e-12));    // on a face
+  CHECK(s1 == Approx(0.125).margin(1e-12));  // at a corner: the solid-angle fraction
 }
 
 TEST_CASE("inverted cages are flipped with a warning", "[cli]") {
@@ -239,7 +266,9 @@ TEST_CASE("bad input: exit status 2, one line on stderr, no output left behind",
   w.write("pnan.txt", "0.5 nan 0.5\n");
   w.write("empty.txt", "");
   w.write("open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n");
-  w.write("garbage.obj", std::string("\x7f" "ELF\x02\x01\x01\0\0\0\0\0", 12));
+  w.write("garbage.obj", std::string("\x7f"
+                                     "ELF\x02\x01\x01\0\0\0\0\0",
+                                     12));
   w.write("trunc.obj", "v 0 0 0\nv 1 0");
   w.write("seven.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\n");
   const std::size_t before = w.fileCount();
@@ -255,16 +284,21 @@ TEST_CASE("bad input: exit status 2, one line on stderr, no output left behind",
       {"coords --cage cube.obj --points pnan.txt --method green --out o.csv", "pnan.txt:1"},
       {"coords --cage cube.obj --points empty.txt --method green --out o.csv", "empty.txt"},
       {"coords --cage cube.obj --points p.txt --method harmonic --out o.csv", "harmonic"},
-      {"coords --cage cube.obj --points p.txt --method mvc --exit-faces 1 --out o.csv", "green only"},
-      {"coords --cage cube.obj --points p.txt --method green --exit-faces 1,x --out o.csv", "exit-faces"},
-      {"coords --cage cube.obj --points p.txt --method green --exit-faces 12 --out o.csv", "exit face 12"},
+      {"coords --cage cube.obj --points p.txt --method mvc --exit-faces 1 --out o.csv",
+       "green only"},
+      {"coords --cage cube.obj --points p.txt --method green --exit-faces 1,x --out o.csv",
+       "exit-faces"},
+      {"coords --cage cube.obj --points p.txt --method green --exit-faces 12 --out o.csv",
+       "exit face 12"},
       {"coords --cage cube.obj --points p.txt --method green --bogus --out o.csv", "bogus"},
       {"deform --cage cube.obj --deformed-cage seven.obj --points p.txt --method green --out o.txt",
        "seven.obj"},
-      {"deform --cage cube.obj --deformed-cage cube.obj --points p.txt --method mvc --scale-blend 0.5 "
+      {"deform --cage cube.obj --deformed-cage cube.obj --points p.txt --method mvc --scale-blend "
+       "0.5 "
        "--out o.txt",
        "green only"},
-      {"deform --cage cube.obj --deformed-cage cube.obj --points p.txt --method green --scale-blend 1.5 "
+      {"deform --cage cube.obj --deformed-cage cube.obj --points p.txt --method green "
+       "--scale-blend 1.5 "
        "--out o.txt",
        "scale-blend"},
       {"deform --cage cube.obj --deformed-cage cube.obj --method green --out o.txt", "--points"},
@@ -297,8 +331,8 @@ TEST_CASE("example writes the twisted bar for both methods", "[cli]") {
   const Result r = w.run("example --out ex");
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Contains("bar_green.obj"));
-  for (const std::string f : {"bar.obj", "cage.obj", "cage_twisted.obj", "bar_green.obj", "bar_mvc.obj",
-                              "distortion_green.txt", "distortion_mvc.txt"})
+  for (const std::string f : {"bar.obj", "cage.obj", "cage_twisted.obj", "bar_green.obj",
+                              "bar_mvc.obj", "distortion_green.txt", "distortion_mvc.txt"})
     CHECK(w.exists("ex/" + f));
   // The picture is written whenever a headless GL context opens; otherwise the output says why.
   CHECK((w.exists("ex/bar_side_by_side.png") || r.out.find("no picture") != std::string::npos));
@@ -315,7 +349,8 @@ TEST_CASE("example writes the twisted bar for both methods", "[cli]") {
 
 TEST_CASE("render: a PNG for a built-in scene; bad scenes and sizes refused", "[cli][render]") {
   Workspace w;
-  const Result ok = w.run("render demo:l-checkerboard --out l.png --size 160x120 --view side-by-side");
+  const Result ok =
+      w.run("render demo:l-checkerboard --out l.png --size 160x120 --view side-by-side");
   if (ok.status == 3) {
     WARN("skipped: no GL context: " << ok.err);
     return;
@@ -328,7 +363,8 @@ TEST_CASE("render: a PNG for a built-in scene; bad scenes and sizes refused", "[
   for (const std::string args :
        {"render demo:nope --out x.png", "render demo:torus --out x.png --size 0x10",
         "render demo:torus --out x.png --size 100000x10", "render missing.json --out x.png",
-        "render demo:torus --out x.png --view sideways", "render demo:torus --out x.png --deform-on tpu",
+        "render demo:torus --out x.png --view sideways",
+        "render demo:torus --out x.png --deform-on tpu",
         "render demo:torus --out x.png --gl-backend vulkan"}) {
     const Result r = w.run(args);
     INFO(args << "\nstderr: " << r.err);
@@ -337,4 +373,340 @@ TEST_CASE("render: a PNG for a built-in scene; bad scenes and sizes refused", "[
     CHECK_FALSE(w.exists("x.png"));
   }
   CHECK(w.fileCount() == before);
+}
+
+namespace {
+
+/// Entries of the workspace that look like temporaries (.NAME.tmpPID-...).
+std::vector<std::string> temporariesIn(const Workspace& w) {
+  std::vector<std::string> found;
+  for (const auto& e : fs::directory_iterator(w.dir))
+    if (gc::temporaryOwner(e.path().filename().string()) != 0)
+      found.push_back(e.path().filename().string());
+  return found;
+}
+
+/// The cube scaled by 2 (same faces), the deformed cage of several tests.
+std::string scaledCube() {
+  return "v 0 0 0\nv 2 0 0\nv 0 2 0\nv 2 2 0\nv 0 0 2\nv 2 0 2\nv 0 2 2\nv 2 2 2\n" +
+         std::string(kCube).substr(std::string(kCube).find("f "));
+}
+
+/// `count` points inside the unit cube, one per line.
+std::string cubePoints(int count) {
+  std::string text;
+  for (int i = 0; i < count; ++i)
+    text += std::to_string(0.05 + 0.9 * std::fmod(0.618 * i, 1.0)) + " " +
+            std::to_string(0.05 + 0.9 * std::fmod(0.414 * i, 1.0)) + " " +
+            std::to_string(0.05 + 0.9 * std::fmod(0.732 * i, 1.0)) + "\n";
+  return text;
+}
+
+/// Reads a FIFO to its end on a thread (the command's open() waits for this reader).
+struct FifoReader {
+  std::string data;
+  std::thread thread;
+  explicit FifoReader(const std::string& path) {
+    thread = std::thread([this, path] {
+      const int fd = ::open(path.c_str(), O_RDONLY);
+      if (fd < 0) return;
+      char buf[4096];
+      for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) data.append(buf, std::size_t(n));
+      ::close(fd);
+    });
+  }
+  std::string finish() {
+    thread.join();
+    return data;
+  }
+};
+
+/// A 64 KiB tmpfs mounted on a folder of the workspace while it lives.
+struct TinyDisk {
+  std::string path;
+  bool mounted = false;
+  explicit TinyDisk(const Workspace& w) : path(w.path("disk")) {
+    fs::create_directories(path);
+    mounted = ::mount("tmpfs", path.c_str(), "tmpfs", 0, "size=64k") == 0;
+  }
+  ~TinyDisk() {
+    if (mounted) ::umount2(path.c_str(), MNT_DETACH);
+  }
+  std::size_t entries() const {
+    return std::size_t(std::distance(fs::directory_iterator(path), fs::directory_iterator()));
+  }
+};
+
+bool isFifo(const std::string& path) {
+  struct stat st {};
+  return ::lstat(path.c_str(), &st) == 0 && S_ISFIFO(st.st_mode);
+}
+
+}  // namespace
+
+TEST_CASE("outputs: write errors on standard output are exit 2 with a message", "[cli][outputs]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("cube2.obj", scaledCube());
+  w.write("p.txt", cubePoints(3000));  // more than one stream buffer of CSV
+  const std::string exe = "'" + executable() + "'";
+  for (const std::string args :
+       {"coords --cage cube.obj --points p.txt --method green",
+        "coords --cage cube.obj --points p.txt --method green --out -",
+        "deform --cage cube.obj --deformed-cage cube2.obj --points p.txt --method mvc --out -",
+        "deform --cage cube.obj --deformed-cage cube2.obj --points p.txt --method green "
+        "--distortion-out - --out o.txt"}) {
+    const gc::test::CommandResult r =
+        gc::test::runInFolder(w.dir, "(" + exe + " " + args + " > /dev/full)");
+    INFO(args << "\nstderr: " << r.err);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Contains("standard output: cannot write: No space left on device"));
+    CHECK(countLines(r.err) == 1);
+    CHECK_FALSE(w.exists("o.txt"));
+  }
+  // A short report on standard output (printf) is checked at exit too.
+  const gc::test::CommandResult v =
+      gc::test::runInFolder(w.dir, "(" + exe + " example --out ex > /dev/full)");
+  CHECK(v.status == 2);
+  CHECK_THAT(v.err, Contains("standard output: cannot write"));
+  CHECK_FALSE(w.exists("ex"));
+}
+
+TEST_CASE("outputs: '-' writes text to standard output on coords and deform", "[cli][outputs]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("cube2.obj", scaledCube());
+  w.write("p.txt", cubePoints(10));
+  const std::string deform =
+      "deform --cage cube.obj --deformed-cage cube2.obj --points p.txt "
+      "--method green ";
+  REQUIRE(w.run(deform + "--distortion-out d.txt --out o.txt").status == 0);
+  const Result points = w.run(deform + "--out -");
+  CHECK(points.status == 0);
+  CHECK(points.out == w.read("o.txt"));
+  const Result distortion = w.run(deform + "--distortion-out - --out o2.txt");
+  CHECK(distortion.status == 0);
+  CHECK(distortion.out == w.read("d.txt"));
+  CHECK(w.read("o2.txt") == w.read("o.txt"));
+  const Result both = w.run(deform + "--distortion-out - --out -");
+  CHECK(both.status == 2);
+  CHECK_THAT(both.err, Contains("named as two outputs"));
+  REQUIRE(w.run("coords --cage cube.obj --points p.txt --method mvc --out c.csv").status == 0);
+  const Result coords = w.run("coords --cage cube.obj --points p.txt --method mvc --out -");
+  CHECK(coords.status == 0);
+  CHECK(coords.out == w.read("c.csv"));
+}
+
+TEST_CASE("outputs: FIFOs and devices are written in place, never replaced", "[cli][outputs]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("cube2.obj", scaledCube());
+  w.write("p.txt", cubePoints(2000));
+  REQUIRE(w.run("coords --cage cube.obj --points p.txt --method green --out c.csv").status == 0);
+  // A FIFO: the reader gets the CSV, the FIFO stays.
+  const std::string fifo = w.path("pipe");
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  FifoReader reader(fifo);
+  const Result r = w.run("coords --cage cube.obj --points p.txt --method green --out pipe");
+  CHECK(r.status == 0);
+  CHECK(reader.finish() == w.read("c.csv"));
+  CHECK(isFifo(fifo));
+  // A symbolic link to /dev/null: written through, the link stays.
+  REQUIRE(::symlink("/dev/null", w.path("null").c_str()) == 0);
+  CHECK(w.run("deform --cage cube.obj --deformed-cage cube2.obj --points p.txt --method green "
+              "--distortion-out null --out o.txt")
+            .status == 0);
+  CHECK(fs::is_symlink(w.path("null")));
+  CHECK(fs::read_symlink(w.path("null")) == "/dev/null");
+  CHECK(w.exists("o.txt"));
+  // A link to /dev/full: the write error is reported, the link stays.
+  REQUIRE(::symlink("/dev/full", w.path("full").c_str()) == 0);
+  const Result full = w.run("coords --cage cube.obj --points p.txt --method green --out full");
+  CHECK(full.status == 2);
+  CHECK_THAT(full.err, Contains("full: cannot write: No space left on device"));
+  CHECK(fs::is_symlink(w.path("full")));
+  CHECK(temporariesIn(w).empty());
+}
+
+TEST_CASE("outputs: a failing output leaves none of the others behind", "[cli][outputs]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("cube2.obj", scaledCube());
+  w.write("p.txt", cubePoints(100));
+  w.write("o.txt", "precious\n");
+  REQUIRE(::symlink("/dev/full", w.path("full").c_str()) == 0);
+  const std::size_t before = w.fileCount();
+  const std::string deform =
+      "deform --cage cube.obj --deformed-cage cube2.obj --points p.txt "
+      "--method green ";
+  for (const std::string args :
+       {"--distortion-out d.txt --out full", "--distortion-out full --out o.txt",
+        "--distortion-out d.txt --out missing/o.txt"}) {
+    const Result r = w.run(deform + args);
+    INFO(args << "\nstderr: " << r.err);
+    CHECK(r.status == 2);
+    CHECK(countLines(r.err) == 1);
+    CHECK_FALSE(w.exists("d.txt"));
+    CHECK(w.read("o.txt") == "precious\n");
+    CHECK(w.fileCount() == before);
+  }
+}
+
+TEST_CASE("outputs: a full disk fails the job and leaves nothing on it", "[cli][outputs]") {
+  Workspace w;
+  TinyDisk disk(w);
+  if (!disk.mounted) {
+    WARN("cannot mount a tmpfs here (needs root): full-disk cases skipped");
+    return;
+  }
+  w.write("cube.obj", kCube);
+  w.write("cube2.obj", scaledCube());
+  w.write("p.txt", cubePoints(2000));  // ~100 KB of points out, ~40 KB of distortion
+  const Result r = w.run(
+      "deform --cage cube.obj --deformed-cage cube2.obj --points p.txt "
+      "--method green --distortion-out disk/d.txt --out disk/o.txt");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("No space left on device"));
+  CHECK(disk.entries() == 0);
+  const Result c = w.run("coords --cage cube.obj --points p.txt --method green --out disk/c.csv");
+  CHECK(c.status == 2);
+  CHECK(disk.entries() == 0);
+  const Result e = w.run("example --out disk/ex/sub");
+  CHECK(e.status == 2);
+  CHECK_THAT(e.err, Contains("No space left on device"));
+  CHECK(disk.entries() == 0);  // not even the folder it made
+}
+
+TEST_CASE("outputs: SIGTERM or SIGINT during a large write leaves no temporary", "[cli][outputs]") {
+  Workspace w;
+  // 100K points in a 256-face cage, in blocks of 2048: the output grows for a few seconds.
+  const gc::Cage3 cage = gc::makeUvSphereCage(8, 16, glm::dvec3(1.0));
+  w.write("sphere.obj", gc::encodePlainObj(cage.vertices, cage.faces));
+  std::ostringstream points;
+  gc::writePoints(points, gc::samplePointsInEllipsoid(100000, glm::dvec3(0.8), 3), 3);
+  w.write("p.txt", points.str());
+  for (const int sig : {SIGTERM, SIGINT}) {
+    const std::string exe = executable();
+    const pid_t child = ::fork();
+    if (child == 0) {
+      if (::chdir(w.dir.c_str()) != 0) ::_exit(127);
+      const int null = ::open("/dev/null", O_RDWR);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+      ::execl(exe.c_str(), exe.c_str(), "deform", "--cage", "sphere.obj", "--deformed-cage",
+              "sphere.obj", "--points", "p.txt", "--method", "green", "--distortion-out", "d.txt",
+              "--block-points", "2048", "--out", "o.txt", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    bool writing = false;
+    for (int i = 0; i < 4000 && !writing; ++i) {
+      for (const std::string& name : temporariesIn(w)) {
+        std::error_code ec;
+        writing = writing || fs::file_size(w.dir / name, ec) > 0;
+      }
+      if (!writing) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    CHECK(writing);
+    ::kill(child, sig);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    INFO("signal " << sig);
+    CHECK(WIFSIGNALED(status));
+    CHECK(temporariesIn(w).empty());
+    CHECK_FALSE(w.exists("o.txt"));
+    CHECK_FALSE(w.exists("d.txt"));
+  }
+}
+
+TEST_CASE("outputs: the next run sweeps stale temporaries whose process is gone",
+          "[cli][outputs]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("p.txt", cubePoints(5));
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const std::string stale = ".c.csv.tmp" + std::to_string(dead) + "-0-5";
+  const std::string autosave = ".scene.json.tmp" + std::to_string(dead) + "-3-9";
+  const std::string live = ".c.csv.tmp" + std::to_string(::getpid()) + "-0-5";
+  w.write(stale, std::string(50000, 'x'));
+  w.write(autosave, "{");
+  w.write(live, "a running process is writing this");
+  const Result r = w.run("coords --cage cube.obj --points p.txt --method mvc --out c.csv");
+  CHECK(r.status == 0);
+  CHECK_FALSE(w.exists(stale));
+  CHECK_FALSE(w.exists(autosave));
+  CHECK(w.exists(live));
+}
+
+TEST_CASE("memory: a job over --max-memory is refused before it starts", "[cli][memory]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("cube2.obj", scaledCube());
+  w.write("p.txt", cubePoints(1000));
+  const std::size_t before = w.fileCount();
+  const Result c =
+      w.run("coords --cage cube.obj --points p.txt --method green --max-memory 64K --out c.csv");
+  CHECK(c.status == 2);
+  CHECK(countLines(c.err) == 1);
+  CHECK_THAT(c.err, Contains("coords needs about") &&
+                        Contains("coordinates (1024 points x 20 coefficients") &&
+                        Contains("--max-memory allows 64 KiB"));
+  const Result d = w.run(
+      "deform --cage cube.obj --deformed-cage cube2.obj --points p.txt --method green "
+      "--distortion-out d.txt --max-memory 100K --out o.txt");
+  CHECK(d.status == 2);
+  CHECK_THAT(d.err, Contains("deform needs about") && Contains("coordinates and gradients") &&
+                        Contains("--max-memory allows 100 KiB"));
+  const Result bad =
+      w.run("coords --cage cube.obj --points p.txt --method green --max-memory lots");
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.err, Contains("--max-memory: 'lots'"));
+  CHECK(w.fileCount() == before);
+  // Enough memory: the same jobs run.
+  CHECK(w.run("coords --cage cube.obj --points p.txt --method green --max-memory 8M --out c.csv")
+            .status == 0);
+  CHECK(w.run("deform --cage cube.obj --deformed-cage cube2.obj --points p.txt --method green "
+              "--distortion-out d.txt --max-memory 8M --out o.txt")
+            .status == 0);
+}
+
+TEST_CASE("blocks: results in blocks are byte-identical to one block", "[cli][memory]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  w.write("cube2.obj", scaledCube());
+  w.write("p.txt", cubePoints(1000) + "0.5 0.5 0\n1.5 0.5 0.5\n");  // on the cage, outside
+  w.write("l.cage2", "0 0\n2 0\n2 1\n1 1\n1 2\n0 2\n");
+  w.write("l2.cage2", "0 0\n2.2 0.1\n2 1.2\n1 1\n1.1 2\n-0.1 2\n");
+  std::string planar;
+  for (int i = 0; i < 900; ++i)
+    planar += std::to_string(0.05 + 0.9 * std::fmod(0.618 * i, 1.0)) + " " +
+              std::to_string(0.05 + 1.9 * std::fmod(0.414 * i, 1.0)) + "\n";
+  w.write("q.txt", planar);
+  const std::vector<std::string> jobs = {
+      "coords --cage cube.obj --points p.txt --method green --out OUT.csv",
+      "coords --cage l.cage2 --points q.txt --method mvc --out OUT.csv",
+      "deform --cage cube.obj --deformed-cage cube2.obj --points p.txt --method green "
+      "--distortion-out OUT.d --out OUT.txt",
+      "deform --cage l.cage2 --deformed-cage l2.cage2 --points q.txt --method green "
+      "--distortion-out OUT.d --out OUT.txt",
+      "deform --cage l.cage2 --deformed-cage l2.cage2 --points q.txt --method mvc --out OUT.txt"};
+  auto named = [](std::string job, const std::string& name) {
+    for (std::size_t at; (at = job.find("OUT")) != std::string::npos;) job.replace(at, 3, name);
+    return job;
+  };
+  for (const std::string& job : jobs) {
+    INFO(job);
+    const Result whole = w.run(named(job, "whole"));
+    const Result blocks = w.run(named(job, "blocks") + " --block-points 256");
+    REQUIRE(whole.status == 0);
+    REQUIRE(blocks.status == 0);
+    CHECK(blocks.err == whole.err);  // the same warnings, counted over every block
+    for (const std::string ext : {".csv", ".txt", ".d"}) {
+      CHECK(w.exists("whole" + ext) == w.exists("blocks" + ext));
+      CHECK(w.read("blocks" + ext) == w.read("whole" + ext));
+      fs::remove(w.path("whole" + ext));
+      fs::remove(w.path("blocks" + ext));
+    }
+  }
 }
