@@ -11,8 +11,10 @@
 #include "app/editor_bench.h"
 #include "app/machine_info.h"
 #include "app/render_bench.h"
+#include "core/block_binding.h"
 #include "core/cage_deformer.h"
 #include "core/errors.h"
+#include "core/memory_budget.h"
 #include "core/parallel_for.h"
 #include "core/procedural_shapes.h"
 #include "core/scene_from_files.h"
@@ -21,7 +23,7 @@ namespace gc {
 namespace {
 
 struct BenchOptions {
-  std::string cage, mesh, method = "green";
+  std::string cage, mesh, method = "green", maxMemory;
   int runs = 3;
   int threads = 0;
   bool render = false;
@@ -52,6 +54,18 @@ void benchCase(const std::string& prefix, const Cage<D>& cage,
                const std::vector<typename Cage<D>::Vec>& points, const BenchOptions& opt) {
   using Vec = typename Cage<D>::Vec;
   CageDeformer<D> deformer(makeDeformationMethod<D>(opt.method, {}));
+  // Every point is bound at once, float coordinates and gradients (half the bytes of boundBytes'
+  // doubles; it counts the old binding alive while the next run's is made), then deformed.
+  const std::size_t nc = coefficientCount(deformer.method(), cage);
+  MemoryEstimate memory;
+  memory.add("coordinates and gradients (" + std::to_string(points.size()) + " points x " +
+                 std::to_string(nc) + " coefficients, float)",
+             boundBytes(points.size(), nc, D, true) / 2);  // float: half of double
+  memory.add("results",
+             double(points.size()) * (sizeof(Vec) + sizeof(typename CageDeformer<D>::Mat)));
+  checkMemory(
+      memory, opt.maxMemory,
+      "bench " + (prefix.empty() ? std::string("case") : prefix.substr(0, prefix.size() - 1)));
   BindOptions bind;
   bind.threads = opt.threads;
   bind.precision = Precision::Single;
@@ -191,6 +205,7 @@ Command addBenchCommand(CLI::App& app) {
                 "vertex is dragged, for the generated cases as meshes or for --cage/--mesh");
   cmd->add_option("--editor-frames", opt->editorFrames, "Frames of the --editor drag")
       ->capture_default_str();
+  addMaxMemoryOption(cmd, opt->maxMemory);
   cmd->add_flag(
       "--render", opt->render,
       "Also time 1280x720 frames of the generated cases (CPU deformation + upload + draw, "

@@ -19,7 +19,7 @@ namespace {
 struct CoordsOptions {
   std::string cage, points, method, exitFaces, out = "-", maxMemory;
   int threads = 0;
-  std::size_t blockPoints = kDefaultBlockPoints;
+  std::size_t blockPoints = 0;  ///< 0: autoBlockPoints()
 };
 
 template <int D>
@@ -29,8 +29,9 @@ void writeCoords(const Cage<D>& cage, const std::vector<typename Cage<D>::Vec>& 
   mopt.exitFaces = parseExitFaces(opt.exitFaces);
   CageDeformer<D> deformer(makeDeformationMethod<D>(opt.method, mopt));
   const std::size_t columns = coefficientCount(deformer.method(), cage);
-  const std::size_t block =
-      std::min(roundBlockPoints(opt.blockPoints), roundBlockPoints(points.size()));
+  const std::size_t block = std::min(
+      opt.blockPoints > 0 ? roundBlockPoints(opt.blockPoints) : autoBlockPoints(columns, D, false),
+      roundBlockPoints(points.size()));
   MemoryEstimate memory;
   memory.add("input points", double(points.size()) * (sizeof(glm::dvec3) + (D == 2 ? 16 : 0)));
   memory.add("coordinates (" + std::to_string(block) + " points x " + std::to_string(columns) +

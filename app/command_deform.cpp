@@ -24,7 +24,7 @@ struct DeformOptions {
   std::string cage, deformedCage, points, mesh, method, exitFaces, distortionOut, out, maxMemory;
   std::optional<double> scaleBlend;
   int threads = 0;
-  std::size_t blockPoints = kDefaultBlockPoints;
+  std::size_t blockPoints = 0;  ///< 0: autoBlockPoints()
 };
 
 /// Deforms `points` (z ignored in 2D) block by block and writes the results: the points file
@@ -51,7 +51,10 @@ void deformAndWrite(const Cage<D>& rest, const Cage<D>& deformed,
       return points;
   }();
   const std::size_t n = in.size(), columns = coefficientCount(deformer.method(), rest);
-  const std::size_t block = std::min(roundBlockPoints(opt.blockPoints), roundBlockPoints(n));
+  const std::size_t block =
+      std::min(opt.blockPoints > 0 ? roundBlockPoints(opt.blockPoints)
+                                   : autoBlockPoints(columns, D, bind.gradients),
+               roundBlockPoints(n));
   const std::size_t distortionColumns = D == 2 ? 2 : 1;
 
   MemoryEstimate memory;

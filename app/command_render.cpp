@@ -3,10 +3,13 @@
 #include <memory>
 #include <string>
 
+#include "app/cli_inputs.h"
 #include "app/command.h"
 #include "app/image_size.h"
+#include "core/block_binding.h"
 #include "core/errors.h"
 #include "core/image.h"
+#include "core/memory_budget.h"
 #include "core/output_files.h"
 #include "core/scene_deformation.h"
 #include "core/scene_file.h"
@@ -18,9 +21,37 @@ namespace gc {
 namespace {
 
 struct RenderOptions {
-  std::string scene, out, size = "960x720", view, deformOn = "auto", glBackend = "auto";
+  std::string scene, out, size = "960x720", view, deformOn = "auto", glBackend = "auto", maxMemory;
   bool distortion = false, histogram = false;
 };
+
+/// The coefficients per model point of `method` for the scene's rest cage.
+std::size_t sceneCoefficients(const Scene& scene, const std::string& method) {
+  const MethodOptions mopt = methodOptionsFor(scene, method);
+  return scene.dim == 2
+             ? coefficientCount(*makeDeformationMethod<2>(method, mopt), scene.restCage2)
+             : coefficientCount(*makeDeformationMethod<3>(method, mopt), scene.restCage3);
+}
+
+/// Refuses a render whose bindings (double coordinates, and gradients for distortion, per method
+/// shown) and images do not fit the memory budget.
+void checkRenderMemory(const Scene& scene, glm::ivec2 size, const std::string& maxMemory) {
+  const bool gradients = scene.display.distortion || scene.display.histogram;
+  const std::size_t n = scene.model.positions.size();
+  MemoryEstimate memory;
+  for (const std::string method : {"green", "mvc"}) {
+    if ((method == "green" && scene.view == ViewMode::Mvc) ||
+        (method == "mvc" && scene.view == ViewMode::Green))
+      continue;
+    const std::size_t nc = sceneCoefficients(scene, method);
+    memory.add(method + " coordinates" + (gradients ? " and gradients" : "") + " (" +
+                   std::to_string(n) + " points x " + std::to_string(nc) + " coefficients)",
+               boundBytes(n, nc, scene.dim, gradients) / 2);
+    memory.add(method + " deformed model", double(n) * (sizeof(glm::dvec3) + 9 * 8.0));
+  }
+  memory.add("images", 3.0 * size.x * size.y * 4);
+  checkMemory(memory, maxMemory, "render");
+}
 
 int runRender(const RenderOptions& opt) {
   parseDeformOn(opt.deformOn);  // refuse a bad value before any work
@@ -38,6 +69,7 @@ int runRender(const RenderOptions& opt) {
                    "faces Green sends them towards 0 (set \"exit_faces\" in the scene)\n",
                    outside, scene.model.positions.size());
   }
+  checkRenderMemory(scene, size, opt.maxMemory);
   std::unique_ptr<GlContext> context = createHeadlessContext(opt.glBackend);
   const std::string renderer = loadGl(*context);
   SceneRenderer sceneRenderer;
@@ -72,6 +104,7 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--deform-on", opt->deformOn, "auto (the faster path for this GL), cpu or gpu")
       ->capture_default_str();
   cmd->add_option("--gl-backend", opt->glBackend, "auto, osmesa or egl")->capture_default_str();
+  addMaxMemoryOption(cmd, opt->maxMemory);
   return {cmd, [opt] { return runRender(*opt); }};
 }
 

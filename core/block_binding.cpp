@@ -11,6 +11,13 @@ std::size_t roundBlockPoints(std::size_t blockPoints) {
   return std::max<std::size_t>(1, (blockPoints + kTile - 1) / kTile) * kTile;
 }
 
+std::size_t autoBlockPoints(std::size_t coefficients, int dim, bool gradients) {
+  const double perPoint = static_cast<double>(std::max<std::size_t>(coefficients, 1)) * 8.0 *
+                          (gradients ? 1.0 + dim : 1.0);
+  const double fit = std::floor(kBlockStorageBytes / perPoint / 256.0) * 256.0;
+  return static_cast<std::size_t>(std::clamp(fit, 256.0, static_cast<double>(kMaxBlockPoints)));
+}
+
 template <int D>
 void bindInBlocks(CageDeformer<D>& deformer, const Cage<D>& rest,
                   const std::vector<typename Cage<D>::Vec>& points, const BindOptions& options,

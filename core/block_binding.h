@@ -10,9 +10,16 @@
 
 namespace gc {
 
-/// The command line's default block: 32K points (with 3D gradients of a 100-coefficient cage,
-/// about 100 MB of storage).
-constexpr std::size_t kDefaultBlockPoints = 32768;
+/// The largest block autoBlockPoints() chooses: 32K points.
+constexpr std::size_t kMaxBlockPoints = 32768;
+
+/// The storage one block may take when autoBlockPoints() chooses its size: 64 MiB.
+constexpr double kBlockStorageBytes = 64.0 * 1024 * 1024;
+
+/// The command line's block size for a cage of `coefficients` coefficients per point: as many
+/// whole 256-point tiles as fit kBlockStorageBytes of coordinates (and gradients), at least one
+/// tile, at most kMaxBlockPoints.
+std::size_t autoBlockPoints(std::size_t coefficients, int dim, bool gradients);
 
 /// `blockPoints` rounded up to whole 256-point coordinate tiles (at least one tile). Blocks on
 /// tile boundaries are evaluated and combined exactly as in one bind of every point, so blocked

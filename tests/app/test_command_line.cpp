@@ -658,6 +658,14 @@ TEST_CASE("memory: a job over --max-memory is refused before it starts", "[cli][
   CHECK(d.status == 2);
   CHECK_THAT(d.err, Contains("deform needs about") && Contains("coordinates and gradients") &&
                         Contains("--max-memory allows 100 KiB"));
+  // bench and render check what they will bind too (render before it opens a GL context).
+  const Result b = w.run("bench --cage cube.obj --mesh p.txt --runs 1 --max-memory 16K");
+  CHECK(b.status == 2);
+  CHECK_THAT(b.err,
+             Contains("bench case needs about") && Contains("1000 points x 20 coefficients"));
+  const Result r = w.run("render demo:l-checkerboard --size 64x64 --max-memory 16K --out x.png");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("render needs about") && Contains("--max-memory allows 16 KiB"));
   const Result bad =
       w.run("coords --cage cube.obj --points p.txt --method green --max-memory lots");
   CHECK(bad.status == 2);

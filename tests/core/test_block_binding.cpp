@@ -57,7 +57,16 @@ TEST_CASE("block sizes are whole coordinate tiles", "[block_binding]") {
   CHECK(roundBlockPoints(1) == 256);
   CHECK(roundBlockPoints(256) == 256);
   CHECK(roundBlockPoints(257) == 512);
-  CHECK(roundBlockPoints(kDefaultBlockPoints) == kDefaultBlockPoints);
+  CHECK(roundBlockPoints(kMaxBlockPoints) == kMaxBlockPoints);
+}
+
+TEST_CASE("automatic blocks keep a block's storage near 64 MiB", "[block_binding]") {
+  CHECK(autoBlockPoints(20, 3, false) == kMaxBlockPoints);
+  const std::size_t big = autoBlockPoints(326, 3, true);  // the Armadillo cage with gradients
+  CHECK(big % 256 == 0);
+  CHECK(double(big) * 326 * 8 * 4 <= kBlockStorageBytes);
+  CHECK(double(big + 256) * 326 * 8 * 4 > kBlockStorageBytes);
+  CHECK(autoBlockPoints(1000000, 3, true) == 256);
 }
 
 TEST_CASE("bound bytes count coordinates, gradients and the rebinding copy", "[block_binding]") {
