@@ -30,7 +30,17 @@ std::array<std::atomic<int>, kSlots> slotStates{};
 char slotPaths[kSlots][kPathBytes];
 std::mutex registryMutex;
 
-struct sigaction previousInt, previousTerm;
+/// The signals whose default action ends the process and that a user or a pipe sends: SIGINT
+/// (Ctrl-C), SIGTERM (kill), SIGHUP (the terminal closed), SIGPIPE (the reader of the output went
+/// away). What each had before the handler was installed:
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
+struct sigaction previousActions[4];
+
+int signalIndex(int sig) {
+  for (int i = 0; i < 4; ++i)
+    if (kSignals[i] == sig) return i;
+  return 0;
+}
 
 void removeLiveTemporaries() {
   for (std::size_t i = 0; i < kSlots; ++i)
@@ -41,15 +51,15 @@ void removeLiveTemporaries() {
 void onTerminatingSignal(int sig) {
   const int savedErrno = errno;
   removeLiveTemporaries();
-  ::sigaction(sig, sig == SIGINT ? &previousInt : &previousTerm, nullptr);
+  ::sigaction(sig, &previousActions[signalIndex(sig)], nullptr);
   errno = savedErrno;
   ::raise(sig);  // delivered when this handler returns: the default action ends the process
 }
 
-/// Puts the handler in place for SIGINT and SIGTERM unless the signal is ignored or the handler
+/// Puts the handler in place for kSignals unless the signal is ignored or the handler
 /// is already there; remembers what it replaces. Called with registryMutex held.
 void installHandlers() {
-  for (const int sig : {SIGINT, SIGTERM}) {
+  for (const int sig : kSignals) {
     struct sigaction current {};
     if (::sigaction(sig, nullptr, &current) != 0) continue;
     if (current.sa_flags & SA_SIGINFO) {
@@ -61,7 +71,7 @@ void installHandlers() {
     action.sa_handler = onTerminatingSignal;
     sigemptyset(&action.sa_mask);
     action.sa_flags = SA_RESTART;
-    (sig == SIGINT ? previousInt : previousTerm) = current;
+    previousActions[signalIndex(sig)] = current;
     ::sigaction(sig, &action, nullptr);
   }
 }

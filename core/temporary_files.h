@@ -13,8 +13,9 @@ void splitPath(const std::string& path, std::string& folder, std::string& base);
 
 /// Creates a new temporary file `.BASE.tmpPID-N-T` in the folder of `path` (O_EXCL, mode 0666
 /// less the umask) and returns its descriptor; sets `tmpPath`. Until forgetTemporary() or
-/// removeTemporary(), it is removed if the process gets SIGINT or SIGTERM (the handler is
-/// installed on first use, unless the signal is ignored). Before the first temporary of a folder
+/// removeTemporary(), it is removed if the process gets SIGINT, SIGTERM, SIGHUP or SIGPIPE (the
+/// handler is put in place when a temporary is made, unless the signal is ignored; it then restores
+/// the previous disposition and raises the signal again). Before the first temporary of a folder
 /// is made, that folder's stale temporaries are swept (see sweepStaleTemporaries). Throws IoError
 /// "path: cannot write: reason" when none can be created.
 int createTemporaryBeside(const std::string& path, std::string& tmpPath);

@@ -579,25 +579,38 @@ TEST_CASE("outputs: a full disk fails the job and leaves nothing on it", "[cli][
 
 TEST_CASE("outputs: SIGTERM or SIGINT during a large write leaves no temporary", "[cli][outputs]") {
   Workspace w;
-  // 100K points in a 256-face cage, in blocks of 2048: the output grows for a few seconds.
+  // 100K points in a 256-face cage, about 19 blocks: the output grows for a few seconds.
   const gc::Cage3 cage = gc::makeUvSphereCage(8, 16, glm::dvec3(1.0));
   w.write("sphere.obj", gc::encodePlainObj(cage.vertices, cage.faces));
   std::ostringstream points;
   gc::writePoints(points, gc::samplePointsInEllipsoid(100000, glm::dvec3(0.8), 3), 3);
   w.write("p.txt", points.str());
   for (const int sig : {SIGTERM, SIGINT}) {
+    INFO("signal " << sig);
+    for (const std::string& name : temporariesIn(w)) fs::remove(w.dir / name);  // a failed try's
     const std::string exe = executable();
+    // The child takes the default dispositions before the signal can reach it (this process's
+    // handlers are the test framework's).
+    sigset_t stop, previous;
+    sigemptyset(&stop);
+    sigaddset(&stop, SIGINT);
+    sigaddset(&stop, SIGTERM);
+    ::sigprocmask(SIG_BLOCK, &stop, &previous);
     const pid_t child = ::fork();
     if (child == 0) {
+      ::signal(SIGINT, SIG_DFL);
+      ::signal(SIGTERM, SIG_DFL);
+      ::sigprocmask(SIG_SETMASK, &previous, nullptr);
       if (::chdir(w.dir.c_str()) != 0) ::_exit(127);
       const int null = ::open("/dev/null", O_RDWR);
       ::dup2(null, 1);
       ::dup2(null, 2);
       ::execl(exe.c_str(), exe.c_str(), "deform", "--cage", "sphere.obj", "--deformed-cage",
               "sphere.obj", "--points", "p.txt", "--method", "green", "--distortion-out", "d.txt",
-              "--block-points", "2048", "--out", "o.txt", static_cast<char*>(nullptr));
+              "--out", "o.txt", static_cast<char*>(nullptr));
       ::_exit(127);
     }
+    ::sigprocmask(SIG_SETMASK, &previous, nullptr);
     bool writing = false;
     for (int i = 0; i < 4000 && !writing; ++i) {
       for (const std::string& name : temporariesIn(w)) {
@@ -609,13 +622,39 @@ TEST_CASE("outputs: SIGTERM or SIGINT during a large write leaves no temporary",
     CHECK(writing);
     ::kill(child, sig);
     int status = 0;
-    ::waitpid(child, &status, 0);
-    INFO("signal " << sig);
+    bool ended = false;
+    for (int i = 0; i < 3000 && !ended; ++i) {
+      ended = ::waitpid(child, &status, WNOHANG) == child;
+      if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!ended) {
+      ::kill(child, SIGKILL);
+      ::waitpid(child, &status, 0);
+    }
+    CHECK(ended);
     CHECK(WIFSIGNALED(status));
     CHECK(temporariesIn(w).empty());
     CHECK_FALSE(w.exists("o.txt"));
     CHECK_FALSE(w.exists("d.txt"));
   }
+}
+
+TEST_CASE("outputs: a closed pipe on standard output leaves no temporary", "[cli][outputs]") {
+  Workspace w;
+  const gc::Cage3 cage = gc::makeUvSphereCage(4, 8, glm::dvec3(1.0));
+  w.write("sphere.obj", gc::encodePlainObj(cage.vertices, cage.faces));
+  std::ostringstream points;
+  gc::writePoints(points, gc::samplePointsInEllipsoid(100000, glm::dvec3(0.8), 3), 3);
+  w.write("p.txt", points.str());
+  // head reads a little and exits: the next write gets SIGPIPE while d.txt is a temporary.
+  const gc::test::CommandResult r = gc::test::runInFolder(
+      w.dir, "('" + executable() +
+                 "' deform --cage sphere.obj --deformed-cage sphere.obj --points p.txt --method "
+                 "green --distortion-out d.txt --out - | head -c 100 > "
+                 "/dev/null)");
+  CHECK(r.status == 0);
+  CHECK(temporariesIn(w).empty());
+  CHECK_FALSE(w.exists("d.txt"));
 }
 
 TEST_CASE("outputs: the next run sweeps stale temporaries whose process is gone",
