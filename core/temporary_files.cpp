@@ -13,6 +13,7 @@
 #include <chrono>
 #include <climits>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -76,38 +77,39 @@ void installHandlers() {
   }
 }
 
-/// Tracks `path` (made absolute); returns the slot or -1 when it cannot be tracked.
-int track(const std::string& path) {
+/// The slot of each tracked temporary, by the path it was created under.
+std::map<std::string, std::size_t>& slotOfPath() {
+  static std::map<std::string, std::size_t> slots;
+  return slots;
+}
+
+/// Tracks `path` (stored absolute for the handler); false when it cannot be tracked.
+bool track(const std::string& path) {
   std::string absolute = path;
   if (path.empty() || path[0] != '/') {
     char cwd[PATH_MAX];
-    if (::getcwd(cwd, sizeof cwd) == nullptr) return -1;
+    if (::getcwd(cwd, sizeof cwd) == nullptr) return false;
     absolute = std::string(cwd) + "/" + path;
   }
-  if (absolute.size() + 1 > kPathBytes) return -1;
+  if (absolute.size() + 1 > kPathBytes) return false;
   std::lock_guard<std::mutex> lock(registryMutex);
   installHandlers();
   for (std::size_t i = 0; i < kSlots; ++i) {
     if (slotStates[i].load() != kFree) continue;
     std::memcpy(slotPaths[i], absolute.c_str(), absolute.size() + 1);
     slotStates[i].store(kUsed);
-    return static_cast<int>(i);
+    slotOfPath()[path] = i;
+    return true;
   }
-  return -1;
+  return false;
 }
 
 void untrack(const std::string& path) {
-  std::string absolute = path;
-  if (path.empty() || path[0] != '/') {
-    char cwd[PATH_MAX];
-    if (::getcwd(cwd, sizeof cwd) != nullptr) absolute = std::string(cwd) + "/" + path;
-  }
   std::lock_guard<std::mutex> lock(registryMutex);
-  for (std::size_t i = 0; i < kSlots; ++i)
-    if (slotStates[i].load() == kUsed && absolute == slotPaths[i]) {
-      slotStates[i].store(kFree);
-      return;
-    }
+  const auto it = slotOfPath().find(path);
+  if (it == slotOfPath().end()) return;
+  slotStates[it->second].store(kFree);
+  slotOfPath().erase(it);
 }
 
 /// Sweeps `folder` the first time this process writes there.
@@ -147,11 +149,11 @@ int createTemporaryBeside(const std::string& path, std::string& tmpPath) {
               std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
               std::to_string(ticks % 1000000007ULL);
     // Tracked before it exists, so that no signal can come between its creation and tracking.
-    const int slot = track(tmpPath);
+    track(tmpPath);
     const int fd = ::open(tmpPath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) return fd;
     const int err = errno;
-    if (slot >= 0) untrack(tmpPath);
+    untrack(tmpPath);
     if (err != EEXIST) throw IoError(path + ": cannot write: " + std::strerror(err));
   }
   throw IoError(path + ": cannot write: no free temporary name");
