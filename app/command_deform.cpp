@@ -103,7 +103,10 @@ void deformAndWrite(const Cage<D>& rest, const Cage<D>& deformed,
     if (!out || (distortionOut && !*distortionOut)) outputs.commit();  // throws the write error
   });
   if (model) {
-    const std::string bytes = model->encode(meshFileFormatOf(opt.out), result);
+    // "-": standard output, in the input mesh's format.
+    const MeshFileFormat format =
+        opt.out == "-" ? model->sourceFormat() : meshFileFormatOf(opt.out);
+    const std::string bytes = model->encode(format, result);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   }
   outputs.commit();
@@ -120,7 +123,7 @@ int runDeform(const DeformOptions& opt) {
   std::vector<glm::dvec3> points;
   if (!opt.mesh.empty()) {
     model = std::make_unique<Mesh>(readMesh(opt.mesh));
-    meshFileFormatOf(opt.out);  // refuse an unknown output format before any work
+    if (opt.out != "-") meshFileFormatOf(opt.out);  // refuse an unknown format before any work
     points = model->points();
     warnings.insert(warnings.end(), model->warnings().begin(), model->warnings().end());
   } else {
@@ -156,7 +159,9 @@ Command addDeformCommand(CLI::App& app) {
                   "Per point: sigma_max/sigma_min of the Jacobian (2D: then the conformality "
                   "residual; '-': standard output)");
   cmd->add_option("--threads", opt->threads, "Threads (0: all)")->capture_default_str();
-  cmd->add_option("--out", opt->out, "Output file ('-': standard output)")->required();
+  cmd->add_option("--out", opt->out,
+                  "Output file ('-': standard output; a mesh then in its input format)")
+      ->required();
   addMaxMemoryOption(cmd, opt->maxMemory);
   addBlockPointsOption(cmd, opt->blockPoints);
   return {cmd, [opt] { return runDeform(*opt); }};

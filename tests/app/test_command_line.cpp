@@ -491,6 +491,14 @@ TEST_CASE("outputs: '-' writes text to standard output on coords and deform", "[
   const Result both = w.run(deform + "--distortion-out - --out -");
   CHECK(both.status == 2);
   CHECK_THAT(both.err, Contains("named as two outputs"));
+  // A mesh to standard output keeps its input's format.
+  w.write("tri.obj", "v 0.2 0.2 0.2\nv 0.8 0.2 0.2\nv 0.2 0.8 0.2\nvn 0 0 1\nf 1//1 2//1 3//1\n");
+  const std::string mesh =
+      "deform --cage cube.obj --deformed-cage cube2.obj --mesh tri.obj --method green ";
+  REQUIRE(w.run(mesh + "--out t2.obj").status == 0);
+  const Result meshOut = w.run(mesh + "--out -");
+  CHECK(meshOut.status == 0);
+  CHECK(meshOut.out == w.read("t2.obj"));
   REQUIRE(w.run("coords --cage cube.obj --points p.txt --method mvc --out c.csv").status == 0);
   const Result coords = w.run("coords --cage cube.obj --points p.txt --method mvc --out -");
   CHECK(coords.status == 0);
