@@ -7,3 +7,7 @@ target_compile_definitions(greencage_core PUBLIC GLM_FORCE_XYZW_ONLY
 target_link_libraries(greencage_core
   PUBLIC glm::glm Threads::Threads
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB)
+# Untrusted pictures are decoded by libraries made and fuzzed for it (stb only writes PNGs).
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+target_link_libraries(greencage_core PRIVATE PkgConfig::SPNG PkgConfig::TURBOJPEG)

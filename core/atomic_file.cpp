@@ -14,6 +14,7 @@
 #include <streambuf>
 #include <vector>
 
+#include "core/bounded_read.h"
 #include "core/errors.h"
 
 namespace gc {
@@ -161,40 +162,7 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
   });
 }
 
-std::string readFileBytes(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw IoError(path + ": cannot open: " + errnoText(errno));
-  std::string data;
-  struct stat st {};
-  std::size_t expected = 0;
-  if (::fstat(fd, &st) == 0) {
-    if (S_ISDIR(st.st_mode)) {
-      ::close(fd);
-      throw IoError(path + ": cannot open: " + errnoText(EISDIR));
-    }
-    if (S_ISREG(st.st_mode) && st.st_size > 0) expected = static_cast<std::size_t>(st.st_size);
-  }
-  // Read straight into the string (grown when the file is longer than fstat said).
-  std::size_t size = 0;
-  data.reserve(expected > 0 ? expected + 1 : 1 << 16);
-  adviseHugePages(data.data(), data.capacity());
-  data.resize(data.capacity());
-  for (;;) {
-    if (size == data.size()) data.resize(data.size() * 2);
-    const ssize_t n = ::read(fd, &data[size], data.size() - size);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      throw IoError(path + ": cannot read: " + errnoText(err));
-    }
-    if (n == 0) break;
-    size += static_cast<std::size_t>(n);
-  }
-  data.resize(size);
-  ::close(fd);
-  return data;
-}
+std::string readFileBytes(const std::string& path) { return readCheckedFile(path, ReadChecks{}); }
 
 void adviseHugePages(const void* p, std::size_t bytes) {
 #ifdef MADV_HUGEPAGE

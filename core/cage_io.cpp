@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/errors.h"
 #include "core/points_io.h"
 #include "core/text_lines.h"
@@ -282,7 +283,7 @@ CageFile cageFromGltf(const GltfMesh& mesh) {
 
 CageFile readCageFile(const std::string& path) {
   const std::string ext = lowerExtension(path);
-  if (ext == "cage2") return parseCage2(readFileBytes(path), path);
+  if (ext == "cage2") return parseCage2(readTextFile(path), path);
   if (ext == "obj") return cageFromObj(readObjFile(path));
   if (ext == "gltf" || ext == "glb") return cageFromGltf(readGltfFile(path));
   throw InvalidInput(path + ": unsupported cage format (use .cage2, .obj, .gltf or .glb)");

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/errors.h"
 
 namespace gc {
@@ -97,6 +98,28 @@ int componentSize(int type) {
     case TINYGLTF_COMPONENT_TYPE_DOUBLE: return 8;
     default: return 0;
   }
+}
+
+/// glTF allows only unsigned integers for indices (of primitives and of sparse accessors).
+bool isIndexComponentType(int type) {
+  return type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+         type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+}
+
+std::string componentTypeName(int type) {
+  const char* n = nullptr;
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: n = "BYTE"; break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: n = "UNSIGNED_BYTE"; break;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: n = "SHORT"; break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: n = "UNSIGNED_SHORT"; break;
+    case TINYGLTF_COMPONENT_TYPE_INT: n = "INT"; break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: n = "UNSIGNED_INT"; break;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: n = "FLOAT"; break;
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE: n = "DOUBLE"; break;
+    default: break;
+  }
+  return std::to_string(type) + (n ? std::string(" ") + n : std::string(" (unknown)"));
 }
 
 int componentCount(int type) {
@@ -198,8 +221,10 @@ std::vector<double> readAccessor(const tinygltf::Model& m, const std::string& na
                  a.normalized, true, out.data());
   if (a.sparse.isSparse && a.sparse.count > 0) {
     const std::size_t n = static_cast<std::size_t>(a.sparse.count);
-    if (componentSize(a.sparse.indices.componentType) == 0)
-      fail(name, label + ": bad sparse index type");
+    if (!isIndexComponentType(a.sparse.indices.componentType))
+      fail(name, label + ": sparse indices have component type " +
+                     componentTypeName(a.sparse.indices.componentType) +
+                     "; glTF sparse indices are unsigned integers (5121, 5123 or 5125)");
     std::vector<double> idx(n), val(n * static_cast<std::size_t>(components));
     readElements(m, name, label + " sparse indices", a.sparse.indices.bufferView,
                  static_cast<std::size_t>(a.sparse.indices.byteOffset), n, 1,
@@ -256,11 +281,17 @@ std::vector<std::array<int, 3>> primitiveTriangles(const tinygltf::Model& m, con
   if (mode < 0 || mode > 6) fail(name, what + ": unknown primitive mode " + std::to_string(mode));
   std::vector<std::uint32_t> idx;
   if (prim.indices >= 0) {
+    if (static_cast<std::size_t>(prim.indices) < m.accessors.size() &&
+        !isIndexComponentType(m.accessors[prim.indices].componentType))
+      fail(name, what + " indices (accessor " + std::to_string(prim.indices) + ") have component type " +
+                     componentTypeName(m.accessors[prim.indices].componentType) +
+                     "; glTF indices are unsigned integers (5121 UNSIGNED_BYTE, 5123 UNSIGNED_SHORT or "
+                     "5125 UNSIGNED_INT)");
     const std::vector<double> v = readAccessor(m, name, prim.indices, 1, what + " indices");
     idx.resize(v.size());
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (!(v[i] >= 0) || v[i] >= static_cast<double>(numVertices))
-        fail(name, what + ": index " + std::to_string(static_cast<long long>(v[i])) + " out of range (" +
+        fail(name, what + ": index " + std::to_string(static_cast<std::uint64_t>(v[i])) + " out of range (" +
                        std::to_string(numVertices) + " vertices)");
       idx[i] = static_cast<std::uint32_t>(v[i]);
     }
@@ -608,7 +639,26 @@ GltfMesh parseGltf(std::string_view bytes, const std::string& name, const std::s
 }
 
 GltfMesh readGltfFile(const std::string& path) {
-  const std::string bytes = readFileBytes(path);
+  // GLB: the header's length bounds the read; JSON: text, refused at its first NUL byte. Anything
+  // else is refused from its first block (so /dev/zero is not read on).
+  ReadChecks checks;
+  checks.first = [&](std::string_view first) {
+    FileNeeds needs;
+    if (first.size() >= 12 && std::memcmp(first.data(), "glTF", 4) == 0) {
+      std::uint32_t length = 0;
+      std::memcpy(&length, first.data() + 8, 4);
+      needs.maxBytes = std::max<std::size_t>(length, 12);
+      return needs;
+    }
+    std::size_t i = 0;
+    while (i < first.size() && std::isspace(static_cast<unsigned char>(first[i]))) ++i;
+    if (first.substr(i, 3) == "\xEF\xBB\xBF") i += 3;
+    while (i < first.size() && std::isspace(static_cast<unsigned char>(first[i]))) ++i;
+    if (i < first.size() && first[i] != '{') fail(path, "not a glTF asset (neither JSON nor GLB)");
+    needs.text = true;
+    return needs;
+  };
+  const std::string bytes = readCheckedFile(path, checks);
   const std::size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1);
   return parseGltf(bytes, path, dir);

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/errors.h"
 #include "core/points_io.h"
 #include "core/text_lines.h"
@@ -329,7 +330,7 @@ ObjModel parseObj(std::string text, const std::string& name) {
   return m;
 }
 
-ObjModel readObjFile(const std::string& path) { return parseObj(readFileBytes(path), path); }
+ObjModel readObjFile(const std::string& path) { return parseObj(readTextFile(path), path); }
 
 std::vector<std::array<int, 3>> triangulateObjFaces(const ObjModel& model,
                                                     std::vector<int>* faceOfTriangle) {

@@ -13,6 +13,7 @@
 #include <exception>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/errors.h"
 #include "core/text_lines.h"
 
@@ -133,7 +134,7 @@ std::vector<glm::dvec3> parsePoints(std::string_view text, const std::string& na
 
 std::vector<glm::dvec3> readPointsFile(const std::string& path, int dim) {
   checkDim(dim);
-  return parsePoints(readFileBytes(path), path, dim);
+  return parsePoints(readTextFile(path), path, dim);
 }
 
 void appendRow(std::string& out, const double* values, std::size_t count, char separator) {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/cage_io.h"
 #include "core/cage_loading.h"
 #include "core/cage_validation.h"
@@ -305,7 +306,7 @@ bool sameCage(const Cage<D>& a, const Cage<D>& b) {
 }
 
 Scene loadSceneFile(const std::string& path) {
-  const std::string text = readFileBytes(path);
+  const std::string text = readTextFile(path);
   Json root;
   try {
     root = Json::parse(text);

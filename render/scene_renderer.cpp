@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/image.h"
 #include "render/colour_map.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
@@ -512,9 +513,25 @@ void SceneRenderer::prepare(const Scene& scene) {
   modelValid_ = true;
 }
 
-void SceneRenderer::uploadTexture(const Image& image) {
-  if (image.rgba.size() != std::size_t(image.width) * image.height * 4)
+void SceneRenderer::uploadTexture(const Image& picture) {
+  if (picture.rgba.size() != std::size_t(picture.width) * picture.height * 4)
     throw InvalidInput("render: the model texture's pixels do not match its size");
+  // A picture larger than this GL's textures are shown box-filtered down (not as an empty view).
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  textureWarning_.clear();
+  Image reduced;
+  if (maxSize > 0 && std::max(picture.width, picture.height) > maxSize) {
+    reduced = downscaleImage(picture, maxSize);
+    textureWarning_ = "the picture (" + std::to_string(picture.width) + " x " +
+                      std::to_string(picture.height) + " pixels) is larger than this OpenGL's " +
+                      std::to_string(maxSize) + "-pixel texture limit: it is shown at 1/" +
+                      std::to_string(downscaleFactor(picture.width, picture.height, maxSize)) +
+                      " resolution (" + std::to_string(reduced.width) + " x " +
+                      std::to_string(reduced.height) + ")";
+    std::fprintf(stderr, "greencage: warning: %s\n", textureWarning_.c_str());
+  }
+  const Image& image = textureWarning_.empty() ? picture : reduced;
   // Premultiplied alpha (clean filtering at transparent edges); rows as stored, so that texture
   // coordinate v = 0 is the image's top row (the scene convention, v = 1 - y / height).
   std::vector<std::uint8_t> pixels(image.rgba.size());

@@ -141,6 +141,9 @@ class SceneRenderer {
   /// Whether labels can be drawn, and if not, why.
   bool hasText() const { return text_ != nullptr; }
   const std::string& textWarning() const { return textWarning_; }
+  /// Why the model's picture is shown at a lower resolution ("" when it is shown as it is): it is
+  /// larger than GL_MAX_TEXTURE_SIZE, so it was box-filtered down (also printed on stderr).
+  const std::string& textureWarning() const { return textureWarning_; }
 
  private:
   struct ModelKey {
@@ -183,11 +186,12 @@ class SceneRenderer {
   void drawPoints(const std::vector<glm::vec3>& points, const std::vector<unsigned>& indices,
                   const glm::mat4& matrix, float size, const glm::vec4& fill,
                   const glm::vec4& outline);
-  void uploadTexture(const Image& image);
+  void uploadTexture(const Image& picture);
 
   ShaderProgram modelProgram_, flatProgram_, lineProgram_, pointProgram_;
   std::unique_ptr<TextRenderer> text_;
   std::string textWarning_;
+  std::string textureWarning_;
   ModelBuffers green_, mvc_;
   ModelKey modelKey_;
   bool modelValid_ = false;

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages GreenCage builds and tests with, only when some are missing.
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libglfw3-dev libglm-dev libimgui-dev
-  libtinygltf-dev libstb-dev nlohmann-json3-dev libosmesa6-dev libegl-dev python3-glad catch2
+  libtinygltf-dev libstb-dev libspng-dev libturbojpeg0-dev nlohmann-json3-dev libosmesa6-dev libegl-dev python3-glad catch2
   xvfb xauth fonts-dejavu-core libcli11-dev)
 missing=()
 for p in "${packages[@]}"; do
