@@ -23,14 +23,18 @@ struct FdCloser {
   ~FdCloser() { ::close(fd); }
 };
 
-std::string megabytes(std::size_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+std::string megabytes(std::size_t bytes) {
+  return std::to_string(bytes >> 20) + " MiB";
+}
 
 /// Throws the text-file error when data[from, to) holds a NUL byte.
-void checkNoNul(const std::string& data, std::size_t from, std::size_t to, const std::string& path) {
+void checkNoNul(const std::string& data, std::size_t from, std::size_t to,
+                const std::string& path) {
   const void* nul = std::memchr(data.data() + from, '\0', to - from);
   if (!nul) return;
   const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(nul) - data.data());
-  const auto line = 1 + std::count(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  const auto line =
+      1 + std::count(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(at), '\n');
   throw InvalidInput(path + ":" + std::to_string(line) + ": binary data, not a text file");
 }
 

@@ -22,7 +22,8 @@ struct TjFree {
 
 bool isJpeg(std::string_view bytes) {
   return bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xFF &&
-         static_cast<unsigned char>(bytes[1]) == 0xD8 && static_cast<unsigned char>(bytes[2]) == 0xFF;
+         static_cast<unsigned char>(bytes[1]) == 0xD8 &&
+         static_cast<unsigned char>(bytes[2]) == 0xFF;
 }
 
 Image decodeJpeg(std::string_view bytes, const std::string& name) {
@@ -34,7 +35,8 @@ Image decodeJpeg(std::string_view bytes, const std::string& name) {
   int width = 0, height = 0, subsampling = 0, colourspace = 0;
   if (tjDecompressHeader3(h, data, size, &width, &height, &subsampling, &colourspace) != 0)
     fail(name, h);
-  if (width <= 0 || height <= 0) throw InvalidInput(name + ": not a readable JPEG image (no pixels)");
+  if (width <= 0 || height <= 0)
+    throw InvalidInput(name + ": not a readable JPEG image (no pixels)");
   checkImageSize(static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height), name);
   Image image(width, height);
   // TJFLAG_LIMITSCANS refuses progressive files with absurdly many scans (a denial of service);

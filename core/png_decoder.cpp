@@ -39,7 +39,8 @@ Image decodePng(std::string_view bytes, const std::string& name) {
   if (int e = spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size)) fail(name, e);
   Image image(static_cast<int>(ihdr.width), static_cast<int>(ihdr.height));
   if (size != image.rgba.size()) throw InvalidInput(name + ": not a readable PNG image (bad size)");
-  if (int e = spng_decode_image(ctx.get(), image.rgba.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS))
+  if (int e =
+          spng_decode_image(ctx.get(), image.rgba.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS))
     fail(name, e);
   return image;
 }

@@ -1,11 +1,10 @@
 // Tests of the bounded readers: binary data refused from the first block, special files in chunks.
-#include <catch2/catch.hpp>
-
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -49,20 +48,28 @@ TEST_CASE("Every reader refuses /dev/zero after its first block", "[bounded_read
                     json = zero("zero.json"), gltf = zero("zero.gltf"), glb = zero("zero.glb"),
                     png = zero("zero.png");
   const auto start = Clock::now();
-  CHECK(invalidInputMessage([&] { readPointsFile(points, 3); }) == points + ":1: binary data, not a text file");
-  CHECK(invalidInputMessage([&] { readPointsFile("/dev/zero", 2); }) == "/dev/zero:1: binary data, not a text file");
+  CHECK(invalidInputMessage([&] { readPointsFile(points, 3); }) ==
+        points + ":1: binary data, not a text file");
+  CHECK(invalidInputMessage([&] { readPointsFile("/dev/zero", 2); }) ==
+        "/dev/zero:1: binary data, not a text file");
   CHECK(invalidInputMessage([&] { readObjFile(obj); }) == obj + ":1: binary data, not a text file");
-  CHECK(invalidInputMessage([&] { readCageFile(cage2); }) == cage2 + ":1: binary data, not a text file");
-  CHECK(invalidInputMessage([&] { readCageFile(obj); }) == obj + ":1: binary data, not a text file");
-  CHECK(invalidInputMessage([&] { loadScene(json); }).find(json + ":1: binary data, not a text file") !=
-        std::string::npos);
-  CHECK(invalidInputMessage([&] { readGltfFile(gltf); }) == gltf + ": not a glTF asset (neither JSON nor GLB)");
-  CHECK(invalidInputMessage([&] { readGltfFile(glb); }) == glb + ": not a glTF asset (neither JSON nor GLB)");
+  CHECK(invalidInputMessage([&] { readCageFile(cage2); }) ==
+        cage2 + ":1: binary data, not a text file");
+  CHECK(invalidInputMessage([&] { readCageFile(obj); }) ==
+        obj + ":1: binary data, not a text file");
+  CHECK(invalidInputMessage([&] {
+          loadScene(json);
+        }).find(json + ":1: binary data, not a text file") != std::string::npos);
+  CHECK(invalidInputMessage([&] { readGltfFile(gltf); }) ==
+        gltf + ": not a glTF asset (neither JSON nor GLB)");
+  CHECK(invalidInputMessage([&] { readGltfFile(glb); }) ==
+        glb + ": not a glTF asset (neither JSON nor GLB)");
   CHECK(invalidInputMessage([&] { readImageFile(png); }) == png + ": not a PNG or JPEG image");
   CHECK(secondsSince(start) < 5.0);
 }
 
-TEST_CASE("A FIFO of binary data is refused after its first block, not read to its end", "[bounded_read]") {
+TEST_CASE("A FIFO of binary data is refused after its first block, not read to its end",
+          "[bounded_read]") {
   TempFolder dir("bounded_read");
   const std::string fifo = dir.file("points.fifo");
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
@@ -74,7 +81,8 @@ TEST_CASE("A FIFO of binary data is refused after its first block, not read to i
   REQUIRE(::write(fd, zeros.data(), zeros.size()) == static_cast<ssize_t>(zeros.size()));
   std::atomic<bool> done{false};
   std::thread closer([&] {
-    for (int i = 0; i < 2000 && !done; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 2000 && !done; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     ::close(fd);
   });
   const auto start = Clock::now();
@@ -91,7 +99,8 @@ TEST_CASE("A large sparse file of zeros is refused from its first block", "[boun
   const std::string p = dir.write("big.txt", "1 2 3\n4 5 6\n");
   fs::resize_file(p, std::uintmax_t{4} << 30);  // 4 GiB, sparse: no disk or memory used
   const auto start = Clock::now();
-  CHECK(invalidInputMessage([&] { readPointsFile(p, 3); }) == p + ":3: binary data, not a text file");
+  CHECK(invalidInputMessage([&] { readPointsFile(p, 3); }) ==
+        p + ":3: binary data, not a text file");
   CHECK(invalidInputMessage([&] { readObjFile(p); }) == p + ":3: binary data, not a text file");
   CHECK(secondsSince(start) < 2.0);
 }

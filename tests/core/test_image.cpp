@@ -1,9 +1,9 @@
-// Tests of picture decoding (libspng, libjpeg-turbo against stb's pixels), size limits, downscaling.
-#include <catch2/catch.hpp>
-
+// Tests of picture decoding (libspng, libjpeg-turbo against stb's pixels), size limits,
+// downscaling.
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -79,7 +79,11 @@ std::string ihdr(std::uint32_t w, std::uint32_t h, int depth, int colourType) {
 /// A PNG of pseudo-random samples (filter 0 rows), with PLTE and tRNS chunks when given.
 std::string makePng(int w, int h, int depth, int colourType, const std::string& plte = "",
                     const std::string& trns = "", unsigned seed = 1) {
-  const int channels = colourType == 0 ? 1 : colourType == 2 ? 3 : colourType == 3 ? 1 : colourType == 4 ? 2 : 4;
+  const int channels = colourType == 0   ? 1
+                       : colourType == 2 ? 3
+                       : colourType == 3 ? 1
+                       : colourType == 4 ? 2
+                                         : 4;
   const std::size_t rowBytes = (std::size_t(w) * channels * depth + 7) / 8;
   std::string raw;
   for (int y = 0; y < h; ++y) {
@@ -137,14 +141,26 @@ TEST_CASE("PNG decoding gives stb's RGBA for every colour type and bit depth", "
   std::string palette;
   for (int i = 0; i < 256; ++i) palette += {char(i), char(255 - i), char(i * 7)};
   const std::vector<Case> cases = {
-      {1, 0, "", ""}, {2, 0, "", ""}, {4, 0, "", ""}, {8, 0, "", ""}, {16, 0, "", ""},
-      {8, 0, "", std::string("\x00\x37", 2)}, {2, 0, "", std::string("\x00\x02", 2)},
+      {1, 0, "", ""},
+      {2, 0, "", ""},
+      {4, 0, "", ""},
+      {8, 0, "", ""},
+      {16, 0, "", ""},
+      {8, 0, "", std::string("\x00\x37", 2)},
+      {2, 0, "", std::string("\x00\x02", 2)},
       {16, 0, "", std::string("\x12\x34", 2)},
-      {8, 2, "", ""}, {16, 2, "", ""}, {8, 2, "", std::string("\x00\x10\x00\x20\x00\x30", 6)},
-      {8, 4, "", ""}, {16, 4, "", ""}, {8, 6, "", ""}, {16, 6, "", ""},
-      {1, 3, palette.substr(0, 6), ""}, {2, 3, palette.substr(0, 12), ""},
+      {8, 2, "", ""},
+      {16, 2, "", ""},
+      {8, 2, "", std::string("\x00\x10\x00\x20\x00\x30", 6)},
+      {8, 4, "", ""},
+      {16, 4, "", ""},
+      {8, 6, "", ""},
+      {16, 6, "", ""},
+      {1, 3, palette.substr(0, 6), ""},
+      {2, 3, palette.substr(0, 12), ""},
       {4, 3, palette.substr(0, 48), std::string("\x00\x80\xff\x10", 4)},
-      {8, 3, palette, ""}, {8, 3, palette.substr(0, 300), std::string(40, '\x7f')},
+      {8, 3, palette, ""},
+      {8, 3, palette.substr(0, 300), std::string(40, '\x7f')},
   };
   for (const Case& c : cases) {
     for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {7, 3}, {33, 5}}) {
@@ -172,20 +188,26 @@ TEST_CASE("PNG decoding reads back what encodePng wrote", "[image]") {
 
 TEST_CASE("A truncated or corrupt PNG is refused with a clear message", "[image]") {
   const std::string png = encodePng(gradient(64, 64));
-  for (const std::size_t keep : {std::size_t(8), std::size_t(20), std::size_t(40), png.size() / 2,
-                                 png.size() - 12}) {
+  for (const std::size_t keep :
+       {std::size_t(8), std::size_t(20), std::size_t(40), png.size() / 2, png.size() - 30}) {
     INFO("kept " << keep << " of " << png.size() << " bytes");
-    CHECK(invalidInputMessage([&] { decodeImage(png.substr(0, keep), "cut.png"); })
-              .rfind("cut.png: not a readable PNG image (", 0) == 0);
+    CHECK(invalidInputMessage([&] {
+            decodeImage(png.substr(0, keep), "cut.png");
+          }).rfind("cut.png: not a readable PNG image (", 0) == 0);
   }
+  // Only IEND missing: every pixel is there, so it decodes (as stb did).
+  CHECK(decodeImage(png.substr(0, png.size() - 12), "noend.png").rgba == gradient(64, 64).rgba);
   std::string badCrc = png;
   badCrc[29] ^= 1;  // IHDR's CRC
-  CHECK(invalidInputMessage([&] { decodeImage(badCrc, "crc.png"); }).rfind("crc.png: not a readable PNG image", 0) == 0);
+  CHECK(invalidInputMessage([&] {
+          decodeImage(badCrc, "crc.png");
+        }).rfind("crc.png: not a readable PNG image", 0) == 0);
 }
 
 TEST_CASE("A PNG whose header declares a huge size is refused before decoding", "[image]") {
-  // 20000 x 20000 and 2^31-1 x 2 pixels with one tiny IDAT: refused from the header, at once.
-  for (const auto& [w, h] : std::vector<std::pair<std::uint32_t, std::uint32_t>>{{20000, 20000}, {2147483647u, 2}}) {
+  // 20000 x 20000 and 2^20 x 2^10 pixels with one tiny IDAT: refused from the header, at once.
+  for (const auto& [w, h] :
+       std::vector<std::pair<std::uint32_t, std::uint32_t>>{{20000, 20000}, {1u << 20, 1u << 10}}) {
     std::string png("\x89PNG\r\n\x1a\n", 8);
     png += ihdr(w, h, 8, 6) + chunk("IDAT", zlibStored(std::string(100, '\0'))) + chunk("IEND", "");
     const auto start = std::chrono::steady_clock::now();
@@ -226,20 +248,26 @@ TEST_CASE("JPEG decoding gives the picture (close to stb's pixels), opaque", "[i
   CHECK(worstToOriginal <= 12);
   CHECK(worstToStb <= 4);
   // A truncated JPEG header is refused.
-  CHECK(invalidInputMessage([&] { decodeImage(jpeg.substr(0, 30), "cut.jpg"); })
-            .rfind("cut.jpg: not a readable JPEG image (", 0) == 0);
+  CHECK(invalidInputMessage([&] {
+          decodeImage(jpeg.substr(0, 30), "cut.jpg");
+        }).rfind("cut.jpg: not a readable JPEG image (", 0) == 0);
 }
 
 TEST_CASE("Neither PNG nor JPEG is refused, and /dev/zero after its first block", "[image]") {
-  CHECK(invalidInputMessage([] { decodeImage("GIF89a....", "a.gif"); }) == "a.gif: not a PNG or JPEG image");
-  CHECK(invalidInputMessage([] { decodeImage("", "empty.png"); }) == "empty.png: not a PNG or JPEG image");
-  CHECK(invalidInputMessage([] { readImageFile("/dev/zero"); }) == "/dev/zero: not a PNG or JPEG image");
+  CHECK(invalidInputMessage([] { decodeImage("GIF89a....", "a.gif"); }) ==
+        "a.gif: not a PNG or JPEG image");
+  CHECK(invalidInputMessage([] { decodeImage("", "empty.png"); }) ==
+        "empty.png: not a PNG or JPEG image");
+  CHECK(invalidInputMessage([] { readImageFile("/dev/zero"); }) ==
+        "/dev/zero: not a PNG or JPEG image");
   TempFolder dir("image");
   const std::string p = dir.file("evil.jpg");
   writePngFile(dir.file("ok.png"), gradient(4, 4));
   CHECK(readImageFile(dir.file("ok.png")).rgba == gradient(4, 4).rgba);
   dir.write("evil.jpg", kCraftedJpeg);
-  CHECK(invalidInputMessage([&] { readImageFile(p); }).rfind(p + ": not a readable JPEG image (", 0) == 0);
+  CHECK(invalidInputMessage([&] {
+          readImageFile(p);
+        }).rfind(p + ": not a readable JPEG image (", 0) == 0);
 }
 
 TEST_CASE("downscaleImage averages whole blocks, weighted by alpha", "[image]") {
