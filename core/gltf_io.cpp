@@ -102,24 +102,19 @@ int componentSize(int type) {
 
 /// glTF allows only unsigned integers for indices (of primitives and of sparse accessors).
 bool isIndexComponentType(int type) {
-  return type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+  return type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+         type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
          type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 }
 
 std::string componentTypeName(int type) {
-  const char* n = nullptr;
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: n = "BYTE"; break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: n = "UNSIGNED_BYTE"; break;
-    case TINYGLTF_COMPONENT_TYPE_SHORT: n = "SHORT"; break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: n = "UNSIGNED_SHORT"; break;
-    case TINYGLTF_COMPONENT_TYPE_INT: n = "INT"; break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: n = "UNSIGNED_INT"; break;
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: n = "FLOAT"; break;
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE: n = "DOUBLE"; break;
-    default: break;
-  }
-  return std::to_string(type) + (n ? std::string(" ") + n : std::string(" (unknown)"));
+  static const char* const kNames[] = {"BYTE", "UNSIGNED_BYTE", "SHORT", "UNSIGNED_SHORT",
+                                       "INT",  "UNSIGNED_INT",  "FLOAT"};  // 5120 to 5126
+  const std::string number = std::to_string(type);
+  if (type >= TINYGLTF_COMPONENT_TYPE_BYTE && type <= TINYGLTF_COMPONENT_TYPE_FLOAT)
+    return number + " " + kNames[type - TINYGLTF_COMPONENT_TYPE_BYTE];
+  if (type == TINYGLTF_COMPONENT_TYPE_DOUBLE) return number + " DOUBLE";
+  return number + " (unknown)";
 }
 
 int componentCount(int type) {
@@ -283,16 +278,17 @@ std::vector<std::array<int, 3>> primitiveTriangles(const tinygltf::Model& m, con
   if (prim.indices >= 0) {
     if (static_cast<std::size_t>(prim.indices) < m.accessors.size() &&
         !isIndexComponentType(m.accessors[prim.indices].componentType))
-      fail(name, what + " indices (accessor " + std::to_string(prim.indices) + ") have component type " +
-                     componentTypeName(m.accessors[prim.indices].componentType) +
-                     "; glTF indices are unsigned integers (5121 UNSIGNED_BYTE, 5123 UNSIGNED_SHORT or "
-                     "5125 UNSIGNED_INT)");
+      fail(name,
+           what + " indices (accessor " + std::to_string(prim.indices) + ") have component type " +
+               componentTypeName(m.accessors[prim.indices].componentType) +
+               "; glTF indices are unsigned integers (5121 UNSIGNED_BYTE, 5123 UNSIGNED_SHORT or "
+               "5125 UNSIGNED_INT)");
     const std::vector<double> v = readAccessor(m, name, prim.indices, 1, what + " indices");
     idx.resize(v.size());
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (!(v[i] >= 0) || v[i] >= static_cast<double>(numVertices))
-        fail(name, what + ": index " + std::to_string(static_cast<std::uint64_t>(v[i])) + " out of range (" +
-                       std::to_string(numVertices) + " vertices)");
+        fail(name, what + ": index " + std::to_string(static_cast<std::uint64_t>(v[i])) +
+                       " out of range (" + std::to_string(numVertices) + " vertices)");
       idx[i] = static_cast<std::uint32_t>(v[i]);
     }
   } else if (isTriangleMode(mode)) {

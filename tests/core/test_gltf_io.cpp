@@ -382,25 +382,30 @@ TEST_CASE("glTF: sparse accessors are applied to positions", "[gltf_io]") {
   CHECK(readMesh(dir.file("sparse_out.glb")).points() == moved);
 }
 
-TEST_CASE("glTF: index accessors must be unsigned integers; a huge index is reported exactly", "[gltf_io]") {
+TEST_CASE("glTF: index accessors must be unsigned integers; a huge index is reported exactly",
+          "[gltf_io]") {
   TempFolder dir("gltf");
   const std::string e = dir.file("e.gltf");
   auto msg = [&](const GltfBuilder& b, int pos, int idx) {
-    const std::string meshes = "[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) +
-                               "},\"indices\":" + std::to_string(idx) + "}]}]";
-    const std::string p = dir.write("e.gltf", b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]}]"));
+    const std::string meshes =
+        "[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) +
+        "},\"indices\":" + std::to_string(idx) + "}]}]";
+    const std::string p =
+        dir.write("e.gltf", b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]}]"));
     return invalidInputMessage([&] { readMesh(p); });
   };
-  const std::string notInteger = "; glTF indices are unsigned integers (5121 UNSIGNED_BYTE, 5123 "
-                                 "UNSIGNED_SHORT or 5125 UNSIGNED_INT)";
+  const std::string notInteger =
+      "; glTF indices are unsigned integers (5121 UNSIGNED_BYTE, 5123 "
+      "UNSIGNED_SHORT or 5125 UNSIGNED_INT)";
   {
     // FLOAT indices, once ordinary and once beyond 2^63 (undefined behaviour in the old message).
     for (const float value : {1.0f, 1e19f}) {
       GltfBuilder b;
       const int pos = b.floats(kTriangle, 3);
       const int idx = b.floats({0, value, 2}, 1);
-      CHECK(msg(b, pos, idx) == e + ": mesh 0 primitive 0 indices (accessor 1) have component type 5126 FLOAT" +
-                                    notInteger);
+      CHECK(msg(b, pos, idx) ==
+            e + ": mesh 0 primitive 0 indices (accessor 1) have component type 5126 FLOAT" +
+                notInteger);
     }
   }
   {
@@ -410,8 +415,9 @@ TEST_CASE("glTF: index accessors must be unsigned integers; a huge index is repo
     const int bv = b.view(v, sizeof v);
     b.accessors.push_back("{\"bufferView\":" + std::to_string(bv) +
                           ",\"componentType\":5122,\"count\":3,\"type\":\"SCALAR\"}");
-    CHECK(msg(b, pos, 1) == e + ": mesh 0 primitive 0 indices (accessor 1) have component type 5122 SHORT" +
-                                notInteger);
+    CHECK(msg(b, pos, 1) ==
+          e + ": mesh 0 primitive 0 indices (accessor 1) have component type 5122 SHORT" +
+              notInteger);
   }
   {
     GltfBuilder b;  // the largest UNSIGNED_INT
@@ -430,13 +436,17 @@ TEST_CASE("glTF: index accessors must be unsigned integers; a huge index is repo
     const std::vector<float> value = {5, 5, 5};
     const int vv = b.view(value.data(), 12);
     b.accessors[pos].pop_back();
-    b.accessors[pos] += ",\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":" + std::to_string(iv) +
-                        ",\"componentType\":5126},\"values\":{\"bufferView\":" + std::to_string(vv) + "}}}";
-    const std::string meshes = "[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) + "}}]}]";
-    const std::string p = dir.write("s.gltf", b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]}]"));
-    CHECK_THAT(invalidInputMessage([&] { readMesh(p); }),
-               Catch::EndsWith("sparse indices have component type 5126 FLOAT; glTF sparse indices are "
-                               "unsigned integers (5121, 5123 or 5125)"));
+    b.accessors[pos] +=
+        ",\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":" + std::to_string(iv) +
+        ",\"componentType\":5126},\"values\":{\"bufferView\":" + std::to_string(vv) + "}}}";
+    const std::string meshes =
+        "[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) + "}}]}]";
+    const std::string p =
+        dir.write("s.gltf", b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]}]"));
+    CHECK_THAT(
+        invalidInputMessage([&] { readMesh(p); }),
+        Catch::EndsWith("sparse indices have component type 5126 FLOAT; glTF sparse indices are "
+                        "unsigned integers (5121, 5123 or 5125)"));
   }
 }
 
@@ -450,7 +460,8 @@ TEST_CASE("glTF: an embedded crafted JPEG is kept as bytes, never decoded", "[gl
     INFO((inView ? "buffer view" : "data URI"));
     std::string json = b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]}]");
     json.pop_back();
-    json += inView ? ",\"images\":[{\"bufferView\":" + std::to_string(iv) + ",\"mimeType\":\"image/jpeg\"}]}"
+    json += inView ? ",\"images\":[{\"bufferView\":" + std::to_string(iv) +
+                         ",\"mimeType\":\"image/jpeg\"}]}"
                    : ",\"images\":[{\"uri\":\"data:image/jpeg;base64," + base64(evil) + "\"}]}";
     TempFolder dir("gltf");
     const Mesh mesh = readMesh(dir.write("evil.gltf", json));
