@@ -27,14 +27,21 @@ std::string megabytes(std::size_t bytes) {
   return std::to_string(bytes >> 20) + " MiB";
 }
 
-/// Throws the text-file error when data[from, to) holds a NUL byte.
+/// Throws the text-file error when data[from, to) holds a NUL byte. The line is that of the first
+/// byte checkTextFile refuses (a control character other than tab, CR, LF, FF, VT; or DEL), so the
+/// message is the one the parser would give for the whole file.
 void checkNoNul(const std::string& data, std::size_t from, std::size_t to,
                 const std::string& path) {
   const void* nul = std::memchr(data.data() + from, '\0', to - from);
   if (!nul) return;
-  const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(nul) - data.data());
-  const auto line =
-      1 + std::count(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  const char* const end = static_cast<const char*>(nul);
+  long line = 1;
+  for (const char* p = data.data(); p < end; ++p) {
+    const unsigned char c = static_cast<unsigned char>(*p);
+    if (c == '\n') ++line;
+    if (c >= 0x20 ? c == 0x7f : c != '\n' && c != '\t' && c != '\r' && c != '\f' && c != '\v')
+      break;
+  }
   throw InvalidInput(path + ":" + std::to_string(line) + ": binary data, not a text file");
 }
 

@@ -122,6 +122,12 @@ TEST_CASE("Text is read whole across chunks; a NUL byte far in gives its line", 
   const std::string q = dir.write("nul.txt", withNul);
   CHECK(invalidInputMessage([&] { readTextFile(q); }) ==
         q + ":" + std::to_string(lines + 2) + ": binary data, not a text file");
+  // The line is that of the first byte the parser refuses, before the NUL byte too.
+  const std::string bytes("1 2 3\n\x01\n4 5 6\n\0", 15);
+  const std::string r = dir.write("ctl.txt", bytes);
+  CHECK(invalidInputMessage([&] { readTextFile(r); }) == r + ":2: binary data, not a text file");
+  CHECK(invalidInputMessage([&] { parsePoints(bytes, r, 3); }) ==
+        r + ":2: binary data, not a text file");
   // Binary reading is unchanged: the NUL byte is kept.
   CHECK(readFileBytes(q) == withNul);
 }
