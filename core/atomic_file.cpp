@@ -1,27 +1,15 @@
 // Atomic file writing (one-output transactions), and whole-file reading.
 #include "core/atomic_file.h"
 
-#include <fcntl.h>
 #include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cstdint>
-#include <cstring>
 
 #include "core/bounded_read.h"
 #include "core/errors.h"
 #include "core/output_files.h"
 
 namespace gc {
-namespace {
-
-std::string errnoText(int err) {
-  return std::strerror(err);
-}
-
-}  // namespace
 
 void writeFileAtomically(const std::string& path,
                          const std::function<void(std::ostream&)>& writer) {
