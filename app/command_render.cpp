@@ -79,6 +79,8 @@ int runRender(const RenderOptions& opt) {
   const OffscreenFrame result =
       renderOffscreen(scene, sceneRenderer, renderer, size, parseDeformOn(opt.deformOn));
   if (!result.note.empty()) std::fprintf(stderr, "greencage: %s\n", result.note.c_str());
+  if (!sceneRenderer.textureWarning().empty())
+    std::fprintf(stderr, "greencage: warning: %s\n", sceneRenderer.textureWarning().c_str());
   OutputFiles outputs;
   const std::string png = encodePng(result.image);
   outputs.open(opt.out).write(png.data(), static_cast<std::streamsize>(png.size()));

@@ -112,7 +112,6 @@ void SceneRenderer::uploadTexture(const Image& picture) {
                       std::to_string(downscaleFactor(picture.width, picture.height, maxSize)) +
                       " resolution (" + std::to_string(reduced.width) + " x " +
                       std::to_string(reduced.height) + ")";
-    std::fprintf(stderr, "greencage: warning: %s\n", textureWarning_.c_str());
   }
   const Image& image = textureWarning_.empty() ? picture : reduced;
   // Premultiplied alpha (clean filtering at transparent edges); rows as stored, so that texture

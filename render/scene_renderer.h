@@ -119,7 +119,7 @@ class SceneRenderer {
   bool hasText() const { return text_ != nullptr; }
   const std::string& textWarning() const { return textWarning_; }
   /// Why the model's picture is shown at a lower resolution ("" when it is shown as it is): it is
-  /// larger than GL_MAX_TEXTURE_SIZE, so it was box-filtered down (also printed on stderr).
+  /// larger than GL_MAX_TEXTURE_SIZE, so it was box-filtered down (callers show it to the user).
   const std::string& textureWarning() const { return textureWarning_; }
 
  private:

@@ -578,6 +578,11 @@ void Editor::frame(int width, int height) {
         scene_.camera.autoFrame = false;
       }
       renderer_->render(in, *view_);
+      // A picture larger than the GL texture limit is shown downscaled: say so once per picture.
+      if (renderer_->textureWarning() != textureWarningShown_) {
+        textureWarningShown_ = renderer_->textureWarning();
+        if (!textureWarningShown_.empty()) log_.warning(textureWarningShown_);
+      }
       if (options_.finishEachPart) waitForGl();
       drawFailed_ = false;
     } catch (const std::exception& e) {

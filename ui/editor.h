@@ -327,6 +327,7 @@ class Editor {
   bool quit_ = false;
 
   std::string cursorValue_;
+  std::string textureWarningShown_;  ///< the renderer's texture warning last put in the log
   glm::dvec2 cursorValueMouse_{-1.0};
   std::uint64_t cursorValueDeform_ = 0;
   std::vector<double> frameHistory_;  ///< recent total frame times (ms)

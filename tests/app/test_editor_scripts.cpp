@@ -555,6 +555,37 @@ TEST_CASE("a bad file shows an error and the editor goes on", "[ui][editor]") {
   }
 }
 
+TEST_CASE("a picture wider than the GL texture limit opens downscaled, with a warning in the log",
+          "[ui][editor]") {
+  Workspace w;
+  gc::Image wide(16385, 8);  // llvmpipe's GL_MAX_TEXTURE_SIZE is 16384
+  for (int y = 0; y < wide.height; ++y)
+    for (int x = 0; x < wide.width; ++x) {
+      std::uint8_t* p = wide.pixel(x, y);
+      p[0] = x < wide.width / 2 ? 255 : 0;
+      p[2] = x < wide.width / 2 ? 0 : 255;
+      p[3] = 255;
+    }
+  gc::writePngFile(w.path("wide.png"), wide);
+  const Run r = w.script("open.txt", "wait 2\nscreenshot open.png\n", "wide.png");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("opened wide.png"));
+  CHECK_THAT(r.err, Contains("greencage: warning: the picture (16385 x 8 pixels) is larger than "
+                             "this OpenGL's 16384-pixel texture limit"));
+  // The picture shows (red left half, blue right half), not an empty view.
+  const gc::Image view = w.view("open.png");
+  int red = 0, blue = 0;
+  for (int y = 0; y < view.height; ++y)
+    for (int x = 0; x < view.width; ++x) {
+      const std::uint8_t* p = view.pixel(x, y);
+      red += p[0] > 200 && p[1] < 60 && p[2] < 60;
+      blue += p[2] > 200 && p[0] < 60 && p[1] < 60;
+    }
+  CHECK(red > 50);
+  CHECK(blue > 50);
+}
+
 TEST_CASE("menu items are found whatever the case and the articles and colour spelling",
           "[ui][editor]") {
   Workspace w;
