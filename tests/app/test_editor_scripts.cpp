@@ -558,7 +558,7 @@ TEST_CASE("a bad file shows an error and the editor goes on", "[ui][editor]") {
 TEST_CASE("a picture wider than the GL texture limit opens downscaled, with a warning in the log",
           "[ui][editor]") {
   Workspace w;
-  gc::Image wide(16385, 8);  // llvmpipe's GL_MAX_TEXTURE_SIZE is 16384
+  gc::Image wide(16385, 512);  // llvmpipe's GL_MAX_TEXTURE_SIZE is 16384
   for (int y = 0; y < wide.height; ++y)
     for (int x = 0; x < wide.width; ++x) {
       std::uint8_t* p = wide.pixel(x, y);
@@ -571,7 +571,7 @@ TEST_CASE("a picture wider than the GL texture limit opens downscaled, with a wa
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.err, Contains("opened wide.png"));
-  CHECK_THAT(r.err, Contains("greencage: warning: the picture (16385 x 8 pixels) is larger than "
+  CHECK_THAT(r.err, Contains("greencage: warning: the picture (16385 x 512 pixels) is larger than "
                              "this OpenGL's 16384-pixel texture limit"));
   // The picture shows (red left half, blue right half), not an empty view.
   const gc::Image view = w.view("open.png");
