@@ -1,5 +1,5 @@
 // greencage: the editor and the command line (coords, deform, render, bench, example); exit
-// statuses as in DESIGN.md.
+// status 0 success, 1 internal error, 2 bad input or usage, 3 no OpenGL context (README).
 #include <cerrno>
 #include <cstdio>
 #include <cstring>

@@ -104,7 +104,7 @@ GreenCoordinates2D::GreenCoordinates2D(const Cage2& cage)
   const double diameter = cageDiameter(cage);
   diameter_ = diameter;
   tol_ = kOnCageRelativeTolerance * diameter;
-  center_ = cageCenter(cage);
+  centre_ = cageCenter(cage);
   double maxAbs = 0;
   for (const Vec& v : vertices_) maxAbs = std::max({maxAbs, std::fabs(v.x), std::fabs(v.y)});
   wideCage_ = maxAbs > kWideCageMax || (diameter > 0 && diameter < kWideCageMin);
@@ -116,7 +116,7 @@ int GreenCoordinates2D::numCoefficients() const {
 }
 
 template <typename Real, bool kOnCage, bool kGrad, bool kFar>
-bool GreenCoordinates2D::accumulate_(const Vec& eta, double* coeffs, double* grads) const {
+bool GreenCoordinates2D::accumulate(const Vec& eta, double* coeffs, double* grads) const {
   using std::fabs;
   using std::log;
   using std::log1p;
@@ -192,7 +192,7 @@ bool GreenCoordinates2D::accumulate_(const Vec& eta, double* coeffs, double* gra
   return onCage;
 }
 
-bool GreenCoordinates2D::valuesFast_(const Vec& eta, double* coeffs) const {
+bool GreenCoordinates2D::valuesFast(const Vec& eta, double* coeffs) const {
   const int nv = numVertices_, ne = int(edges_.size());
   std::fill(coeffs, coeffs + nv + numFaces_, 0.0);
   const double ex = eta.x, ey = eta.y, tol = tol_;
@@ -244,28 +244,28 @@ bool GreenCoordinates2D::valuesFast_(const Vec& eta, double* coeffs) const {
 }
 
 template <typename Real>
-bool GreenCoordinates2D::dispatch_(const Vec& eta, double* coeffs, double* grads) const {
-  const glm::dvec2 fromCenter = eta - center_;
+bool GreenCoordinates2D::dispatch(const Vec& eta, double* coeffs, double* grads) const {
+  const glm::dvec2 fromCenter = eta - centre_;
   const double farDistance = kFarDiameters * diameter_;
   if (diameter_ > 0 && glm::dot(fromCenter, fromCenter) > farDistance * farDistance) {
-    if (grads) return accumulate_<Real, false, true, true>(eta, coeffs, grads);
-    return accumulate_<Real, false, false, true>(eta, coeffs, grads);
+    if (grads) return accumulate<Real, false, true, true>(eta, coeffs, grads);
+    return accumulate<Real, false, false, true>(eta, coeffs, grads);
   }
   if (grads) {
-    if (!accumulate_<Real, false, true, false>(eta, coeffs, grads)) return false;
-    return accumulate_<Real, true, true, false>(eta, coeffs, grads);
+    if (!accumulate<Real, false, true, false>(eta, coeffs, grads)) return false;
+    return accumulate<Real, true, true, false>(eta, coeffs, grads);
   }
   if constexpr (std::is_same_v<Real, double>) {
-    if (valuesFast_(eta, coeffs)) return false;
+    if (valuesFast(eta, coeffs)) return false;
   } else {
-    if (!accumulate_<Real, false, false, false>(eta, coeffs, grads)) return false;
+    if (!accumulate<Real, false, false, false>(eta, coeffs, grads)) return false;
   }
-  return accumulate_<Real, true, false, false>(eta, coeffs, grads);
+  return accumulate<Real, true, false, false>(eta, coeffs, grads);
 }
 
 bool GreenCoordinates2D::evaluate(const Vec& eta, double* coeffs, double* grads) const {
   const bool wide = wideCage_ || !(std::fabs(eta.x) < wideLimit_ && std::fabs(eta.y) < wideLimit_);
-  return wide ? dispatch_<long double>(eta, coeffs, grads) : dispatch_<double>(eta, coeffs, grads);
+  return wide ? dispatch<long double>(eta, coeffs, grads) : dispatch<double>(eta, coeffs, grads);
 }
 
 }  // namespace gc

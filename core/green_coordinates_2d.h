@@ -23,12 +23,12 @@ namespace gc {
 /// angle from p_a to p_b and L = log r_b - log r_a, the integrals are exactly
 ///   phi_b += (u theta + d L) / (2 pi l),   phi_a += theta / (2 pi) - (that),
 ///   psi_j  = -(l log r_b - u L - l + d theta) / (2 pi),
-/// an equivalent, better-conditioned form of the closed form in MATH_NOTES (no 0/0 on an edge's
-/// line, no SRT; the tests compare the two). theta uses the cross product of the shorter of p_a,
-/// p_b with v_b - v_a, and beyond 4 diameters L comes from log1p: the values keep ~1e-16 absolute
-/// accuracy from next to an edge out to 1e6 diameters and beyond. On the cage (principal value)
-/// the edge through eta has no double layer and u log r_a -> 0.
-/// Gradients, exact derivatives (perp(x, y) = (-y, x)):
+/// an equivalent, better-conditioned form of the paper's closed form with its signs fixed (no 0/0
+/// on an edge's line, no SRT; the tests compare the two). theta uses the cross product of the
+/// shorter of p_a, p_b with v_b - v_a, and beyond 4 diameters L comes from log1p: the values keep
+/// ~1e-16 absolute accuracy from next to an edge out to 1e6 diameters and beyond. On the cage
+/// (principal value) the edge through eta has no double layer and u log r_a -> 0. Gradients, exact
+/// derivatives (perp(x, y) = (-y, x)):
 ///   grad psi_j = (t L + n theta) / (2 pi),
 ///   grad phi_b += (t theta + u grad theta - n L + d grad L) / (2 pi l),
 ///   grad theta = perp(p_a) / r_a^2 - perp(p_b) / r_b^2,   grad L = p_a / r_a^2 - p_b / r_b^2.
@@ -59,15 +59,15 @@ class GreenCoordinates2D final : public CoordinateKernel<2> {
   /// One pass over the edges. kOnCage: apply the principal-value rules (second pass, only when the
   /// first found eta on the cage); kFar: cancellation-free log ratio for eta far outside.
   template <typename Real, bool kOnCage, bool kGrad, bool kFar>
-  bool accumulate_(const Vec& eta, double* coeffs, double* grads) const;
+  bool accumulate(const Vec& eta, double* coeffs, double* grads) const;
   template <typename Real>
-  bool dispatch_(const Vec& eta, double* coeffs, double* grads) const;
+  bool dispatch(const Vec& eta, double* coeffs, double* grads) const;
   /// The common case (double, values only, eta not far): the angles of a block of edges in one
   /// vectorisable loop, then logs and sums per edge. Returns false, leaving coeffs unspecified,
-  /// when eta may be on the cage (the caller then runs accumulate_).
-  bool valuesFast_(const Vec& eta, double* coeffs) const;
+  /// when eta may be on the cage (the caller then runs accumulate).
+  bool valuesFast(const Vec& eta, double* coeffs) const;
 
-  /// Edges per block of valuesFast_; the edge arrays below are padded to a multiple of it.
+  /// Edges per block of valuesFast; the edge arrays below are padded to a multiple of it.
   static constexpr int kBlock = 32;
   /// Structure-of-arrays copy of edges_ for the vectorised loop (padding: zero-length edges).
   struct EdgeArrays {
@@ -79,7 +79,7 @@ class GreenCoordinates2D final : public CoordinateKernel<2> {
   EdgeArrays soa_;
   int numVertices_ = 0;
   int numFaces_ = 0;
-  Vec center_{0.0};  // bounding-box centre
+  Vec centre_{0.0};  // bounding-box centre
   double diameter_ = 0;
   double tol_ = 0;         // on-cage distance
   double wideLimit_ = 0;   // |eta| beyond which the extended-range path is used

@@ -56,7 +56,7 @@ GreenCoordinates3D::GreenCoordinates3D(const Cage3& cage)
       lo = glm::min(lo, v);
       hi = glm::max(hi, v);
     }
-    center_ = 0.5 * (lo + hi);
+    centre_ = 0.5 * (lo + hi);
   }
 
   // Undirected edges: sort (lower, higher, face, k) and merge equal pairs.
@@ -226,7 +226,7 @@ bool GreenCoordinates3D::evaluateFarField(const Vec& eta, double* coeffs, double
 }
 
 bool GreenCoordinates3D::evaluate(const Vec& etaIn, double* coeffs, double* grads) const {
-  const glm::dvec3 off = etaIn - center_;
+  const glm::dvec3 off = etaIn - centre_;
   if (!(glm::dot(off, off) <= farRadius_ * farRadius_)) return evaluateFarField(etaIn, coeffs, grads);
   // On the cage: the principal value at the closest cage point.
   Vec eta = etaIn;
@@ -378,12 +378,12 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
       px[l] = p.x;
       py[l] = p.y;
       pz[l] = p.z;
-      const glm::dvec3 off = p - center_;
+      const glm::dvec3 off = p - centre_;
       if (!(glm::dot(off, off) <= farRadius_ * farRadius_)) {
         farMask |= 1u << l;
-        px[l] = center_.x;  // keep the batch finite; the lane is redone by the far field below
-        py[l] = center_.y;
-        pz[l] = center_.z;
+        px[l] = centre_.x;  // keep the batch finite; the lane is redone by the far field below
+        py[l] = centre_.y;
+        pz[l] = centre_.z;
       }
     }
     const __m512d ex = _mm512_load_pd(px), ey = _mm512_load_pd(py), ez = _mm512_load_pd(pz);

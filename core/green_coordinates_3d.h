@@ -74,7 +74,7 @@ class GreenCoordinates3D final : public CoordinateKernel<3> {
   std::vector<double> edgeLen_;
   std::vector<glm::dvec3> edgeVec_;  // verts_[b] - verts_[a]
   std::vector<FaceData> faces_;
-  glm::dvec3 center_{0.0};
+  glm::dvec3 centre_{0.0};
   double diameter_ = 0.0;
   double onCageTol_ = 0.0;  // kOnCageRelativeTolerance * diameter
   double farRadius_ = 0.0;  // beyond it: face quadrature

@@ -39,7 +39,7 @@ MeanValueCoordinates2D::MeanValueCoordinates2D(const Cage2& cage)
   const double diameter = cageDiameter(cage);
   diameter_ = diameter;
   tol_ = kOnCageRelativeTolerance * diameter;
-  center_ = cageCenter(cage);
+  centre_ = cageCenter(cage);
   for (const int j : chainOrder(cage)) {
     Edge e;
     e.a = cage.faces[j][0];
@@ -62,7 +62,7 @@ int MeanValueCoordinates2D::numCoefficients() const {
 }
 
 template <typename Real, bool kGrad>
-bool MeanValueCoordinates2D::weights_(const Vec& eta, Real* w, Real* g) const {
+bool MeanValueCoordinates2D::weights(const Vec& eta, Real* w, Real* g) const {
   using std::fabs;
   using std::sqrt;
   const int nv = numVertices_;
@@ -113,12 +113,12 @@ bool MeanValueCoordinates2D::weights_(const Vec& eta, Real* w, Real* g) const {
 }
 
 template <typename Real>
-Real MeanValueCoordinates2D::farWeightSum_(const Vec& eta) const {
+Real MeanValueCoordinates2D::farWeightSum(const Vec& eta) const {
   // sum_i w_i = sum_e t_e (1/r_a + 1/r_b) cancels to ~ area / R^3 far away. With R = |c - eta| and
   // 1/r = 1/R + delta (delta from R^2 - r^2 = (c - v).(c + v - 2 eta), no cancellation) it is
   //   sum_e t_e (delta_a + delta_b) + (2/R) sum_e (t_e - atan t_e),
   // since sum_e atan t_e = sum_e alpha_e / 2 = pi * winding number = 0 outside the bounding circle.
-  const Real ex = eta.x, ey = eta.y, cx = center_.x, cy = center_.y;
+  const Real ex = eta.x, ey = eta.y, cx = centre_.x, cy = centre_.y;
   const Real rcx = cx - ex, rcy = cy - ey, r0 = std::sqrt(rcx * rcx + rcy * rcy);
   auto delta = [&](int i, Real r) {
     const Real vx = vertices_[i].x, vy = vertices_[i].y;
@@ -144,7 +144,7 @@ Real MeanValueCoordinates2D::farWeightSum_(const Vec& eta) const {
 }
 
 template <typename Real>
-bool MeanValueCoordinates2D::normalised_(const Vec& eta, double* coeffs, double* grads,
+bool MeanValueCoordinates2D::normalised(const Vec& eta, double* coeffs, double* grads,
                                          bool& onCage) const {
   const int nv = numVertices_;
   std::vector<Real> bufferW, bufferG;
@@ -161,14 +161,14 @@ bool MeanValueCoordinates2D::normalised_(const Vec& eta, double* coeffs, double*
       g = bufferG.data();
     }
   }
-  onCage = grads ? weights_<Real, true>(eta, w, g) : weights_<Real, false>(eta, w, g);
+  onCage = grads ? weights<Real, true>(eta, w, g) : weights<Real, false>(eta, w, g);
   if (onCage) return true;
   Real sum = 0;
-  const glm::dvec2 fromCenter = eta - center_;
+  const glm::dvec2 fromCenter = eta - centre_;
   const double farDistance = kFarDiameters * diameter_;
   const bool far = diameter_ > 0 && glm::dot(fromCenter, fromCenter) > farDistance * farDistance;
   if (far) {
-    sum = farWeightSum_<Real>(eta);
+    sum = farWeightSum<Real>(eta);
   } else {
     for (int i = 0; i < nv; ++i) sum += w[i];
   }
@@ -192,7 +192,7 @@ bool MeanValueCoordinates2D::normalised_(const Vec& eta, double* coeffs, double*
   return true;
 }
 
-void MeanValueCoordinates2D::boundary_(const Vec& eta, double* coeffs, double* grads) const {
+void MeanValueCoordinates2D::boundary(const Vec& eta, double* coeffs, double* grads) const {
   const int nv = numVertices_;
   std::fill(coeffs, coeffs + nv, 0.0);
   if (grads) std::fill(grads, grads + 2 * nv, 0.0);
@@ -243,11 +243,11 @@ void MeanValueCoordinates2D::boundary_(const Vec& eta, double* coeffs, double* g
 bool MeanValueCoordinates2D::evaluate(const Vec& eta, double* coeffs, double* grads) const {
   bool onCage = false;
   const bool wide = wideCage_ || !(std::fabs(eta.x) < wideLimit_ && std::fabs(eta.y) < wideLimit_);
-  if (!wide && normalised_<double>(eta, coeffs, grads, onCage) && !onCage) return false;
-  if (!onCage && normalised_<long double>(eta, coeffs, grads, onCage) && !onCage) return false;
+  if (!wide && normalised<double>(eta, coeffs, grads, onCage) && !onCage) return false;
+  if (!onCage && normalised<long double>(eta, coeffs, grads, onCage) && !onCage) return false;
   // On the cage, or (degenerate cages only) a weight sum unusable even in long double: the
   // interpolant of the nearest vertex or edge, which is finite.
-  boundary_(eta, coeffs, grads);
+  boundary(eta, coeffs, grads);
   return onCage;
 }
 

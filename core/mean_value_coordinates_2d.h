@@ -18,7 +18,7 @@ namespace gc {
 /// Defined everywhere off the cage (sum w_k is never 0 there): inside, outside and in holes, with
 /// sum lambda = 1 and sum lambda_i v_i = eta. On an edge: linear interpolation of its end points;
 /// at a vertex: the Kronecker delta. Beyond 4 diameters the weight sum, which cancels to
-/// ~ area / distance^3, is taken in a cancellation-free form (farWeightSum_), so lambda keeps a
+/// ~ area / distance^3, is taken in a cancellation-free form (farWeightSum), so lambda keeps a
 /// relative accuracy of a few ulps far away (absolute ~1e-10 at 1e6 diameters, |lambda| ~ 1e6).
 /// Gradients: grad tan(alpha/2) = (1 + tan^2) / 2 grad alpha, grad(1/r) = p / r^3, then the
 /// quotient rule on lambda = w / sum w.
@@ -47,20 +47,20 @@ class MeanValueCoordinates2D final : public CoordinateKernel<2> {
 
   /// Unnormalised weights w (nv) and their gradients g (2 nv); true when eta is on the cage.
   template <typename Real, bool kGrad>
-  bool weights_(const Vec& eta, Real* w, Real* g) const;
+  bool weights(const Vec& eta, Real* w, Real* g) const;
   /// sum_i w_i without cancellation, for eta far outside the cage.
   template <typename Real>
-  Real farWeightSum_(const Vec& eta) const;
+  Real farWeightSum(const Vec& eta) const;
   /// Weights, then normalisation; false when the weight sum is not usable (0 or not finite).
   template <typename Real>
-  bool normalised_(const Vec& eta, double* coeffs, double* grads, bool& onCage) const;
+  bool normalised(const Vec& eta, double* coeffs, double* grads, bool& onCage) const;
   /// The boundary interpolant of the nearest vertex (within tolerance) or edge.
-  void boundary_(const Vec& eta, double* coeffs, double* grads) const;
+  void boundary(const Vec& eta, double* coeffs, double* grads) const;
 
   std::vector<Vec> vertices_;
   std::vector<Edge> edges_;  // in loop order (chained runs)
   int numVertices_ = 0;
-  Vec center_{0.0};  // bounding-box centre
+  Vec centre_{0.0};  // bounding-box centre
   double diameter_ = 0;
   double tol_ = 0;         // on-cage distance
   double wideLimit_ = 0;   // |eta| beyond which the extended-range path is used

@@ -314,12 +314,12 @@ MeanValueCoordinates3D::MeanValueCoordinates3D(const Cage3& cage) : nv_(int(cage
 }
 
 bool MeanValueCoordinates3D::evaluate(const Vec& eta, double* coeffs, double* grads) const {
-  if (grads) return evaluate_<Dual<3>>(eta, coeffs, grads);
-  return evaluate_<double>(eta, coeffs, nullptr);
+  if (grads) return evaluateWith<Dual<3>>(eta, coeffs, grads);
+  return evaluateWith<double>(eta, coeffs, nullptr);
 }
 
 template <typename Real>
-bool MeanValueCoordinates3D::nearFace_(const FaceData& f, const Real* xr, Real* out) const {
+bool MeanValueCoordinates3D::nearFace(const FaceData& f, const Real* xr, Real* out) const {
   const Vec3<Real> x = {xr[0], xr[1], xr[2]};
   const glm::dvec3 &a = verts_[f.corner[0]], &b = verts_[f.corner[1]], &c = verts_[f.corner[2]];
   const Vec3<Real> n = {Real(f.n.x), Real(f.n.y), Real(f.n.z)};
@@ -371,7 +371,7 @@ bool MeanValueCoordinates3D::nearFace_(const FaceData& f, const Real* xr, Real* 
 }
 
 template <typename Real>
-bool MeanValueCoordinates3D::evaluate_(const Vec& eta, double* coeffs, double* grads) const {
+bool MeanValueCoordinates3D::evaluateWith(const Vec& eta, double* coeffs, double* grads) const {
   const int nv = nv_;
   if (nv == 0) return false;
   // Normalised point; far points take the far-field rule.
@@ -381,7 +381,7 @@ bool MeanValueCoordinates3D::evaluate_(const Vec& eta, double* coeffs, double* g
                         variable<Real>(xn.z, 2, seed)};
   if (!(maxAbs(xn) <= kFarField)) {
     const Real xr[3] = {x.x, x.y, x.z};
-    farField_(xr, coeffs, grads);
+    farField(xr, coeffs, grads);
     return false;
   }
 
@@ -426,7 +426,7 @@ bool MeanValueCoordinates3D::evaluate_(const Vec& eta, double* coeffs, double* g
                   &s.edge[f.edge[2]], out);
     } else {
       const Real xr[3] = {x.x, x.y, x.z};
-      if (nearFace_(f, xr, out)) return writeBoundary(f.corner.data(), out, 3);
+      if (nearFace(f, xr, out)) return writeBoundary(f.corner.data(), out, 3);
     }
     for (int k = 0; k < 3; ++k) s.w[f.corner[k]] += out[k];
   }
@@ -455,7 +455,7 @@ bool MeanValueCoordinates3D::evaluate_(const Vec& eta, double* coeffs, double* g
 }
 
 template <typename Real>
-void MeanValueCoordinates3D::farField_(const Real* xr, double* coeffs, double* grads) const {
+void MeanValueCoordinates3D::farField(const Real* xr, double* coeffs, double* grads) const {
   // In units of M = max |x_k| (so that nothing overflows at any finite distance), with
   // rho = (y - x) / M for a cage point y:
   //   w_i = integral over the cage of hat_i(y) n.(y - x) / |y - x|^4 dA   (Ju et al.'s weights
@@ -515,14 +515,14 @@ void MeanValueCoordinates3D::farField_(const Real* xr, double* coeffs, double* g
   }
 }
 
-template void MeanValueCoordinates3D::farField_<double>(const double*, double*, double*) const;
-template void MeanValueCoordinates3D::farField_<Dual<3>>(const Dual<3>*, double*, double*) const;
-template bool MeanValueCoordinates3D::nearFace_<double>(const FaceData&, const double*,
+template void MeanValueCoordinates3D::farField<double>(const double*, double*, double*) const;
+template void MeanValueCoordinates3D::farField<Dual<3>>(const Dual<3>*, double*, double*) const;
+template bool MeanValueCoordinates3D::nearFace<double>(const FaceData&, const double*,
                                                         double*) const;
-template bool MeanValueCoordinates3D::nearFace_<Dual<3>>(const FaceData&, const Dual<3>*,
+template bool MeanValueCoordinates3D::nearFace<Dual<3>>(const FaceData&, const Dual<3>*,
                                                          Dual<3>*) const;
-template bool MeanValueCoordinates3D::evaluate_<double>(const Vec&, double*, double*) const;
-template bool MeanValueCoordinates3D::evaluate_<Dual<3>>(const Vec&, double*, double*) const;
+template bool MeanValueCoordinates3D::evaluateWith<double>(const Vec&, double*, double*) const;
+template bool MeanValueCoordinates3D::evaluateWith<Dual<3>>(const Vec&, double*, double*) const;
 
 void MeanValueCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs,
                                           bool* onCage) const {
@@ -530,7 +530,7 @@ void MeanValueCoordinates3D::evaluateMany(const Vec* etas, int count, double* co
 #if GC_MVC3D_AVX512
   static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
   if (hasAvx512 && nv_ > 0) {
-    evaluateManyAvx512_(etas, count, coeffs, onCage);
+    evaluateManyAvx512(etas, count, coeffs, onCage);
     return;
   }
 #endif
@@ -605,7 +605,7 @@ void edgeStatesAvx512(const VertexState<double>* vertex, const std::array<int, 2
 
 }  // namespace
 
-void MeanValueCoordinates3D::evaluateManyAvx512_(const Vec* etas, int count, double* coeffs,
+void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs,
                                                  bool* onCage) const {
   const int nv = nv_, ne = int(edgeVerts_.size());
   // Per vertex r (x, y, z), d and w; per edge N (x, y, z) and q; each 8 points wide.
@@ -713,7 +713,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512_(const Vec* etas, int count, dou
       const FaceData& f = faces_[pair[1]];
       const double xl[3] = {px[l], py[l], pz[l]};
       double out[3];
-      if (nearFace_(f, xl, out)) {
+      if (nearFace(f, xl, out)) {
         special |= __mmask8(1u << l);
         continue;
       }
@@ -738,7 +738,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512_(const Vec* etas, int count, dou
     for (int l = 0; l < lanes; ++l) {
       if (special & (1u << l))
         onCage[first + l] =
-            evaluate_<double>(etas[first + l], coeffs + std::size_t(first + l) * nv, nullptr);
+            evaluateWith<double>(etas[first + l], coeffs + std::size_t(first + l) * nv, nullptr);
       else
         onCage[first + l] = false;
     }
@@ -747,7 +747,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512_(const Vec* etas, int count, dou
 
 #pragma GCC pop_options
 #else
-void MeanValueCoordinates3D::evaluateManyAvx512_(const Vec* etas, int count, double* coeffs,
+void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs,
                                                  bool* onCage) const {
   CoordinateKernel<3>::evaluateMany(etas, count, coeffs, onCage);
 }

@@ -38,7 +38,7 @@ namespace gc {
 /// test cage, 2e-9 at five), so beyond 4 diameters (largest coordinate from the centre) a far-field
 /// rule takes over: the same weights written as integrals over the faces, with their sum from the
 /// divergence theorem as a volume integral (no cancellation), both by Gauss quadrature (see
-/// farField_); there the coefficients are exact to a few ulps of max |lambda_i| at any finite
+/// farField); there the coefficients are exact to a few ulps of max |lambda_i| at any finite
 /// distance (sum lambda - 1 and sum lambda_i v_i - eta are then rounding of numbers ~ R). On the
 /// surface where sum w vanishes (|sum w| <= 1e-250 sum |w|) the coefficients are w_i / sum |w|
 /// instead: finite, without those properties.
@@ -78,15 +78,15 @@ class MeanValueCoordinates3D final : public CoordinateKernel<3> {
   /// near its plane; true when x is on the face (out then holds the barycentric coordinates of the
   /// nearest point of the face).
   template <typename Real>
-  bool nearFace_(const FaceData& f, const Real* x, Real* out) const;
+  bool nearFace(const FaceData& f, const Real* x, Real* out) const;
   template <typename Real>
-  bool evaluate_(const Vec& eta, double* coeffs, double* grads) const;
+  bool evaluateWith(const Vec& eta, double* coeffs, double* grads) const;
   /// Coefficients (and gradients) at the normalised point x, farther than 4 diameters: lambda_i =
   /// -M W_i / V with W_i the face integrals of hat_i n.rho / |rho|^4 and V the volume integral of
   /// |rho|^-4, rho = (y - x) / M, M = max |x_k| (so nothing overflows).
   template <typename Real>
-  void farField_(const Real* x, double* coeffs, double* grads) const;
-  void evaluateManyAvx512_(const Vec* etas, int count, double* coeffs, bool* onCage) const;
+  void farField(const Real* x, double* coeffs, double* grads) const;
+  void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, bool* onCage) const;
 
   int nv_ = 0;
   std::vector<glm::dvec3> verts_;              // normalised: (v - centre_) / scale_

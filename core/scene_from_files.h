@@ -1,5 +1,5 @@
-// Scenes made from files the user names (the editor's FILE rules of DESIGN.md): a model alone, a
-// model with its cage, or a scene file.
+// Scenes made from files the user names (the editor's FILE rules, README "The editor"): a model
+// alone, a model with its cage, or a scene file.
 #pragma once
 
 #include <string>

@@ -18,7 +18,8 @@ enum class DeformOn { Auto, Cpu, Gpu };
 DeformOn parseDeformOn(const std::string& name);
 
 /// Software GL (llvmpipe, softpipe) runs vertex shaders on one thread: there the CPU deformation
-/// plus an upload is faster than the GPU path (DESIGN.md, measured on the reference machine).
+/// plus an upload is faster than the GPU path (measured on the reference machine: about 100-130
+/// ms for the vertex stage of 173K points against about 20 ms on the CPU with two threads).
 bool isSoftwareRenderer(const std::string& rendererString);
 
 struct OffscreenFrame {

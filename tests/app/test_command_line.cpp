@@ -1,4 +1,5 @@
-// The command-line contract of DESIGN.md, exercised by running build/greencage as a user would.
+// The command-line contract (README "Command line"), exercised by running build/greencage as a
+// user would.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/mount.h>

@@ -58,7 +58,7 @@ double interiorAngle(const Cage2& c, int i) {
   return a;
 }
 
-/// The closed form as written in MATH_NOTES (signs fixed, SRT = 2 |a x b|), for points off every
+/// The paper's closed form with its signs fixed (SRT = 2 |a x b|), for points off every
 /// edge's supporting line: a second, differently arranged formula to compare with.
 std::vector<double> notesClosedForm(const Cage2& c, const glm::dvec2& eta) {
   const std::size_t nv = c.numVertices();
@@ -81,7 +81,7 @@ std::vector<double> notesClosedForm(const Cage2& c, const glm::dvec2& eta) {
 
 }  // namespace
 
-TEST_CASE("Green 2D: matches the MATH_NOTES closed form away from edge lines", "[green2d]") {
+TEST_CASE("Green 2D: matches the sign-fixed paper closed form away from edge lines", "[green2d]") {
   for (const auto& [name, cage] : polygonCageFamily()) {
     if (name == "L" || name == "square with hole")
       continue;  // axis-aligned: points near edge lines
