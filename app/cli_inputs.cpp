@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <cstring>
 
-#include "core/errors.h"
-#include "core/mesh.h"
-#include "core/points_io.h"
+#include "core/util/errors.h"
+#include "core/geometry/mesh.h"
+#include "core/io/points_io.h"
 
 namespace gc {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/cage_deformer.h"
-#include "core/cage_loading.h"
+#include "core/deform/cage_deformer.h"
+#include "core/io/cage_loading.h"
 
 namespace gc {
 

@@ -11,13 +11,13 @@
 #include "app/editor_bench.h"
 #include "app/machine_info.h"
 #include "app/render_bench.h"
-#include "core/block_binding.h"
-#include "core/cage_deformer.h"
-#include "core/errors.h"
-#include "core/memory_budget.h"
-#include "core/parallel_for.h"
-#include "core/procedural_shapes.h"
-#include "core/scene_from_files.h"
+#include "core/deform/block_binding.h"
+#include "core/deform/cage_deformer.h"
+#include "core/util/errors.h"
+#include "core/util/memory_budget.h"
+#include "core/util/parallel_for.h"
+#include "core/geometry/procedural_shapes.h"
+#include "core/scene/scene_from_files.h"
 
 namespace gc {
 namespace {

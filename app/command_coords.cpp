@@ -7,11 +7,11 @@
 
 #include "app/cli_inputs.h"
 #include "app/command.h"
-#include "core/block_binding.h"
-#include "core/cage_deformer.h"
-#include "core/memory_budget.h"
-#include "core/output_files.h"
-#include "core/points_io.h"
+#include "core/deform/block_binding.h"
+#include "core/deform/cage_deformer.h"
+#include "core/util/memory_budget.h"
+#include "core/io/output_files.h"
+#include "core/io/points_io.h"
 
 namespace gc {
 namespace {

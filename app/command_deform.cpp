@@ -8,14 +8,14 @@
 
 #include "app/cli_inputs.h"
 #include "app/command.h"
-#include "core/block_binding.h"
-#include "core/cage_deformer.h"
-#include "core/distortion.h"
-#include "core/errors.h"
-#include "core/memory_budget.h"
-#include "core/mesh.h"
-#include "core/output_files.h"
-#include "core/points_io.h"
+#include "core/deform/block_binding.h"
+#include "core/deform/cage_deformer.h"
+#include "core/deform/distortion.h"
+#include "core/util/errors.h"
+#include "core/util/memory_budget.h"
+#include "core/geometry/mesh.h"
+#include "core/io/output_files.h"
+#include "core/io/points_io.h"
 
 namespace gc {
 namespace {

@@ -11,7 +11,7 @@
 #include "app/glfw_context.h"
 #include "app/glfw_input.h"
 #include "app/image_size.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"
 #include "ui/editor.h"

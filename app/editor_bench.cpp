@@ -7,7 +7,7 @@
 
 #include "app/frame_report.h"
 #include "app/render_bench.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "ui/editor.h"
 #include "ui/input_script.h"
 #include "ui/script_runner.h"

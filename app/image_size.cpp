@@ -3,7 +3,7 @@
 
 #include <charconv>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace gc {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "app/command.h"
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "render/gl_context.h"
 
 namespace {

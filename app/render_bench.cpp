@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/cage_deformer.h"
-#include "core/scene.h"
+#include "core/deform/cage_deformer.h"
+#include "core/scene/scene.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/gl_context.h"

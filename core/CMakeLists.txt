@@ -1,5 +1,5 @@
 # core: maths and data, no GL, no UI.
-file(GLOB GREENCAGE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB_RECURSE GREENCAGE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(greencage_core STATIC ${GREENCAGE_CORE_SOURCES})
 target_include_directories(greencage_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(greencage_core PUBLIC GLM_FORCE_XYZW_ONLY

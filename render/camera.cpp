@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace gc {
 

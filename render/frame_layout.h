@@ -6,7 +6,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 #include "render/camera.h"
 
 namespace gc {

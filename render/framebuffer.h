@@ -1,7 +1,7 @@
 // An offscreen framebuffer object (RGBA8 colour + 24-bit depth) that every frame is drawn into.
 #pragma once
 
-#include "core/image.h"
+#include "core/io/image.h"
 
 namespace gc {
 

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace gc {
 

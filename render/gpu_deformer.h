@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/cage_deformer.h"
+#include "core/deform/cage_deformer.h"
 #include "render/shader_program.h"
 
 namespace gc {

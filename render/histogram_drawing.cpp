@@ -1,5 +1,5 @@
 // The distortion histogram panel: log-count bars and step outlines per method (paper figure 13).
-#include "core/deformation_method.h"
+#include "core/deform/deformation_method.h"
 #include "render/scene_drawing.h"
 
 namespace gc {

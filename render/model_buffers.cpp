@@ -8,8 +8,8 @@
 #include <string>
 #include <utility>
 
-#include "core/errors.h"
-#include "core/mesh.h"
+#include "core/util/errors.h"
+#include "core/geometry/mesh.h"
 #include "render/gl.h"
 
 namespace gc {

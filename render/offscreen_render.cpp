@@ -4,8 +4,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/errors.h"
-#include "core/scene_deformation.h"
+#include "core/util/errors.h"
+#include "core/deform/scene_deformation.h"
 #include "render/framebuffer.h"
 #include "render/gpu_deformer.h"
 

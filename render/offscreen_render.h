@@ -6,8 +6,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/image.h"
-#include "core/scene.h"
+#include "core/io/image.h"
+#include "core/scene/scene.h"
 #include "render/scene_renderer.h"
 
 namespace gc {

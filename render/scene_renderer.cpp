@@ -9,10 +9,10 @@
 #include <limits>
 #include <utility>
 
-#include "core/deformation_method.h"
-#include "core/distortion_scale.h"
-#include "core/errors.h"
-#include "core/image.h"
+#include "core/deform/deformation_method.h"
+#include "core/deform/distortion_scale.h"
+#include "core/util/errors.h"
+#include "core/io/image.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/scene_drawing.h"

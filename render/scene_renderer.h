@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/deformation_method.h"
-#include "core/distortion_scale.h"
-#include "core/scene.h"
+#include "core/deform/deformation_method.h"
+#include "core/deform/distortion_scale.h"
+#include "core/scene/scene.h"
 #include "render/camera.h"
 #include "render/frame_layout.h"
 #include "render/framebuffer.h"

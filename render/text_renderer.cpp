@@ -13,7 +13,7 @@
 #include <stb/stb_truetype.h>
 #endif
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "render/gl.h"
 #include "render/shader_sources.h"
 

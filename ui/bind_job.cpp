@@ -4,7 +4,7 @@
 #include <chrono>
 #include <exception>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace gc {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <thread>
 
-#include "core/scene.h"
-#include "core/scene_deformation.h"
+#include "core/scene/scene.h"
+#include "core/deform/scene_deformation.h"
 
 namespace gc {
 

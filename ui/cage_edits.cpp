@@ -7,10 +7,10 @@
 #include <string>
 #include <utility>
 
-#include "core/cage_2d_topology.h"
-#include "core/cage_validation.h"
-#include "core/errors.h"
-#include "core/winding_number.h"
+#include "core/geometry/cage_2d_topology.h"
+#include "core/geometry/cage_validation.h"
+#include "core/util/errors.h"
+#include "core/geometry/winding_number.h"
 
 namespace gc {
 namespace {

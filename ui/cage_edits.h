@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "core/cage.h"
+#include "core/geometry/cage.h"
 
 namespace gc {
 

@@ -1,7 +1,7 @@
 // Explicit instantiation point of the edit history (keeps the ui target a real library).
 #include "ui/edit_history.h"
 
-#include "core/cage.h"
+#include "core/geometry/cage.h"
 
 namespace gc {
 template class EditHistory<Cage2>;

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.h"
-#include "core/scene_deformation.h"
+#include "core/scene/scene.h"
+#include "core/deform/scene_deformation.h"
 #include "render/framebuffer.h"
 #include "render/gpu_deformer.h"
 #include "render/offscreen_render.h"

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <optional>
 
-#include "core/demo_scenes.h"
-#include "core/errors.h"
-#include "core/scene_from_files.h"
+#include "core/scene/demo_scenes.h"
+#include "core/util/errors.h"
+#include "core/scene/scene_from_files.h"
 #include "ui/editor.h"
 #include "ui/key_names.h"
 

@@ -2,9 +2,9 @@
 // clicked loop, inserting and deleting vertices, exit faces, moving the edited vertices).
 #include <algorithm>
 
-#include "core/cage_validation.h"
-#include "core/errors.h"
-#include "core/scene_from_files.h"
+#include "core/geometry/cage_validation.h"
+#include "core/util/errors.h"
+#include "core/scene/scene_from_files.h"
 #include "ui/editor.h"
 
 namespace gc {

@@ -2,8 +2,8 @@
 // models, by a button for large ones), and the per-frame evaluation on the CPU or the GPU.
 #include <chrono>
 
-#include "core/deformation_method.h"
-#include "core/scene_from_files.h"
+#include "core/deform/deformation_method.h"
+#include "core/scene/scene_from_files.h"
 #include "ui/editor.h"
 
 namespace gc {

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "core/deformation_method.h"
-#include "core/distortion_scale.h"
-#include "core/scene_from_files.h"
+#include "core/deform/deformation_method.h"
+#include "core/deform/distortion_scale.h"
+#include "core/scene/scene_from_files.h"
 #include "ui/editor.h"
 
 namespace gc {

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/deformation_method.h"
-#include "core/errors.h"
-#include "core/scene_from_files.h"
+#include "core/deform/deformation_method.h"
+#include "core/util/errors.h"
+#include "core/scene/scene_from_files.h"
 #include "ui/editor.h"
 
 namespace gc {

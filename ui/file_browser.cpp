@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace gc {
 namespace {

@@ -7,10 +7,10 @@
 #include <string_view>
 #include <system_error>
 
-#include "core/atomic_file.h"
-#include "core/errors.h"
-#include "core/points_io.h"
-#include "core/text_lines.h"
+#include "core/io/atomic_file.h"
+#include "core/util/errors.h"
+#include "core/io/points_io.h"
+#include "core/io/text_lines.h"
 #include "ui/key_names.h"
 
 namespace gc {

@@ -3,7 +3,7 @@
 
 #include <chrono>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 #include "ui/editor.h"
 #include "ui/key_names.h"
 

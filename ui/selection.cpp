@@ -5,7 +5,7 @@
 #include <iterator>
 #include <string>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace gc {
 

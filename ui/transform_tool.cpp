@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <glm/gtc/constants.hpp>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace gc {
 

@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <system_error>
 
-#include "core/atomic_file.h"
-#include "core/errors.h"
-#include "core/text_lines.h"
+#include "core/io/atomic_file.h"
+#include "core/util/errors.h"
+#include "core/io/text_lines.h"
 
 namespace gc {
 namespace fs = std::filesystem;

@@ -18,10 +18,10 @@
 #include <thread>
 #include <vector>
 
-#include "core/obj_io.h"
-#include "core/points_io.h"
-#include "core/procedural_shapes.h"
-#include "core/temporary_files.h"
+#include "core/io/obj_io.h"
+#include "core/io/points_io.h"
+#include "core/geometry/procedural_shapes.h"
+#include "core/io/temporary_files.h"
 #include "support/run_in_folder.h"
 #include "support/temp_folder.h"
 

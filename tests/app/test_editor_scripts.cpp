@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "core/cage_io.h"
-#include "core/image.h"
-#include "core/obj_io.h"
-#include "core/scene_file.h"
-#include "core/winding_number.h"
+#include "core/io/cage_io.h"
+#include "core/io/image.h"
+#include "core/io/obj_io.h"
+#include "core/scene/scene_file.h"
+#include "core/geometry/winding_number.h"
 #include "support/image_region.h"
 #include "support/run_in_folder.h"
 #include "support/temp_folder.h"

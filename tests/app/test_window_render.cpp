@@ -4,8 +4,8 @@
 #include <cstdlib>
 
 #include "app/glfw_context.h"
-#include "core/scene_deformation.h"
-#include "core/scene_file.h"
+#include "core/deform/scene_deformation.h"
+#include "core/scene/scene_file.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/scene_renderer.h"

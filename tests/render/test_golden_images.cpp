@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "core/demo_scenes.h"
-#include "core/scene_file.h"
+#include "core/scene/demo_scenes.h"
+#include "core/scene/scene_file.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"
 #include "support/headless_gl.h"

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "core/cage_deformer.h"
-#include "core/procedural_shapes.h"
+#include "core/deform/cage_deformer.h"
+#include "core/geometry/procedural_shapes.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/gpu_deformer.h"

@@ -1,8 +1,8 @@
 // A picture larger than GL_MAX_TEXTURE_SIZE is drawn box-filtered down, with a warning.
 #include <catch2/catch.hpp>
 
-#include "core/image.h"
-#include "core/scene_file.h"
+#include "core/io/image.h"
+#include "core/scene/scene_file.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/gl_context.h"

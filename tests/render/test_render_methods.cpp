@@ -1,7 +1,7 @@
 // Green and MVC renders of an edited scene differ; an unedited cage reproduces the model on screen.
 #include <catch2/catch.hpp>
 
-#include "core/scene_file.h"
+#include "core/scene/scene_file.h"
 #include "render/framebuffer.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"

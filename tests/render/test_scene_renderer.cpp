@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 #include "render/camera.h"
-#include "core/distortion_scale.h"
+#include "core/deform/distortion_scale.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/gl_context.h"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/cage.h"
+#include "core/geometry/cage.h"
 
 namespace gc::test {
 

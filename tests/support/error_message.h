@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/errors.h"
+#include "core/util/errors.h"
 
 namespace gc::test {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/cage.h"
+#include "core/geometry/cage.h"
 
 namespace gc::test {
 

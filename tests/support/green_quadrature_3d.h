@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "core/cage.h"
+#include "core/geometry/cage.h"
 
 namespace gc::test {
 

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "core/image.h"
+#include "core/io/image.h"
 #include "render/gl_context.h"
 
 namespace gc::test {

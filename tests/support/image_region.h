@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/errors.h"
-#include "core/image.h"
+#include "core/util/errors.h"
+#include "core/io/image.h"
 
 namespace gc::test {
 

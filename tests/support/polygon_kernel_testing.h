@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/cage.h"
+#include "core/geometry/cage.h"
 #include "support/cage_family.h"
 
 namespace gc::test {

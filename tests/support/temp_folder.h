@@ -10,8 +10,8 @@
 #include <system_error>
 #include <vector>
 
-#include "core/atomic_file.h"
-#include "core/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/util/errors.h"
 
 namespace gc::test {
 

@@ -2,8 +2,8 @@
 // one its message.
 #include <catch2/catch.hpp>
 
-#include "core/demo_scenes.h"
-#include "core/procedural_shapes.h"
+#include "core/scene/demo_scenes.h"
+#include "core/geometry/procedural_shapes.h"
 #include "ui/bind_job.h"
 
 TEST_CASE("a background bind finishes with a deformation that poses the model", "[ui][bind-job]") {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "core/cage_validation.h"
-#include "core/winding_number.h"
+#include "core/geometry/cage_validation.h"
+#include "core/geometry/winding_number.h"
 #include "support/error_message.h"
 #include "ui/cage_edits.h"
 

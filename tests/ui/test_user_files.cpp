@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/atomic_file.h"
-#include "core/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/util/errors.h"
 #include "support/temp_folder.h"
 #include "ui/user_files.h"
 

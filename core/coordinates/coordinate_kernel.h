@@ -1,0 +1,38 @@
+// The per-point contract shared by every coordinate kind (Green, Mean Value; 2D and 3D).
+#pragma once
+
+#include <cstddef>
+
+#include "core/geometry/cage.h"
+
+namespace gc {
+
+/// Evaluates the generalised barycentric coordinates of single points with respect to one rest
+/// cage. Construction may precompute per-cage data; evaluate() is const and thread-safe (no shared
+/// mutable state), so one kernel serves every binding thread.
+template <int D>
+class CoordinateKernel {
+ public:
+  using Vec = typename Cage<D>::Vec;
+  virtual ~CoordinateKernel() = default;
+
+  /// Number of coefficients per point: Green nv + nf (phi_0..phi_{nv-1}, psi_0..psi_{nf-1});
+  /// Mean Value nv (lambda_0..lambda_{nv-1}).
+  virtual int numCoefficients() const = 0;
+
+  /// Writes numCoefficients() values to coeffs. When grads is not null, also writes
+  /// D * numCoefficients() values, coefficient-major: grads[c * D + k] = d coeff_c / d eta_k.
+  /// Returns true when eta lies on the cage (closer than kOnCageRelativeTolerance * diameter);
+  /// then the coefficients are the principal value (Green) or the boundary interpolant (MVC) and the
+  /// gradients are finite but not meaningful. Never writes NaN or inf for finite eta.
+  virtual bool evaluate(const Vec& eta, double* coeffs, double* grads) const = 0;
+
+  /// Coefficients only, for count points at once (a kernel may vectorise across points):
+  /// coeffs is count x numCoefficients() row-major; onCage[i] as evaluate() returns.
+  virtual void evaluateMany(const Vec* etas, int count, double* coeffs, bool* onCage) const {
+    const int nc = numCoefficients();
+    for (int i = 0; i < count; ++i) onCage[i] = evaluate(etas[i], coeffs + std::size_t(i) * nc, nullptr);
+  }
+};
+
+}  // namespace gc

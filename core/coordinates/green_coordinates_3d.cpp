@@ -1,0 +1,477 @@
+// 3D Green Coordinates: closed-form solid-angle evaluation, scalar with gradients and AVX-512 batches.
+#include "core/coordinates/green_coordinates_3d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+
+#if defined(__x86_64__) && defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__)
+#if __GLIBC_PREREQ(2, 35)
+#define GC_GREEN3D_AVX512 1
+#include <immintrin.h>
+#endif
+#endif
+
+namespace gc {
+
+namespace {
+
+constexpr double kInv4Pi = 0.079577471545947667884;  // 1 / (4 pi)
+/// I_e is set to 0 (its multipliers d_e and h vanish there) when L (s + L) / q would exceed 1e300.
+constexpr double kTinyRatio = 1e-300;
+/// Beyond this many diameters from the cage centre a 7-point face quadrature replaces the closed form.
+constexpr double kFarFieldDiameters = 1e3;
+/// An edge counts as near eta when q = |A||B| + A.B < kNearEdge |A||B| (angle AB within ~1.4e-3 of pi):
+/// then the solid angles of its faces take the stable near-edge form (the plain form loses about
+/// eps / sqrt(kNearEdge) there, 1e-13).
+constexpr double kNearEdge = 1e-6;
+
+/// Euclidean length without overflow for any finite w.
+double safeLength(const glm::dvec3& w) {
+  const double s = std::max({std::abs(w.x), std::abs(w.y), std::abs(w.z)});
+  if (!(s > 0.0)) return 0.0;
+  return s * glm::length(w / s);
+}
+
+/// Per-point scratch of the scalar path (one per thread; evaluate() stays const and thread-safe).
+struct Scratch {
+  std::vector<glm::dvec3> a, unitA;                   // per vertex: A = v - eta, A / |A|
+  std::vector<double> len;                            // per vertex: |A|
+  std::vector<double> integral, dot, nearness;        // per edge: I_e, A.B, q / (|A||B|)
+  std::vector<glm::dvec3> cross, gradI, gradOmega;    // per edge: A x B, grad I_e, Biot-Savart term
+};
+
+}  // namespace
+
+GreenCoordinates3D::GreenCoordinates3D(const Cage3& cage)
+    : nv_(int(cage.numVertices())), nf_(int(cage.numFaces())), verts_(cage.vertices) {
+  diameter_ = cageDiameter(cage);
+  onCageTol_ = kOnCageRelativeTolerance * diameter_;
+  farRadius_ = kFarFieldDiameters * diameter_;
+  if (nv_ > 0) {
+    glm::dvec3 lo = verts_[0], hi = verts_[0];
+    for (const auto& v : verts_) {
+      lo = glm::min(lo, v);
+      hi = glm::max(hi, v);
+    }
+    centre_ = 0.5 * (lo + hi);
+  }
+
+  // Undirected edges: sort (lower, higher, face, k) and merge equal pairs.
+  struct HalfEdge {
+    int lo, hi, face, k;
+  };
+  std::vector<HalfEdge> half;
+  half.reserve(3 * std::size_t(nf_));
+  for (int j = 0; j < nf_; ++j)
+    for (int k = 0; k < 3; ++k) {
+      const int a = cage.faces[j][k], b = cage.faces[j][(k + 1) % 3];
+      half.push_back({std::min(a, b), std::max(a, b), j, k});
+    }
+  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
+  });
+  faces_.resize(nf_);
+  for (std::size_t i = 0; i < half.size(); ++i) {
+    if (i == 0 || half[i].lo != half[i - 1].lo || half[i].hi != half[i - 1].hi) {
+      edgeVerts_.push_back({half[i].lo, half[i].hi});
+      edgeVec_.push_back(verts_[half[i].hi] - verts_[half[i].lo]);
+      edgeLen_.push_back(glm::length(edgeVec_.back()));
+    }
+    FaceData& f = faces_[half[i].face];
+    f.edge[half[i].k] = int(edgeVerts_.size()) - 1;
+    f.edgeDir[half[i].k] = cage.faces[half[i].face][half[i].k] == half[i].lo ? 1.0 : -1.0;
+  }
+  ne_ = int(edgeVerts_.size());
+
+  for (int j = 0; j < nf_; ++j) {
+    FaceData& f = faces_[j];
+    glm::dvec3 p[3];
+    for (int k = 0; k < 3; ++k) {
+      f.corner[k] = cage.faces[j][k];
+      p[k] = verts_[f.corner[k]];
+    }
+    const glm::dvec3 cr = glm::cross(p[1] - p[0], p[2] - p[0]);
+    f.twoArea = glm::length(cr);
+    f.area = 0.5 * f.twoArea;
+    f.centroid = (p[0] + p[1] + p[2]) / 3.0;
+    const bool ok = f.twoArea > 0.0;
+    f.n = ok ? cr / f.twoArea : glm::dvec3(0.0);
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 e = p[(k + 1) % 3] - p[k];
+      const glm::dvec3 eNext = p[(k + 2) % 3] - p[(k + 1) % 3];
+      const double len = glm::length(e);
+      f.m[k] = ok && len > 0.0 ? glm::cross(e, f.n) / len : glm::dvec3(0.0);
+      f.beta[k] = ok ? glm::cross(f.n, eNext) / f.twoArea : glm::dvec3(0.0);
+    }
+    for (int k = 0; k < 3; ++k)
+      for (int e = 0; e < 3; ++e) f.c[k][e] = glm::dot(f.beta[k], f.m[e]);
+  }
+}
+
+double GreenCoordinates3D::faceDistance2(const Vec& eta, int face, Vec* closest) const {
+  const FaceData& f = faces_[face];
+  if (f.twoArea > 0.0) {
+    const double h = glm::dot(f.n, eta - verts_[f.corner[0]]);
+    const glm::dvec3 q = eta - h * f.n;
+    bool inside = true;
+    for (int k = 0; k < 3 && inside; ++k) inside = glm::dot(f.m[k], q - verts_[f.corner[k]]) <= 0.0;
+    if (inside) {
+      if (closest) *closest = q;
+      return h * h;
+    }
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec3& a = verts_[f.corner[k]];
+    const glm::dvec3 e = verts_[f.corner[(k + 1) % 3]] - a;
+    const double ee = glm::dot(e, e);
+    const double t = ee > 0.0 ? std::clamp(glm::dot(eta - a, e) / ee, 0.0, 1.0) : 0.0;
+    const glm::dvec3 c = a + t * e;
+    const double d2 = glm::dot(eta - c, eta - c);
+    if (d2 < best) {
+      best = d2;
+      if (closest) *closest = c;
+    }
+  }
+  return best;
+}
+
+bool GreenCoordinates3D::snapToCage(const Vec& eta, Vec* snapped) const {
+  double best = onCageTol_ * onCageTol_;
+  bool found = false;
+  for (int j = 0; j < nf_; ++j) {
+    const FaceData& f = faces_[j];
+    if (std::abs(glm::dot(f.n, eta - verts_[f.corner[0]])) > onCageTol_) continue;
+    Vec c;
+    const double d2 = faceDistance2(eta, j, &c);
+    if (d2 <= best) {
+      best = d2;
+      *snapped = c;
+      found = true;
+    }
+  }
+  return found;
+}
+
+double GreenCoordinates3D::solidAngleNearEdge(const FaceData& f, int k, const glm::dvec3& x, const Vec& eta) const {
+  // A = alpha_a u + W, B = alpha_b u + W (u the unit edge direction, W perpendicular, |W| = rho), so
+  // |A||B| + A.B = |x|^2 / (|A||B| - A.B), |B| A + |A| B = (|B| alpha_a + |A| alpha_b) u + (|A| + |B|) W
+  // and h = n.W: every small quantity of the denominator comes from W, itself from x.
+  const glm::dvec3& pa = verts_[f.corner[k]];
+  const glm::dvec3& pb = verts_[f.corner[(k + 1) % 3]];
+  const glm::dvec3& pc = verts_[f.corner[(k + 2) % 3]];
+  const glm::dvec3 a = pa - eta, b = pb - eta, c = pc - eta;
+  const glm::dvec3 e = pb - pa;
+  const double len2 = glm::dot(e, e);
+  const glm::dvec3 u = e / std::sqrt(len2);
+  const glm::dvec3 w = glm::cross(e, x) / len2;
+  const double alphaA = glm::dot(a, u), alphaB = glm::dot(b, u);
+  const double la = glm::length(a), lb = glm::length(b), lc = glm::length(c);
+  const double mix = alphaA < 0.0 && alphaB > 0.0
+                         ? glm::dot(w, w) * (alphaB - alphaA) * (alphaB + alphaA) / (la * alphaB - lb * alphaA)
+                         : lb * alphaA + la * alphaB;
+  const double q = glm::dot(x, x) / (la * lb - glm::dot(a, b));
+  const double den = lc * q + mix * glm::dot(u, c) + (la + lb) * glm::dot(w, c);
+  return 2.0 * std::atan2(f.twoArea * glm::dot(f.n, w), den);
+}
+
+bool GreenCoordinates3D::evaluateFarField(const Vec& eta, double* coeffs, double* grads) const {
+  // Radon's 7-point degree-5 rule on each face (the integrands are smooth this far away: relative
+  // error ~0.3 (size / distance)^6 <= 1e-18 beyond 1e3 diameters, where the closed form's own
+  // cancellation is ~1e-8 relative). Lengths come from 1 / r so nothing overflows for finite eta.
+  static const double kA = (6.0 - std::sqrt(15.0)) / 21.0, kB = (6.0 + std::sqrt(15.0)) / 21.0;
+  static const double kWa = (155.0 - std::sqrt(15.0)) / 1200.0, kWb = (155.0 + std::sqrt(15.0)) / 1200.0;
+  static const double kBary[7][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {kA, kA, 1 - 2 * kA}, {kA, 1 - 2 * kA, kA},
+                                     {1 - 2 * kA, kA, kA},         {kB, kB, 1 - 2 * kB}, {kB, 1 - 2 * kB, kB},
+                                     {1 - 2 * kB, kB, kB}};
+  static const double kWeight[7] = {0.225, kWa, kWa, kWa, kWb, kWb, kWb};
+  const int nc = nv_ + nf_;
+  std::fill(coeffs, coeffs + nv_, 0.0);
+  if (grads) std::fill(grads, grads + 3 * std::size_t(nc), 0.0);
+  for (int j = 0; j < nf_; ++j) {
+    const FaceData& f = faces_[j];
+    const glm::dvec3& p0 = verts_[f.corner[0]];
+    const glm::dvec3& p1 = verts_[f.corner[1]];
+    const glm::dvec3& p2 = verts_[f.corner[2]];
+    double psi = 0.0, phi[3] = {0.0, 0.0, 0.0};
+    glm::dvec3 gPsi(0.0), gPhi[3] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+    for (int q = 0; q < 7; ++q) {
+      const double* b = kBary[q];
+      const glm::dvec3 w = (b[0] * p0 + b[1] * p1 + b[2] * p2) - eta;  // xi - eta
+      const double invR = 1.0 / safeLength(w);
+      const glm::dvec3 u = w * invR;
+      const double nu = glm::dot(f.n, u);
+      const double wq = kWeight[q] * f.area * kInv4Pi;
+      psi += wq * invR;
+      const double dl = wq * nu * invR * invR;  // n.(xi - eta) / r^3
+      for (int k = 0; k < 3; ++k) phi[k] += b[k] * dl;
+      if (grads) {
+        gPsi += (wq * invR * invR) * u;                                  // grad_eta 1/r
+        const glm::dvec3 gDl = (wq * invR * invR * invR) * (3.0 * nu * u - f.n);  // grad_eta n.w/r^3
+        for (int k = 0; k < 3; ++k) gPhi[k] += b[k] * gDl;
+      }
+    }
+    coeffs[nv_ + j] = psi;
+    for (int k = 0; k < 3; ++k) coeffs[f.corner[k]] += phi[k];
+    if (grads) {
+      for (int d = 0; d < 3; ++d) grads[(std::size_t(nv_) + j) * 3 + d] = gPsi[d];
+      for (int k = 0; k < 3; ++k)
+        for (int d = 0; d < 3; ++d) grads[std::size_t(f.corner[k]) * 3 + d] += gPhi[k][d];
+    }
+  }
+  return false;
+}
+
+bool GreenCoordinates3D::evaluate(const Vec& etaIn, double* coeffs, double* grads) const {
+  const glm::dvec3 off = etaIn - centre_;
+  if (!(glm::dot(off, off) <= farRadius_ * farRadius_)) return evaluateFarField(etaIn, coeffs, grads);
+  // On the cage: the principal value at the closest cage point.
+  Vec eta = etaIn;
+  const bool onCage = snapToCage(etaIn, &eta);
+
+  thread_local Scratch s;
+  s.a.resize(nv_);
+  s.len.resize(nv_);
+  s.integral.resize(ne_);
+  s.dot.resize(ne_);
+  s.cross.resize(ne_);
+  s.nearness.resize(ne_);
+  if (grads) {
+    s.unitA.resize(nv_);
+    s.gradI.resize(ne_);
+    s.gradOmega.resize(ne_);
+  }
+
+  for (int v = 0; v < nv_; ++v) {
+    s.a[v] = verts_[v] - eta;
+    s.len[v] = glm::length(s.a[v]);
+    if (grads) s.unitA[v] = s.len[v] > 0.0 ? s.a[v] / s.len[v] : glm::dvec3(0.0);
+  }
+  for (int e = 0; e < ne_; ++e) {
+    const int ia = edgeVerts_[e][0], ib = edgeVerts_[e][1];
+    const glm::dvec3 &a = s.a[ia], &b = s.a[ib];
+    const double la = s.len[ia], lb = s.len[ib], len = edgeLen_[e];
+    const double dot = glm::dot(a, b), ll = la * lb;
+    const glm::dvec3 axb = glm::cross(a, edgeVec_[e]);  // = a x b
+    // q = |a||b| + a.b, without cancellation when a and b point apart (eta near the segment).
+    const double q = dot < 0.0 ? glm::dot(axb, axb) / (ll - dot) : ll + dot;
+    s.nearness[e] = ll > 0.0 ? q / ll : 1.0;
+    s.cross[e] = axb;
+    const double t = len * (la + lb + len);
+    const bool ok = q > kTinyRatio * t;
+    s.dot[e] = dot;
+    // I_e = log((s + L) / (s - L)) = log1p(L (s + L) / q), s = |a| + |b|.
+    s.integral[e] = ok ? std::log1p(t / q) : 0.0;
+    if (grads) {
+      s.gradI[e] = ok ? (len / q) * (s.unitA[ia] + s.unitA[ib]) : glm::dvec3(0.0);
+      const double denom = ll * q;
+      s.gradOmega[e] = ok && denom > 0.0 ? ((la + lb) / denom) * axb : glm::dvec3(0.0);
+    }
+  }
+
+  const int nc = nv_ + nf_;
+  std::fill(coeffs, coeffs + nv_, 0.0);
+  if (grads) std::fill(grads, grads + 3 * std::size_t(nc), 0.0);
+  for (int j = 0; j < nf_; ++j) {
+    const FaceData& f = faces_[j];
+    const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
+    const glm::dvec3 &a0 = s.a[i0], &a1 = s.a[i1], &a2 = s.a[i2];
+    const double l0 = s.len[i0], l1 = s.len[i1], l2 = s.len[i2];
+    // h from the nearest corner: its error is eps times that corner's distance, not the face's size.
+    const double h = glm::dot(f.n, l0 <= l1 && l0 <= l2 ? a0 : l1 <= l2 ? a1 : a2);
+    // The principal value drops the face's own solid angle only when eta lies on the face (within
+    // the tolerance); a point merely close to its plane keeps it.
+    double omega = 0.0;
+    const bool onFace = onCage && std::abs(h) <= onCageTol_ && faceDistance2(eta, j) <= onCageTol_ * onCageTol_;
+    if (!onFace) {
+      int nearest = 0;
+      for (int k = 1; k < 3; ++k)
+        if (s.nearness[f.edge[k]] < s.nearness[f.edge[nearest]]) nearest = k;
+      if (s.nearness[f.edge[nearest]] < kNearEdge) {
+        omega = solidAngleNearEdge(f, nearest, f.edgeDir[nearest] * s.cross[f.edge[nearest]], eta);
+      } else {
+        // van Oosterom-Strackee: det[a0 a1 a2] = twoArea * h.
+        const double den = l0 * l1 * l2 + s.dot[f.edge[0]] * l2 + s.dot[f.edge[1]] * l0 + s.dot[f.edge[2]] * l1;
+        omega = 2.0 * std::atan2(f.twoArea * h, den);
+      }
+    }
+    const double ie[3] = {s.integral[f.edge[0]], s.integral[f.edge[1]], s.integral[f.edge[2]]};
+    const double d[3] = {glm::dot(f.m[0], a0), glm::dot(f.m[1], a1), glm::dot(f.m[2], a2)};
+    coeffs[nv_ + j] = kInv4Pi * (d[0] * ie[0] + d[1] * ie[1] + d[2] * ie[2] - h * omega);
+    const glm::dvec3* ak[3] = {&a1, &a2, &a0};  // a vertex on the edge opposite corner k
+    double gamma[3], sum[3];
+    for (int k = 0; k < 3; ++k) {
+      gamma[k] = -glm::dot(f.beta[k], *ak[k]);
+      sum[k] = f.c[k][0] * ie[0] + f.c[k][1] * ie[1] + f.c[k][2] * ie[2];
+      coeffs[f.corner[k]] += kInv4Pi * (gamma[k] * omega - h * sum[k]);
+    }
+    if (grads) {
+      glm::dvec3 gOmega(0.0);
+      glm::dvec3 gI[3];
+      for (int e = 0; e < 3; ++e) {
+        gOmega += f.edgeDir[e] * s.gradOmega[f.edge[e]];
+        gI[e] = s.gradI[f.edge[e]];
+      }
+      // grad h = -n, grad d_e = -m_e, grad Gamma_k = beta_k.
+      glm::dvec3 gPsi = f.n * omega - h * gOmega;
+      for (int e = 0; e < 3; ++e) gPsi += d[e] * gI[e] - ie[e] * f.m[e];
+      for (int c = 0; c < 3; ++c) grads[(std::size_t(nv_) + j) * 3 + c] = kInv4Pi * gPsi[c];
+      for (int k = 0; k < 3; ++k) {
+        const glm::dvec3 gPhi = f.beta[k] * omega + gamma[k] * gOmega + f.n * sum[k] -
+                                h * (f.c[k][0] * gI[0] + f.c[k][1] * gI[1] + f.c[k][2] * gI[2]);
+        for (int c = 0; c < 3; ++c) grads[std::size_t(f.corner[k]) * 3 + c] += kInv4Pi * gPhi[c];
+      }
+    }
+  }
+  return onCage;
+}
+
+void GreenCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs, bool* onCage) const {
+  if (count <= 0) return;
+#if GC_GREEN3D_AVX512
+  static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
+  if (hasAvx512) {
+    evaluateManyAvx512(etas, count, coeffs, onCage);
+    return;
+  }
+#endif
+  CoordinateKernel<3>::evaluateMany(etas, count, coeffs, onCage);
+}
+
+#if GC_GREEN3D_AVX512
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+
+// glibc libmvec (>= 2.35), AVX-512 variants: 8 doubles per call, a few ulp.
+extern "C" __m512d _ZGVeN8v_log1p(__m512d);
+extern "C" __m512d _ZGVeN8vv_atan2(__m512d, __m512d);
+
+void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs,
+                                            bool* onCage) const {
+  const int nc = nv_ + nf_;
+  // 8-double lanes, 64-byte aligned: A (x, y, z, |A|) and phi per vertex, I_e and a.b per edge.
+  std::vector<double> storage(8 * (std::size_t(5) * nv_ + std::size_t(2) * ne_ + 1));
+  const std::uintptr_t raw = reinterpret_cast<std::uintptr_t>(storage.data());
+  __m512d* ax = reinterpret_cast<__m512d*>((raw + 63) & ~std::uintptr_t(63));
+  __m512d* ay = ax + nv_;
+  __m512d* az = ay + nv_;
+  __m512d* al = az + nv_;
+  __m512d* phi = al + nv_;
+  __m512d* ie = phi + nv_;
+  __m512d* de = ie + ne_;
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d tol = _mm512_set1_pd(onCageTol_);
+  const __m512d inv4Pi = _mm512_set1_pd(kInv4Pi);
+  const __m512d tiny = _mm512_set1_pd(kTinyRatio);
+  alignas(64) double lane[8];
+
+  for (int first = 0; first < count; first += 8) {
+    const int lanes = std::min(8, count - first);
+    alignas(64) double px[8], py[8], pz[8];
+    unsigned farMask = 0;
+    for (int l = 0; l < lanes; ++l) onCage[first + l] = false;
+    for (int l = 0; l < 8; ++l) {
+      const Vec& p = etas[first + std::min(l, lanes - 1)];
+      px[l] = p.x;
+      py[l] = p.y;
+      pz[l] = p.z;
+      const glm::dvec3 off = p - centre_;
+      if (!(glm::dot(off, off) <= farRadius_ * farRadius_)) {
+        farMask |= 1u << l;
+        px[l] = centre_.x;  // keep the batch finite; the lane is redone by the far field below
+        py[l] = centre_.y;
+        pz[l] = centre_.z;
+      }
+    }
+    const __m512d ex = _mm512_load_pd(px), ey = _mm512_load_pd(py), ez = _mm512_load_pd(pz);
+    unsigned redoMask = 0;  // lanes close to an edge or on the cage: redone by the scalar path
+    for (int v = 0; v < nv_; ++v) {
+      const __m512d x = _mm512_set1_pd(verts_[v].x) - ex;
+      const __m512d y = _mm512_set1_pd(verts_[v].y) - ey;
+      const __m512d z = _mm512_set1_pd(verts_[v].z) - ez;
+      ax[v] = x;
+      ay[v] = y;
+      az[v] = z;
+      al[v] = _mm512_maskz_sqrt_pd(0xFF, x * x + y * y + z * z);
+      phi[v] = zero;
+    }
+    for (int e = 0; e < ne_; ++e) {
+      const int a = edgeVerts_[e][0], b = edgeVerts_[e][1];
+      const __m512d dot = ax[a] * ax[b] + ay[a] * ay[b] + az[a] * az[b];
+      const __m512d ll = al[a] * al[b];
+      const __m512d gx = _mm512_set1_pd(edgeVec_[e].x), gy = _mm512_set1_pd(edgeVec_[e].y),
+                    gz = _mm512_set1_pd(edgeVec_[e].z);
+      const __m512d cx = ay[a] * gz - az[a] * gy;
+      const __m512d cy = az[a] * gx - ax[a] * gz;
+      const __m512d cz = ax[a] * gy - ay[a] * gx;
+      const __mmask8 apart = _mm512_cmp_pd_mask(dot, zero, _CMP_LT_OQ);
+      const __m512d q = _mm512_mask_div_pd(ll + dot, apart, cx * cx + cy * cy + cz * cz, ll - dot);
+      const __m512d len = _mm512_set1_pd(edgeLen_[e]);
+      const __m512d t = len * (al[a] + al[b] + len);
+      const __mmask8 ok = _mm512_cmp_pd_mask(q, tiny * t, _CMP_GT_OQ);
+      const __m512d ratio = _mm512_maskz_div_pd(ok, t, _mm512_mask_mov_pd(_mm512_set1_pd(1.0), ok, q));
+      ie[e] = _mm512_maskz_mov_pd(ok, _ZGVeN8v_log1p(ratio));
+      de[e] = dot;
+      redoMask |= _mm512_cmp_pd_mask(q, _mm512_set1_pd(kNearEdge) * ll, _CMP_LT_OQ);
+    }
+    for (int j = 0; j < nf_; ++j) {
+      const FaceData& f = faces_[j];
+      const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
+      const __m512d nx = _mm512_set1_pd(f.n.x), ny = _mm512_set1_pd(f.n.y), nz = _mm512_set1_pd(f.n.z);
+      const __m512d l0 = al[i0], l1 = al[i1], l2 = al[i2];
+      // h from the nearest corner (see evaluate()).
+      const __mmask8 near1 = _mm512_cmp_pd_mask(l1, l0, _CMP_LT_OQ);
+      const __m512d l01 = _mm512_mask_mov_pd(l0, near1, l1);
+      const __mmask8 near2 = _mm512_cmp_pd_mask(l2, l01, _CMP_LT_OQ);
+      __m512d hx = _mm512_mask_mov_pd(ax[i0], near1, ax[i1]), hy = _mm512_mask_mov_pd(ay[i0], near1, ay[i1]),
+              hz = _mm512_mask_mov_pd(az[i0], near1, az[i1]);
+      hx = _mm512_mask_mov_pd(hx, near2, ax[i2]);
+      hy = _mm512_mask_mov_pd(hy, near2, ay[i2]);
+      hz = _mm512_mask_mov_pd(hz, near2, az[i2]);
+      const __m512d h = nx * hx + ny * hy + nz * hz;
+      const __m512d den = l0 * l1 * l2 + de[f.edge[0]] * l2 + de[f.edge[1]] * l0 + de[f.edge[2]] * l1;
+      const __m512d num = _mm512_set1_pd(f.twoArea) * h;
+      const __mmask8 offPlane = _mm512_cmp_pd_mask(_mm512_abs_pd(h), tol, _CMP_GT_OQ);
+      // Lanes on this face (on the cage) are redone by the scalar path, which snaps them.
+      const unsigned planar = ~unsigned(offPlane) & ((1u << lanes) - 1u) & ~(farMask | redoMask);
+      if (planar)
+        for (int l = 0; l < lanes; ++l)
+          if (((planar >> l) & 1u) && faceDistance2(etas[first + l], j) <= onCageTol_ * onCageTol_) redoMask |= 1u << l;
+      const __m512d omega = _ZGVeN8vv_atan2(num, den) * _mm512_set1_pd(2.0);
+      const __m512d i[3] = {ie[f.edge[0]], ie[f.edge[1]], ie[f.edge[2]]};
+      const int ic[3] = {i0, i1, i2};
+      __m512d psi = -h * omega;
+      for (int k = 0; k < 3; ++k) {
+        const int v = ic[k];
+        const __m512d d = _mm512_set1_pd(f.m[k].x) * ax[v] + _mm512_set1_pd(f.m[k].y) * ay[v] +
+                          _mm512_set1_pd(f.m[k].z) * az[v];
+        psi += d * i[k];
+      }
+      _mm512_store_pd(lane, psi * inv4Pi);
+      for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + nv_ + j] = lane[l];
+      for (int k = 0; k < 3; ++k) {
+        const int v = ic[(k + 1) % 3];
+        const __m512d gamma = -(_mm512_set1_pd(f.beta[k].x) * ax[v] + _mm512_set1_pd(f.beta[k].y) * ay[v] +
+                                _mm512_set1_pd(f.beta[k].z) * az[v]);
+        const __m512d sum = _mm512_set1_pd(f.c[k][0]) * i[0] + _mm512_set1_pd(f.c[k][1]) * i[1] +
+                            _mm512_set1_pd(f.c[k][2]) * i[2];
+        phi[ic[k]] += gamma * omega - h * sum;
+      }
+    }
+    for (int v = 0; v < nv_; ++v) {
+      _mm512_store_pd(lane, phi[v] * inv4Pi);
+      for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + v] = lane[l];
+    }
+    for (int l = 0; l < lanes; ++l)
+      if (((farMask | redoMask) >> l) & 1u)
+        onCage[first + l] = evaluate(etas[first + l], coeffs + std::size_t(first + l) * nc, nullptr);
+  }
+}
+
+#pragma GCC pop_options
+#endif
+
+}  // namespace gc

@@ -1,0 +1,175 @@
+// Binding (parallel, cancellable), full and partial deformation, Jacobians.
+#include "core/deform/cage_deformer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+
+#include "core/util/errors.h"
+#include "core/coordinates/linear_combination.h"
+#include "core/util/parallel_for.h"
+
+namespace gc {
+namespace {
+
+constexpr std::size_t kPointsPerChunk = 128;
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+template <int D>
+CageDeformer<D>::CageDeformer(std::unique_ptr<DeformationMethod<D>> method)
+    : method_(std::move(method)) {}
+
+template <int D>
+template <typename Real>
+void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>& kernel,
+                               const std::vector<Vec>& points, const BindOptions& options,
+                               BindStats& stats) {
+  const std::size_t n = points.size(), nc = static_cast<std::size_t>(kernel.numCoefficients());
+  const int threads = resolveThreads(options.threads);
+  const double coordShare = options.gradients ? 0.25 : 1.0;
+  storage.weights = CoordinateMatrix<Real>(n, nc);
+  std::atomic<std::size_t> onCage{0};
+  auto t0 = std::chrono::steady_clock::now();
+  parallelFor(
+      n, kPointsPerChunk, threads,
+      [&](std::size_t begin, std::size_t end) {
+        const int count = static_cast<int>(end - begin);
+        std::vector<double> coeffs(static_cast<std::size_t>(count) * nc);
+        std::unique_ptr<bool[]> flags(new bool[count]);
+        kernel.evaluateMany(points.data() + begin, count, coeffs.data(), flags.get());
+        std::size_t local = 0;
+        for (int i = 0; i < count; ++i) {
+          storage.weights.setRow(begin + i, coeffs.data() + static_cast<std::size_t>(i) * nc);
+          local += flags[i] ? 1 : 0;
+        }
+        onCage += local;
+      },
+      options.progress ? [&](double f) { options.progress(f * coordShare); }
+                       : std::function<void(double)>(),
+      options.cancel);
+  stats.coordinateSeconds = secondsSince(t0);
+  stats.pointsOnCage = onCage.load();
+  if (!options.gradients) return;
+  for (auto& g : storage.gradients) g = GradientMatrix<Real>(n, nc);
+  t0 = std::chrono::steady_clock::now();
+  parallelFor(
+      n, kPointsPerChunk, threads,
+      [&](std::size_t begin, std::size_t end) {
+        std::vector<double> coeffs(nc), grads(nc * D);
+        for (std::size_t p = begin; p < end; ++p) {
+          kernel.evaluate(points[p], coeffs.data(), grads.data());
+          for (int k = 0; k < D; ++k) storage.gradients[k].setRowStrided(p, grads.data() + k, D);
+        }
+      },
+      options.progress ? [&](double f) { options.progress(coordShare + f * (1.0 - coordShare)); }
+                       : std::function<void(double)>(),
+      options.cancel);
+  stats.gradientSeconds = secondsSince(t0);
+}
+
+template <int D>
+void CageDeformer<D>::bind(const Cage<D>& rest, const std::vector<Vec>& points,
+                           const BindOptions& options) {
+  if (points.empty()) throw InvalidInput("there are no points to bind");
+  const std::unique_ptr<CoordinateKernel<D>> kernel = method_->makeKernel(rest);
+  BindStats stats;
+  stats.points = points.size();
+  if (options.precision == Precision::Double) {
+    Storage<double> fresh;
+    bindInto(fresh, *kernel, points, options, stats);
+    double_ = std::move(fresh);
+    single_ = Storage<float>();
+  } else {
+    Storage<float> fresh;
+    bindInto(fresh, *kernel, points, options, stats);
+    single_ = std::move(fresh);
+    double_ = Storage<double>();
+  }
+  rest_ = rest;
+  precision_ = options.precision;
+  numPoints_ = points.size();
+  numCoefficients_ = static_cast<std::size_t>(kernel->numCoefficients());
+  hasGradients_ = options.gradients;
+  stats_ = stats;
+  threads_ = options.threads;
+  lastCoefficients_.clear();
+}
+
+template <int D>
+void CageDeformer<D>::coordinateRow(std::size_t p, double* out) const {
+  for (std::size_t c = 0; c < numCoefficients_; ++c)
+    out[c] = precision_ == Precision::Double ? double_.weights.get(p, c)
+                                             : static_cast<double>(single_.weights.get(p, c));
+}
+
+template <int D>
+void CageDeformer<D>::deform(const Cage<D>& deformed, Vec* out) {
+  if (!bound()) throw InvalidInput("deform() before bind()");
+  method_->cageCoefficients(rest_, deformed, lastCoefficients_);
+  if (precision_ == Precision::Double)
+    combineAll(double_.weights, lastCoefficients_, out, resolveThreads(threads_));
+  else
+    combineAll(single_.weights, lastCoefficients_, out, resolveThreads(threads_));
+}
+
+template <int D>
+void CageDeformer<D>::setMethod(std::unique_ptr<DeformationMethod<D>> method) {
+  if (!method) throw InvalidInput("CageDeformer::setMethod: no method");
+  method_ = std::move(method);
+  lastCoefficients_.clear();
+}
+
+template <int D>
+void CageDeformer<D>::deformPartial(const Cage<D>& deformed, Vec* inOut) {
+  if (lastCoefficients_.empty()) {
+    deform(deformed, inOut);
+    return;
+  }
+  std::vector<Vec> fresh;
+  method_->cageCoefficients(rest_, deformed, fresh);
+  std::vector<std::size_t> columns;
+  std::vector<Vec> deltas;
+  for (std::size_t c = 0; c < fresh.size(); ++c)
+    if (fresh[c] != lastCoefficients_[c]) {
+      columns.push_back(c);
+      deltas.push_back(fresh[c] - lastCoefficients_[c]);
+    }
+  if (precision_ == Precision::Double)
+    combineColumns(double_.weights, columns, deltas, inOut, resolveThreads(threads_));
+  else
+    combineColumns(single_.weights, columns, deltas, inOut, resolveThreads(threads_));
+  lastCoefficients_ = std::move(fresh);
+}
+
+template <int D>
+void CageDeformer<D>::jacobians(const Cage<D>& deformed, Mat* out) const {
+  if (!hasGradients_) throw InvalidInput("jacobians() needs a bind with gradients");
+  std::vector<Vec> C;
+  method_->cageCoefficients(rest_, deformed, C);
+  if (precision_ == Precision::Double)
+    combineJacobians(double_.gradients, C, out, resolveThreads(threads_));
+  else
+    combineJacobians(single_.gradients, C, out, resolveThreads(threads_));
+}
+
+template <int D>
+std::size_t CageDeformer<D>::coordinateBytes() const {
+  return double_.weights.bytes() + single_.weights.bytes();
+}
+
+template <int D>
+std::size_t CageDeformer<D>::gradientBytes() const {
+  std::size_t b = 0;
+  for (int k = 0; k < D; ++k) b += double_.gradients[k].bytes() + single_.gradients[k].bytes();
+  return b;
+}
+
+template class CageDeformer<2>;
+template class CageDeformer<3>;
+
+}  // namespace gc

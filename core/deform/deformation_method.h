@@ -1,0 +1,74 @@
+// The deformation-method contract (what a coordinate kind contributes) and the method registry.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/coordinates/coordinate_kernel.h"
+
+namespace gc {
+
+/// A method's bind cost, for estimates before a bind starts: about points x faces x
+/// secondsPerPointFace on one thread, times gradientFactor when the gradients are bound too. The
+/// defaults: Green and MVC bind about 80 million point-face pairs per second and thread on the
+/// reference machine (README), taken at half that since the editor draws meanwhile; the
+/// separate gradient pass costs about six times the coordinates.
+struct BindCost {
+  double secondsPerPointFace = 25e-9;
+  double gradientFactor = 7.0;
+};
+
+/// Everything a layer needs to know about a method, from the registry (one entry per method).
+struct MethodInfo {
+  std::string name;         ///< command-line and scene-file name: "green", "mvc"
+  std::string label;        ///< human-readable: "Green Coordinates"
+  std::string shortLabel;   ///< in view labels, legends and panels: "Green", "MVC"
+  std::string description;  ///< one sentence
+  glm::vec3 colour{0.5f};   ///< the method's colour in view labels and histograms (RGB in [0, 1])
+  bool supports2d = true;   ///< defined for 2D cages
+  bool supports3d = true;   ///< defined for 3D cages
+  /// Defined outside the cage (Green's exterior through exit faces, MVC's extrapolation); a method
+  /// that is not leaves points outside at their rest position.
+  bool definedOutside = true;
+  bool supportsScaleBlend = false;  ///< accepts the s_j blend t (paper figure 7)
+  bool supportsExitFaces = false;   ///< accepts exit faces (paper section 4)
+  BindCost cost;
+};
+
+/// Method parameters; unset means the default. Setting one the method does not support is an error.
+struct MethodOptions {
+  std::optional<double> scaleBlend;  ///< t in [0, 1], default 1
+  std::vector<int> exitFaces;        ///< zero-based face indices
+};
+
+/// A space deformation f(eta) = sum_c coeff_c(eta) C_c, linear in cage-dependent vectors C_c.
+template <int D>
+class DeformationMethod {
+ public:
+  using Vec = typename Cage<D>::Vec;
+  virtual ~DeformationMethod() = default;
+  virtual const MethodInfo& info() const = 0;
+  /// The per-point coordinate kernel for a validated rest cage.
+  virtual std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest) const = 0;
+  /// The vectors C_c (numCoefficients of them) for the deformed cage: MVC the vertices; Green the
+  /// vertices then s_j n(t'_j) per face (eq. 11 / 12; a collapsed face contributes 0).
+  virtual void cageCoefficients(const Cage<D>& rest, const Cage<D>& deformed,
+                                std::vector<Vec>& C) const = 0;
+};
+
+/// Every registered method, in menu order.
+const std::vector<MethodInfo>& deformationMethods();
+
+/// The registered method called `name`; throws InvalidInput naming the known ones otherwise.
+const MethodInfo& methodInfo(const std::string& name);
+
+/// Creates the named method; throws InvalidInput for an unknown name, an option the method does not
+/// support ("--scale-blend is for green only"), or an option value out of range.
+template <int D>
+std::unique_ptr<DeformationMethod<D>> makeDeformationMethod(const std::string& name,
+                                                            const MethodOptions& options);
+
+}  // namespace gc

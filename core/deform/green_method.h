@@ -1,0 +1,25 @@
+// Green Coordinates as a deformation method: vertices plus stretched face normals.
+#pragma once
+
+#include "core/deform/deformation_method.h"
+
+namespace gc {
+
+/// The Green deformation (paper eq. 11 / 12) with stretch blend t and optional exit faces.
+template <int D>
+class GreenMethod final : public DeformationMethod<D> {
+ public:
+  using Vec = typename DeformationMethod<D>::Vec;
+  static const MethodInfo& staticInfo();
+  explicit GreenMethod(const MethodOptions& options);
+  const MethodInfo& info() const override { return staticInfo(); }
+  std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest) const override;
+  void cageCoefficients(const Cage<D>& rest, const Cage<D>& deformed,
+                        std::vector<Vec>& C) const override;
+
+ private:
+  double scaleBlend_;
+  std::vector<int> exitFaces_;
+};
+
+}  // namespace gc

@@ -1,0 +1,71 @@
+// Winding numbers and signed volumes by solid angles (3D) and angles (2D).
+#include "core/geometry/winding_number.h"
+
+#include <cmath>
+
+namespace gc {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+template <typename F>
+void forFaces(std::size_t total, const std::vector<int>& faces, F&& f) {
+  if (faces.empty()) {
+    for (std::size_t j = 0; j < total; ++j) f(j);
+  } else {
+    for (int j : faces) f(static_cast<std::size_t>(j));
+  }
+}
+
+}  // namespace
+
+double windingNumber(const Cage3& cage, const glm::dvec3& p, const std::vector<int>& faces) {
+  double sum = 0.0;
+  forFaces(cage.numFaces(), faces, [&](std::size_t j) {
+    const auto& f = cage.faces[j];
+    const glm::dvec3 a = cage.vertices[f[0]] - p, b = cage.vertices[f[1]] - p,
+                     c = cage.vertices[f[2]] - p;
+    const double la = glm::length(a), lb = glm::length(b), lc = glm::length(c);
+    const double num = glm::dot(a, glm::cross(b, c));
+    const double den = la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb + glm::dot(b, c) * la;
+    if (num == 0.0) return;  // coplanar: no contribution (principal value)
+    sum += 2.0 * std::atan2(num, den);
+  });
+  return sum / (4.0 * kPi);
+}
+
+double windingNumber(const Cage2& cage, const glm::dvec2& p, const std::vector<int>& faces) {
+  double sum = 0.0;
+  forFaces(cage.numFaces(), faces, [&](std::size_t j) {
+    const auto& f = cage.faces[j];
+    const glm::dvec2 a = cage.vertices[f[0]] - p, b = cage.vertices[f[1]] - p;
+    const double cross = a.x * b.y - a.y * b.x;
+    if (cross == 0.0) return;
+    sum += std::atan2(cross, glm::dot(a, b));
+  });
+  return sum / (2.0 * kPi);
+}
+
+double signedMeasure(const Cage3& cage, const std::vector<int>& faces) {
+  double vol = 0.0;
+  const glm::dvec3 o = cage.vertices.empty() ? glm::dvec3(0.0) : cage.vertices[0];
+  forFaces(cage.numFaces(), faces, [&](std::size_t j) {
+    const auto& f = cage.faces[j];
+    vol += glm::dot(cage.vertices[f[0]] - o,
+                    glm::cross(cage.vertices[f[1]] - o, cage.vertices[f[2]] - o));
+  });
+  return vol / 6.0;
+}
+
+double signedMeasure(const Cage2& cage, const std::vector<int>& faces) {
+  double area = 0.0;
+  const glm::dvec2 o = cage.vertices.empty() ? glm::dvec2(0.0) : cage.vertices[0];
+  forFaces(cage.numFaces(), faces, [&](std::size_t j) {
+    const auto& f = cage.faces[j];
+    const glm::dvec2 a = cage.vertices[f[0]] - o, b = cage.vertices[f[1]] - o;
+    area += a.x * b.y - a.y * b.x;
+  });
+  return area / 2.0;
+}
+
+}  // namespace gc

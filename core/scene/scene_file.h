@@ -1,0 +1,57 @@
+// Scene files: loading and saving versioned JSON scenes (schema in docs/scene-format.md), and the
+// models a scene can name (meshes, pictures as textured grids, procedural checkerboards).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/io/image.h"
+#include "core/scene/scene.h"
+
+namespace gc {
+
+/// The scene schema version this build reads and writes.
+constexpr int kSceneFileVersion = 1;
+
+/// Loads a scene: a path to a .json scene file, or "demo:NAME" for a built-in scene. Paths in the
+/// file are relative to its folder. Cages are validated (an inward cage is re-oriented with a
+/// warning in Scene::warnings); the deformed cage (default: the rest cage) and any poses must
+/// match the rest cage. Throws IoError when a file cannot be read and InvalidInput for bad
+/// contents; the one-line message names the scene file, the field and the problem.
+Scene loadScene(const std::string& pathOrDemo);
+
+/// Where the parts of a saved scene are, as its file names them (relative to `baseDir`, the
+/// scene file's folder): the part paths of Scene that loadScene of that file gives.
+struct SavedSceneParts {
+  std::string modelPath, texturePath, cagePath, deformedCagePath;
+  std::vector<std::string> posePaths;  ///< one per Scene::poses
+  std::string baseDir;
+};
+
+/// Saves `scene` as a version-1 JSON file at `path`, atomically. Parts that came from files that
+/// still hold them are referenced (relative to the new file's folder); procedural or edited parts
+/// are written next to the scene as "<stem>-cage.obj|.cage2", "<stem>-deformed.obj|.cage2",
+/// "<stem>-pose<k>.obj|.cage2", "<stem>-image.png" (a picture model) or "<stem>-model.obj" (+
+/// "<stem>-texture.png"), so that loadScene(path) gives back the same content. IoError when a
+/// file cannot be written.
+/// Returns the parts as the file names them, i.e. the paths loadScene(path) would give back.
+SavedSceneParts saveScene(const Scene& scene, const std::string& path);
+
+/// The model a scene field names: "checkerboard:NxM", a .png/.jpg/.jpeg picture (both made into
+/// a textured grid by makeImageModel), or an .obj/.gltf/.glb mesh (OBJ per-vertex colours
+/// `v x y z r g b` and `vt` texture coordinates are kept). Throws IoError / InvalidInput.
+SceneModel loadSceneModel(const std::string& pathOrProcedural, std::vector<std::string>& warnings);
+
+/// A picture as a 2D model: the image spans x in [0, width], y in [0, height] world units (pixels),
+/// y up, the first row at y = height; a grid of triangles (cells of about 1/64 of the larger side,
+/// at most 256 x 256 cells) with texture coordinates into `image`. Cells whose pixels are all fully
+/// transparent (alpha 0) are left out, with the vertices only they use (a fully transparent image
+/// keeps all); vertices are numbered row by row from the bottom, left to right.
+SceneModel makeImageModel(std::shared_ptr<const Image> image);
+
+/// A checkerboard picture of squaresX x squaresY squares (each 1 to 256), opaque, the bottom-left
+/// square dark; squares of 32 pixels (fewer when the image would exceed 4096 pixels a side).
+Image makeCheckerboardImage(int squaresX, int squaresY);
+
+}  // namespace gc
