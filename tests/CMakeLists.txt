@@ -64,3 +64,6 @@ if(XVFB_RUN)
 else()
   add_test(NAME editor_window_matches_headless COMMAND editor_tests "[.xvfb]")
 endif()
+
+# The dependency direction inside core/ (docs/architecture.md).
+add_test(NAME core_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_core_layers.sh)

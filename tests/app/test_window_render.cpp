@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "app/glfw_context.h"
-#include "core/deform/scene_deformation.h"
+#include "core/scene/scene_deformation.h"
 #include "core/scene/scene_file.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"

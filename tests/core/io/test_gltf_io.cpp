@@ -13,7 +13,7 @@
 #include "core/io/atomic_file.h"
 #include "core/util/errors.h"
 #include "core/io/gltf_io.h"
-#include "core/geometry/mesh.h"
+#include "core/io/mesh.h"
 #include "support/error_message.h"
 #include "support/temp_folder.h"
 

@@ -10,7 +10,7 @@
 
 #include "core/io/atomic_file.h"
 #include "core/util/errors.h"
-#include "core/geometry/mesh.h"
+#include "core/io/mesh.h"
 #include "core/io/obj_io.h"
 #include "support/error_message.h"
 #include "support/temp_folder.h"

@@ -7,7 +7,7 @@
 
 #include "core/deform/cage_deformer.h"
 #include "core/io/cage_loading.h"
-#include "core/geometry/mesh.h"
+#include "core/io/mesh.h"
 
 using namespace gc;
 

@@ -4,7 +4,7 @@
 
 #include "core/scene/demo_scenes.h"
 #include "core/util/errors.h"
-#include "core/deform/scene_deformation.h"
+#include "core/scene/scene_deformation.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // Binding and evaluating a scene's model for one method.
-#include "core/deform/scene_deformation.h"
+#include "core/scene/scene_deformation.h"
 
 #include "core/deform/distortion.h"
 #include "core/util/errors.h"

@@ -1,5 +1,5 @@
 // Model mesh: reading by extension, point access, and format-preserving writing.
-#include "core/geometry/mesh.h"
+#include "core/io/mesh.h"
 
 #include <cctype>
 #include <cmath>
