@@ -14,6 +14,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(GREENCAGE_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
 option(GREENCAGE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(GREENCAGE_TESTS "Build the tests" ON)
+option(GREENCAGE_FUZZ "Build the fuzz targets with libFuzzer (clang only; implies ASan + UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(GREENCAGE_NATIVE)
@@ -21,6 +22,16 @@ if(GREENCAGE_NATIVE)
 endif()
 if(GREENCAGE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GREENCAGE_FUZZ)
+  # Every library gets libFuzzer's coverage instrumentation; tests/fuzz links the fuzzer's main.
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GREENCAGE_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure a fresh build folder with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

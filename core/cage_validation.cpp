@@ -115,13 +115,14 @@ std::vector<int> validateCage(Cage3& cage, const std::string& source,
                          std::to_string(faces[0]) + ", " + std::to_string(faces[1]) + ", " +
                          std::to_string(faces[2]) + ")");
     // Opposite directions: exactly one of the two faces runs first -> second.
-    auto runs = [&](int j) {
+    // (The edge is passed in: C++17 lambdas cannot capture a structured binding.)
+    auto runs = [&cage](int j, const std::pair<int, int>& e) {
       const auto& f = cage.faces[j];
       for (int k = 0; k < 3; ++k)
-        if (f[k] == edge.first && f[(k + 1) % 3] == edge.second) return true;
+        if (f[k] == e.first && f[(k + 1) % 3] == e.second) return true;
       return false;
     };
-    if (runs(faces[0]) == runs(faces[1]))
+    if (runs(faces[0], edge) == runs(faces[1], edge))
       throw InvalidInput(source + ": inconsistent orientation: faces " + std::to_string(faces[0]) +
                          " and " + std::to_string(faces[1]) + " run edge " +
                          edgeName(edge.first, edge.second) + " in the same direction");

@@ -27,7 +27,11 @@ void accumulateTile(const CoordinateMatrix<Real>& W, std::size_t t, const std::s
     for (int d = 0; d < D; ++d) {
       const double cd = c[d];
       double* a = acc[d];
+#if defined(__clang__)
+#pragma clang loop vectorize(assume_safety)
+#else
 #pragma GCC ivdep
+#endif
       for (std::size_t l = 0; l < kT; ++l) a[l] += static_cast<double>(w[l]) * cd;
     }
   }

@@ -304,8 +304,7 @@ bool sameCage(const Cage<D>& a, const Cage<D>& b) {
   return a.vertices == b.vertices && a.faces == b.faces;
 }
 
-Scene loadSceneFile(const std::string& path) {
-  const std::string text = readFileBytes(path);
+Scene parseSceneText(std::string_view text, const std::string& path, const std::string& baseDir) {
   Json root;
   try {
     root = Json::parse(text);
@@ -321,7 +320,7 @@ Scene loadSceneFile(const std::string& path) {
 
   Scene scene;
   scene.name = path;
-  scene.baseDir = fs::path(path).parent_path().string();
+  scene.baseDir = baseDir;
 
   // Scalar fields first, so that a typo is reported before any model is read.
   {
@@ -742,9 +741,14 @@ SceneModel loadSceneModel(const std::string& pathOrProcedural, std::vector<std::
                      ": unsupported model format (use .obj, .gltf, .glb, .png, .jpg or checkerboard:NxM)");
 }
 
+Scene parseScene(std::string_view text, const std::string& name, const std::string& baseDir) {
+  return parseSceneText(text, name, baseDir);
+}
+
 Scene loadScene(const std::string& pathOrDemo) {
   if (pathOrDemo.rfind("demo:", 0) == 0) return makeDemoScene(pathOrDemo);
-  return loadSceneFile(pathOrDemo);
+  return parseSceneText(readFileBytes(pathOrDemo), pathOrDemo,
+                        fs::path(pathOrDemo).parent_path().string());
 }
 
 SavedSceneParts saveScene(const Scene& scene, const std::string& path) {

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/image.h"
@@ -20,6 +21,10 @@ constexpr int kSceneFileVersion = 1;
 /// match the rest cage. Throws IoError when a file cannot be read and InvalidInput for bad
 /// contents; the one-line message names the scene file, the field and the problem.
 Scene loadScene(const std::string& pathOrDemo);
+
+/// Parses the JSON text of a scene file as loadScene does; `name` (the file) starts every message
+/// and the paths in it are relative to `baseDir`.
+Scene parseScene(std::string_view text, const std::string& name, const std::string& baseDir);
 
 /// Where the parts of a saved scene are, as its file names them (relative to `baseDir`, the
 /// scene file's folder): the part paths of Scene that loadScene of that file gives.

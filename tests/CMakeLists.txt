@@ -64,3 +64,6 @@ if(XVFB_RUN)
 else()
   add_test(NAME editor_window_matches_headless COMMAND editor_tests "[.xvfb]")
 endif()
+
+# Fuzz targets: libFuzzer executables with GREENCAGE_FUZZ, otherwise replays of their corpora.
+add_subdirectory(fuzz)

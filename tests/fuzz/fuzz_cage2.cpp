@@ -1,0 +1,54 @@
+// Fuzz target: .cage2 text through parseCage2, the loops validated as a 2D cage, and the cage
+// written back (.cage2 and OBJ) and read again.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/cage_io.h"
+#include "core/cage_validation.h"
+#include "core/obj_io.h"
+#include "fuzz_support.h"
+
+using namespace gc;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  CageFile file;
+  if (!fuzz::acceptsInput([&] { file = parseCage2(fuzz::asText(data, size), "fuzz.cage2"); }))
+    return 0;
+  FUZZ_CHECK(file.dim == 2);
+  std::size_t numbered = 0;  // .cage2 numbers the vertices 0, 1, 2, ... loop after loop
+  for (const std::vector<int>& loop : file.loops)
+    for (int v : loop) FUZZ_CHECK(v == int(numbered++));
+  FUZZ_CHECK(numbered == file.vertices.size());
+  for (const glm::dvec3& v : file.vertices) FUZZ_CHECK(fuzz::allFinite(&v.x, 3) && v.z == 0.0);
+
+  // Written back as .cage2 it reads as the same cage.
+  const std::string cage2Text = encodeCage(file, true);
+  CageFile again;
+  FUZZ_CHECK(fuzz::acceptsInput([&] { again = parseCage2(cage2Text, "again.cage2"); }));
+  FUZZ_CHECK(again.vertices == file.vertices);
+  FUZZ_CHECK(again.loops == file.loops);
+
+  // As OBJ polylines, too (when it has loops an OBJ can hold).
+  std::string objText;
+  if (fuzz::acceptsInput([&] { objText = encodeCage(file, false); })) {
+    ObjModel model;
+    FUZZ_CHECK(fuzz::acceptsInput([&] { model = parseObj(objText, "again.obj"); }));
+    fuzz::acceptsInput([&] {
+      const CageFile fromObj = cageFromObj(model);
+      FUZZ_CHECK(fromObj.dim == 2);
+    });
+  }
+
+  // Validation: accepts it (maybe re-orienting loops) or refuses it with InvalidInput.
+  std::vector<glm::dvec2> vertices;
+  for (const glm::dvec3& v : file.vertices) vertices.emplace_back(v.x, v.y);
+  Cage2 cage = cageFromLoops(vertices, file.loops);
+  std::vector<std::string> warnings;
+  fuzz::acceptsInput([&] {
+    const std::vector<int> flipped = validateCage(cage, "fuzz.cage2", warnings);
+    for (int f : flipped) FUZZ_CHECK(f >= 0 && std::size_t(f) < cage.numFaces());
+  });
+  return 0;
+}
