@@ -27,9 +27,7 @@ void accumulateTile(const CoordinateMatrix<Real>& W, std::size_t t, const std::s
     for (int d = 0; d < D; ++d) {
       const double cd = c[d];
       double* a = acc[d];
-#if defined(__clang__)
-#pragma clang loop vectorize(assume_safety)
-#else
+#if !defined(__clang__)  // clang has no ivdep; it checks the aliasing at run time instead
 #pragma GCC ivdep
 #endif
       for (std::size_t l = 0; l < kT; ++l) a[l] += static_cast<double>(w[l]) * cd;

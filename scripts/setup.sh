@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libglfw3-dev libglm-dev libimgui-dev
   libtinygltf-dev libstb-dev nlohmann-json3-dev libosmesa6-dev libegl-dev python3-glad catch2
-  xvfb xauth fonts-dejavu-core libcli11-dev)
+  xvfb xauth fonts-dejavu-core libcli11-dev
+  clang libclang-rt-14-dev llvm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

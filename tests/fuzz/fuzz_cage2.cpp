@@ -1,4 +1,4 @@
-// Fuzz target: .cage2 text through parseCage2, the loops validated as a 2D cage, and the cage
+// Fuzz target: .cage2 text through parseCage2, the loops validated as a 2D cage, and a valid cage
 // written back (.cage2 and OBJ) and read again.
 #include <cstddef>
 #include <cstdint>
@@ -23,6 +23,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(numbered == file.vertices.size());
   for (const glm::dvec3& v : file.vertices) FUZZ_CHECK(fuzz::allFinite(&v.x, 3) && v.z == 0.0);
 
+  // Validation: accepts it (maybe re-orienting loops) or refuses it with InvalidInput.
+  std::vector<glm::dvec2> vertices;
+  for (const glm::dvec3& v : file.vertices) vertices.emplace_back(v.x, v.y);
+  Cage2 cage = cageFromLoops(vertices, file.loops);
+  std::vector<std::string> warnings;
+  const bool valid = fuzz::acceptsInput([&] {
+    const std::vector<int> flipped = validateCage(cage, "fuzz.cage2", warnings);
+    for (int f : flipped) FUZZ_CHECK(f >= 0 && std::size_t(f) < cage.numFaces());
+  });
+  // (An invalid loop may end on its first vertex, which the format then drops: no round trip.)
+  if (!valid) return 0;
+
   // Written back as .cage2 it reads as the same cage.
   const std::string cage2Text = encodeCage(file, true);
   CageFile again;
@@ -30,25 +42,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(again.vertices == file.vertices);
   FUZZ_CHECK(again.loops == file.loops);
 
-  // As OBJ polylines, too (when it has loops an OBJ can hold).
+  // As OBJ polylines, too.
   std::string objText;
-  if (fuzz::acceptsInput([&] { objText = encodeCage(file, false); })) {
-    ObjModel model;
-    FUZZ_CHECK(fuzz::acceptsInput([&] { model = parseObj(objText, "again.obj"); }));
-    fuzz::acceptsInput([&] {
-      const CageFile fromObj = cageFromObj(model);
-      FUZZ_CHECK(fromObj.dim == 2);
-    });
-  }
-
-  // Validation: accepts it (maybe re-orienting loops) or refuses it with InvalidInput.
-  std::vector<glm::dvec2> vertices;
-  for (const glm::dvec3& v : file.vertices) vertices.emplace_back(v.x, v.y);
-  Cage2 cage = cageFromLoops(vertices, file.loops);
-  std::vector<std::string> warnings;
-  fuzz::acceptsInput([&] {
-    const std::vector<int> flipped = validateCage(cage, "fuzz.cage2", warnings);
-    for (int f : flipped) FUZZ_CHECK(f >= 0 && std::size_t(f) < cage.numFaces());
-  });
+  FUZZ_CHECK(fuzz::acceptsInput([&] { objText = encodeCage(file, false); }));
+  ObjModel model;
+  FUZZ_CHECK(fuzz::acceptsInput([&] { model = parseObj(objText, "again.obj"); }));
+  CageFile fromObj;
+  FUZZ_CHECK(fuzz::acceptsInput([&] { fromObj = cageFromObj(model); }));
+  FUZZ_CHECK(fromObj.dim == 2 && fromObj.vertices == file.vertices);
+  FUZZ_CHECK(fromObj.loops.size() == file.loops.size());
   return 0;
 }

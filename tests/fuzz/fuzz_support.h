@@ -38,7 +38,10 @@ bool acceptsInput(F&& read) {
   try {
     read();
     return true;
-  } catch (const gc::Error&) {
+  } catch (const gc::Error& e) {
+    // GREENCAGE_FUZZ_VERBOSE=1 shows why an input was refused (to check what a seed reaches).
+    static const bool verbose = std::getenv("GREENCAGE_FUZZ_VERBOSE") != nullptr;
+    if (verbose) std::fprintf(stderr, "refused: %s\n", e.what());
     return false;
   }
 }
