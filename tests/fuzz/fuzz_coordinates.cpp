@@ -199,7 +199,7 @@ template <int D>
 double evaluateChecked(const CoordinateKernel<D>& kernel, const typename Cage<D>::Vec& p,
                        int numPhi, double& absSum, bool& onCage) {
   const int nc = kernel.numCoefficients();
-  std::vector<double> coeffs(nc), coeffs2(nc), grads(std::size_t(D) * nc);
+  std::vector<double> coeffs(nc), coeffs2(nc), grads(static_cast<std::size_t>(D) * nc);
   onCage = kernel.evaluate(p, coeffs.data(), grads.data());
   FUZZ_CHECK(fuzz::allFinite(coeffs.data(), coeffs.size()));
   FUZZ_CHECK(fuzz::allFinite(grads.data(), grads.size()));
