@@ -67,3 +67,6 @@ endif()
 
 # The dependency direction inside core/ (docs/architecture.md).
 add_test(NAME core_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_core_layers.sh)
+
+# Fuzz targets: libFuzzer executables with GREENCAGE_FUZZ, otherwise replays of their corpora.
+add_subdirectory(fuzz)

@@ -29,7 +29,9 @@ void accumulateTile(const CoordinateMatrix<Real>& W, std::size_t t, const std::s
       const double cd = c[d];
       double* a = acc[d];
       if (n == kT) {
+#if !defined(__clang__)  // clang has no ivdep; it checks the aliasing at run time instead
 #pragma GCC ivdep
+#endif
         for (std::size_t l = 0; l < kT; ++l) a[l] += static_cast<double>(w[l]) * cd;
       } else {
         for (std::size_t l = 0; l < n; ++l) a[l] += static_cast<double>(w[l]) * cd;
