@@ -7,7 +7,7 @@
 #include <cstring>
 
 #include "core/util/errors.h"
-#include "core/geometry/mesh.h"
+#include "core/io/mesh.h"
 #include "core/io/points_io.h"
 
 namespace gc {

@@ -13,7 +13,7 @@
 #include "core/deform/distortion.h"
 #include "core/util/errors.h"
 #include "core/util/memory_budget.h"
-#include "core/geometry/mesh.h"
+#include "core/io/mesh.h"
 #include "core/io/output_files.h"
 #include "core/io/points_io.h"
 

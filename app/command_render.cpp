@@ -11,7 +11,7 @@
 #include "core/io/image.h"
 #include "core/util/memory_budget.h"
 #include "core/io/output_files.h"
-#include "core/deform/scene_deformation.h"
+#include "core/scene/scene_deformation.h"
 #include "core/scene/scene_file.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"

@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "core/util/errors.h"
-#include "core/geometry/mesh.h"
+#include "core/io/mesh.h"
 #include "render/gl.h"
 
 namespace gc {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/util/errors.h"
-#include "core/deform/scene_deformation.h"
+#include "core/scene/scene_deformation.h"
 #include "render/framebuffer.h"
 #include "render/gpu_deformer.h"
 

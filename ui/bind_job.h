@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "core/scene/scene.h"
-#include "core/deform/scene_deformation.h"
+#include "core/scene/scene_deformation.h"
 
 namespace gc {
 

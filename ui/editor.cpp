@@ -15,7 +15,7 @@
 #include "core/util/errors.h"
 #include "core/io/gltf_io.h"
 #include "core/io/image.h"
-#include "core/geometry/mesh.h"
+#include "core/io/mesh.h"
 #include "core/io/obj_io.h"
 #include "core/scene/scene_file.h"
 #include "core/scene/scene_from_files.h"

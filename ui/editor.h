@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/scene/scene.h"
-#include "core/deform/scene_deformation.h"
+#include "core/scene/scene_deformation.h"
 #include "render/framebuffer.h"
 #include "render/gpu_deformer.h"
 #include "render/offscreen_render.h"
