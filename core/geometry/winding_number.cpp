@@ -1,12 +1,20 @@
 // Winding numbers and signed volumes by solid angles (3D) and angles (2D).
 #include "core/geometry/winding_number.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gc {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+/// Beyond these magnitudes of the vectors from the point to a face's corners, their products
+/// (up to cubes) could leave the double range.
+constexpr double kLarge = 1e100, kSmall = 1e-100;
+
+double maxAbs(const glm::dvec3& v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
 
 template <typename F>
 void forFaces(std::size_t total, const std::vector<int>& faces, F&& f) {
@@ -23,11 +31,20 @@ double windingNumber(const Cage3& cage, const glm::dvec3& p, const std::vector<i
   double sum = 0.0;
   forFaces(cage.numFaces(), faces, [&](std::size_t j) {
     const auto& f = cage.faces[j];
-    const glm::dvec3 a = cage.vertices[f[0]] - p, b = cage.vertices[f[1]] - p,
-                     c = cage.vertices[f[2]] - p;
+    glm::dvec3 a = cage.vertices[f[0]] - p, b = cage.vertices[f[1]] - p,
+               c = cage.vertices[f[2]] - p;
+    // The solid angle does not change with the scale of a, b, c: bring them near 1 where the
+    // products below would overflow (a point beyond ~1e100) or underflow (a tiny cage).
+    const double scale = std::max({maxAbs(a), maxAbs(b), maxAbs(c)});
+    if (scale > kLarge || (scale < kSmall && scale > 0.0)) {
+      a /= scale;
+      b /= scale;
+      c /= scale;
+    }
     const double la = glm::length(a), lb = glm::length(b), lc = glm::length(c);
     const double num = glm::dot(a, glm::cross(b, c));
-    const double den = la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb + glm::dot(b, c) * la;
+    const double den =
+        la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb + glm::dot(b, c) * la;
     if (num == 0.0) return;  // coplanar: no contribution (principal value)
     sum += 2.0 * std::atan2(num, den);
   });
@@ -38,7 +55,12 @@ double windingNumber(const Cage2& cage, const glm::dvec2& p, const std::vector<i
   double sum = 0.0;
   forFaces(cage.numFaces(), faces, [&](std::size_t j) {
     const auto& f = cage.faces[j];
-    const glm::dvec2 a = cage.vertices[f[0]] - p, b = cage.vertices[f[1]] - p;
+    glm::dvec2 a = cage.vertices[f[0]] - p, b = cage.vertices[f[1]] - p;
+    const double scale = std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
+    if (scale > kLarge || (scale < kSmall && scale > 0.0)) {  // as in 3D: the angle is scale-free
+      a /= scale;
+      b /= scale;
+    }
     const double cross = a.x * b.y - a.y * b.x;
     if (cross == 0.0) return;
     sum += std::atan2(cross, glm::dot(a, b));

@@ -502,6 +502,56 @@ bool isDenseFloatVec3(const tinygltf::Model& m, int a) {
          acc.byteOffset + (acc.count - 1) * stride + 12 <= view.byteLength;
 }
 
+/// True when no other accessor (sparse parts included) or image reads any byte that overwriting
+/// the dense VEC3 float accessor `a` in place would write: its bytes are [start + i stride, start +
+/// i stride + 12). Interleaved attributes of one view (same stride, disjoint fields) share no byte.
+bool ownsItsBytes(const tinygltf::Model& m, int a) {
+  const tinygltf::Accessor& acc = m.accessors[a];
+  const tinygltf::BufferView& view = m.bufferViews[acc.bufferView];
+  const std::size_t stride = view.byteStride ? view.byteStride : 12;
+  const std::size_t start = view.byteOffset + acc.byteOffset;
+  const std::size_t end = start + (acc.count - 1) * stride + 12;
+  // [b0, b1) of buffer `buffer` read by someone else: shared when it meets [start, end), unless it is
+  // another field of the same interleaved view.
+  auto clashes = [&](int bufferView, std::size_t offset, std::size_t bytes, std::size_t field,
+                     bool sameStrideField) {
+    if (bufferView < 0 || static_cast<std::size_t>(bufferView) >= m.bufferViews.size()) return false;
+    const tinygltf::BufferView& other = m.bufferViews[bufferView];
+    if (other.buffer != view.buffer) return false;
+    const std::size_t b0 = other.byteOffset + offset, b1 = b0 + bytes;
+    if (b1 <= start || end <= b0) return false;
+    if (sameStrideField && bufferView == acc.bufferView && view.byteStride > 0) {
+      const std::size_t mine = acc.byteOffset % stride, theirs = offset % stride;
+      if (mine + 12 <= stride && theirs + field <= stride && (mine + 12 <= theirs || theirs + field <= mine))
+        return false;
+    }
+    return true;
+  };
+  for (std::size_t b = 0; b < m.accessors.size(); ++b) {
+    if (static_cast<int>(b) == a) continue;
+    const tinygltf::Accessor& o = m.accessors[b];
+    const std::size_t element = std::size_t(componentSize(o.componentType)) * componentCount(o.type);
+    if (o.bufferView >= 0 && static_cast<std::size_t>(o.bufferView) < m.bufferViews.size() && o.count > 0) {
+      const tinygltf::BufferView& ov = m.bufferViews[o.bufferView];
+      const std::size_t os = ov.byteStride ? ov.byteStride : element;
+      if (clashes(o.bufferView, o.byteOffset, (o.count - 1) * os + element, element, os == stride))
+        return false;
+    }
+    if (o.sparse.isSparse) {
+      if (clashes(o.sparse.indices.bufferView, o.sparse.indices.byteOffset,
+                  std::size_t(o.sparse.count) * componentSize(o.sparse.indices.componentType), 0, false) ||
+          clashes(o.sparse.values.bufferView, o.sparse.values.byteOffset,
+                  std::size_t(o.sparse.count) * element, 0, false))
+        return false;
+    }
+  }
+  for (const tinygltf::Image& image : m.images)
+    if (image.bufferView >= 0 && static_cast<std::size_t>(image.bufferView) < m.bufferViews.size() &&
+        clashes(image.bufferView, 0, m.bufferViews[image.bufferView].byteLength, 0, false))
+      return false;
+  return true;
+}
+
 void overwriteVec3(tinygltf::Model& m, int a, const std::vector<float>& xyz, bool minMax) {
   tinygltf::Accessor& acc = m.accessors[a];
   const tinygltf::BufferView& view = m.bufferViews[acc.bufferView];
@@ -580,6 +630,13 @@ void consolidateBuffers(tinygltf::Model& m) {
 }
 
 std::string serialize(tinygltf::Model& m, bool binary) {
+  // tinygltf writes a scene with nothing in it as null, which it then refuses to read back: name it.
+  for (std::size_t i = 0; i < m.scenes.size(); ++i) {
+    tinygltf::Scene& scene = m.scenes[i];
+    if (scene.nodes.empty() && scene.name.empty() && scene.extensions.empty() &&
+        scene.extras.Type() == tinygltf::NULL_TYPE)
+      scene.name = "scene " + std::to_string(i);
+  }
   tinygltf::TinyGLTF writer;
   writer.SetImageWriter(keepImageUri, nullptr);
   std::ostringstream out;
@@ -699,7 +756,7 @@ std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& p
           if (kv.second == range.accessor) ++refsHere;
       int posAccessor = range.accessor;
       if (inPlace && isDenseFloatVec3(m, range.accessor) && refsHere == uses[range.accessor] &&
-          range.count > 0)
+          range.count > 0 && ownsItsBytes(m, range.accessor))
         overwriteVec3(m, range.accessor, xyz, true);
       else if (range.count > 0)
         posAccessor = addVec3Accessor(m, xyz, true);
@@ -751,7 +808,7 @@ std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& p
         }
         if (inPlace && normalAccessors.size() == 1 && isDenseFloatVec3(m, oldNormals) &&
             m.accessors[oldNormals].count == range.count && normalRefsHere == uses[oldNormals] &&
-            refsInRange == normalRefsHere)
+            refsInRange == normalRefsHere && ownsItsBytes(m, oldNormals))
         {
           overwriteVec3(m, oldNormals, nf, false);
           normalAccessor = oldNormals;

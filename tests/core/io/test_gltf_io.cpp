@@ -470,3 +470,73 @@ TEST_CASE("glTF: an embedded crafted JPEG is kept as bytes, never decoded", "[gl
     CHECK(readFileBytes(dir.file("evil_out.glb")).find(evil) != std::string::npos);
   }
 }
+
+TEST_CASE("glTF: positions whose bytes other data also reads are not overwritten in place",
+          "[gltf_io]") {
+  // Nine zero floats: the positions of a degenerate triangle, and (through a second view over the
+  // same first bytes) its three UNSIGNED_BYTE indices 0, 0, 0. Writing new positions into those
+  // bytes would change the indices (the fuzzer found "index 16256 out of range" on reading back).
+  GltfBuilder b;
+  const std::vector<float> zeros(9, 0.0f);
+  const int pos = b.floats(zeros, 3);
+  b.views.push_back("{\"buffer\":0,\"byteOffset\":0,\"byteLength\":3}");
+  b.accessors.push_back("{\"bufferView\":" + std::to_string(b.views.size() - 1) +
+                        ",\"componentType\":5121,\"count\":3,\"type\":\"SCALAR\"}");
+  const std::string meshes = "[{\"primitives\":[{\"attributes\":{\"POSITION\":" +
+                             std::to_string(pos) + "},\"indices\":" +
+                             std::to_string(b.accessors.size() - 1) + "}]}]";
+  TempFolder dir("gltf");
+  const Mesh mesh =
+      readMesh(dir.write("overlap.gltf", b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]}]")));
+  REQUIRE(mesh.numPoints() == 3);
+  const std::vector<glm::dvec3> moved = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}};
+  mesh.write(dir.file("overlap_out.gltf"), moved);
+  const Mesh back = readMesh(dir.file("overlap_out.gltf"));
+  REQUIRE(back.numPoints() == 3);
+  for (int i = 0; i < 3; ++i) CHECK(back.points()[i] == moved[i]);
+  REQUIRE(back.triangles().size() == 1);
+  CHECK(back.triangles()[0] == std::array<int, 3>{0, 0, 0});
+}
+
+TEST_CASE("glTF: interleaved positions and normals are still overwritten in place", "[gltf_io]") {
+  // One view with stride 24: position (x, y, z) then normal (x, y, z) per vertex.
+  GltfBuilder b;
+  const std::vector<float> interleaved = {0, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1};
+  const int view = b.view(interleaved.data(), interleaved.size() * 4);
+  b.views[std::size_t(view)].insert(b.views[std::size_t(view)].size() - 1, ",\"byteStride\":24");
+  b.accessors.push_back("{\"bufferView\":" + std::to_string(view) +
+                        ",\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}");
+  b.accessors.push_back("{\"bufferView\":" + std::to_string(view) +
+                        ",\"byteOffset\":12,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}");
+  const int idx = b.indices({0, 1, 2});
+  const std::string meshes =
+      "[{\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1},\"indices\":" +
+      std::to_string(idx) + "}]}]";
+  TempFolder dir("gltf");
+  const Mesh mesh =
+      readMesh(dir.write("interleaved.gltf", b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]}]")));
+  const std::vector<glm::dvec3> moved = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  mesh.write(dir.file("interleaved_out.gltf"), moved);
+  const tinygltf::Model m = loadWithTinygltf(dir.file("interleaved_out.gltf"));
+  REQUIRE(m.accessors.size() == 3);  // nothing appended: both attributes written where they were
+  CHECK(m.meshes[0].primitives[0].attributes.at("POSITION") == 0);
+  const std::vector<float> p = accessorFloats(m, 0);
+  CHECK(p == std::vector<float>{0, 0, 1, 1, 0, 1, 0, 1, 1});
+}
+
+TEST_CASE("glTF: an asset with an empty scene is written so that it reads back", "[gltf_io]") {
+  GltfBuilder b;
+  const std::string meshes = triangleMesh(b);
+  TempFolder dir("gltf");
+  const Mesh mesh = readMesh(
+      dir.write("scenes.gltf", b.json(meshes, "[{\"mesh\":0}]", "[{\"nodes\":[0]},{}]")));
+  const std::vector<glm::dvec3> moved = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  for (const char* name : {"scenes_out.gltf", "scenes_out.glb"}) {
+    INFO(name);
+    mesh.write(dir.file(name), moved);
+    const Mesh back = readMesh(dir.file(name));
+    REQUIRE(back.numPoints() == 3);
+    CHECK(back.points() == moved);
+    CHECK(loadWithTinygltf(dir.file(name)).scenes.size() == 2);
+  }
+}
