@@ -645,10 +645,18 @@ std::string serialize(tinygltf::Model& m, bool binary) {
   return out.str();
 }
 
+/// The points as glTF's 32-bit floats; InvalidInput when one lies beyond their range (a finite
+/// double there would be written as inf, and the file could not be read again).
 std::vector<float> toFloats(const glm::dvec3* p, std::size_t n) {
   std::vector<float> f(3 * n);
   for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) f[3 * i + k] = static_cast<float>(p[i][k]);
+    for (int k = 0; k < 3; ++k) {
+      f[3 * i + k] = static_cast<float>(p[i][k]);
+      if (!std::isfinite(f[3 * i + k]))
+        throw InvalidInput("a point (" + std::to_string(p[i].x) + ", " + std::to_string(p[i].y) +
+                           ", " + std::to_string(p[i].z) +
+                           ") lies outside the range of glTF's 32-bit floats (about 3.4e38)");
+    }
   return f;
 }
 

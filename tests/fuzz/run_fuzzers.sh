@@ -22,6 +22,11 @@ if [ ! -f "$list" ]; then
   exit 2
 fi
 
+# FUZZ_SEED=N: libFuzzer's random seed (CI fixes it, so that its runs repeat the same mutations);
+# unset, a new seed each run.
+seed=()
+[ -n "${FUZZ_SEED:-}" ] && seed=(-seed="$FUZZ_SEED")
+
 work="$(mktemp -d "${TMPDIR:-/tmp}/greencage_fuzz.XXXXXX")"
 status=0
 while read -r name; do
@@ -39,7 +44,7 @@ while read -r name; do
   start=$(date +%s)
   # -timeout: one input running 25 s counts as a hang; -rss_limit_mb: 2 GB as a memory blow-up.
   if ! "$exe" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=2048 -print_final_stats=1 \
-       -artifact_prefix="$work/artifacts_$name/" "$corpus" > "$work/log_$name.txt" 2>&1; then
+       "${seed[@]}" -artifact_prefix="$work/artifacts_$name/" "$corpus" > "$work/log_$name.txt" 2>&1; then
     tail -n 60 "$work/log_$name.txt"
     for f in "$work/artifacts_$name/"*; do
       [ -e "$f" ] && echo "run_fuzzers: fuzz_$name FAILED; reproducer: $f (replay: $exe $f)"

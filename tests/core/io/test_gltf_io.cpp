@@ -540,3 +540,19 @@ TEST_CASE("glTF: an asset with an empty scene is written so that it reads back",
     CHECK(loadWithTinygltf(dir.file(name)).scenes.size() == 2);
   }
 }
+
+TEST_CASE("glTF: a point beyond the range of 32-bit floats is refused, not written as inf",
+          "[gltf_io]") {
+  GltfBuilder b;
+  const std::string meshes = triangleMesh(b);
+  TempFolder dir("gltf");
+  const Mesh mesh =
+      readMesh(dir.write("far.gltf", b.json(meshes, "[{\"mesh\":0,\"translation\":[1e39,0,0]}]",
+                                            "[{\"nodes\":[0]}]")));
+  REQUIRE(mesh.numPoints() == 3);
+  CHECK(mesh.points()[0].x == 1e39);
+  const std::string message =
+      invalidInputMessage([&] { mesh.write(dir.file("far_out.glb"), mesh.points()); });
+  CHECK_THAT(message, Catch::Contains("outside the range of glTF's 32-bit floats"));
+  CHECK_FALSE(dir.exists("far_out.glb"));
+}
