@@ -3,6 +3,8 @@
 
 #include <tiny_gltf.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -629,20 +631,54 @@ void consolidateBuffers(tinygltf::Model& m) {
   }
 }
 
+/// tinygltf writes an object with nothing in it (a node, a scene, a material of defaults) as null,
+/// and then refuses to read it: every null element of a top-level array becomes {} again.
+std::string restoreEmptyObjects(const std::string& json) {
+  nlohmann::json root = nlohmann::json::parse(json);
+  bool changed = false;
+  for (auto& item : root.items())
+    if (item.value().is_array())
+      for (auto& element : item.value())
+        if (element.is_null()) {
+          element = nlohmann::json::object();
+          changed = true;
+        }
+  return changed ? root.dump() : json;
+}
+
+std::uint32_t readU32(const std::string& s, std::size_t at) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, s.data() + at, 4);
+  return v;
+}
+
+void appendU32(std::string& s, std::uint32_t v) {
+  s.append(reinterpret_cast<const char*>(&v), 4);
+}
+
 std::string serialize(tinygltf::Model& m, bool binary) {
-  // tinygltf writes a scene with nothing in it as null, which it then refuses to read back: name it.
-  for (std::size_t i = 0; i < m.scenes.size(); ++i) {
-    tinygltf::Scene& scene = m.scenes[i];
-    if (scene.nodes.empty() && scene.name.empty() && scene.extensions.empty() &&
-        scene.extras.Type() == tinygltf::NULL_TYPE)
-      scene.name = "scene " + std::to_string(i);
-  }
   tinygltf::TinyGLTF writer;
   writer.SetImageWriter(keepImageUri, nullptr);
   std::ostringstream out;
   if (!writer.WriteGltfSceneToStream(&m, out, !binary, binary))
     throw IoError("glTF serialisation failed");
-  return out.str();
+  const std::string written = out.str();
+  if (!binary) return restoreEmptyObjects(written);
+  // GLB: header (magic, version, length), the JSON chunk (length, "JSON", text padded with
+  // spaces to 4 bytes), then the BIN chunk as it is.
+  if (written.size() < 20) throw IoError("glTF serialisation failed");
+  const std::size_t jsonLength = readU32(written, 12);
+  if (20 + jsonLength > written.size()) throw IoError("glTF serialisation failed");
+  std::string json = restoreEmptyObjects(written.substr(20, jsonLength));
+  while (json.size() % 4) json += ' ';
+  const std::string rest = written.substr(20 + jsonLength);
+  std::string glb = written.substr(0, 8);
+  appendU32(glb, std::uint32_t(12 + 8 + json.size() + rest.size()));
+  appendU32(glb, std::uint32_t(json.size()));
+  glb += "JSON";
+  glb += json;
+  glb += rest;
+  return glb;
 }
 
 /// The points as glTF's 32-bit floats; InvalidInput when one lies beyond their range (a finite
