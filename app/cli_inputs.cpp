@@ -1,6 +1,8 @@
 // Command-line input helpers.
 #include "app/cli_inputs.h"
 
+#include "core/geometry/winding_number.h"
+
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
@@ -53,20 +55,13 @@ void printWarnings(const std::vector<std::string>& warnings) {
 
 template <int D>
 void countBindWarnings(const CageDeformer<D>& deformer, const MethodOptions& options,
+                       const typename Cage<D>::Vec* points, std::size_t count,
                        BindWarningCounts& counts) {
   const std::size_t onCage = deformer.stats().pointsOnCage;
   counts.onCage += onCage;
-  if (deformer.method().info().name != "green" || !options.exitFaces.empty()) return;
-  const std::size_t nv = deformer.restCage().numVertices();
-  std::vector<double> row(deformer.numCoefficients());
-  std::size_t outside = 0;
-  for (std::size_t p = 0; p < deformer.numPoints(); ++p) {
-    deformer.coordinateRow(p, row.data());
-    double winding = 0;
-    for (std::size_t i = 0; i < nv; ++i) winding += row[i];
-    outside += winding < 0.5 - 1e-9 ? 1 : 0;
-  }
-  counts.outside += outside;
+  if (!warnsOutsideCage(deformer.method().info(), !options.exitFaces.empty())) return;
+  counts.outsideNote = deformer.method().info().outsideNote;
+  counts.outside += countPointsOutside(deformer.restCage(), points, count, 0);
 }
 
 void reportBindWarnings(const BindWarningCounts& counts) {
@@ -77,9 +72,8 @@ void reportBindWarnings(const BindWarningCounts& counts) {
                  counts.onCage);
   if (counts.outside > counts.onCage)
     std::fprintf(stderr,
-                 "greencage: warning: %zu point(s) lie outside the cage; without --exit-faces "
-                 "they get the plain formula, which maps them to 0 at rest\n",
-                 counts.outside - counts.onCage);
+                 "greencage: warning: %zu point(s) lie outside the cage; %s\n",
+                 counts.outside - counts.onCage, counts.outsideNote.c_str());
 }
 
 template <int D>
@@ -105,9 +99,9 @@ void addBlockPointsOption(CLI::App* cmd, std::size_t& value) {
 }
 
 template void countBindWarnings<2>(const CageDeformer<2>&, const MethodOptions&,
-                                   BindWarningCounts&);
+                                   const glm::dvec2*, std::size_t, BindWarningCounts&);
 template void countBindWarnings<3>(const CageDeformer<3>&, const MethodOptions&,
-                                   BindWarningCounts&);
+                                   const glm::dvec3*, std::size_t, BindWarningCounts&);
 template std::size_t coefficientCount<2>(const DeformationMethod<2>&, const Cage2&);
 template std::size_t coefficientCount<3>(const DeformationMethod<3>&, const Cage3&);
 

@@ -27,17 +27,19 @@ void printWarnings(const std::vector<std::string>& warnings);
 /// What a bind found worth a warning, summed over the blocks of a job.
 struct BindWarningCounts {
   std::size_t onCage = 0;   ///< points on the cage
-  std::size_t outside = 0;  ///< winding below 1/2 (counted for Green without exit faces only)
+  std::size_t outside = 0;  ///< winding below 1/2 (counted when warnsOutsideCage only)
+  std::string outsideNote;  ///< the method's MethodInfo::outsideNote
 };
 
-/// Adds the points of `deformer`'s current binding that lie on the cage and, for Green without
-/// exit faces, outside it, to `counts`.
+/// Adds the points of `deformer`'s current binding (`points`, `count` of them) that lie on the
+/// cage and, when the method misplaces them (warnsOutsideCage), outside it, to `counts`.
 template <int D>
 void countBindWarnings(const CageDeformer<D>& deformer, const MethodOptions& options,
+                       const typename Cage<D>::Vec* points, std::size_t count,
                        BindWarningCounts& counts);
 
-/// Warns about points on the cage (valid input, principal value) and, for Green without exit
-/// faces, about exterior points (the plain formula sends them to 0 at rest).
+/// Warns about points on the cage (valid input, principal value) and, when the method misplaces
+/// them, about exterior points (with the method's outsideNote).
 void reportBindWarnings(const BindWarningCounts& counts);
 
 /// The number of coefficients per point of `method` for the cage `rest` (green: nv + nf, mvc: nv).

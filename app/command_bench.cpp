@@ -119,7 +119,7 @@ int runEditorBench(const BenchOptions& opt) {
   printRendererLine();
   if (!opt.cage.empty()) {
     Scene scene = sceneFromFiles({opt.mesh, opt.cage});
-    scene.view = opt.method == "mvc" ? ViewMode::Mvc : ViewMode::Green;
+    scene.view = {opt.method};
     benchEditorDrag("", std::move(scene), opt.editorFrames, size);
     return 0;
   }
@@ -131,7 +131,7 @@ int runEditorBench(const BenchOptions& opt) {
     scene.model.positions = mesh.vertices;
     scene.model.triangles = mesh.faces;
     scene.restCage3 = scene.deformedCage3 = cage;
-    scene.view = opt.method == "mvc" ? ViewMode::Mvc : ViewMode::Green;
+    scene.view = {opt.method};
     return scene;
   };
   benchEditorDrag("armadillo173k.",
@@ -197,7 +197,7 @@ Command addBenchCommand(CLI::App& app) {
       "a 16/28 cage). Prints one 'name: value' line per figure.");
   cmd->add_option("--cage", opt->cage, "Rest cage (OBJ, .cage2)");
   cmd->add_option("--mesh", opt->mesh, "Model whose vertices are bound (OBJ, glTF) or points file");
-  cmd->add_option("--method", opt->method, "green or mvc")->capture_default_str();
+  cmd->add_option("--method", opt->method, knownMethodNames())->capture_default_str();
   cmd->add_option("--runs", opt->runs, "Runs per figure (medians)")->capture_default_str();
   cmd->add_option("--threads", opt->threads, "Threads (0: all)")->capture_default_str();
   cmd->add_flag("--editor", opt->editor,

@@ -9,6 +9,7 @@
 #include "app/command.h"
 #include "core/deform/block_binding.h"
 #include "core/deform/cage_deformer.h"
+#include "core/deform/deformation_method.h"
 #include "core/util/memory_budget.h"
 #include "core/io/output_files.h"
 #include "core/io/points_io.h"
@@ -46,11 +47,11 @@ void writeCoords(const Cage<D>& cage, const std::vector<typename Cage<D>::Vec>& 
   bind.threads = opt.threads;
   BindWarningCounts warnings;
   std::vector<double> table;
-  bindInBlocks(deformer, cage, points, bind, block, [&](std::size_t, std::size_t count) {
+  bindInBlocks(deformer, cage, points, bind, block, [&](std::size_t begin, std::size_t count) {
     table.resize(count * columns);
     for (std::size_t p = 0; p < count; ++p) deformer.coordinateRow(p, &table[p * columns]);
     writeCsv(out, table.data(), count, columns);
-    countBindWarnings(deformer, mopt, warnings);
+    countBindWarnings(deformer, mopt, points.data() + begin, count, warnings);
     if (!out) outputs.commit();  // a write failed: stop now (commit throws the reason)
   });
   outputs.commit();
@@ -73,13 +74,15 @@ int runCoords(const CoordsOptions& opt) {
 
 Command addCoordsCommand(CLI::App& app) {
   auto opt = std::make_shared<CoordsOptions>();
+  std::string columns;
+  for (const MethodInfo& m : deformationMethods())
+    columns += (columns.empty() ? "" : "; ") + m.name + ": " + m.coordinateColumns;
   CLI::App* cmd = app.add_subcommand(
-      "coords",
-      "Compute the coordinates of points with respect to a cage. CSV, one row per point, %.17g: "
-      "green: phi_0..phi_{nv-1} then psi_0..psi_{nf-1}; mvc: lambda_0..lambda_{nv-1}.");
+      "coords", "Compute the coordinates of points with respect to a cage. CSV, one row per point, "
+                "%.17g: " + columns + ".");
   cmd->add_option("--cage", opt->cage, "Rest cage (OBJ 3D or 2D, .cage2)")->required();
   cmd->add_option("--points", opt->points, "Points file: one point per line")->required();
-  cmd->add_option("--method", opt->method, "green or mvc")->required();
+  cmd->add_option("--method", opt->method, knownMethodNames())->required();
   cmd->add_option("--exit-faces", opt->exitFaces,
                   "Comma-separated zero-based exit faces (green): exterior points take the "
                   "extension through the nearest");

@@ -80,7 +80,7 @@ void deformAndWrite(const Cage<D>& rest, const Cage<D>& deformed,
   std::vector<typename CageDeformer<D>::Mat> J(bind.gradients ? block : 0);
   std::vector<double> rows;
   bindInBlocks(deformer, rest, in, bind, block, [&](std::size_t begin, std::size_t count) {
-    countBindWarnings(deformer, mopt, warnings);
+    countBindWarnings(deformer, mopt, in.data() + begin, count, warnings);
     deformer.deform(deformed, moved.data());
     if (model) {
       for (std::size_t i = 0; i < count; ++i)
@@ -150,7 +150,7 @@ Command addDeformCommand(CLI::App& app) {
   cmd->add_option("--mesh", opt->mesh,
                   "Mesh (OBJ, glTF); output keeps every element, format by "
                   "the --out extension");
-  cmd->add_option("--method", opt->method, "green or mvc")->required();
+  cmd->add_option("--method", opt->method, knownMethodNames())->required();
   cmd->add_option(
       "--scale-blend", opt->scaleBlend,
       "Blend t of the stretch factors, s = t s_j + (1 - t), in [0, 1] (green; default 1)");

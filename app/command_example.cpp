@@ -18,6 +18,7 @@
 #include "core/io/points_io.h"
 #include "core/geometry/procedural_shapes.h"
 #include "core/scene/scene.h"
+#include "core/scene/scene_view.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"
 
@@ -85,7 +86,7 @@ int runExample(const ExampleOptions& opt) {
       "The twisted bar of Lipman et al. 2008, figure 8: a %zu-vertex bar in a %zu-vertex "
       "cage, twisted by 2 pi in four quarter turns.\n",
       bar.numVertices(), cage.numVertices());
-  for (const std::string method : {"green", "mvc"}) {
+  for (const std::string& method : sideBySideMethods()) {
     CageDeformer<3> deformer(makeDeformationMethod<3>(method, {}));
     BindOptions bind;
     bind.threads = opt.threads;
@@ -116,7 +117,7 @@ int runExample(const ExampleOptions& opt) {
     scene.model.triangles = bar.faces;
     scene.restCage3 = cage;
     scene.deformedCage3 = twisted;
-    scene.view = ViewMode::SideBySide;
+    scene.view = sideBySideMethods();
     scene.display.distortion = true;
     scene.camera.yaw = 0.25;
     scene.camera.pitch = 0.35;

@@ -13,6 +13,7 @@
 #include "core/io/output_files.h"
 #include "core/scene/scene_deformation.h"
 #include "core/scene/scene_file.h"
+#include "core/scene/scene_view.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"
 #include "render/scene_renderer.h"
@@ -39,10 +40,7 @@ void checkRenderMemory(const Scene& scene, glm::ivec2 size, const std::string& m
   const bool gradients = scene.display.distortion || scene.display.histogram;
   const std::size_t n = scene.model.positions.size();
   MemoryEstimate memory;
-  for (const std::string method : {"green", "mvc"}) {
-    if ((method == "green" && scene.view == ViewMode::Mvc) ||
-        (method == "mvc" && scene.view == ViewMode::Green))
-      continue;
+  for (const std::string& method : scene.view) {
     const std::size_t nc = sceneCoefficients(scene, method);
     memory.add(method + " coordinates" + (gradients ? " and gradients" : "") + " (" +
                    std::to_string(n) + " points x " + std::to_string(nc) + " coefficients)",
@@ -57,18 +55,12 @@ int runRender(const RenderOptions& opt) {
   parseDeformOn(opt.deformOn);  // refuse a bad value before any work
   const glm::ivec2 size = parseImageSize(opt.size);
   Scene scene = loadScene(opt.scene);
-  if (!opt.view.empty()) scene.view = parseViewMode(opt.view);
+  if (!opt.view.empty()) {
+    scene.view = parseView(opt.view);
+    checkView(scene.view, scene.dim);
+  }
   if (opt.distortion) scene.display.distortion = true;
   if (opt.histogram) scene.display.histogram = true;
-
-  if (scene.view != ViewMode::Mvc && scene.exitFaces.empty()) {
-    const std::size_t outside = countModelPointsOutsideCage(scene);
-    if (outside > 0)
-      std::fprintf(stderr,
-                   "greencage: warning: %zu of %zu model points lie outside the cage; without exit "
-                   "faces Green sends them towards 0 (set \"exit_faces\" in the scene)\n",
-                   outside, scene.model.positions.size());
-  }
   checkRenderMemory(scene, size, opt.maxMemory);
   std::unique_ptr<GlContext> context = createHeadlessContext(opt.glBackend);
   const std::string renderer = loadGl(*context);
@@ -78,6 +70,8 @@ int runRender(const RenderOptions& opt) {
 
   const OffscreenFrame result =
       renderOffscreen(scene, sceneRenderer, renderer, size, parseDeformOn(opt.deformOn));
+  for (const std::string& warning : result.warnings)
+    std::fprintf(stderr, "greencage: warning: %s\n", warning.c_str());
   if (!result.note.empty()) std::fprintf(stderr, "greencage: %s\n", result.note.c_str());
   if (!sceneRenderer.textureWarning().empty())
     std::fprintf(stderr, "greencage: warning: %s\n", sceneRenderer.textureWarning().c_str());
@@ -100,7 +94,7 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("scene", opt->scene, "Scene file or demo:NAME")->required();
   cmd->add_option("--out", opt->out, "Output PNG ('-': standard output)")->required();
   cmd->add_option("--size", opt->size, "Image size WxH")->capture_default_str();
-  cmd->add_option("--view", opt->view, "green, mvc or side-by-side (default: the scene's)");
+  cmd->add_option("--view", opt->view, "A method (" + knownMethodNames() + "), side-by-side, or 2-4 methods separated by commas (default: the scene's)");
   cmd->add_flag("--distortion", opt->distortion, "Colour the model by sigma_max/sigma_min");
   cmd->add_flag("--histogram", opt->histogram, "Draw the distortion histogram");
   cmd->add_option("--deform-on", opt->deformOn, "auto (the faster path for this GL), cpu or gpu")

@@ -58,7 +58,7 @@ void benchFrames(const std::string& prefix, const Cage3& cage, const Cage3& defo
   scene.model.triangles = mesh.faces;
   scene.restCage3 = cage;
   scene.deformedCage3 = deformed;
-  scene.view = method == "mvc" ? ViewMode::Mvc : ViewMode::Green;
+  scene.view = {method};
   CageDeformer<3> deformer(makeDeformationMethod<3>(method, {}));
   BindOptions bind;
   bind.threads = threads;
@@ -72,7 +72,7 @@ void benchFrames(const std::string& prefix, const Cage3& cage, const Cage3& defo
   frame.scene = &scene;
   std::vector<glm::dvec3> positions(mesh.vertices.size());
   deformer.deform(deformed, positions.data());
-  (scene.view == ViewMode::Mvc ? frame.mvc : frame.green).positions = &positions;
+  frame.of(method).positions = &positions;
   scene.camera = renderer.layout(frame, width, height).front().camera;
   scene.camera.autoFrame = false;
   using Clock = std::chrono::steady_clock;
@@ -91,7 +91,7 @@ void benchFrames(const std::string& prefix, const Cage3& cage, const Cage3& defo
     FrameInput gpuFrame;
     gpuFrame.scene = &scene;
     gpuFrame.gpuPositions = true;
-    const unsigned buffer = renderer.modelBuffers(scene.view).positionBuffer();
+    const unsigned buffer = renderer.modelBuffers(method).positionBuffer();
     for (int r = 0; r < runs; ++r) {
       const auto t0 = Clock::now();
       gpuDeformer.deform(deformer, deformed, buffer);

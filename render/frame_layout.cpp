@@ -95,7 +95,7 @@ FrameLayout arrangeFrame(const FramePanels& p,
         v.height -= stripH;
       }
       if (v.width < minView || v.height < minView) return false;
-      out.views.push_back({ViewMode::Green, v, {}, {}});
+      out.views.push_back({"", v, {}, {}});
       if (!labels) continue;
       const glm::ivec2 box = p.labels[std::size_t(k)];
       if (topStrip)
@@ -140,7 +140,7 @@ FrameLayout arrangeFrame(const FramePanels& p,
     best.columns = n;
     for (int k = 0; k < n; ++k) {
       const auto [x, w] = part(0, width, n, k);
-      best.views.push_back({ViewMode::Green, Viewport{x, 0, w, height}, {}, {}});
+      best.views.push_back({"", Viewport{x, 0, w, height}, {}, {}});
     }
     if (labels)
       for (std::size_t k = 0; k < best.views.size(); ++k) {

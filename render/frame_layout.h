@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <glm/glm.hpp>
+#include <string>
 #include <vector>
 
 #include "core/scene/scene.h"
@@ -14,7 +15,7 @@ namespace gc {
 /// One view of a frame: the method, its rectangle, and the camera after autoFrame (a UI can copy it
 /// into the scene and turn autoFrame off to keep the view still).
 struct ViewLayout {
-  ViewMode method = ViewMode::Green;  ///< Green or Mvc
+  std::string method;  ///< the registered method shown ("green", "mvc", ...)
   Viewport viewport;
   Camera camera;
   ViewMatrices matrices;

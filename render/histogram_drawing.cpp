@@ -1,4 +1,6 @@
 // The distortion histogram panel: log-count bars and step outlines per method (paper figure 13).
+#include <algorithm>
+
 #include "core/deform/deformation_method.h"
 #include "render/scene_drawing.h"
 
@@ -22,10 +24,15 @@ void SceneRenderer::drawHistogram(const FrameInput& in, const Viewport& where, g
     const char* name;
   };
   std::vector<Series> series;
-  const MethodInfo &green = methodInfo("green"), &mvc = methodInfo("mvc");
-  if (in.green.distortion)
-    series.push_back({in.green.distortion, green.colour, green.shortLabel.c_str()});
-  if (in.mvc.distortion) series.push_back({in.mvc.distortion, mvc.colour, mvc.shortLabel.c_str()});
+  // One series per method with a distortion: the shown ones in their order, then others by name.
+  std::vector<std::string> names = scene.view;
+  for (const auto& [name, frame] : in.methods)
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  for (const std::string& name : names) {
+    const MethodInfo& method = methodInfo(name);
+    if (const std::vector<float>* values = frameOf(in, name).distortion)
+      series.push_back({values, method.colour, method.shortLabel.c_str()});
+  }
 
   // Axis label widths decide the plot rectangle.
   const float legendH = ascent + pad;

@@ -1,31 +1,26 @@
-// One scene rendered offscreen the way `greencage render` does it: bind the methods the view needs,
-// deform on the CPU or the GPU, draw, read the pixels back.
+// One scene rendered offscreen the way `greencage render` does it: bind the methods the view shows,
+// deform on the CPU or the GPU (MethodDeformation, as the editor does), draw, read the pixels back.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/io/image.h"
 #include "core/scene/scene.h"
+#include "render/method_deformation.h"
 #include "render/scene_renderer.h"
 
 namespace gc {
-
-enum class DeformOn { Auto, Cpu, Gpu };
-
-/// "auto", "cpu", "gpu" -> DeformOn (InvalidInput otherwise).
-DeformOn parseDeformOn(const std::string& name);
-
-/// Software GL (llvmpipe, softpipe) runs vertex shaders on one thread: there the CPU deformation
-/// plus an upload is faster than the GPU path (measured on the reference machine: about 100-130
-/// ms for the vertex stage of 173K points against about 20 ms on the CPU with two threads).
-bool isSoftwareRenderer(const std::string& rendererString);
 
 struct OffscreenFrame {
   Image image;
   bool deformedOnGpu = false;
   std::string note;  ///< why the GPU path was not taken, when it was asked for but not possible
+  /// Warnings of the binds, one per shown method that misplaces model points outside the cage
+  /// (outsideCageWarning).
+  std::vector<std::string> warnings;
 };
 
 /// Renders `scene` at `size` with `renderer` (current context, GL loaded; `rendererString` as

@@ -81,16 +81,14 @@ inline int panelGap(int frameHeight) {
 
 inline const char* const kLegendTitle = "σmax/σmin";
 
-inline std::vector<ViewMode> shownMethods(const Scene& scene) {
-  if (scene.view == ViewMode::SideBySide) return {ViewMode::Green, ViewMode::Mvc};
-  return {scene.view};
+/// The named method's frame of `in` (an empty one, the rest pose, when it has none).
+inline const ModelFrame& frameOf(const FrameInput& in, const std::string& method) {
+  static const ModelFrame rest;
+  const auto it = in.methods.find(method);
+  return it == in.methods.end() ? rest : it->second;
 }
 
-inline const ModelFrame& frameOf(const FrameInput& in, ViewMode method) {
-  return method == ViewMode::Mvc ? in.mvc : in.green;
-}
-
-inline const std::vector<glm::dvec3>& positionsOf(const FrameInput& in, ViewMode method) {
+inline const std::vector<glm::dvec3>& positionsOf(const FrameInput& in, const std::string& method) {
   const ModelFrame& f = frameOf(in, method);
   return (in.gpuPositions || !f.positions) ? in.scene->model.positions : *f.positions;
 }

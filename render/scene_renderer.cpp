@@ -13,6 +13,7 @@
 #include "core/deform/distortion_scale.h"
 #include "core/util/errors.h"
 #include "core/io/image.h"
+#include "core/scene/scene_view.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/scene_drawing.h"
@@ -63,10 +64,13 @@ SceneRenderer::~SceneRenderer() {
   glDeleteVertexArrays(1, &streamVao_);
 }
 
-ModelBuffers& SceneRenderer::modelBuffers(ViewMode method) {
-  if (method == ViewMode::SideBySide)
-    throw InvalidInput("render: model buffers exist per method (Green or Mvc), not side-by-side");
-  return method == ViewMode::Mvc ? mvc_ : green_;
+ModelBuffers& SceneRenderer::modelBuffers(const std::string& method) {
+  methodInfo(method);  // throws for a name that is not registered
+  const auto it = buffers_.find(method);
+  if (it == buffers_.end())
+    throw InvalidInput("render: no model buffers for method '" + method +
+                       "' yet (prepare() makes them for the shown methods)");
+  return *it->second;
 }
 
 void SceneRenderer::invalidateModel() {
@@ -84,10 +88,17 @@ void SceneRenderer::prepare(const Scene& scene) {
   key.numColours = m.colours.size();
   key.numTexcoords = m.texcoords.size();
   key.dim = scene.dim;
-  if (modelValid_ && key == modelKey_) return;
+  const bool same = modelValid_ && key == modelKey_;
+  for (const std::string& method : scene.view) {
+    if (buffers_.count(method)) continue;
+    methodInfo(method);  // throws for a name that is not registered
+    auto made = std::make_unique<ModelBuffers>();
+    if (same) made->setModel(m, scene.dim == 3);
+    buffers_.emplace(method, std::move(made));
+  }
+  if (same) return;
   modelValid_ = false;
-  green_.setModel(m, scene.dim == 3);
-  mvc_.setModel(m, scene.dim == 3);
+  for (auto& [method, buffers] : buffers_) buffers->setModel(m, scene.dim == 3);
   if (texture_) glDeleteTextures(1, &texture_);
   texture_ = 0;
   if (m.texture && m.texture->width > 0 && m.texture->height > 0 && !m.texcoords.empty())
@@ -153,13 +164,14 @@ std::vector<glm::dvec3> SceneRenderer::shownPoints(const FrameInput& in,
                                                    std::size_t maxModelPoints) const {
   const Scene& scene = *in.scene;
   std::vector<glm::dvec3> points;
-  for (ViewMode m : shownMethods(scene)) {
-    const ModelBuffers& buffers = m == ViewMode::Mvc ? mvc_ : green_;
+  for (const std::string& m : scene.view) {
+    const auto buffers = buffers_.find(m);
     // The GPU buffers are read back only for framing (interactive callers keep autoFrame off and
     // the arrangement then follows the rest positions).
-    if (in.gpuPositions && scene.camera.autoFrame && modelValid_ &&
-        std::size_t(buffers.numVertices()) == scene.model.positions.size()) {
-      for (const glm::vec3& p : buffers.downloadPositions()) points.push_back(glm::dvec3(p));
+    if (in.gpuPositions && scene.camera.autoFrame && modelValid_ && buffers != buffers_.end() &&
+        std::size_t(buffers->second->numVertices()) == scene.model.positions.size()) {
+      for (const glm::vec3& p : buffers->second->downloadPositions())
+        points.push_back(glm::dvec3(p));
     } else {
       const std::vector<glm::dvec3>& positions = positionsOf(in, m);
       const std::size_t step =
@@ -197,11 +209,14 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
   const Scene& scene = *in.scene;
   if (scene.dim != 2 && scene.dim != 3)
     throw InvalidInput("render: scene dimension " + std::to_string(scene.dim) + " is not 2 or 3");
-  const std::vector<ViewMode> methods = shownMethods(scene);
-  const bool sideBySide = methods.size() == 2;
+  const std::vector<std::string>& methods = scene.view;
+  if (methods.empty() || methods.size() > std::size_t(kMaxShownMethods))
+    throw InvalidInput("render: the scene shows " + std::to_string(methods.size()) +
+                       " methods (1 to " + std::to_string(kMaxShownMethods) + ")");
+  const bool severalViews = methods.size() > 1;
   bool legend = false;
   if (scene.display.distortion)
-    for (ViewMode m : methods) legend = legend || frameOf(in, m).distortion != nullptr;
+    for (const std::string& m : methods) legend = legend || frameOf(in, m).distortion != nullptr;
   const bool histogram = scene.display.histogram;
   const glm::ivec2 frame(width, height);
   const int gap = panelGap(height);
@@ -213,9 +228,9 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
   panels.height = height;
   panels.views = int(methods.size());
   panels.gap = gap;
-  if (sideBySide && text_)
-    for (ViewMode m : methods)
-      panels.labels.push_back(labelBoxSize(methodInfo(viewModeName(m)).shortLabel, height));
+  if (severalViews && text_)
+    for (const std::string& m : methods)
+      panels.labels.push_back(labelBoxSize(methodInfo(m).shortLabel, height));
   panels.legend = legend;
   if (legend) {
     panels.legendVertical = legendGeometry(scale, frame, false).size;
@@ -270,9 +285,7 @@ void SceneRenderer::render(const FrameInput& in, unsigned framebuffer, int width
   if (scene.dim != 2 && scene.dim != 3)
     throw InvalidInput("render: scene dimension " + std::to_string(scene.dim) + " is not 2 or 3");
   const std::size_t n = scene.model.positions.size();
-  for (ViewMode m : {ViewMode::Green, ViewMode::Mvc}) {
-    const ModelFrame& f = frameOf(in, m);
-    const std::string name = viewModeName(m);
+  for (const auto& [name, f] : in.methods) {
     if (f.positions && !in.gpuPositions && f.positions->size() != n)
       throw InvalidInput(std::string("render: the ") + name + " model has " +
                          std::to_string(f.positions->size()) + " positions, the scene model " +
@@ -351,7 +364,7 @@ void SceneRenderer::render(const FrameInput& in, unsigned framebuffer, int width
     drawRects(separator, frame);
   }
   for (std::size_t k = 0; k < parts.labels.size() && k < views.size(); ++k) {
-    const MethodInfo& method = methodInfo(viewModeName(views[k].method));
+    const MethodInfo& method = methodInfo(views[k].method);
     drawLabel(method.shortLabel, method.colour, parts.labels[k], frame);
   }
   if (parts.legend.width > 0)

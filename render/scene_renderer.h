@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,11 +28,15 @@ struct ModelFrame {
   const std::vector<float>* distortion = nullptr;
 };
 
-/// What render() draws. A single view (ViewMode::Green or ::Mvc) reads only that method's
-/// ModelFrame; side-by-side reads both. The histogram overlays every non-null distortion.
+/// What render() draws: one view per method of scene->view, each reading that method's ModelFrame
+/// (a method without one is drawn at rest). The histogram overlays every non-null distortion, the
+/// shown methods' first (callers fill only the shown methods: one curve each).
 struct FrameInput {
   const Scene* scene = nullptr;
-  ModelFrame green, mvc;
+  /// The deformed models by method name ("green", "mvc", ...); only the shown ones are read.
+  std::map<std::string, ModelFrame> methods;
+  /// The named method's frame, made when absent.
+  ModelFrame& of(const std::string& method) { return methods[method]; }
   /// Indices of deformed-cage vertices drawn in the selection colour (out-of-range ones skipped).
   std::vector<int> selectedVertices;
   /// GPU positions: the model positions are already in modelBuffers(...).positionBuffer() (filled
@@ -53,8 +58,6 @@ inline const glm::vec3 kCageVertex{0.16f, 0.42f, 0.85f};
 inline const glm::vec3 kSelectedVertex{0.95f, 0.18f, 0.12f};
 inline const glm::vec3 kExitFace{1.00f, 0.55f, 0.10f};  ///< drawn translucent
 inline const glm::vec3 kRestCage{0.35f, 0.37f, 0.42f};  ///< drawn faint
-inline const glm::vec3 kGreenMethod = methodInfo("green").colour;  ///< from the method registry
-inline const glm::vec3 kMvcMethod = methodInfo("mvc").colour;
 inline const glm::vec3 kText{0.10f, 0.11f, 0.14f};
 }  // namespace palette
 
@@ -69,8 +72,9 @@ inline const glm::vec3 kText{0.10f, 0.11f, 0.14f};
 /// height for a picture spanning [0, height] with y up; alpha blended over the background) or
 /// coloured. Distortion colours: viridis of log(ratio) / log(distortionMax), interpolated per
 /// pixel, with a legend bar (ticks 1, 3, 10, ...). Selected vertices are drawn on top of
-/// everything. Side-by-side: Green left and MVC right (or Green above MVC when that shows the
-/// content larger), one camera, each labelled. Histogram: a panel below the views (paper figure
+/// everything. Several methods: a grid of views in the order of scene.view (two: left and right,
+/// or stacked when that shows the content larger), one camera, each labelled with the method's
+/// short label and colour from the registry. Histogram: a panel below the views (paper figure
 /// 13). Labels, legend and histogram are laid out in margins outside the views (see FrameLayout).
 /// No multisampling; the same input gives the same pixels.
 class SceneRenderer {
@@ -92,25 +96,27 @@ class SceneRenderer {
   /// (InvalidInput when not positive).
   void render(const FrameInput& in, unsigned framebuffer, int width, int height);
 
-  /// The views of a width x height frame of `in` (one, or two side by side), cameras framed when
+  /// The views of a width x height frame of `in` (one per shown method), cameras framed when
   /// scene->camera.autoFrame (framePoints): the points of the shown models, the deformed cage when
   /// shown and the rest cage when shown, with a 15% margin. The same as frameLayout(...).views.
   std::vector<ViewLayout> layout(const FrameInput& in, int width, int height) const;
 
   /// The whole frame's layout: the views and the panels beside them. Among the arrangements that
-  /// fit (side-by-side left/right or stacked; the legend in a column on the right or in a band at
+  /// fit (the view grids of viewGrids(); the legend in a column on the right or in a band at
   /// the bottom, where the histogram goes) it takes the one that shows the points above largest
   /// with the scene camera's orientation (without autoFrame: a sample of them), preferring the
   /// first listed on (near) ties; deterministic.
   FrameLayout frameLayout(const FrameInput& in, int width, int height) const;
 
-  /// Makes the model buffers of both methods match scene.model (re-created when the model's
-  /// vertex/triangle arrays, counts or texture changed; positions reset to the rest pose).
+  /// Makes the model buffers of the shown methods (and of any made before) match scene.model
+  /// (re-created when the model's vertex/triangle arrays, counts or texture changed, or made for a
+  /// method shown the first time; positions reset to the rest pose).
   /// render() calls it; a GPU deformation pass calls it first and then fills positionBuffer().
   void prepare(const Scene& scene);
 
-  /// The buffers of the Green or Mvc model (InvalidInput for SideBySide).
-  ModelBuffers& modelBuffers(ViewMode method);
+  /// The buffers of the named method's model (made by prepare() for the shown methods);
+  /// InvalidInput for a method that is not registered or has no buffers yet.
+  ModelBuffers& modelBuffers(const std::string& method);
 
   /// Forces prepare() to rebuild the model buffers (after editing the model's arrays in place).
   void invalidateModel();
@@ -171,7 +177,7 @@ class SceneRenderer {
   std::unique_ptr<TextRenderer> text_;
   std::string textWarning_;
   std::string textureWarning_;
-  ModelBuffers green_, mvc_;
+  std::map<std::string, std::unique_ptr<ModelBuffers>> buffers_;  ///< by method name
   ModelKey modelKey_;
   bool modelValid_ = false;
   unsigned texture_ = 0;

@@ -78,10 +78,10 @@ Editor::Editor(const EditorOptions& options) : options_(options) {
   renderer_ = std::make_unique<SceneRenderer>();
   if (!renderer_->hasText()) log_.warning(renderer_->textWarning());
   log_.echoToStderr(options_.logToStderr);
-  slots_[0].method = "green";
-  slots_[1].method = "mvc";
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  bindThreads_ = int(std::max(1u, hw - 1));  // all cores but one: the UI keeps one
+  session_.bindThreads = int(std::max(1u, hw - 1));  // all cores but one: the UI keeps one
+  session_.deformOn = options_.deformOn;
+  session_.glRenderer = options_.glRenderer;
   recent_.load();
   recovery_ = findRecovery();
   if (recovery_)
@@ -92,8 +92,7 @@ Editor::Editor(const EditorOptions& options) : options_(options) {
 }
 
 Editor::~Editor() {
-  for (auto& s : slots_) s.job.reset();
-  for (auto& s : slots_) s.gpu.reset();
+  session_.reset();  // the GPU coordinates go while the context is current
   renderer_.reset();
   imguiRenderer_.reset();
   view_.reset();
@@ -153,14 +152,8 @@ bool Editor::openNow(const std::vector<std::string>& files) {
 // ---- documents -------------------------------------------------------------------------------
 
 void Editor::setScene(Scene scene, const std::string& path) {
-  cancelBinds();
-  for (auto& s : slots_) {
-    s.deformation.reset();
-    s.gpu.reset();
-    s.model = DeformedModel{};
-    s.evaluatedDeform = ~0ull;
-    s.failure.clear();
-  }
+  session_.reset();
+  if (scene.view.size() > 1) compared_ = scene.view;
   for (const auto& w : scene.warnings) log_.warning(w);
   scene.warnings.clear();
   scene_ = std::move(scene);  // its camera as saved (autoFrame: framed on the first frame)
@@ -289,18 +282,15 @@ bool Editor::saveTo(const std::string& path) {
 void Editor::exportModel(const std::string& path) {
   try {
     createParentFolder(path);
-    const MethodSlot& s = slots_[scene_.view == ViewMode::Mvc ? 1 : 0];
-    std::vector<glm::dvec3> positions = s.model.positions.size() == scene_.model.positions.size()
-                                            ? s.model.positions
-                                            : scene_.model.positions;
-    if (s.evaluatedOnGpu || s.evaluatedDeform != deformVersion_) {
+    // The first shown method's model.
+    MethodSlot& s = session_.slot(scene_.view.front());
+    std::vector<glm::dvec3> positions =
+        s.model().positions.size() == scene_.model.positions.size() ? s.model().positions
+                                                                    : scene_.model.positions;
+    if (session_.usable(s, versions()) &&
+        (s.deformation->evaluatedOnGpu() || s.evaluatedDeform != deformVersion_))
       // The shown positions live on the GPU, or are older than the cage: compute them now.
-      if (bindUsable(s)) {
-        DeformedModel m;
-        s.deformation->evaluateInto(scene_, m, false);
-        positions = m.positions;
-      }
-    }
+      positions = s.deformation->poseOnCpu(scene_).positions;
     const auto normals = computeVertexNormals(positions, scene_.model.triangles);
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
@@ -546,18 +536,7 @@ void Editor::frame(int width, int height) {
     std::swap(scene_.deformedCage3, scene_.restCage3);
   }
   const bool distortion = !rest && wantsDistortion();
-  bool gpuPositions = false;
-  for (int k = 0; k < 2; ++k) {
-    MethodSlot& s = slots_[k];
-    ModelFrame& mf = k == 0 ? in.green : in.mvc;
-    if (rest || !methodShown(k)) continue;
-    if (s.evaluatedOnGpu) gpuPositions = true;
-    if (s.model.positions.size() == scene_.model.positions.size())
-      mf.positions = &s.model.positions;
-    if (distortion && s.model.distortion.size() == scene_.model.positions.size())
-      mf.distortion = &s.model.distortion;
-  }
-  in.gpuPositions = gpuPositions;
+  in.gpuPositions = !rest && session_.fill(in, scene_, distortion);
   in.selectedVertices = selection_.indices();
   const bool hadAutoFrame = scene_.camera.autoFrame;
   const auto sceneStart = std::chrono::steady_clock::now();

@@ -16,10 +16,9 @@
 #include "core/scene/scene.h"
 #include "core/scene/scene_deformation.h"
 #include "render/framebuffer.h"
-#include "render/gpu_deformer.h"
-#include "render/offscreen_render.h"
+#include "render/method_deformation.h"
 #include "render/scene_renderer.h"
-#include "ui/bind_job.h"
+#include "ui/deformation_session.h"
 #include "ui/cage_edits.h"
 #include "ui/edit_history.h"
 #include "ui/file_browser.h"
@@ -135,23 +134,6 @@ class Editor {
   const std::vector<FrameTimes>& frameTimes() const { return allFrames_; }
 
  private:
-  struct MethodSlot {
-    std::string method;  ///< "green" / "mvc"
-    std::unique_ptr<SceneDeformation> deformation;
-    std::uint64_t boundModel = 0, boundRest = 0;  ///< versions the binding was made for
-    bool boundGradients = false;
-    DeformedModel model;                    ///< the last evaluation
-    std::uint64_t evaluatedDeform = ~0ull;  ///< the deformed-cage version evaluated
-    bool evaluatedOnGpu = false;
-    std::unique_ptr<BindJob> job;
-    std::uint64_t jobModel = 0, jobRest = 0;
-    std::unique_ptr<GpuDeformer> gpu;
-    double bindSeconds = 0;
-    std::size_t outside = 0;  ///< model points outside the cage (Green, no exit faces)
-    std::string failure;      ///< the last bind's error, for the panel
-    /// Versions whose bind the user cancelled: not restarted automatically (Bind now does).
-    std::uint64_t cancelledModel = 0, cancelledRest = 0;
-  };
   enum class Drag { None, Pending, Move, Box, Orbit, Pan };
   enum class Prompt { None, Unsaved, Recovery };
 
@@ -207,19 +189,25 @@ class Editor {
   void setEditedVertices(const std::vector<int>& indices, const std::vector<glm::dvec3>& pos);
   int editedVertexCount() const;
 
-  // deformation (editor_deform.cpp)
-  bool methodShown(int slot) const;
-  bool wantsDistortion() const;
-  double estimatedBindSeconds(bool gradients) const;
-  /// The binding fits the model and rest cage (it can pose the model) ...
-  bool bindUsable(const MethodSlot& s) const;
-  /// ... and has the gradients that the shown distortion needs (nothing to bind).
-  bool bindIsCurrent(const MethodSlot& s) const;
-  void startBind(int slot);
+  // deformation (editor_deform.cpp; the work is DeformationSession's)
+  DocumentVersions versions() const { return {modelVersion_, restVersion_, deformVersion_}; }
+  bool wantsDistortion() const { return DeformationSession::wantsDistortion(scene_); }
+  /// Takes finished binds and starts the needed ones (none while the rest cage is dragged).
   void updateBinds(bool force);
-  void cancelBinds();
+  void cancelBinds() { session_.cancel(); }
   void evaluate();
-  bool useGpu() const;
+  /// Shows `methods` (1-4 registered names); one method also becomes the scene's method.
+  void showMethods(const std::vector<std::string>& methods);
+  /// Whether the registered method is defined for the scene's dimension.
+  bool methodFitsScene(const std::string& method) const;
+  /// The methods "Side by side" shows: the scene's view when it shows several, else the last
+  /// compared set (at first the registry's first two), those defined for the scene, in registry
+  /// order.
+  std::vector<std::string> comparedMethods() const;
+  bool inComparedSet(const std::string& method) const;
+  /// Adds the method to the compared set or takes it out (2 to 4 stay); the view follows when it
+  /// shows the compared set.
+  void toggleCompared(const std::string& method);
 
   // view and tools (editor_view.cpp)
   const PickView* viewAt(glm::dvec2 mouse) const;  ///< the view under the mouse (or null)
@@ -281,9 +269,8 @@ class Editor {
   bool dirty_ = false;
   std::unique_ptr<EditHistory<CageState>> history_;
   std::uint64_t modelVersion_ = 1, restVersion_ = 1, deformVersion_ = 1;
-  std::array<MethodSlot, 2> slots_;  ///< green, mvc
-  bool autoBind_ = true;
-  int bindThreads_ = 1;
+  DeformationSession session_{log_};  ///< one slot per registered method
+  std::vector<std::string> compared_;  ///< the compared set of the last side-by-side view
 
   EditMode mode_ = EditMode::Deform;
   Tool tool_ = Tool::Select;

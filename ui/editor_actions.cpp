@@ -170,13 +170,26 @@ void Editor::buildActions() {
        }});
 
   // View
-  add({"View/Green", "1", false, {}, {}, false, nullptr, [this] { return scene_.view == ViewMode::Green; },
-       [this](const std::string&) { scene_.view = ViewMode::Green; scene_.method = "green"; }});
-  add({"View/MVC", "2", false, {}, {}, false, nullptr, [this] { return scene_.view == ViewMode::Mvc; },
-       [this](const std::string&) { scene_.view = ViewMode::Mvc; scene_.method = "mvc"; }});
+  // One item per registered method (keys 1, 2, then 4-9), the compared set (3) and its choice.
+  const std::vector<MethodInfo>& methods = deformationMethods();
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    const std::string name = methods[k].name;
+    const std::string key = k < 2 ? std::to_string(k + 1) : k < 8 ? std::to_string(k + 2) : "";
+    add({"View/" + methods[k].shortLabel, key, false, {}, {}, false,
+         [this, name] { return methodFitsScene(name); },
+         [this, name] { return scene_.view == std::vector<std::string>{name}; },
+         [this, name](const std::string&) { showMethods({name}); }});
+  }
   add({"View/Side by side", "3", false, {}, {}, false, nullptr,
-       [this] { return scene_.view == ViewMode::SideBySide; },
-       [this](const std::string&) { scene_.view = ViewMode::SideBySide; }});
+       [this] { return scene_.view.size() > 1; },
+       [this](const std::string&) { showMethods(comparedMethods()); }});
+  for (const MethodInfo& m : methods) {
+    const std::string name = m.name;
+    add({"View/Compare/" + m.shortLabel, "", false, {}, {}, false,
+         [this, name] { return methodFitsScene(name); },
+         [this, name] { return inComparedSet(name); },
+         [this, name](const std::string&) { toggleCompared(name); }});
+  }
   {
     auto [checked, run] = flag(&DisplayOptions::showCage);
     add({"View/Cage", "C", false, {}, {}, true, nullptr, checked, run});

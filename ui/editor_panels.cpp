@@ -98,21 +98,30 @@ void Editor::drawSidePanel() {
 }
 
 void Editor::drawDeformerPanel() {
-  int view = int(scene_.view);
+  // One radio button per registered method of this dimension, and one for the compared set; with
+  // more than two methods, check boxes choose the compared set.
   ImGui::TextUnformatted("Method");
+  std::vector<std::string> fitting;
+  for (const MethodInfo& m : deformationMethods()) {
+    if (!methodFitsScene(m.name)) continue;
+    fitting.push_back(m.name);
+    ImGui::SameLine();
+    if (ImGui::RadioButton(m.shortLabel.c_str(), scene_.view == std::vector<std::string>{m.name}))
+      showMethods({m.name});
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", m.label.c_str(), m.description.c_str());
+  }
   ImGui::SameLine();
-  if (ImGui::RadioButton(methodInfo("green").shortLabel.c_str(), view == int(ViewMode::Green)))
-    view = int(ViewMode::Green);
-  ImGui::SameLine();
-  if (ImGui::RadioButton(methodInfo("mvc").shortLabel.c_str(), view == int(ViewMode::Mvc)))
-    view = int(ViewMode::Mvc);
-  ImGui::SameLine();
-  if (ImGui::RadioButton("Both", view == int(ViewMode::SideBySide)))
-    view = int(ViewMode::SideBySide);
-  if (view != int(scene_.view)) {
-    scene_.view = ViewMode(view);
-    if (scene_.view != ViewMode::SideBySide)
-      scene_.method = scene_.view == ViewMode::Mvc ? "mvc" : "green";
+  if (ImGui::RadioButton(fitting.size() > 2 ? "Compare" : "Both", scene_.view.size() > 1))
+    showMethods(comparedMethods());
+  if (fitting.size() > 2) {
+    ImGui::TextColored(kDimColour, "Compared");
+    for (const std::string& name : fitting) {
+      ImGui::SameLine();
+      bool in = inComparedSet(name);
+      ImGui::PushID(name.c_str());
+      if (ImGui::Checkbox(methodInfo(name).shortLabel.c_str(), &in)) toggleCompared(name);
+      ImGui::PopID();
+    }
   }
   float blend = float(scene_.scaleBlend);
   ImGui::SetNextItemWidth(-90.0f * options_.uiScale);
@@ -133,13 +142,12 @@ void Editor::drawDeformerPanel() {
     scene_.exitFaces.clear();
     commitEdit("cleared the exit faces");
   }
-  ImGui::Checkbox("Bind automatically (small models)", &autoBind_);
+  ImGui::Checkbox("Bind automatically (small models)", &session_.autoBind);
   bool needsButton = false;
-  for (int k = 0; k < 2; ++k) {
-    MethodSlot& s = slots_[std::size_t(k)];
-    if (!methodShown(k) && !s.deformation && !s.job) continue;
+  for (MethodSlot& s : session_.slots()) {
+    if (!DeformationSession::shown(scene_, s.method) && !s.deformation && !s.job) continue;
     const char* name = methodInfo(s.method).shortLabel.c_str();
-    ImGui::PushID(k);
+    ImGui::PushID(s.method.c_str());
     if (s.job) {
       char label[64];
       std::snprintf(label, sizeof label, "%s %.0f%%", name, 100.0 * s.job->progress());
@@ -154,18 +162,18 @@ void Editor::drawDeformerPanel() {
       ImGui::PopStyleColor();
     } else if (!sceneHasCage(scene_)) {
       ImGui::TextColored(kDimColour, "%s: no cage yet", name);
-    } else if (bindIsCurrent(s)) {
+    } else if (session_.current(s, scene_, versions())) {
       ImGui::TextColored(kDimColour, "%s: bound in %.2f s%s", name, s.bindSeconds,
-                         s.gpu ? ", deforming on the GPU" : "");
+                         s.deformation->onGpu() ? ", deforming on the GPU" : "");
       if (s.outside > 0) {
         ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
-        ImGui::TextWrapped(
-            "%zu model points are outside the cage (they collapse without exit faces)", s.outside);
+        ImGui::TextWrapped("%zu model points are outside the cage (%s)", s.outside,
+                           methodInfo(s.method).outsideNote.c_str());
         ImGui::PopStyleColor();
       }
     } else {
       ImGui::TextColored(kWarningColour, "%s: needs a bind (about %.1f s)", name,
-                         estimatedBindSeconds(wantsDistortion()));
+                         session_.estimatedBindSeconds(scene_, wantsDistortion()));
       needsButton = true;
     }
     ImGui::PopID();
@@ -255,16 +263,15 @@ void Editor::drawDistortionPanel() {
     ImGui::TextColored(kDimColour, "sigma_max / sigma_min per vertex: turn on Colours");
     return;
   }
-  for (int k = 0; k < 2; ++k) {
-    const MethodSlot& s = slots_[std::size_t(k)];
-    if (!methodShown(k)) continue;
-    if (s.model.distortion.empty()) {
+  for (const std::string& method : scene_.view) {
+    const MethodSlot& s = session_.slot(method);
+    if (s.model().distortion.empty()) {
       ImGui::TextColored(kDimColour,
                          s.job ? "%s: binding gradients..." : "%s: needs a bind with gradients",
                          methodInfo(s.method).shortLabel.c_str());
       continue;
     }
-    const auto [median, maximum] = medianAndMax(s.model.distortion);
+    const auto [median, maximum] = medianAndMax(s.model().distortion);
     ImGui::Text("%s: median %.3f, max %.3f", methodInfo(s.method).shortLabel.c_str(), median,
                 maximum);
   }

@@ -69,7 +69,7 @@ void Editor::setMode(EditMode mode) {
   if (mode == mode_) return;
   cancelTransform();
   mode_ = mode;
-  for (auto& s : slots_) s.evaluatedDeform = ~0ull;  // the view showed the rest pose meanwhile
+  session_.invalidateEvaluations();  // the view showed the rest pose meanwhile
   log_.info(mode == EditMode::Rest ? "editing the rest cage (the model is shown undeformed)"
                                    : "deforming: moving cage vertices poses the model");
 }
@@ -371,7 +371,7 @@ void Editor::confirmTransform() {
   transform_.reset();
   drag_ = Drag::None;
   commitEdit(what + " (" + std::to_string(n) + (n == 1 ? " vertex)" : " vertices)"));
-  for (auto& s : slots_) s.evaluatedDeform = ~0ull;  // a full evaluation after partial updates
+  session_.invalidateEvaluations();  // a full evaluation after partial updates
 }
 
 void Editor::cancelTransform() {
@@ -425,13 +425,12 @@ void Editor::updateCursorValue() {
   if (overUi(mouse_)) return;
   for (std::size_t k = 0; k < views_.size(); ++k) {
     if (!inside(views_[k].viewport, mouse_)) continue;
-    const int slot = views_[k].method == ViewMode::Mvc ? 1 : 0;
-    const MethodSlot& s = slots_[std::size_t(slot)];
+    const MethodSlot& s = session_.slot(views_[k].method);
     const std::vector<glm::dvec3>& pts =
-        (s.model.positions.size() == scene_.model.positions.size() && !s.evaluatedOnGpu)
-            ? s.model.positions
+        (s.model().positions.size() == scene_.model.positions.size() && !(s.deformation && s.deformation->evaluatedOnGpu()))
+            ? s.model().positions
             : scene_.model.positions;
-    if (s.model.distortion.size() != pts.size()) return;
+    if (s.model().distortion.size() != pts.size()) return;
     const double radius = 12.0 * options_.uiScale;
     double best = radius * radius;
     std::size_t bestIndex = pts.size();
@@ -451,7 +450,7 @@ void Editor::updateCursorValue() {
     if (bestIndex == pts.size()) return;
     char line[128];
     std::snprintf(line, sizeof line, "%s: %.3f at model vertex %zu",
-                  methodInfo(s.method).shortLabel.c_str(), double(s.model.distortion[bestIndex]),
+                  methodInfo(s.method).shortLabel.c_str(), double(s.model().distortion[bestIndex]),
                   bestIndex);
     cursorValue_ = line;
   }

@@ -32,6 +32,10 @@ const std::vector<Entry>& registry() {
 
 }  // namespace
 
+bool warnsOutsideCage(const MethodInfo& info, bool haveExitFaces) {
+  return !info.definedOutside || (info.outsideNeedsExitFaces && !haveExitFaces);
+}
+
 const std::vector<MethodInfo>& deformationMethods() {
   static const std::vector<MethodInfo> infos = [] {
     std::vector<MethodInfo> v;
@@ -41,20 +45,16 @@ const std::vector<MethodInfo>& deformationMethods() {
   return infos;
 }
 
-namespace {
-
-std::string knownMethods() {
+std::string knownMethodNames() {
   std::string known;
   for (const auto& e : registry()) known += (known.empty() ? "" : ", ") + e.info.name;
   return known;
 }
 
-}  // namespace
-
 const MethodInfo& methodInfo(const std::string& name) {
   for (const auto& e : registry())
     if (e.info.name == name) return e.info;
-  throw InvalidInput("unknown method '" + name + "' (known: " + knownMethods() + ")");
+  throw InvalidInput("unknown method '" + name + "' (known: " + knownMethodNames() + ")");
 }
 
 template <int D>
@@ -71,7 +71,7 @@ std::unique_ptr<DeformationMethod<D>> makeDeformationMethod(const std::string& n
     else
       return e.make3(options);
   }
-  throw InvalidInput("unknown method '" + name + "' (known: " + knownMethods() + ")");
+  throw InvalidInput("unknown method '" + name + "' (known: " + knownMethodNames() + ")");
 }
 
 template std::unique_ptr<DeformationMethod<2>> makeDeformationMethod<2>(const std::string&,

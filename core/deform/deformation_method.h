@@ -27,12 +27,20 @@ struct MethodInfo {
   std::string label;        ///< human-readable: "Green Coordinates"
   std::string shortLabel;   ///< in view labels, legends and panels: "Green", "MVC"
   std::string description;  ///< one sentence
+  /// The columns of a row of `greencage coords`: "lambda_0..lambda_{nv-1}".
+  std::string coordinateColumns = "one weight per cage vertex";
   glm::vec3 colour{0.5f};   ///< the method's colour in view labels and histograms (RGB in [0, 1])
   bool supports2d = true;   ///< defined for 2D cages
   bool supports3d = true;   ///< defined for 3D cages
   /// Defined outside the cage (Green's exterior through exit faces, MVC's extrapolation); a method
   /// that is not leaves points outside at their rest position.
   bool definedOutside = true;
+  /// Points outside the cage are placed right only through exit faces (Green: without them the
+  /// exterior formula sends them towards 0).
+  bool outsideNeedsExitFaces = false;
+  /// What happens to misplaced points outside, for warnings: "without exit faces Green sends
+  /// them towards 0".
+  std::string outsideNote = "they are left at their rest position";
   bool supportsScaleBlend = false;  ///< accepts the s_j blend t (paper figure 7)
   bool supportsExitFaces = false;   ///< accepts exit faces (paper section 4)
   BindCost cost;
@@ -59,8 +67,15 @@ class DeformationMethod {
                                 std::vector<Vec>& C) const = 0;
 };
 
+/// Whether points outside the cage are misplaced by the method (not defined outside, or needing
+/// exit faces and `haveExitFaces` false), so that callers count them and warn with outsideNote.
+bool warnsOutsideCage(const MethodInfo& info, bool haveExitFaces);
+
 /// Every registered method, in menu order.
 const std::vector<MethodInfo>& deformationMethods();
+
+/// The registered methods' names, "green, mvc", for messages and help texts.
+std::string knownMethodNames();
 
 /// The registered method called `name`; throws InvalidInput naming the known ones otherwise.
 const MethodInfo& methodInfo(const std::string& name);

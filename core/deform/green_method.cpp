@@ -22,8 +22,11 @@ const MethodInfo& GreenMethod<D>::staticInfo() {
         "Shape-preserving: conformal in 2D, quasi-conformal in 3D (vertices plus stretched face "
         "normals).";
     i.colour = {0.10f, 0.58f, 0.30f};
+    i.coordinateColumns = "phi_0..phi_{nv-1} then psi_0..psi_{nf-1}";
     i.supportsScaleBlend = true;
     i.supportsExitFaces = true;
+    i.outsideNeedsExitFaces = true;
+    i.outsideNote = "without exit faces Green sends them towards 0";
     return i;
   }();
   return info;

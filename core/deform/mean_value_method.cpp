@@ -17,6 +17,7 @@ const MethodInfo& MeanValueMethod<D>::staticInfo() {
         "Interpolating barycentric coordinates (weights times cage vertices); shears where Green "
         "stays conformal.";
     i.colour = {0.62f, 0.25f, 0.75f};
+    i.coordinateColumns = "lambda_0..lambda_{nv-1}";
     return i;
   }();
   return info;

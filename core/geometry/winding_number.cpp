@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/util/parallel_for.h"
+
 namespace gc {
 namespace {
 
@@ -88,6 +90,32 @@ double signedMeasure(const Cage2& cage, const std::vector<int>& faces) {
     area += a.x * b.y - a.y * b.x;
   });
   return area / 2.0;
+}
+
+namespace {
+
+template <class CageT, class Vec>
+std::size_t countOutside(const CageT& cage, const Vec* points, std::size_t count, int threads) {
+  std::vector<unsigned char> outside(count, 0);
+  parallelFor(count, 1024, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      outside[i] = windingNumber(cage, points[i]) < 0.5 - 1e-9 ? 1 : 0;
+  });
+  std::size_t n = 0;
+  for (unsigned char o : outside) n += o;
+  return n;
+}
+
+}  // namespace
+
+std::size_t countPointsOutside(const Cage3& cage, const glm::dvec3* points, std::size_t count,
+                               int threads) {
+  return countOutside(cage, points, count, threads);
+}
+
+std::size_t countPointsOutside(const Cage2& cage, const glm::dvec2* points, std::size_t count,
+                               int threads) {
+  return countOutside(cage, points, count, threads);
 }
 
 }  // namespace gc

@@ -14,6 +14,13 @@ namespace gc {
 double windingNumber(const Cage3& cage, const glm::dvec3& p, const std::vector<int>& faces = {});
 double windingNumber(const Cage2& cage, const glm::dvec2& p, const std::vector<int>& faces = {});
 
+/// How many of the `count` points lie outside the closed cage (winding number below 1/2), the
+/// test every layer uses for "points outside the cage" (a point on a flat face, at 1/2, is not). `threads` as in parallelFor (0: all).
+std::size_t countPointsOutside(const Cage3& cage, const glm::dvec3* points, std::size_t count,
+                               int threads = 1);
+std::size_t countPointsOutside(const Cage2& cage, const glm::dvec2* points, std::size_t count,
+                               int threads = 1);
+
 /// Signed volume (3D) or signed area (2D) enclosed by the listed faces (all when empty); positive
 /// for outward (counter-clockwise) orientation.
 double signedMeasure(const Cage3& cage, const std::vector<int>& faces = {});

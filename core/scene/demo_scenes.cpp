@@ -16,6 +16,7 @@
 #include "core/util/errors.h"
 #include "core/geometry/procedural_shapes.h"
 #include "core/scene/scene_file.h"
+#include "core/scene/scene_view.h"
 
 namespace gc {
 namespace {
@@ -156,7 +157,7 @@ Scene lCheckerboard() {
     if (v.x > 256) v = rotateAbout(v, {256, 128}, radians(35) * std::min(1.0, (v.x - 256) / (e - 256)));
     if (v.y > 256) v = rotateAbout(v, {128, 256}, -radians(25) * std::min(1.0, (v.y - 256) / (e - 256)));
   }
-  s.view = ViewMode::SideBySide;
+  s.view = sideBySideMethods();
   s.display.wireframe = false;
   return s;
 }
@@ -170,7 +171,7 @@ Scene barTwist() {
   s.restCage3 = makeBoxCage({-4.25, -0.75, -0.75}, {4.25, 0.75, 0.75}, {4, 1, 1});
   s.deformedCage3 = s.restCage3;
   twistAboutX(s.deformedCage3.vertices, -4.25, 4.25, 1.0);
-  s.view = ViewMode::SideBySide;
+  s.view = sideBySideMethods();
   s.display.distortion = true;
   // From the front and a little above and to the right (the +x end's square section in view), with
   // a narrow field of view so the bar keeps its width along its length.
@@ -224,7 +225,7 @@ Scene planesCircles() {
     v = {c * v.x + sn * v.z, v.y, -sn * v.x + c * v.z};
   }
   s.poses.push_back(std::move(twist));
-  s.view = ViewMode::SideBySide;
+  s.view = sideBySideMethods();
   s.display.distortion = true;
   s.display.histogram = true;
   return s;
@@ -341,7 +342,7 @@ Scene text() {
     const double theta = (v.x - xc) / R, rho = R + (v.y - yc);
     v = {xc + rho * std::sin(theta), yc - R + rho * std::cos(theta)};
   }
-  s.view = ViewMode::SideBySide;
+  s.view = sideBySideMethods();
   return s;
 }
 
@@ -413,7 +414,7 @@ Scene image() {
   for (int k : {4, 7}) v[k] = rotateAbout(v[k], {330, 128}, radians(25));
   for (int k : {5, 6}) v[k] = rotateAbout(v[k], {330, 128}, radians(50));
   for (int k : {11, 12, 0}) v[k] = rotateAbout(v[k], {150, 128}, -radians(12));
-  s.view = ViewMode::SideBySide;
+  s.view = sideBySideMethods();
   return s;
 }
 
@@ -442,7 +443,7 @@ Scene partialCage() {
     v = {x1 - r * std::sin(theta), bendRadius - r * std::cos(theta), v.z};
   }
   s.method = "green";
-  s.view = ViewMode::Green;
+  s.view = {"green"};
   // From the front right and a little above: the bend, and the exit face (the cap the tube leaves
   // the cage through) seen at an angle.
   s.camera.yaw = 0.7;

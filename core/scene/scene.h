@@ -14,12 +14,6 @@
 
 namespace gc {
 
-enum class ViewMode { Green, Mvc, SideBySide };
-
-/// "green", "mvc", "side-by-side" <-> ViewMode; parse throws InvalidInput for anything else.
-ViewMode parseViewMode(const std::string& name);
-std::string viewModeName(ViewMode mode);
-
 struct DisplayOptions {
   bool showCage = true;
   bool showRestCage = false;   ///< the rest cage as a faint ghost
@@ -71,10 +65,11 @@ struct Scene {
   SceneModel model;
   Cage2 restCage2, deformedCage2;  ///< when dim == 2
   Cage3 restCage3, deformedCage3;  ///< when dim == 3
-  std::string method = "green";    ///< the method shown in single views
+  std::string method = "green";    ///< the method of single views (a registered name)
   double scaleBlend = 1.0;         ///< Green's s_j blend t
   std::vector<int> exitFaces;      ///< Green exit faces (partial cages)
-  ViewMode view = ViewMode::Green;
+  /// The methods shown, in the grid's order: one, or 2-4 side by side (see scene_view.h).
+  std::vector<std::string> view{"green"};
   DisplayOptions display;
   Camera camera;
   /// Where the parts came from (paths as written in the scene file, relative to it), for saving.

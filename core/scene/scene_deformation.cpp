@@ -20,18 +20,21 @@ MethodOptions methodOptionsFor(const Scene& scene, const std::string& method) {
 
 std::size_t countModelPointsOutsideCage(const Scene& scene, int threads) {
   const auto& points = scene.model.positions;
-  std::vector<unsigned char> outside(points.size(), 0);
-  parallelFor(points.size(), 1024, threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const auto& p = points[i];
-      const double w = scene.dim == 2 ? windingNumber(scene.restCage2, glm::dvec2(p.x, p.y))
-                                      : windingNumber(scene.restCage3, p);
-      outside[i] = w < 0.5 ? 1 : 0;
-    }
-  });
-  std::size_t count = 0;
-  for (unsigned char o : outside) count += o;
-  return count;
+  if (scene.dim == 3) return countPointsOutside(scene.restCage3, points.data(), points.size(), threads);
+  std::vector<glm::dvec2> planar;
+  planar.reserve(points.size());
+  for (const auto& p : points) planar.emplace_back(p.x, p.y);
+  return countPointsOutside(scene.restCage2, planar.data(), planar.size(), threads);
+}
+
+bool warnsOutsideCage(const Scene& scene, const std::string& method) {
+  return warnsOutsideCage(methodInfo(method), !scene.exitFaces.empty());
+}
+
+std::string outsideCageWarning(const std::string& method, std::size_t outside, std::size_t total) {
+  const MethodInfo& info = methodInfo(method);
+  return std::to_string(outside) + " of " + std::to_string(total) +
+         " model points lie outside the cage; " + info.outsideNote;
 }
 
 SceneDeformation::SceneDeformation(const Scene& scene, const std::string& method,

@@ -62,10 +62,16 @@ class SceneDeformation {
   std::vector<glm::dmat3> jacobians3_;
 };
 
-/// Model points outside the rest cage (winding number below 1/2). Green without exit faces sends
-/// them to 0 at rest, so the commands warn about them.
+/// Model points outside the rest cage (winding number below 1/2; see countPointsOutside).
 /// `threads` as in parallelFor (0: all).
 std::size_t countModelPointsOutsideCage(const Scene& scene, int threads = 1);
+
+/// Whether `method` with the scene's options misplaces model points outside the cage (see
+/// warnsOutsideCage of the registry), so that callers count them and warn.
+bool warnsOutsideCage(const Scene& scene, const std::string& method);
+
+/// "N of M model points lie outside the cage; " and the method's outsideNote.
+std::string outsideCageWarning(const std::string& method, std::size_t outside, std::size_t total);
 
 /// The options of `method` taken from the scene (Green: scale blend and exit faces; MVC: none).
 MethodOptions methodOptionsFor(const Scene& scene, const std::string& method);

@@ -20,27 +20,12 @@
 #include "core/io/cage_loading.h"
 #include "core/geometry/cage_validation.h"
 #include "core/scene/demo_scenes.h"
+#include "core/scene/scene_view.h"
 #include "core/util/errors.h"
 #include "core/io/gltf_io.h"
 #include "core/io/obj_io.h"
 
 namespace gc {
-
-ViewMode parseViewMode(const std::string& name) {
-  if (name == "green") return ViewMode::Green;
-  if (name == "mvc") return ViewMode::Mvc;
-  if (name == "side-by-side") return ViewMode::SideBySide;
-  throw InvalidInput("unknown view '" + name + "' (use green, mvc or side-by-side)");
-}
-
-std::string viewModeName(ViewMode mode) {
-  switch (mode) {
-    case ViewMode::Green: return "green";
-    case ViewMode::Mvc: return "mvc";
-    case ViewMode::SideBySide: return "side-by-side";
-  }
-  return "green";
-}
 
 namespace {
 
@@ -342,8 +327,7 @@ Scene parseSceneText(std::string_view text, const std::string& path, const std::
   scene.cagePath = f.string("cage");
   scene.deformedCagePath = f.string("deformed_cage", "");
   scene.method = f.string("method", scene.method);
-  if (scene.method != "green" && scene.method != "mvc")
-    f.fail("method", "unknown method '" + scene.method + "' (use green or mvc)");
+  inField(path, "method", [&] { checkView({scene.method}, scene.dim); });
   scene.scaleBlend = f.number("scale_blend", scene.scaleBlend);
   if (scene.scaleBlend < 0 || scene.scaleBlend > 1) f.fail("scale_blend", "must be in [0, 1]");
   if (const Json* exits = f.find("exit_faces")) {
@@ -354,9 +338,25 @@ Scene parseSceneText(std::string_view text, const std::string& path, const std::
       scene.exitFaces.push_back(static_cast<int>(face));
     }
   }
-  {
-    const std::string view = f.string("view", viewModeName(scene.view));
-    inField(path, "view", [&] { scene.view = parseViewMode(view); });
+  // "view": a method name, "side-by-side", or a list of 1-4 method names; without it, the method.
+  if (const Json* view = f.find("view")) {
+    if (view->is_array()) {
+      std::vector<std::string> names;
+      for (const Json& name : *view) {
+        f.expect("view", name, name.is_string(), "a list of method names");
+        names.push_back(name.get<std::string>());
+      }
+      inField(path, "view", [&] { checkView(names, scene.dim); });
+      scene.view = names;
+    } else {
+      const std::string text = f.string("view");
+      inField(path, "view", [&] {
+        scene.view = parseView(text);
+        checkView(scene.view, scene.dim);
+      });
+    }
+  } else {
+    scene.view = {scene.method};
   }
   DisplayOptions& d = scene.display;
   d.distortion = f.flag("distortion", d.distortion);
@@ -782,7 +782,10 @@ SavedSceneParts saveScene(const Scene& scene, const std::string& path) {
   root["method"] = scene.method;
   root["scale_blend"] = scene.scaleBlend;
   root["exit_faces"] = scene.exitFaces;
-  root["view"] = viewModeName(scene.view);
+  if (scene.view.size() == 1 || scene.view == sideBySideMethods())
+    root["view"] = viewName(scene.view);
+  else
+    root["view"] = scene.view;
   const DisplayOptions& d = scene.display;
   root["distortion"] = d.distortion;
   root["histogram"] = d.histogram;

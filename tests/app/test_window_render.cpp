@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 
+#include "core/scene/scene_view.h"
 #include "app/glfw_context.h"
 #include "core/scene/scene_deformation.h"
 #include "core/scene/scene_file.h"
@@ -44,13 +45,13 @@ TEST_CASE("a windowed frame equals the headless one", "[window]") {
     return;
   }
   Scene scene = loadScene("demo:l-checkerboard");
-  scene.view = ViewMode::SideBySide;
+  scene.view = sideBySideMethods();
   SceneDeformation green(scene, "green", false, {}), mvc(scene, "mvc", false, {});
   const DeformedModel g = green.evaluate(scene), m = mvc.evaluate(scene);
   FrameInput frame;
   frame.scene = &scene;
-  frame.green.positions = &g.positions;
-  frame.mvc.positions = &m.positions;
+  frame.of("green").positions = &g.positions;
+  frame.of("mvc").positions = &m.positions;
   const glm::ivec2 size(320, 240);
   Image headless, windowed;
   {

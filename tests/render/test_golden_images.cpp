@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/scene/scene_view.h"
 #include "core/scene/demo_scenes.h"
 #include "core/scene/scene_file.h"
 #include "render/gl_context.h"
@@ -55,7 +56,7 @@ TEST_CASE("golden images of every built-in scene", "[render][golden]") {
   for (const std::string& name : demoSceneNames())
     for (const std::string view : {"green", "mvc", "side-by-side"}) {
       Scene scene = loadScene("demo:" + name);
-      scene.view = parseViewMode(view);
+      scene.view = parseView(view);
       if (view == "side-by-side") scene.display.distortion = true;
       const Image actual =
           renderOffscreen(scene, renderer, rendererString, {320, 240}, DeformOn::Cpu).image;

@@ -20,9 +20,9 @@ TEST_CASE("Green and MVC renders differ; the rest cage reproduces the model", "[
     Scene scene = loadScene(name);
     scene.display.distortion = false;
     scene.camera.autoFrame = true;
-    scene.view = ViewMode::Green;
+    scene.view = {"green"};
     const Image green = renderOffscreen(scene, renderer, rendererString, size, DeformOn::Cpu).image;
-    scene.view = ViewMode::Mvc;
+    scene.view = {"mvc"};
     const Image mvc = renderOffscreen(scene, renderer, rendererString, size, DeformOn::Cpu).image;
     CHECK(test::differingPixels(green, mvc, 8) > std::size_t(size.x * size.y / 100));
 
@@ -32,8 +32,8 @@ TEST_CASE("Green and MVC renders differ; the rest cage reproduces the model", "[
     Framebuffer fb(size.x, size.y);
     FrameInput rest;
     rest.scene = &scene;
-    for (ViewMode m : {ViewMode::Green, ViewMode::Mvc}) {
-      scene.view = m;
+    for (const std::string m : {"green", "mvc"}) {
+      scene.view = {m};
       renderer.render(rest, fb);
       const Image reference = fb.read();
       const Image deformed = renderOffscreen(scene, renderer, rendererString, size, DeformOn::Cpu).image;

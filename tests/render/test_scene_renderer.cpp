@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "core/scene/scene_view.h"
 #include "core/scene/scene.h"
 #include "render/camera.h"
 #include "core/deform/distortion_scale.h"
@@ -303,7 +304,7 @@ TEST_CASE("distortion colours: ratio 1 is the bottom of the map, 10 the top; leg
   std::vector<float> ratios(scene.model.positions.size(), 1.0f);
   FrameInput in;
   in.scene = &scene;
-  in.green.distortion = &ratios;
+  in.of("green").distortion = &ratios;
   const glm::ivec2 c = pixelOf(renderer, in, {0.5, 0.5, 0.0});
 
   renderer.render(in, fb);
@@ -397,23 +398,23 @@ TEST_CASE("side by side: Green left, MVC right, one camera, labelled", "[render]
   SceneRenderer renderer;
   Framebuffer fb(kW, kH);
   Scene scene = cubeScene();
-  scene.view = ViewMode::SideBySide;
+  scene.view = sideBySideMethods();
   std::vector<glm::dvec3> same = scene.model.positions, moved = scene.model.positions;
   for (auto& p : moved) p = glm::dvec3(p.x * 1.6, p.y * 0.5, p.z);
   FrameInput in;
   in.scene = &scene;
-  in.green.positions = &same;
-  in.mvc.positions = &same;
+  in.of("green").positions = &same;
+  in.of("mvc").positions = &same;
   const std::vector<ViewLayout> views = renderer.layout(in, kW, kH);
   REQUIRE(views.size() == 2);
-  CHECK(views[0].method == ViewMode::Green);
-  CHECK(views[1].method == ViewMode::Mvc);
+  CHECK(views[0].method == "green");
+  CHECK(views[1].method == "mvc");
   CHECK(views[0].viewport.width + views[1].viewport.width == kW);
   CHECK(views[0].camera.distance == Approx(views[1].camera.distance));
 
   renderer.render(in, fb);
   const Image equal = fb.read();
-  in.mvc.positions = &moved;
+  in.of("mvc").positions = &moved;
   renderer.render(in, fb);
   const Image differ = fb.read();
   keep(differ, "cube_side_by_side");
@@ -433,8 +434,8 @@ TEST_CASE("side by side: Green left, MVC right, one camera, labelled", "[render]
   // The label boxes at the top of each half hold dark text pixels and the method swatches.
   CHECK(anyPixelNear(equal, 0, 0, half, top, palette::kText, 0.2f));
   CHECK(anyPixelNear(equal, half, 0, kW, top, palette::kText, 0.2f));
-  CHECK(anyPixelNear(equal, 0, 0, half, top, palette::kGreenMethod, 0.03f));
-  CHECK(anyPixelNear(equal, half, 0, kW, top, palette::kMvcMethod, 0.03f));
+  CHECK(anyPixelNear(equal, 0, 0, half, top, methodInfo("green").colour, 0.03f));
+  CHECK(anyPixelNear(equal, half, 0, kW, top, methodInfo("mvc").colour, 0.03f));
   CHECK(countDifferent(equal, differ, 0, 0, half, kH) == 0);  // Green untouched
 }
 
@@ -451,8 +452,8 @@ TEST_CASE("distortion histogram panel appears when enabled", "[render][scene]") 
   }
   FrameInput in;
   in.scene = &scene;
-  in.green.distortion = &green;
-  in.mvc.distortion = &mvc;
+  in.of("green").distortion = &green;
+  in.of("mvc").distortion = &mvc;
   renderer.render(in, fb);
   const Image off = fb.read();
   scene.display.histogram = true;
@@ -487,19 +488,19 @@ TEST_CASE("distortion histogram panel appears when enabled", "[render][scene]") 
       for (int x = h.x + h.width + 2; x < kW; ++x) drawn += !isBackground(on, x, y);
     CHECK(drawn == 0);
   }
-  CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, palette::kGreenMethod, 0.03f));
-  CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, palette::kMvcMethod, 0.03f));
+  CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, methodInfo("green").colour, 0.03f));
+  CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, methodInfo("mvc").colour, 0.03f));
   CHECK(anyPixelNear(on, 0, kH / 2, kW * 3 / 4, kH, palette::kText, 0.2f));
 
   // A larger frame with the side-by-side view, for a look at the full layout.
-  scene.view = ViewMode::SideBySide;
+  scene.view = sideBySideMethods();
   scene.display.distortion = true;
   scene.display.showRestCage = true;
   scene.deformedCage2.vertices[2] = {1.6, 1.5};
   std::vector<glm::dvec3> bent = scene.model.positions;
   for (auto& p : bent) p += glm::dvec3(0.3 * p.x * p.y, 0.2 * p.x * p.y, 0.0);
-  in.green.positions = &bent;
-  in.mvc.positions = &bent;
+  in.of("green").positions = &bent;
+  in.of("mvc").positions = &bent;
   Framebuffer big(640, 400);
   renderer.render(in, big);
   keep(big.read(), "square_side_by_side_histogram");
@@ -526,14 +527,14 @@ TEST_CASE("frame layout: panels beside the views, not over the model, wide conte
       for (auto& v : scene.restCage3.vertices) v.x *= stretch;
       scene.deformedCage2 = scene.restCage2;
       scene.deformedCage3 = scene.restCage3;
-      scene.view = ViewMode::SideBySide;
+      scene.view = sideBySideMethods();
       scene.display.distortion = true;
       scene.camera.yaw = 0.0;  // 3D: seen from the front, so the stretched box looks wide
       std::vector<float> ratios(scene.model.positions.size(), 2.0f);
       FrameInput in;
       in.scene = &scene;
-      in.green.distortion = &ratios;
-      in.mvc.distortion = &ratios;
+      in.of("green").distortion = &ratios;
+      in.of("mvc").distortion = &ratios;
       for (bool histogram : {false, true})
         for (glm::ivec2 size :
              {glm::ivec2(320, 240), glm::ivec2(640, 480), glm::ivec2(1280, 720)}) {
@@ -543,8 +544,8 @@ TEST_CASE("frame layout: panels beside the views, not over the model, wide conte
           const FrameLayout parts = renderer.frameLayout(in, size.x, size.y);
           CHECK_FALSE(parts.overlapping);
           REQUIRE(parts.views.size() == 2);
-          CHECK(parts.views[0].method == ViewMode::Green);
-          CHECK(parts.views[1].method == ViewMode::Mvc);
+          CHECK(parts.views[0].method == "green");
+          CHECK(parts.views[1].method == "mvc");
           // Wide content goes Green above MVC; the square-ish side by side.
           CHECK(parts.stacked == (stretch > 1.0));
           if (parts.stacked)
@@ -595,7 +596,7 @@ TEST_CASE("identical input gives identical pixels", "[render][scene]") {
   auto ctx = openContext();
   if (!ctx) return;
   Scene scene = cubeScene();
-  scene.view = ViewMode::SideBySide;
+  scene.view = sideBySideMethods();
   scene.display.distortion = true;
   scene.display.histogram = true;
   scene.display.wireframe = true;
@@ -603,8 +604,8 @@ TEST_CASE("identical input gives identical pixels", "[render][scene]") {
   for (std::size_t i = 0; i < ratios.size(); ++i) ratios[i] = 1.0f + float(i);
   FrameInput in;
   in.scene = &scene;
-  in.green.distortion = &ratios;
-  in.mvc.distortion = &ratios;
+  in.of("green").distortion = &ratios;
+  in.of("mvc").distortion = &ratios;
   in.selectedVertices = {0, 5};
   Image first;
   {
@@ -639,7 +640,7 @@ TEST_CASE("GPU positions: the position buffer is drawn as is, normals from deriv
 
   // A "GPU pass": the cube moved by +0.6 in x, written straight into the buffer.
   renderer.prepare(scene);
-  ModelBuffers& buffers = renderer.modelBuffers(ViewMode::Green);
+  ModelBuffers& buffers = renderer.modelBuffers("green");
   REQUIRE(buffers.numVertices() == 8);
   std::vector<float> moved;
   for (const auto& p : scene.model.positions)
@@ -648,7 +649,7 @@ TEST_CASE("GPU positions: the position buffer is drawn as is, normals from deriv
   glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(moved.size() * sizeof(float)), moved.data());
   const std::vector<glm::dvec3> ignored(3);  // wrong size, but not read
   in.gpuPositions = true;
-  in.green.positions = &ignored;
+  in.of("green").positions = &ignored;
   renderer.render(in, fb);
   const Image gpu = fb.read();
   keep(gpu, "cube_gpu_positions");
@@ -666,7 +667,7 @@ TEST_CASE("GPU positions: the position buffer is drawn as is, normals from deriv
   std::vector<glm::dvec3> movedOnCpu;
   for (const auto& p : scene.model.positions) movedOnCpu.push_back(p + glm::dvec3(0.6, 0.0, 0.0));
   in.gpuPositions = false;
-  in.green.positions = &movedOnCpu;
+  in.of("green").positions = &movedOnCpu;
   renderer.render(in, fb);
   const Image smooth = fb.read();
   CHECK_FALSE(isBackground(smooth, shifted.x, shifted.y));
@@ -680,7 +681,7 @@ TEST_CASE("GPU positions: the position buffer is drawn as is, normals from deriv
   CHECK(onGpu.target.x == Approx(onCpu.target.x).margin(1e-6));
   CHECK(onGpu.target.x == Approx(0.6).margin(1e-6));
   CHECK(onGpu.distance == Approx(onCpu.distance).epsilon(1e-6));
-  CHECK_THROWS_AS(renderer.modelBuffers(ViewMode::SideBySide), InvalidInput);
+  CHECK_THROWS_AS(renderer.modelBuffers("side-by-side"), InvalidInput);
 }
 
 TEST_CASE("bad sizes and indices are rejected", "[render][scene]") {
@@ -693,13 +694,13 @@ TEST_CASE("bad sizes and indices are rejected", "[render][scene]") {
   CHECK_THROWS_AS(renderer.render(in, fb), InvalidInput);  // no scene
   in.scene = &scene;
   const std::vector<glm::dvec3> shortPositions(5);
-  in.green.positions = &shortPositions;
+  in.of("green").positions = &shortPositions;
   CHECK_THROWS_AS(renderer.render(in, fb), InvalidInput);
-  in.green.positions = nullptr;
+  in.of("green").positions = nullptr;
   const std::vector<float> shortRatios(3, 1.0f);
-  in.mvc.distortion = &shortRatios;
+  in.of("mvc").distortion = &shortRatios;
   CHECK_THROWS_AS(renderer.render(in, fb), InvalidInput);
-  in.mvc.distortion = nullptr;
+  in.of("mvc").distortion = nullptr;
   CHECK_THROWS_AS(renderer.render(in, fb.handle(), 0, 12), InvalidInput);
   CHECK_THROWS_AS(Framebuffer(0, 12), InvalidInput);
   Scene bad = scene;

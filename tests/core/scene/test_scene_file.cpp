@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/scene/scene_view.h"
 #include "core/io/atomic_file.h"
 #include "core/io/cage_io.h"
 #include "core/scene/demo_scenes.h"
@@ -135,7 +136,7 @@ TEST_CASE("a 3D scene file gives its model, cages and every option", "[scene]") 
   CHECK(s.method == "mvc");
   CHECK(s.scaleBlend == 0.5);
   CHECK(s.exitFaces == std::vector<int>{1, 3});
-  CHECK(s.view == ViewMode::SideBySide);
+  CHECK(s.view == sideBySideMethods());
   CHECK(s.display.distortion);
   CHECK(s.display.histogram);
   CHECK_FALSE(s.display.showCage);
@@ -164,7 +165,7 @@ TEST_CASE("optional scene fields take their defaults", "[scene]") {
   CHECK(s.method == "green");
   CHECK(s.scaleBlend == 1.0);
   CHECK(s.exitFaces.empty());
-  CHECK(s.view == ViewMode::Green);
+  CHECK(s.view == std::vector<std::string>{"green"});
   CHECK(s.display.showCage);
   CHECK_FALSE(s.display.distortion);
   CHECK(s.camera.autoFrame);

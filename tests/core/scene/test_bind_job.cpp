@@ -4,9 +4,9 @@
 
 #include "core/scene/demo_scenes.h"
 #include "core/geometry/procedural_shapes.h"
-#include "ui/bind_job.h"
+#include "core/scene/bind_job.h"
 
-TEST_CASE("a background bind finishes with a deformation that poses the model", "[ui][bind-job]") {
+TEST_CASE("a background bind finishes with a deformation that poses the model", "[scene][bind-job]") {
   const gc::Scene scene = gc::makeDemoScene("bar-twist");
   gc::BindJob job(scene, "green", false, 1);
   job.wait();
@@ -27,7 +27,7 @@ TEST_CASE("a background bind finishes with a deformation that poses the model", 
     CHECK(glm::length(m.positions[i] - scene.model.positions[i]) < 1e-5 * 2.0);
 }
 
-TEST_CASE("a cancelled background bind hands over nothing", "[ui][bind-job]") {
+TEST_CASE("a cancelled background bind hands over nothing", "[scene][bind-job]") {
   // A bind long enough to be caught running: 400K points in a 216-face cage.
   gc::Scene scene;
   scene.dim = 3;
@@ -42,7 +42,7 @@ TEST_CASE("a cancelled background bind hands over nothing", "[ui][bind-job]") {
   CHECK(job.take() == nullptr);
 }
 
-TEST_CASE("a failed background bind says why", "[ui][bind-job]") {
+TEST_CASE("a failed background bind says why", "[scene][bind-job]") {
   const gc::Scene scene = gc::makeDemoScene("bar-twist");
   gc::BindJob job(scene, "harmonic", false, 1);  // no such method in the registry
   job.wait();
@@ -52,7 +52,7 @@ TEST_CASE("a failed background bind says why", "[ui][bind-job]") {
   CHECK(job.take() == nullptr);
 }
 
-TEST_CASE("Green without exit faces counts the model points outside the cage", "[ui][bind-job]") {
+TEST_CASE("Green without exit faces counts the model points outside the cage", "[scene][bind-job]") {
   gc::Scene scene;
   scene.dim = 3;
   scene.restCage3 = scene.deformedCage3 =

@@ -1,5 +1,5 @@
 // Background binding on a thread of its own.
-#include "ui/bind_job.h"
+#include "core/scene/bind_job.h"
 
 #include <chrono>
 #include <exception>
@@ -8,14 +8,19 @@
 
 namespace gc {
 
-BindJob::BindJob(const Scene& scene, const std::string& method, bool withDistortion, int threads)
+BindJob::BindJob(const Scene& scene, const std::string& method, bool withDistortion, int threads,
+                 Precision precision)
     : method_(method), withDistortion_(withDistortion) {
-  thread_ = std::thread(&BindJob::run, this, scene, threads);
+  thread_ = std::thread(&BindJob::run, this, scene, threads, precision);
 }
 
 BindJob::~BindJob() {
   cancel();
   wait();
+}
+
+void BindJob::rethrowError() const {
+  if (exception_) std::rethrow_exception(exception_);
 }
 
 void BindJob::wait() {
@@ -27,25 +32,28 @@ std::unique_ptr<SceneDeformation> BindJob::take() {
   return std::move(result_);
 }
 
-void BindJob::run(Scene scene, int threads) {
+void BindJob::run(Scene scene, int threads, Precision precision) {
   const auto start = std::chrono::steady_clock::now();
   BindOptions options;
   options.threads = threads;
-  options.precision = Precision::Single;
+  options.precision = precision;
   options.cancel = &cancel_;
   options.progress = [this](double f) { progress_.store(f); };
   try {
     result_ = std::make_unique<SceneDeformation>(scene, method_, withDistortion_, options);
     result_->deformer2() ? result_->deformer2()->setThreads(0)
                          : result_->deformer3()->setThreads(0);
-    if (method_ == "green" && scene.exitFaces.empty())
+    if (warnsOutsideCage(scene, method_))
       outside_ = countModelPointsOutsideCage(scene, threads);
   } catch (const Cancelled&) {
     cancelled_ = true;
+    exception_ = std::current_exception();
   } catch (const std::bad_alloc&) {
     error_ = "out of memory while binding " + method_;
+    exception_ = std::current_exception();
   } catch (const std::exception& e) {
     error_ = e.what();
+    exception_ = std::current_exception();
   }
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   done_.store(true);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -17,9 +18,10 @@ namespace gc {
 /// worker threads). Destroying a running job cancels it and waits.
 class BindJob {
  public:
-  /// Starts binding `method` ("green" / "mvc") for `scene` (copied), with gradients when
-  /// `withDistortion`, storing float32 coordinates.
-  BindJob(const Scene& scene, const std::string& method, bool withDistortion, int threads);
+  /// Starts binding the registered `method` for `scene` (copied), with gradients when
+  /// `withDistortion`, storing the coordinates in `precision` (the editor: float32).
+  BindJob(const Scene& scene, const std::string& method, bool withDistortion, int threads,
+          Precision precision = Precision::Single);
   ~BindJob();
   BindJob(const BindJob&) = delete;
   BindJob& operator=(const BindJob&) = delete;
@@ -34,10 +36,14 @@ class BindJob {
   bool cancelled() const { return cancelled_; }
   /// The error message when the bind failed (after done()).
   const std::string& error() const { return error_; }
+  /// Throws the bind's exception again when it failed (after done()); a cancelled bind throws
+  /// Cancelled.
+  void rethrowError() const;
   /// Wall seconds the bind took (after done()).
   double seconds() const { return seconds_; }
-  /// Green without exit faces: the model points outside the rest cage (they go towards 0 under the
-  /// plain formula, so the editor says so); 0 otherwise. After done().
+  /// The model points outside the rest cage when the method misplaces them (warnsOutsideCage:
+  /// Green without exit faces, a method not defined outside), for a warning; 0 otherwise. After
+  /// done().
   std::size_t outsidePoints() const { return outside_; }
   /// Takes the result (after done(), null when cancelled or failed).
   std::unique_ptr<SceneDeformation> take();
@@ -45,7 +51,7 @@ class BindJob {
   void wait();
 
  private:
-  void run(Scene scene, int threads);
+  void run(Scene scene, int threads, Precision precision);
 
   std::string method_;
   bool withDistortion_;
@@ -54,6 +60,7 @@ class BindJob {
   std::atomic<bool> done_{false};
   bool cancelled_ = false;
   std::string error_;
+  std::exception_ptr exception_;
   double seconds_ = 0.0;
   std::size_t outside_ = 0;
   std::unique_ptr<SceneDeformation> result_;

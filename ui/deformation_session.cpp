@@ -1,0 +1,207 @@
+// The editor's deformations: which methods are bound, background binds (automatic for small
+// models, by a button for large ones), and the per-frame evaluation on the CPU or the GPU.
+#include "ui/deformation_session.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/deform/deformation_method.h"
+#include "core/scene/scene_from_files.h"
+#include "core/util/errors.h"
+
+namespace gc {
+
+const DeformedModel& MethodSlot::model() const {
+  static const DeformedModel none;
+  return deformation ? deformation->model() : none;
+}
+
+DeformationSession::DeformationSession(MessageLog& log) : log_(log) {
+  for (const MethodInfo& m : deformationMethods()) {
+    slots_.emplace_back();
+    slots_.back().method = m.name;
+  }
+}
+
+DeformationSession::~DeformationSession() {
+  for (auto& s : slots_) s.job.reset();
+}
+
+MethodSlot& DeformationSession::slot(const std::string& method) {
+  for (auto& s : slots_)
+    if (s.method == method) return s;
+  methodInfo(method);  // throws naming the known methods
+  throw InvalidInput("no slot for method '" + method + "'");
+}
+
+const MethodSlot& DeformationSession::slot(const std::string& method) const {
+  return const_cast<DeformationSession*>(this)->slot(method);
+}
+
+bool DeformationSession::shown(const Scene& scene, const std::string& method) {
+  return std::find(scene.view.begin(), scene.view.end(), method) != scene.view.end();
+}
+
+bool DeformationSession::wantsDistortion(const Scene& scene) {
+  return scene.display.distortion || scene.display.histogram;
+}
+
+double DeformationSession::estimatedBindSeconds(const Scene& scene, bool gradients) const {
+  const double faces =
+      double(scene.dim == 2 ? scene.restCage2.numFaces() : scene.restCage3.numFaces());
+  const double pairs = faces * double(scene.model.positions.size());
+  // The costliest of the methods shown (the registry's costs are per thread).
+  double seconds = 0.0;
+  for (const std::string& method : scene.view) {
+    const BindCost& cost = methodInfo(method).cost;
+    seconds = std::max(seconds, pairs * cost.secondsPerPointFace / bindThreads *
+                                    (gradients ? cost.gradientFactor : 1.0));
+  }
+  return seconds;
+}
+
+bool DeformationSession::usable(const MethodSlot& s, const DocumentVersions& v) const {
+  return s.deformation && s.boundModel == v.model && s.boundRest == v.rest;
+}
+
+bool DeformationSession::current(const MethodSlot& s, const Scene& scene,
+                                 const DocumentVersions& v) const {
+  return usable(s, v) && (s.boundGradients || !wantsDistortion(scene));
+}
+
+bool DeformationSession::binding() const {
+  for (const auto& s : slots_)
+    if (s.job) return true;
+  return false;
+}
+
+void DeformationSession::start(MethodSlot& s, const Scene& scene, const DocumentVersions& v) {
+  s.job.reset();  // cancels a bind for an older cage
+  s.failure.clear();
+  Scene copy;
+  copy.dim = scene.dim;
+  copy.model.positions = scene.model.positions;
+  copy.restCage2 = scene.restCage2;
+  copy.restCage3 = scene.restCage3;
+  copy.exitFaces = scene.exitFaces;
+  copy.scaleBlend = scene.scaleBlend;
+  s.job = std::make_unique<BindJob>(copy, s.method, wantsDistortion(scene), bindThreads);
+  s.jobModel = v.model;
+  s.jobRest = v.rest;
+}
+
+void DeformationSession::cancel() {
+  for (auto& s : slots_)
+    if (s.job) {
+      s.job->cancel();
+      s.job.reset();
+      s.cancelledModel = s.jobModel;
+      s.cancelledRest = s.jobRest;
+    }
+}
+
+void DeformationSession::reset() {
+  cancel();
+  for (auto& s : slots_) {
+    s.deformation.reset();
+    s.evaluatedDeform = ~0ull;
+    s.failure.clear();
+  }
+}
+
+void DeformationSession::invalidateEvaluations() {
+  for (auto& s : slots_) s.evaluatedDeform = ~0ull;
+}
+
+void DeformationSession::take(MethodSlot& s, const Scene& scene, const DocumentVersions& v) {
+  std::unique_ptr<BindJob> job = std::move(s.job);
+  const MethodInfo& info = methodInfo(s.method);
+  if (job->cancelled()) {
+    s.cancelledModel = s.jobModel;
+    s.cancelledRest = s.jobRest;
+    log_.info("the " + info.shortLabel + " bind was cancelled; the previous binding is kept");
+    return;
+  }
+  if (!job->error().empty()) {
+    s.failure = job->error();
+    log_.error("binding " + s.method + " failed: " + job->error());
+    s.boundModel = s.jobModel;  // do not retry the same cage in a loop
+    s.boundRest = s.jobRest;
+    s.deformation.reset();
+    return;
+  }
+  if (s.jobModel != v.model || s.jobRest != v.rest) return;  // a newer cage waits for its bind
+  s.boundModel = s.jobModel;
+  s.boundRest = s.jobRest;
+  s.boundGradients = job->withDistortion();
+  s.bindSeconds = job->seconds();
+  s.outside = job->outsidePoints();
+  if (s.outside > 0)
+    log_.warning(outsideCageWarning(s.method, s.outside, scene.model.positions.size()) +
+                 ". Enlarge the cage" + (info.supportsExitFaces ? ", or mark exit faces (E)" : ""));
+  s.evaluatedDeform = ~0ull;
+  const bool tryGpu = wantsGpu(deformOn, glRenderer);
+  std::string note;
+  s.deformation = std::make_unique<MethodDeformation>(job->take(), scene, tryGpu, &note);
+  if (!note.empty()) log_.warning(note);
+  char line[160];
+  std::snprintf(line, sizeof line, "bound %s in %.2f s (%zu points%s)", info.shortLabel.c_str(),
+                s.bindSeconds, scene.model.positions.size(),
+                s.boundGradients ? ", with gradients" : "");
+  log_.info(line);
+}
+
+void DeformationSession::update(const Scene& scene, const DocumentVersions& v, bool mayStart,
+                                bool force, SceneRenderer&) {
+  for (auto& s : slots_)
+    if (s.job && s.job->done()) take(s, scene, v);
+  if (!sceneHasCage(scene) || !mayStart) return;
+  const bool gradients = wantsDistortion(scene);
+  const bool automatic = autoBind && estimatedBindSeconds(scene, gradients) <= kAutoBindSeconds;
+  for (auto& s : slots_) {
+    if (!shown(scene, s.method) || current(s, scene, v)) continue;
+    if (s.job && s.jobModel == v.model && s.jobRest == v.rest &&
+        (s.job->withDistortion() || !gradients))
+      continue;  // the right bind is running
+    if (!s.failure.empty() && s.boundModel == v.model && s.boundRest == v.rest && !force)
+      continue;
+    const bool cancelled = s.cancelledModel == v.model && s.cancelledRest == v.rest;
+    if ((automatic && !cancelled) || force) start(s, scene, v);
+  }
+}
+
+void DeformationSession::evaluate(const Scene& scene, const DocumentVersions& v,
+                                  SceneRenderer& renderer) {
+  if (!sceneHasCage(scene)) return;
+  for (auto& s : slots_) {
+    // A binding without gradients (their bind cancelled or not yet done) still poses the model.
+    if (!shown(scene, s.method) || !usable(s, v)) continue;
+    const bool distortion = wantsDistortion(scene) && s.boundGradients;
+    SceneDeformation& binding = s.deformation->binding();
+    if (binding.scaleBlend() != scene.scaleBlend) {
+      binding.setScaleBlend(scene);
+      s.evaluatedDeform = ~0ull;
+    }
+    const bool needDistortion =
+        distortion && s.model().distortion.size() != scene.model.positions.size();
+    if (s.evaluatedDeform == v.deformed && !needDistortion) continue;
+    try {
+      // Partial update when the previous result is of this binding (paper section 5).
+      s.deformation->evaluate(scene, renderer, s.evaluatedDeform != ~0ull, distortion);
+    } catch (const std::exception& e) {
+      log_.error("the " + s.method + " deformation failed: " + e.what());
+    }
+    s.evaluatedDeform = v.deformed;
+  }
+}
+
+bool DeformationSession::fill(FrameInput& in, const Scene& scene, bool withDistortion) const {
+  bool gpu = false;
+  for (const auto& s : slots_) {
+    if (!shown(scene, s.method) || !s.deformation) continue;
+    gpu = s.deformation->fill(in.of(s.method), scene.model.positions.size(), withDistortion) || gpu;
+  }
+  return gpu;
+}
+
+}  // namespace gc

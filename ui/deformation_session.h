@@ -1,0 +1,99 @@
+// The editor's deformations: one slot per registered method, its background bind, and its posed
+// model for each frame (through MethodDeformation, the same pipeline as `greencage render`).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/scene/bind_job.h"
+#include "core/scene/scene.h"
+#include "render/method_deformation.h"
+#include "render/scene_renderer.h"
+#include "ui/message_log.h"
+
+namespace gc {
+
+/// Versions of the parts of the document a binding depends on (the editor counts them up).
+struct DocumentVersions {
+  std::uint64_t model = 1, rest = 1, deformed = 1;
+};
+
+/// One registered method's state in the editor.
+struct MethodSlot {
+  std::string method;  ///< the registry's name
+  std::unique_ptr<MethodDeformation> deformation;
+  std::uint64_t boundModel = 0, boundRest = 0;  ///< versions the binding was made for
+  bool boundGradients = false;
+  std::uint64_t evaluatedDeform = ~0ull;  ///< the deformed-cage version evaluated
+  std::unique_ptr<BindJob> job;
+  std::uint64_t jobModel = 0, jobRest = 0;
+  double bindSeconds = 0;
+  std::size_t outside = 0;  ///< model points outside the cage that the method misplaces
+  std::string failure;      ///< the last bind's error, for the panel
+  /// Versions whose bind the user cancelled: not restarted automatically (Bind now does).
+  std::uint64_t cancelledModel = 0, cancelledRest = 0;
+
+  /// The last evaluation's model (empty before one).
+  const DeformedModel& model() const;
+};
+
+/// Binds and poses the shown methods of a scene. Everything runs on the caller's thread except the
+/// binds (BindJob); GL calls need the caller's current context.
+class DeformationSession {
+ public:
+  /// One slot per registered method, in registry order; `log` gets the binds' messages.
+  explicit DeformationSession(MessageLog& log);
+  ~DeformationSession();
+
+  int bindThreads = 1;         ///< worker threads of a bind
+  bool autoBind = true;        ///< start binds estimated under kAutoBindSeconds by themselves
+  DeformOn deformOn = DeformOn::Auto;
+  std::string glRenderer;      ///< the GL_RENDERER string (Auto uses the GPU on hardware GL)
+  /// Binds estimated to take longer than this wait for the Bind button.
+  static constexpr double kAutoBindSeconds = 1.5;
+
+  std::vector<MethodSlot>& slots() { return slots_; }
+  const std::vector<MethodSlot>& slots() const { return slots_; }
+  /// The slot of a registered method (InvalidInput for another name).
+  MethodSlot& slot(const std::string& method);
+  const MethodSlot& slot(const std::string& method) const;
+
+  /// Whether the scene's view shows `method`.
+  static bool shown(const Scene& scene, const std::string& method);
+  /// Whether the display needs coordinate gradients (distortion colours or histogram).
+  static bool wantsDistortion(const Scene& scene);
+  /// The estimated seconds of binding the shown methods (the costliest; BindCost of the registry).
+  double estimatedBindSeconds(const Scene& scene, bool gradients) const;
+  /// The binding fits the model and rest cage (it can pose the model) ...
+  bool usable(const MethodSlot& s, const DocumentVersions& v) const;
+  /// ... and has the gradients that the shown distortion needs (nothing to bind).
+  bool current(const MethodSlot& s, const Scene& scene, const DocumentVersions& v) const;
+  /// Whether a bind is running.
+  bool binding() const;
+
+  /// Takes finished binds (logging each), then starts the binds the shown methods need: by
+  /// themselves when `mayStart` and autoBind and the estimate is small, always with `force`.
+  void update(const Scene& scene, const DocumentVersions& v, bool mayStart, bool force,
+              SceneRenderer& renderer);
+  /// Cancels the running binds (the previous bindings are kept).
+  void cancel();
+  /// Drops every binding and evaluation (a new document).
+  void reset();
+  /// The next evaluation is a full one (no partial update).
+  void invalidateEvaluations();
+  /// Poses the shown methods' models for the scene's deformed cage (only what changed).
+  void evaluate(const Scene& scene, const DocumentVersions& v, SceneRenderer& renderer);
+  /// Fills the frames of the shown methods; returns whether any positions are on the GPU.
+  bool fill(FrameInput& in, const Scene& scene, bool withDistortion) const;
+
+ private:
+  void start(MethodSlot& s, const Scene& scene, const DocumentVersions& v);
+  void take(MethodSlot& s, const Scene& scene, const DocumentVersions& v);
+
+  MessageLog& log_;
+  std::vector<MethodSlot> slots_;
+};
+
+}  // namespace gc
