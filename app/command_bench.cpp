@@ -23,7 +23,7 @@ namespace gc {
 namespace {
 
 struct BenchOptions {
-  std::string cage, mesh, method = "green", maxMemory;
+  std::string cage, mesh, method = deformationMethods().front().name, maxMemory;
   int runs = 3;
   int threads = 0;
   bool render = false;

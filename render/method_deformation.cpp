@@ -46,7 +46,7 @@ MethodDeformation::MethodDeformation(std::unique_ptr<SceneDeformation> binding, 
   }
 }
 
-void MethodDeformation::evaluate(const Scene& scene, SceneRenderer& renderer, bool partial,
+void MethodDeformation::evaluate(const Scene& scene, SceneRenderer* renderer, bool partial,
                                  bool withDistortion) {
   const bool distortion = withDistortion && binding_->hasDistortion();
   if (!gpu_) {
@@ -59,8 +59,9 @@ void MethodDeformation::evaluate(const Scene& scene, SceneRenderer& renderer, bo
     binding_->evaluateInto(scene, model_, false, false);
   else
     model_.distortion.clear();
-  renderer.prepare(scene);
-  const unsigned buffer = renderer.modelBuffers(method()).positionBuffer();
+  if (!renderer) throw InvalidInput("render: the GPU deformation needs the renderer's buffers");
+  renderer->prepare(scene);
+  const unsigned buffer = renderer->modelBuffers(method()).positionBuffer();
   if (scene.dim == 2)
     gpu_->deform(*binding_->deformer2(), scene.deformedCage2, buffer);
   else

@@ -35,10 +35,11 @@ class MethodDeformation {
                     std::string* note);
 
   /// Poses the model for the scene's deformed cage. On the GPU the positions go into
-  /// renderer.modelBuffers(method) (prepare() is called first); on the CPU into model(), only the
+  /// renderer->modelBuffers(method) (prepare() is called first; a null renderer is an error only on
+  /// the GPU path); on the CPU into model(), only the
   /// cage coefficients changed since the last call applied when `partial` (paper section 5). The
   /// distortion is computed on the CPU when `withDistortion` and the binding has gradients.
-  void evaluate(const Scene& scene, SceneRenderer& renderer, bool partial, bool withDistortion);
+  void evaluate(const Scene& scene, SceneRenderer* renderer, bool partial, bool withDistortion);
 
   /// Points `frame` at the last evaluation (positions only from the CPU path, distortion when it
   /// was computed); returns whether the positions are in the GPU buffers instead.

@@ -39,7 +39,7 @@ OffscreenFrame renderOffscreen(const Scene& scene, SceneRenderer& renderer,
   FrameInput frame;
   frame.scene = &scene;
   for (auto& d : deformations) {
-    d->evaluate(scene, renderer, false, withDistortion);
+    d->evaluate(scene, &renderer, false, withDistortion);
     frame.gpuPositions = d->fill(frame.of(d->method()), scene.model.positions.size(),
                                  withDistortion) ||
                          frame.gpuPositions;

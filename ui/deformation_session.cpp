@@ -152,7 +152,7 @@ void DeformationSession::take(MethodSlot& s, const Scene& scene, const DocumentV
 }
 
 void DeformationSession::update(const Scene& scene, const DocumentVersions& v, bool mayStart,
-                                bool force, SceneRenderer&) {
+                                bool force) {
   for (auto& s : slots_)
     if (s.job && s.job->done()) take(s, scene, v);
   if (!sceneHasCage(scene) || !mayStart) return;
@@ -171,7 +171,7 @@ void DeformationSession::update(const Scene& scene, const DocumentVersions& v, b
 }
 
 void DeformationSession::evaluate(const Scene& scene, const DocumentVersions& v,
-                                  SceneRenderer& renderer) {
+                                  SceneRenderer* renderer) {
   if (!sceneHasCage(scene)) return;
   for (auto& s : slots_) {
     // A binding without gradients (their bind cancelled or not yet done) still poses the model.

@@ -75,16 +75,16 @@ class DeformationSession {
 
   /// Takes finished binds (logging each), then starts the binds the shown methods need: by
   /// themselves when `mayStart` and autoBind and the estimate is small, always with `force`.
-  void update(const Scene& scene, const DocumentVersions& v, bool mayStart, bool force,
-              SceneRenderer& renderer);
+  void update(const Scene& scene, const DocumentVersions& v, bool mayStart, bool force);
   /// Cancels the running binds (the previous bindings are kept).
   void cancel();
   /// Drops every binding and evaluation (a new document).
   void reset();
   /// The next evaluation is a full one (no partial update).
   void invalidateEvaluations();
-  /// Poses the shown methods' models for the scene's deformed cage (only what changed).
-  void evaluate(const Scene& scene, const DocumentVersions& v, SceneRenderer& renderer);
+  /// Poses the shown methods' models for the scene's deformed cage (only what changed); the
+  /// renderer (null without GL: CPU only) takes the GPU path's positions.
+  void evaluate(const Scene& scene, const DocumentVersions& v, SceneRenderer* renderer);
   /// Fills the frames of the shown methods; returns whether any positions are on the GPU.
   bool fill(FrameInput& in, const Scene& scene, bool withDistortion) const;
 

@@ -14,12 +14,12 @@ bool Editor::binding() const {
 void Editor::updateBinds(bool force) {
   // No binds while the rest cage is being dragged; the model is shown at rest then anyway.
   const bool restDrag = mode_ == EditMode::Rest && (transform_ || drag_ == Drag::Move);
-  session_.update(scene_, versions(), !restDrag, force, *renderer_);
+  session_.update(scene_, versions(), !restDrag, force);
 }
 
 void Editor::evaluate() {
   if (mode_ == EditMode::Rest) return;
-  session_.evaluate(scene_, versions(), *renderer_);
+  session_.evaluate(scene_, versions(), renderer_.get());
 }
 
 void Editor::showMethods(const std::vector<std::string>& methods) {

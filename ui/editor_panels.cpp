@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -110,11 +111,12 @@ void Editor::drawDeformerPanel() {
       showMethods({m.name});
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", m.label.c_str(), m.description.c_str());
   }
-  ImGui::SameLine();
-  if (ImGui::RadioButton(fitting.size() > 2 ? "Compare" : "Both", scene_.view.size() > 1))
-    showMethods(comparedMethods());
-  if (fitting.size() > 2) {
-    ImGui::TextColored(kDimColour, "Compared");
+  if (fitting.size() <= 2) {
+    ImGui::SameLine();
+    if (ImGui::RadioButton("Both", scene_.view.size() > 1)) showMethods(comparedMethods());
+  } else {
+    // The compared set on a line of its own: the radio button shows it, the boxes choose it.
+    if (ImGui::RadioButton("Compare", scene_.view.size() > 1)) showMethods(comparedMethods());
     for (const std::string& name : fitting) {
       ImGui::SameLine();
       bool in = inComparedSet(name);
@@ -484,6 +486,21 @@ void Editor::drawDialogs() {
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::Begin("Keys and mouse", &showHelp_,
                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+      // The view keys from the View menu: one per registered method, and side by side.
+      std::vector<std::pair<std::string, std::string>> viewKeys;
+      for (const EditorAction& a : actions_)
+        if (a.item.rfind("View/", 0) == 0 && a.item.find('/', 5) == std::string::npos &&
+            a.shortcut.size() == 1 && std::isdigit(static_cast<unsigned char>(a.shortcut[0])))
+          viewKeys.emplace_back(a.shortcut, a.item == "View/Side by side" ? "side by side"
+                                                                           : a.item.substr(5));
+      std::sort(viewKeys.begin(), viewKeys.end());
+      std::string keys, names;
+      for (const auto& [key, name] : viewKeys) {
+        keys += (keys.empty() ? "" : " / ") + key;
+        names += (names.empty() ? "" : " / ") + name;
+      }
+      const std::string viewLine =
+          keys + ": " + names + "    D: distortion colours    H: histogram    W: wireframe";
       const char* lines[] = {
           "Left click: select a cage vertex    Shift+click: add/remove    drag on empty space: box "
           "select",
@@ -497,8 +514,7 @@ void Editor::drawDialogs() {
           "edge",
           "    X or Delete: delete the selected vertices",
           "E: mark / unmark exit faces (click edges in 2D, triangles in 3D)",
-          "1 / 2 / 3: Green / MVC / side by side    D: distortion colours    H: histogram    W: "
-          "wireframe",
+          viewLine.c_str(),
           "Ctrl+Z undo    Ctrl+Shift+Z or Ctrl+Y redo    Ctrl+S save    Ctrl+O open    F12 "
           "screenshot",
       };

@@ -1,0 +1,159 @@
+// The editor's deformation session without GL: one slot per registered method, binds of the shown
+// methods only, automatic and forced binds, cancel, and the posed models handed to a frame.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <thread>
+
+#include "core/deform/deformation_method.h"
+#include "core/scene/demo_scenes.h"
+#include "core/util/errors.h"
+#include "core/scene/scene_deformation.h"
+#include "core/scene/scene_view.h"
+#include "ui/deformation_session.h"
+
+using namespace gc;
+
+namespace {
+
+/// Updates until no bind runs (or 60 s pass).
+void finishBinds(DeformationSession& session, const Scene& scene, const DocumentVersions& v) {
+  const auto start = std::chrono::steady_clock::now();
+  session.update(scene, v, true, false);
+  while (session.binding() && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    session.update(scene, v, true, false);
+  }
+}
+
+Scene cpuScene(const std::string& name, std::vector<std::string> view) {
+  Scene s = makeDemoScene(name);
+  s.view = std::move(view);
+  s.display.distortion = false;
+  s.display.histogram = false;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("the session has one slot per registered method, in registry order", "[ui][session]") {
+  MessageLog log;
+  DeformationSession session(log);
+  REQUIRE(session.slots().size() == deformationMethods().size());
+  for (std::size_t k = 0; k < session.slots().size(); ++k)
+    CHECK(session.slots()[k].method == deformationMethods()[k].name);
+  CHECK(&session.slot("mvc") == &session.slots()[1]);
+  CHECK_THROWS_AS(session.slot("no-such-method"), InvalidInput);
+}
+
+TEST_CASE("only the shown methods bind, and their models pose as a direct bind does",
+          "[ui][session]") {
+  MessageLog log;
+  DeformationSession session(log);
+  session.deformOn = DeformOn::Cpu;
+  const Scene scene = cpuScene("l-checkerboard", {"mvc"});
+  const DocumentVersions v;
+  finishBinds(session, scene, v);
+  CHECK_FALSE(session.slot("green").deformation);
+  REQUIRE(session.slot("mvc").deformation);
+  CHECK(session.current(session.slot("mvc"), scene, v));
+  session.evaluate(scene, v, nullptr);
+
+  FrameInput in;
+  in.scene = &scene;
+  CHECK_FALSE(session.fill(in, scene, false));  // CPU positions
+  CHECK(in.methods.count("green") == 0);
+  REQUIRE(in.methods.count("mvc") == 1);
+  REQUIRE(in.of("mvc").positions);
+  CHECK(in.of("mvc").distortion == nullptr);
+
+  // The same positions as a bind of its own (the session binds in float32).
+  BindOptions options;
+  options.precision = Precision::Single;
+  SceneDeformation direct(scene, "mvc", false, options);
+  const DeformedModel expected = direct.evaluate(scene);
+  const std::vector<glm::dvec3>& posed = *in.of("mvc").positions;
+  REQUIRE(posed.size() == expected.positions.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < posed.size(); ++i)
+    worst = std::max(worst, glm::length(posed[i] - expected.positions[i]));
+  CHECK(worst == 0.0);
+
+  // Compare two: the other binds too, and both frames are filled.
+  const Scene both = cpuScene("l-checkerboard", sideBySideMethods());
+  finishBinds(session, both, v);
+  session.evaluate(both, v, nullptr);
+  FrameInput in2;
+  in2.scene = &both;
+  session.fill(in2, both, false);
+  CHECK(in2.methods.size() == 2);
+  CHECK(in2.of("green").positions);
+  CHECK(in2.of("mvc").positions);
+}
+
+TEST_CASE("distortion comes with a bind with gradients", "[ui][session]") {
+  MessageLog log;
+  DeformationSession session(log);
+  session.deformOn = DeformOn::Cpu;
+  Scene scene = cpuScene("l-checkerboard", {"green"});
+  scene.display.distortion = true;
+  const DocumentVersions v;
+  finishBinds(session, scene, v);
+  REQUIRE(session.slot("green").deformation);
+  CHECK(session.slot("green").boundGradients);
+  session.evaluate(scene, v, nullptr);
+  FrameInput in;
+  in.scene = &scene;
+  session.fill(in, scene, true);
+  REQUIRE(in.of("green").distortion);
+  CHECK(in.of("green").distortion->size() == scene.model.positions.size());
+}
+
+TEST_CASE("a changed rest cage needs a new bind; cancelled binds wait for a forced one",
+          "[ui][session]") {
+  MessageLog log;
+  DeformationSession session(log);
+  session.deformOn = DeformOn::Cpu;
+  const Scene scene = cpuScene("l-checkerboard", {"green"});
+  DocumentVersions v;
+  finishBinds(session, scene, v);
+  REQUIRE(session.usable(session.slot("green"), v));
+  v.rest = 2;  // the rest cage changed
+  CHECK_FALSE(session.usable(session.slot("green"), v));
+  session.update(scene, v, true, false);
+  CHECK(session.binding());
+  session.cancel();
+  CHECK_FALSE(session.binding());
+  session.update(scene, v, true, false);  // not restarted by itself for the cancelled cage
+  CHECK_FALSE(session.binding());
+  CHECK(session.slot("green").deformation);  // the previous binding is kept
+  session.update(scene, v, true, true);  // Bind now
+  CHECK(session.binding());
+  finishBinds(session, scene, v);
+  CHECK(session.usable(session.slot("green"), v));
+}
+
+TEST_CASE("automatic binds follow the setting and the estimate", "[ui][session]") {
+  MessageLog log;
+  DeformationSession session(log);
+  session.deformOn = DeformOn::Cpu;
+  session.autoBind = false;
+  const Scene scene = cpuScene("l-checkerboard", {"green"});
+  const DocumentVersions v;
+  session.update(scene, v, true, false);
+  CHECK_FALSE(session.binding());
+  session.update(scene, v, false, true);  // no bind may start (the rest cage is dragged)
+  CHECK_FALSE(session.binding());
+  session.update(scene, v, true, true);
+  CHECK(session.binding());
+  session.cancel();
+
+  // The estimate: pairs x the registry's cost per thread, more with gradients, the costliest shown.
+  const double plain = session.estimatedBindSeconds(scene, false);
+  CHECK(plain > 0.0);
+  CHECK(session.estimatedBindSeconds(scene, true) > plain);
+  session.bindThreads = 2;
+  CHECK(session.estimatedBindSeconds(scene, false) == Approx(plain / 2));
+  const Scene both = cpuScene("l-checkerboard", sideBySideMethods());
+  CHECK(session.estimatedBindSeconds(both, false) >= session.estimatedBindSeconds(scene, false));
+}
