@@ -83,11 +83,11 @@ Editor::Editor(const EditorOptions& options) : options_(options) {
   session_.deformOn = options_.deformOn;
   session_.glRenderer = options_.glRenderer;
   recent_.load();
-  recovery_ = findRecovery();
-  if (recovery_)
-    log_.info("an autosave from " + recovery_->savedAt + " (" + recovery_->sceneName +
+  doc_.findEarlierAutosave();
+  if (doc_.recovery())
+    log_.info("an autosave from " + doc_.recovery()->savedAt + " (" + doc_.recovery()->sceneName +
               ") can be recovered");
-  lastAutosave_ = lastFrame_ = std::chrono::steady_clock::now();
+  lastFrame_ = std::chrono::steady_clock::now();
   buildActions();
 }
 
@@ -156,27 +156,19 @@ void Editor::setScene(Scene scene, const std::string& path) {
   if (scene.view.size() > 1) compared_ = scene.view;
   for (const auto& w : scene.warnings) log_.warning(w);
   scene.warnings.clear();
-  scene_ = std::move(scene);  // its camera as saved (autoFrame: framed on the first frame)
-  scenePath_ = path;
-  dirty_ = false;
-  // The replaced document's autosave goes with it (the user saved or discarded its changes);
-  // only now, when the new document is in place.
-  discardOwnRecovery();
-  ++modelVersion_;
-  ++restVersion_;
-  ++deformVersion_;
+  const std::string autosaveProblem = doc_.replace(std::move(scene), path);
+  if (!autosaveProblem.empty()) log_.error(autosaveProblem);
   renderer_->invalidateModel();
-  history_ = std::make_unique<EditHistory<CageState>>(captureCage());
   selection_.clear();
   loopPoints_.clear();
   transform_.reset();
   drag_ = Drag::None;
   mode_ = EditMode::Deform;
   tool_ = Tool::Select;
-  log_.info("opened " + scene_.name + " (" + std::to_string(scene_.model.positions.size()) +
-            " vertices, " + std::to_string(scene_.dim) + "D)");
-  if (!sceneHasCage(scene_)) {
-    if (scene_.dim == 2) {
+  log_.info("opened " + doc_.scene().name + " (" + std::to_string(doc_.scene().model.positions.size()) +
+            " vertices, " + std::to_string(doc_.scene().dim) + "D)");
+  if (!sceneHasCage(doc_.scene())) {
+    if (doc_.scene().dim == 2) {
       tool_ = Tool::DrawLoop;
       log_.info(
           "click to place the cage's vertices around the picture; click the first vertex "
@@ -226,22 +218,22 @@ void Editor::newMeshScene(const std::string& path) {
 void Editor::loadCageFile(const std::string& path) {
   try {
     std::vector<std::string> warnings;
-    Scene next = scene_;
+    Scene next = doc_.scene();
     setSceneCage(next, path, warnings);
     for (const auto& w : warnings) log_.warning(w);
     cancelTransform();
     loopPoints_.clear();
-    scene_.restCage2 = next.restCage2;
-    scene_.deformedCage2 = next.deformedCage2;
-    scene_.restCage3 = next.restCage3;
-    scene_.deformedCage3 = next.deformedCage3;
-    scene_.exitFaces = next.exitFaces;
-    scene_.poses.clear();
-    scene_.cagePath = next.cagePath;
-    scene_.deformedCagePath.clear();
+    doc_.scene().restCage2 = next.restCage2;
+    doc_.scene().deformedCage2 = next.deformedCage2;
+    doc_.scene().restCage3 = next.restCage3;
+    doc_.scene().deformedCage3 = next.deformedCage3;
+    doc_.scene().exitFaces = next.exitFaces;
+    doc_.scene().poses.clear();
+    doc_.scene().cagePath = next.cagePath;
+    doc_.scene().deformedCagePath.clear();
     selection_.clear();
     tool_ = Tool::Select;
-    scene_.camera.autoFrame = true;  // the new cage may reach beyond the model's view
+    doc_.scene().camera.autoFrame = true;  // the new cage may reach beyond the model's view
     commitEdit("loaded the cage " + fs::path(path).filename().string());
     rememberRecent(path);
   } catch (const std::exception& e) {
@@ -250,27 +242,14 @@ void Editor::loadCageFile(const std::string& path) {
 }
 
 bool Editor::saveTo(const std::string& path) {
-  if (!sceneHasCage(scene_)) {
+  if (!sceneHasCage(doc_.scene())) {
     log_.error("nothing to save yet: the scene has no cage (build or load one first)");
     return false;
   }
   try {
-    createParentFolder(path);
-    // Parts are now referenced relative to the saved file, so that a later save refers to the
-    // same files.
-    const SavedSceneParts saved = saveScene(scene_, path);
-    scene_.modelPath = saved.modelPath;
-    scene_.texturePath = saved.texturePath;
-    scene_.cagePath = saved.cagePath;
-    scene_.deformedCagePath = saved.deformedCagePath;
-    scene_.baseDir = saved.baseDir;
-    scene_.name = path;
-    for (std::size_t k = 0; k < scene_.poses.size() && k < saved.posePaths.size(); ++k)
-      scene_.poses[k].path = saved.posePaths[k];
-    scenePath_ = path;
-    dirty_ = false;
+    const std::string autosaveProblem = doc_.saveAs(path);
     rememberRecent(path);
-    discardOwnRecovery();
+    if (!autosaveProblem.empty()) log_.error(autosaveProblem);
     log_.info("saved " + path);
     return true;
   } catch (const std::exception& e) {
@@ -281,28 +260,18 @@ bool Editor::saveTo(const std::string& path) {
 
 void Editor::exportModel(const std::string& path) {
   try {
-    createParentFolder(path);
     // The first shown method's model.
-    MethodSlot& s = session_.slot(scene_.view.front());
+    const Scene& scene = doc_.scene();
+    MethodSlot& s = session_.slot(scene.view.front());
     std::vector<glm::dvec3> positions =
-        s.model().positions.size() == scene_.model.positions.size() ? s.model().positions
-                                                                    : scene_.model.positions;
+        s.model().positions.size() == scene.model.positions.size() ? s.model().positions
+                                                                   : scene.model.positions;
     if (session_.usable(s, versions()) &&
-        (s.deformation->evaluatedOnGpu() || s.evaluatedDeform != deformVersion_))
+        (s.deformation->evaluatedOnGpu() || s.evaluatedDeform != versions().deformed))
       // The shown positions live on the GPU, or are older than the cage: compute them now.
-      positions = s.deformation->poseOnCpu(scene_).positions;
-    const auto normals = computeVertexNormals(positions, scene_.model.triangles);
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-    if (ext == ".obj")
-      writeFileAtomically(path, encodePlainObj(positions, scene_.model.triangles, normals));
-    else if (ext == ".gltf" || ext == ".glb")
-      writeFileAtomically(
-          path, encodePlainGltf(positions, scene_.model.triangles, normals, ext == ".glb"));
-    else
-      throw InvalidInput(path + ": export as .obj, .gltf or .glb");
-    log_.info("exported the " + methodInfo(s.method).shortLabel +
-              " deformed model to " + path);
+      positions = s.deformation->poseOnCpu(scene).positions;
+    doc_.exportModel(path, positions);
+    log_.info("exported the " + methodInfo(s.method).shortLabel + " deformed model to " + path);
   } catch (const std::exception& e) {
     reportError("could not export " + path, e);
   }
@@ -310,12 +279,7 @@ void Editor::exportModel(const std::string& path) {
 
 void Editor::exportCage(const std::string& path) {
   try {
-    createParentFolder(path);
-    if (!sceneHasCage(scene_)) throw InvalidInput("the scene has no cage yet");
-    if (scene_.dim == 2)
-      writeCageFile(path, scene_.deformedCage2);
-    else
-      writeCageFile(path, scene_.deformedCage3);
+    doc_.exportCage(path);
     log_.info("exported the deformed cage to " + path);
   } catch (const std::exception& e) {
     reportError("could not export the cage to " + path, e);
@@ -324,16 +288,16 @@ void Editor::exportCage(const std::string& path) {
 
 void Editor::generateBoxCage(const std::array<int, 3>& n, double margin) {
   try {
-    if (scene_.dim != 3) throw InvalidInput("box cages are for 3D models (in 2D, click a polygon)");
-    const Cage3 box = makeBoxCageAround(scene_.model.positions, n, margin);
+    if (doc_.scene().dim != 3) throw InvalidInput("box cages are for 3D models (in 2D, click a polygon)");
+    const Cage3 box = makeBoxCageAround(doc_.scene().model.positions, n, margin);
     cancelTransform();
-    scene_.restCage3 = scene_.deformedCage3 = box;
-    scene_.exitFaces.clear();
-    scene_.poses.clear();
-    scene_.cagePath.clear();
-    scene_.deformedCagePath.clear();
+    doc_.scene().restCage3 = doc_.scene().deformedCage3 = box;
+    doc_.scene().exitFaces.clear();
+    doc_.scene().poses.clear();
+    doc_.scene().cagePath.clear();
+    doc_.scene().deformedCagePath.clear();
     selection_.clear();
-    scene_.camera.autoFrame = true;
+    doc_.scene().camera.autoFrame = true;
     commitEdit("generated a box cage of " + std::to_string(box.numVertices()) + " vertices and " +
                std::to_string(box.numFaces()) + " triangles");
   } catch (const std::exception& e) {
@@ -342,25 +306,18 @@ void Editor::generateBoxCage(const std::array<int, 3>& n, double margin) {
 }
 
 void Editor::autosaveIfDue() {
-  if (options_.autosaveSeconds <= 0 || !dirty_ || !sceneHasCage(scene_)) return;
-  const double since = millisecondsSince(lastAutosave_) / 1000.0;
-  if (since < options_.autosaveSeconds) return;
-  lastAutosave_ = std::chrono::steady_clock::now();
-  if (recovery_) {
-    // An earlier session's autosave is waiting: writing over it would lose that work.
-    if (!autosaveBlockedNoted_)
-      log_.warning(
-          "not autosaving: an earlier autosave is waiting (File > Recover autosave or "
-          "Discard autosave)");
-    autosaveBlockedNoted_ = true;
-    return;
-  }
   try {
-    fs::create_directories(recoveryFolder());
-    saveScene(scene_, recoveryScenePath());
-    writeRecoveryInfo({scenePath_, scene_.name, ""});
-    wroteRecovery_ = true;
-    log_.info("autosaved to " + recoveryScenePath());
+    switch (doc_.autosaveIfDue(options_.autosaveSeconds)) {
+      case Document::Autosave::NotDue: break;
+      case Document::Autosave::Written: log_.info("autosaved to " + recoveryScenePath()); break;
+      case Document::Autosave::Blocked:
+        if (!autosaveBlockedNoted_)
+          log_.warning(
+              "not autosaving: an earlier autosave is waiting (File > Recover autosave or "
+              "Discard autosave)");
+        autosaveBlockedNoted_ = true;
+        break;
+    }
   } catch (const std::exception& e) {
     reportError("autosave failed", e);
   }
@@ -368,46 +325,28 @@ void Editor::autosaveIfDue() {
 
 bool Editor::discardRecoveryFile() {
   try {
-    discardRecovery();
+    doc_.discardAutosave();
   } catch (const std::exception& e) {
     // Still there: still offered (and still this session's when it wrote it).
     reportError("could not remove the autosave", e);
     return false;
   }
-  recovery_.reset();
-  wroteRecovery_ = false;
   return true;
 }
 
 void Editor::discardOwnRecovery() {
-  if (wroteRecovery_) discardRecoveryFile();
+  const std::string problem = doc_.discardOwnAutosave();
+  if (!problem.empty()) log_.error(problem);
 }
 
 void Editor::recoverFromAutosave() {
-  if (!recovery_) return;
-  const RecoveryInfo info = *recovery_;
+  if (!doc_.recovery()) return;
+  const std::string savedAt = doc_.recovery()->savedAt;
   try {
-    Scene scene = loadScene(recoveryScenePath());
-    scene.name = info.sceneName.empty() ? scene.name : info.sceneName;
-    // Parts the autosave wrote into the recovery folder go away with it: forget where they came
-    // from, so that saving writes them beside the saved scene.
-    const fs::path folder = fs::absolute(recoveryFolder()).lexically_normal();
-    auto inRecovery = [&](std::string& part) {
-      if (part.empty() || part.rfind("checkerboard:", 0) == 0) return;
-      const fs::path p = fs::absolute(fs::path(scene.baseDir) / part).lexically_normal();
-      const fs::path rel = p.lexically_relative(folder);
-      if (!rel.empty() && *rel.begin() != "..") part.clear();
-    };
-    inRecovery(scene.modelPath);
-    inRecovery(scene.texturePath);
-    inRecovery(scene.cagePath);
-    inRecovery(scene.deformedCagePath);
-    for (auto& pose : scene.poses) inRecovery(pose.path);
-    setScene(std::move(scene), info.originalPath);
-    dirty_ = true;          // recovered work is not saved anywhere but the autosave
-    wroteRecovery_ = true;  // this session now owns it: saving removes it
-    recovery_.reset();
-    log_.info("recovered the autosave from " + info.savedAt);
+    auto [scene, originalPath] = doc_.loadAutosave();
+    setScene(std::move(scene), originalPath);
+    doc_.adoptAutosave();
+    log_.info("recovered the autosave from " + savedAt);
   } catch (const std::exception& e) {
     // The document, its unsaved state and the autosave stay as they were; the autosave is still
     // offered (and autosaving still waits), so that nothing writes over it.
@@ -417,7 +356,7 @@ void Editor::recoverFromAutosave() {
 }
 
 void Editor::guardUnsaved(const std::string& what, std::function<void()> then) {
-  if (!dirty_) {
+  if (!doc_.dirty()) {
     then();
     return;
   }
@@ -427,9 +366,7 @@ void Editor::guardUnsaved(const std::string& what, std::function<void()> then) {
 }
 
 std::string Editor::windowTitle() const {
-  const std::string name =
-      scenePath_.empty() ? scene_.name : fs::path(scenePath_).filename().string();
-  return (dirty_ ? "*" : "") + name + " - GreenCage";
+  return doc_.title();
 }
 
 void Editor::requestQuit() {
@@ -529,16 +466,16 @@ void Editor::frame(int width, int height) {
 
   // Layout of the view; the camera stays where it was framed.
   FrameInput in;
-  in.scene = &scene_;
+  in.scene = &doc_.scene();
   const bool rest = mode_ == EditMode::Rest;
   if (rest) {
-    std::swap(scene_.deformedCage2, scene_.restCage2);
-    std::swap(scene_.deformedCage3, scene_.restCage3);
+    std::swap(doc_.scene().deformedCage2, doc_.scene().restCage2);
+    std::swap(doc_.scene().deformedCage3, doc_.scene().restCage3);
   }
   const bool distortion = !rest && wantsDistortion();
-  in.gpuPositions = !rest && session_.fill(in, scene_, distortion);
+  in.gpuPositions = !rest && session_.fill(in, doc_.scene(), distortion);
   in.selectedVertices = selection_.indices();
-  const bool hadAutoFrame = scene_.camera.autoFrame;
+  const bool hadAutoFrame = doc_.scene().camera.autoFrame;
   const auto sceneStart = std::chrono::steady_clock::now();
   if (viewport_.width > 0 && viewport_.height > 0) {
     if (!view_ || view_->width() != viewport_.width || view_->height() != viewport_.height)
@@ -553,8 +490,8 @@ void Editor::frame(int width, int height) {
         pickViews_.push_back({v.matrices, v.viewport});
       }
       if (hadAutoFrame && !views_.empty()) {
-        scene_.camera = views_[0].camera;
-        scene_.camera.autoFrame = false;
+        doc_.scene().camera = views_[0].camera;
+        doc_.scene().camera.autoFrame = false;
       }
       renderer_->render(in, *view_);
       // A picture larger than the GL texture limit is shown downscaled: say so once per picture.
@@ -573,8 +510,8 @@ void Editor::frame(int width, int height) {
     pickViews_.clear();
   }
   if (rest) {
-    std::swap(scene_.deformedCage2, scene_.restCage2);
-    std::swap(scene_.deformedCage3, scene_.restCage3);
+    std::swap(doc_.scene().deformedCage2, doc_.scene().restCage2);
+    std::swap(doc_.scene().deformedCage3, doc_.scene().restCage3);
   }
   const double sceneMs = millisecondsSince(sceneStart);
 

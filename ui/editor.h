@@ -19,6 +19,7 @@
 #include "render/method_deformation.h"
 #include "render/scene_renderer.h"
 #include "ui/deformation_session.h"
+#include "ui/document.h"
 #include "ui/cage_edits.h"
 #include "ui/edit_history.h"
 #include "ui/file_browser.h"
@@ -55,13 +56,6 @@ enum class EditMode { Deform, Rest };
 
 /// The active tool in the view. Select: click / shift-click / box select / drag, and G R S.
 enum class Tool { Select, DrawLoop, InsertVertex, ExitFaces };
-
-/// The cage as undo/redo keeps it.
-struct CageState {
-  CagePair2 cage2;
-  CagePair3 cage3;
-  bool operator==(const CageState& o) const { return cage2 == o.cage2 && cage3 == o.cage3; }
-};
 
 /// A menu command: "File/Save scene as". `takesPath`: it asks for a file (the browser), unless a
 /// script gives the path.
@@ -121,10 +115,10 @@ class Editor {
   /// Writes the last frame as a PNG (atomically).
   void saveScreenshot(const std::string& path) const;
   const std::vector<EditorAction>& actions() const { return actions_; }
-  const Scene& scene() const { return scene_; }
+  const Scene& scene() const { return doc_.scene(); }
   const MessageLog& log() const { return log_; }
   const Selection& selection() const { return selection_; }
-  bool dirty() const { return dirty_; }
+  bool dirty() const { return doc_.dirty(); }
   /// Frame time parts of the last frame, in milliseconds.
   struct FrameTimes {
     double total = 0, deform = 0, scene = 0, ui = 0;
@@ -171,8 +165,6 @@ class Editor {
   void rememberRecent(const std::string& path);
 
   // cage state and history (editor_cage.cpp)
-  CageState captureCage() const;
-  void applyCage(const CageState& state);
   void commitEdit(const std::string& description);
   void undo();
   void redo();
@@ -190,8 +182,8 @@ class Editor {
   int editedVertexCount() const;
 
   // deformation (editor_deform.cpp; the work is DeformationSession's)
-  DocumentVersions versions() const { return {modelVersion_, restVersion_, deformVersion_}; }
-  bool wantsDistortion() const { return DeformationSession::wantsDistortion(scene_); }
+  const DocumentVersions& versions() const { return doc_.versions(); }
+  bool wantsDistortion() const { return DeformationSession::wantsDistortion(doc_.scene()); }
   /// Takes finished binds and starts the needed ones (none while the rest cage is dragged).
   void updateBinds(bool force);
   void cancelBinds() { session_.cancel(); }
@@ -264,11 +256,7 @@ class Editor {
   std::function<void(const std::string&)> browserThen_;
   std::vector<EditorAction> actions_;
 
-  Scene scene_;
-  std::string scenePath_;  ///< the scene file it was opened from or saved to ("" when none)
-  bool dirty_ = false;
-  std::unique_ptr<EditHistory<CageState>> history_;
-  std::uint64_t modelVersion_ = 1, restVersion_ = 1, deformVersion_ = 1;
+  Document doc_;  ///< the scene, its file, unsaved state, history and autosave
   DeformationSession session_{log_};  ///< one slot per registered method
   std::vector<std::string> compared_;  ///< the compared set of the last side-by-side view
 
@@ -307,10 +295,7 @@ class Editor {
   Prompt prompt_ = Prompt::None;
   std::string promptWhat_;
   std::function<void()> afterPrompt_;
-  std::optional<RecoveryInfo> recovery_;  ///< an earlier session's autosave, not yet dealt with
-  bool wroteRecovery_ = false;
   bool autosaveBlockedNoted_ = false;
-  std::chrono::steady_clock::time_point lastAutosave_;
   bool quit_ = false;
 
   std::string cursorValue_;

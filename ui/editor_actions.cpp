@@ -41,13 +41,13 @@ void Editor::buildActions() {
   // One line per menu item, so that the table reads as the menu does.
   // clang-format off
   auto add = [this](EditorAction a) { actions_.push_back(std::move(a)); };
-  auto has2dCage = [this] { return scene_.dim == 2; };
-  auto hasCage = [this] { return sceneHasCage(scene_); };
+  auto has2dCage = [this] { return doc_.scene().dim == 2; };
+  auto hasCage = [this] { return sceneHasCage(doc_.scene()); };
   auto flag = [this](bool DisplayOptions::*member) {
-    return std::make_pair(std::function<bool()>([this, member] { return scene_.display.*member; }),
+    return std::make_pair(std::function<bool()>([this, member] { return doc_.scene().display.*member; }),
                           [this, member](const std::string&) {
-                            scene_.display.*member = !(scene_.display.*member);
-                            dirty_ = true;
+                            doc_.scene().display.*member = !(doc_.scene().display.*member);
+                            doc_.markDirty();
                           });
   };
 
@@ -81,7 +81,7 @@ void Editor::buildActions() {
   add({"File/Save scene", "Ctrl+S", false, FileBrowserMode::Save, {kScenes}, true, hasCage, nullptr,
        [this](const std::string& p) {
          if (!p.empty()) saveTo(withDefaultExtension(absolute(p), kScenes));
-         else if (!scenePath_.empty()) saveTo(scenePath_);
+         else if (!doc_.path().empty()) saveTo(doc_.path());
          else runMenuItem("File/Save scene as", "");
        }});
   add({"File/Save scene as", "Ctrl+Shift+S", true, FileBrowserMode::Save, {kScenes}, false, hasCage, nullptr,
@@ -94,7 +94,7 @@ void Editor::buildActions() {
        [this](const std::string& p) { exportModel(withDefaultExtension(absolute(p), kModels)); }});
   add({"File/Export cage", "", true, FileBrowserMode::Save, {kObj, kCage2}, false, hasCage, nullptr,
        [this](const std::string& p) {
-         exportCage(withDefaultExtension(absolute(p), scene_.dim == 2 ? kCage2 : kObj));
+         exportCage(withDefaultExtension(absolute(p), doc_.scene().dim == 2 ? kCage2 : kObj));
        }});
   add({"File/Save screenshot", "F12", true, FileBrowserMode::Save, {kPng}, false, nullptr, nullptr,
        [this](const std::string& p) {
@@ -106,9 +106,9 @@ void Editor::buildActions() {
            reportError("could not save the screenshot " + path, e);
          }
        }});
-  add({"File/Recover autosave", "", false, {}, {}, true, [this] { return recovery_.has_value(); }, nullptr,
+  add({"File/Recover autosave", "", false, {}, {}, true, [this] { return doc_.recovery().has_value(); }, nullptr,
        [this](const std::string&) { guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); }); }});
-  add({"File/Discard autosave", "", false, {}, {}, false, [this] { return recovery_.has_value(); }, nullptr,
+  add({"File/Discard autosave", "", false, {}, {}, false, [this] { return doc_.recovery().has_value(); }, nullptr,
        [this](const std::string&) {
          if (discardRecoveryFile()) log_.info("the autosave was discarded");
        }});
@@ -116,9 +116,9 @@ void Editor::buildActions() {
        [this](const std::string&) { requestQuit(); }});
 
   // Edit
-  add({"Edit/Undo", "Ctrl+Z", false, {}, {}, false, [this] { return history_ && history_->canUndo(); },
+  add({"Edit/Undo", "Ctrl+Z", false, {}, {}, false, [this] { return doc_.canUndo(); },
        nullptr, [this](const std::string&) { undo(); }});
-  add({"Edit/Redo", "Ctrl+Shift+Z", false, {}, {}, false, [this] { return history_ && history_->canRedo(); },
+  add({"Edit/Redo", "Ctrl+Shift+Z", false, {}, {}, false, [this] { return doc_.canRedo(); },
        nullptr, [this](const std::string&) { redo(); }});
   add({"Edit/Select all", "A", false, {}, {}, true, hasCage, nullptr,
        [this](const std::string&) { selection_.selectAll(editedVertexCount()); }});
@@ -135,7 +135,7 @@ void Editor::buildActions() {
   add({"Cage/Draw loop", "P", false, {}, {}, false, has2dCage, [this] { return tool_ == Tool::DrawLoop; },
        [this](const std::string&) {
          tool_ = Tool::DrawLoop;
-         log_.info(sceneHasCage(scene_) ? "click a loop inside the cage to add a hole, outside for an island"
+         log_.info(sceneHasCage(doc_.scene()) ? "click a loop inside the cage to add a hole, outside for an island"
                                         : "click the cage's vertices; click the first one to close");
        }});
   add({"Cage/Insert vertex", "I", false, {}, {}, false, has2dCage,
@@ -145,7 +145,7 @@ void Editor::buildActions() {
        [this](const std::string&) { tool_ = tool_ == Tool::ExitFaces ? Tool::Select : Tool::ExitFaces; }});
   add({"Cage/Edit rest cage", "TAB", false, {}, {}, true, hasCage, [this] { return mode_ == EditMode::Rest; },
        [this](const std::string&) { setMode(mode_ == EditMode::Rest ? EditMode::Deform : EditMode::Rest); }});
-  add({"Cage/Generate box cage", "", false, {}, {}, true, [this] { return scene_.dim == 3; }, nullptr,
+  add({"Cage/Generate box cage", "", false, {}, {}, true, [this] { return doc_.scene().dim == 3; }, nullptr,
        [this](const std::string& p) {
          if (p.empty()) {
            boxCageDialog_ = true;
@@ -177,11 +177,11 @@ void Editor::buildActions() {
     const std::string key = k < 2 ? std::to_string(k + 1) : k < 8 ? std::to_string(k + 2) : "";
     add({"View/" + methods[k].shortLabel, key, false, {}, {}, false,
          [this, name] { return methodFitsScene(name); },
-         [this, name] { return scene_.view == std::vector<std::string>{name}; },
+         [this, name] { return doc_.scene().view == std::vector<std::string>{name}; },
          [this, name](const std::string&) { showMethods({name}); }});
   }
   add({"View/Side by side", "3", false, {}, {}, false, nullptr,
-       [this] { return scene_.view.size() > 1; },
+       [this] { return doc_.scene().view.size() > 1; },
        [this](const std::string&) { showMethods(comparedMethods()); }});
   for (const MethodInfo& m : methods) {
     const std::string name = m.name;
@@ -271,7 +271,7 @@ void Editor::runAction(const EditorAction& action, const std::string& path) {
       std::string defaultName;
       if (action.browseMode == FileBrowserMode::Save) {
         const std::string stem =
-            scenePath_.empty() ? "untitled" : fs::path(scenePath_).stem().string();
+            doc_.path().empty() ? "untitled" : fs::path(doc_.path()).stem().string();
         const FileFilter& f = action.filters.front();
         defaultName = stem + (f.extensions.empty() ? "" : f.extensions.front());
       }
@@ -333,8 +333,8 @@ bool Editor::shortcut(const InputEvent& e) {
 void Editor::askForPath(const std::string& title, FileBrowserMode mode,
                         std::vector<FileFilter> filters, const std::string& defaultName,
                         std::function<void(const std::string&)> then) {
-  const std::string start = scenePath_.empty() ? fs::current_path().string()
-                                               : fs::path(scenePath_).parent_path().string();
+  const std::string start = doc_.path().empty() ? fs::current_path().string()
+                                               : fs::path(doc_.path()).parent_path().string();
   browser_.open(title, mode, std::move(filters), start, defaultName);
   browserThen_ = std::move(then);
 }

@@ -10,56 +10,14 @@
 namespace gc {
 
 
-CageState Editor::captureCage() const {
-  CageState s;
-  s.cage2.rest = scene_.restCage2;
-  s.cage2.deformed = scene_.deformedCage2;
-  s.cage3.rest = scene_.restCage3;
-  s.cage3.deformed = scene_.deformedCage3;
-  (scene_.dim == 2 ? s.cage2.exitFaces : s.cage3.exitFaces) = scene_.exitFaces;
-  return s;
-}
-
 namespace {
 
 constexpr double kEdgePickRadius = 8.0;  ///< pixels (times the UI scale)
 
-bool sameRest(const CageState& a, const CageState& b) {
-  return a.cage2.rest.vertices == b.cage2.rest.vertices &&
-         a.cage2.rest.faces == b.cage2.rest.faces &&
-         a.cage3.rest.vertices == b.cage3.rest.vertices &&
-         a.cage3.rest.faces == b.cage3.rest.faces && a.cage2.exitFaces == b.cage2.exitFaces &&
-         a.cage3.exitFaces == b.cage3.exitFaces;
-}
-
-bool sameDeformed(const CageState& a, const CageState& b) {
-  return a.cage2.deformed.vertices == b.cage2.deformed.vertices &&
-         a.cage3.deformed.vertices == b.cage3.deformed.vertices;
-}
-
 }  // namespace
 
-void Editor::applyCage(const CageState& state) {
-  const CageState now = captureCage();
-  scene_.restCage2 = state.cage2.rest;
-  scene_.deformedCage2 = state.cage2.deformed;
-  scene_.restCage3 = state.cage3.rest;
-  scene_.deformedCage3 = state.cage3.deformed;
-  scene_.exitFaces = scene_.dim == 2 ? state.cage2.exitFaces : state.cage3.exitFaces;
-  if (!sameRest(now, state)) ++restVersion_;
-  if (!sameDeformed(now, state)) ++deformVersion_;
-  selection_.clampTo(editedVertexCount());
-}
-
 void Editor::commitEdit(const std::string& description) {
-  const CageState now = captureCage();
-  const CageState& before = history_->current();
-  if (now == before) return;
-  if (!sameRest(now, before)) ++restVersion_;
-  if (!sameDeformed(now, before)) ++deformVersion_;
-  history_->push(now);
-  dirty_ = true;
-  log_.info(description);
+  if (doc_.commit()) log_.info(description);
 }
 
 void Editor::undo() {
@@ -72,34 +30,34 @@ void Editor::redo() {
 
 void Editor::stepHistory(bool forward) {
   cancelTransform();
-  if (forward ? !history_->canRedo() : !history_->canUndo()) {
+  if (forward ? !doc_.canRedo() : !doc_.canUndo()) {
     log_.info(forward ? "nothing to redo" : "nothing to undo");
     return;
   }
-  applyCage(forward ? history_->redo() : history_->undo());
-  dirty_ = true;
+  doc_.step(forward);
+  selection_.clampTo(editedVertexCount());
   log_.info(forward ? "redone" : "undone");
 }
 
 void Editor::resetCage() {
   cancelTransform();
-  scene_.deformedCage2 = scene_.restCage2;
-  scene_.deformedCage3 = scene_.restCage3;
+  doc_.scene().deformedCage2 = doc_.scene().restCage2;
+  doc_.scene().deformedCage3 = doc_.scene().restCage3;
   commitEdit("the cage is back at its rest pose");
 }
 
 int Editor::editedVertexCount() const {
-  return int(scene_.dim == 2 ? scene_.restCage2.numVertices() : scene_.restCage3.numVertices());
+  return int(doc_.scene().dim == 2 ? doc_.scene().restCage2.numVertices() : doc_.scene().restCage3.numVertices());
 }
 
 std::vector<glm::dvec3> Editor::editedCageVertices() const {
   std::vector<glm::dvec3> out;
   const bool rest = mode_ == EditMode::Rest;
-  if (scene_.dim == 2) {
-    for (const auto& v : (rest ? scene_.restCage2 : scene_.deformedCage2).vertices)
+  if (doc_.scene().dim == 2) {
+    for (const auto& v : (rest ? doc_.scene().restCage2 : doc_.scene().deformedCage2).vertices)
       out.emplace_back(v.x, v.y, 0.0);
   } else {
-    out = (rest ? scene_.restCage3 : scene_.deformedCage3).vertices;
+    out = (rest ? doc_.scene().restCage3 : doc_.scene().deformedCage3).vertices;
   }
   return out;
 }
@@ -110,40 +68,40 @@ void Editor::setEditedVertices(const std::vector<int>& indices,
   for (std::size_t k = 0; k < indices.size() && k < pos.size(); ++k) {
     const int i = indices[k];
     if (i < 0 || i >= editedVertexCount()) continue;
-    if (scene_.dim == 2) {
+    if (doc_.scene().dim == 2) {
       const glm::dvec2 p(pos[k].x, pos[k].y);
       if (rest) {
         // The deformation offset of the vertex is kept: its deformed position moves along.
-        scene_.deformedCage2.vertices[i] += p - scene_.restCage2.vertices[i];
-        scene_.restCage2.vertices[i] = p;
+        doc_.scene().deformedCage2.vertices[i] += p - doc_.scene().restCage2.vertices[i];
+        doc_.scene().restCage2.vertices[i] = p;
       } else {
-        scene_.deformedCage2.vertices[i] = p;
+        doc_.scene().deformedCage2.vertices[i] = p;
       }
     } else {
       if (rest) {
-        scene_.deformedCage3.vertices[i] += pos[k] - scene_.restCage3.vertices[i];
-        scene_.restCage3.vertices[i] = pos[k];
+        doc_.scene().deformedCage3.vertices[i] += pos[k] - doc_.scene().restCage3.vertices[i];
+        doc_.scene().restCage3.vertices[i] = pos[k];
       } else {
-        scene_.deformedCage3.vertices[i] = pos[k];
+        doc_.scene().deformedCage3.vertices[i] = pos[k];
       }
     }
   }
-  ++deformVersion_;
-  if (rest) ++restVersion_;
+  doc_.deformedChanged();
+  if (rest) doc_.restChanged();
 }
 
 void Editor::flipCageVertically() {
-  if (scene_.dim != 2 || !sceneHasCage(scene_)) return;
+  if (doc_.scene().dim != 2 || !sceneHasCage(doc_.scene())) return;
   cancelTransform();
   // Mirror about the model's horizontal middle line: a cage given in picture rows (y down, as some
   // tools write them) lands on the picture (y up).
   double lo = 1e300, hi = -1e300;
-  for (const auto& p : scene_.model.positions) {
+  for (const auto& p : doc_.scene().model.positions) {
     lo = std::min(lo, p.y);
     hi = std::max(hi, p.y);
   }
   if (!(hi >= lo)) return;
-  Cage2 rest = scene_.restCage2, deformed = scene_.deformedCage2;
+  Cage2 rest = doc_.scene().restCage2, deformed = doc_.scene().deformedCage2;
   for (auto& v : rest.vertices) v.y = lo + hi - v.y;
   for (auto& v : deformed.vertices) v.y = lo + hi - v.y;
   std::vector<std::string> warnings;
@@ -154,11 +112,11 @@ void Editor::flipCageVertically() {
     reportError("the cage was not flipped", e);
     return;
   }
-  scene_.restCage2 = rest;
-  scene_.deformedCage2 = deformed;
-  scene_.cagePath.clear();
-  scene_.deformedCagePath.clear();
-  scene_.poses.clear();
+  doc_.scene().restCage2 = rest;
+  doc_.scene().deformedCage2 = deformed;
+  doc_.scene().cagePath.clear();
+  doc_.scene().deformedCagePath.clear();
+  doc_.scene().poses.clear();
   commitEdit("flipped the cage vertically (picture rows down to y up)");
 }
 
@@ -168,7 +126,7 @@ void Editor::closeLoop() {
                  ")");
     return;
   }
-  CageState state = captureCage();
+  CageState state = doc_.captureCage();
   try {
     addLoop(state.cage2, loopPoints_);
   } catch (const std::exception& e) {
@@ -176,14 +134,14 @@ void Editor::closeLoop() {
     return;
   }
   const std::size_t added = loopPoints_.size();
-  const bool first = scene_.restCage2.numFaces() == 0;
-  scene_.restCage2 = state.cage2.rest;
-  scene_.deformedCage2 = state.cage2.deformed;
-  scene_.exitFaces = state.cage2.exitFaces;
+  const bool first = doc_.scene().restCage2.numFaces() == 0;
+  doc_.scene().restCage2 = state.cage2.rest;
+  doc_.scene().deformedCage2 = state.cage2.deformed;
+  doc_.scene().exitFaces = state.cage2.exitFaces;
   loopPoints_.clear();
   tool_ = Tool::Select;
-  scene_.cagePath.clear();
-  scene_.deformedCagePath.clear();
+  doc_.scene().cagePath.clear();
+  doc_.scene().deformedCagePath.clear();
   commitEdit(std::string(first ? "closed the cage" : "added a loop") + " (" +
              std::to_string(added) + " vertices)");
 }
@@ -193,13 +151,13 @@ void Editor::deleteSelected() {
     log_.info("select cage vertices to delete first");
     return;
   }
-  if (scene_.dim != 2) {
+  if (doc_.scene().dim != 2) {
     log_.warning(
         "vertices of a 3D cage cannot be deleted here; edit the cage file, or generate "
         "another box cage");
     return;
   }
-  CageState state = captureCage();
+  CageState state = doc_.captureCage();
   try {
     const std::vector<int> newIndex = deleteVertices(state.cage2, selection_.indices());
     (void)newIndex;
@@ -209,47 +167,47 @@ void Editor::deleteSelected() {
   }
   const std::size_t count = selection_.size();
   cancelTransform();
-  scene_.restCage2 = state.cage2.rest;
-  scene_.deformedCage2 = state.cage2.deformed;
-  scene_.exitFaces = state.cage2.exitFaces;
-  scene_.cagePath.clear();
-  scene_.deformedCagePath.clear();
-  scene_.poses.clear();
+  doc_.scene().restCage2 = state.cage2.rest;
+  doc_.scene().deformedCage2 = state.cage2.deformed;
+  doc_.scene().exitFaces = state.cage2.exitFaces;
+  doc_.scene().cagePath.clear();
+  doc_.scene().deformedCagePath.clear();
+  doc_.scene().poses.clear();
   selection_.clear();
   commitEdit("deleted " + std::to_string(count) + " cage vertices");
-  if (scene_.restCage2.numFaces() == 0) tool_ = Tool::DrawLoop;
+  if (doc_.scene().restCage2.numFaces() == 0) tool_ = Tool::DrawLoop;
 }
 
 EdgePick Editor::cageEdgeAt(const PickView& view, glm::dvec2 mouse) const {
-  return pickEdge(editedCageVertices(), scene_.restCage2.faces, view, mouse,
+  return pickEdge(editedCageVertices(), doc_.scene().restCage2.faces, view, mouse,
                   kEdgePickRadius * options_.uiScale);
 }
 
 void Editor::toggleExitFaceAt(glm::dvec2 mouse) {
   const PickView* view = viewAt(mouse);
   if (!view) return;
-  const int face = scene_.dim == 2
+  const int face = doc_.scene().dim == 2
                        ? cageEdgeAt(*view, mouse).edge
-                       : pickTriangle(editedCageVertices(), scene_.restCage3.faces, *view, mouse);
+                       : pickTriangle(editedCageVertices(), doc_.scene().restCage3.faces, *view, mouse);
   if (face < 0) {
-    log_.info(scene_.dim == 2 ? "click on a cage edge to mark it as an exit face"
+    log_.info(doc_.scene().dim == 2 ? "click on a cage edge to mark it as an exit face"
                               : "click on a cage triangle to mark it as an exit face");
     return;
   }
-  CageState state = captureCage();
-  const bool was = std::binary_search(scene_.exitFaces.begin(), scene_.exitFaces.end(), face);
-  if (scene_.dim == 2) {
+  CageState state = doc_.captureCage();
+  const bool was = std::binary_search(doc_.scene().exitFaces.begin(), doc_.scene().exitFaces.end(), face);
+  if (doc_.scene().dim == 2) {
     toggleExitFace(state.cage2, face);
-    scene_.exitFaces = state.cage2.exitFaces;
+    doc_.scene().exitFaces = state.cage2.exitFaces;
   } else {
     toggleExitFace(state.cage3, face);
-    scene_.exitFaces = state.cage3.exitFaces;
+    doc_.scene().exitFaces = state.cage3.exitFaces;
   }
   commitEdit(std::string(was ? "unmarked" : "marked") + " exit face " + std::to_string(face));
 }
 
 void Editor::insertVertexAt(glm::dvec2 mouse) {
-  if (scene_.dim != 2) return;
+  if (doc_.scene().dim != 2) return;
   const PickView* view = viewAt(mouse);
   if (!view) return;
   const EdgePick pick = cageEdgeAt(*view, mouse);
@@ -257,7 +215,7 @@ void Editor::insertVertexAt(glm::dvec2 mouse) {
     log_.info("click on a cage edge to insert a vertex there");
     return;
   }
-  CageState state = captureCage();
+  CageState state = doc_.captureCage();
   int v = -1;
   try {
     v = insertVertexOnEdge(state.cage2, pick.edge, pick.t);
@@ -265,12 +223,12 @@ void Editor::insertVertexAt(glm::dvec2 mouse) {
     reportError("no vertex inserted", e);
     return;
   }
-  scene_.restCage2 = state.cage2.rest;
-  scene_.deformedCage2 = state.cage2.deformed;
-  scene_.exitFaces = state.cage2.exitFaces;
-  scene_.cagePath.clear();
-  scene_.deformedCagePath.clear();
-  scene_.poses.clear();
+  doc_.scene().restCage2 = state.cage2.rest;
+  doc_.scene().deformedCage2 = state.cage2.deformed;
+  doc_.scene().exitFaces = state.cage2.exitFaces;
+  doc_.scene().cagePath.clear();
+  doc_.scene().deformedCagePath.clear();
+  doc_.scene().poses.clear();
   selection_.set({v});
   commitEdit("inserted vertex " + std::to_string(v) + " on edge " + std::to_string(pick.edge));
 }

@@ -14,30 +14,30 @@ bool Editor::binding() const {
 void Editor::updateBinds(bool force) {
   // No binds while the rest cage is being dragged; the model is shown at rest then anyway.
   const bool restDrag = mode_ == EditMode::Rest && (transform_ || drag_ == Drag::Move);
-  session_.update(scene_, versions(), !restDrag, force);
+  session_.update(doc_.scene(), versions(), !restDrag, force);
 }
 
 void Editor::evaluate() {
   if (mode_ == EditMode::Rest) return;
-  session_.evaluate(scene_, versions(), renderer_.get());
+  session_.evaluate(doc_.scene(), versions(), renderer_.get());
 }
 
 void Editor::showMethods(const std::vector<std::string>& methods) {
-  checkView(methods, scene_.dim);
-  if (methods == scene_.view) return;
-  scene_.view = methods;
-  if (methods.size() == 1) scene_.method = methods.front();
+  checkView(methods, doc_.scene().dim);
+  if (methods == doc_.scene().view) return;
+  doc_.scene().view = methods;
+  if (methods.size() == 1) doc_.scene().method = methods.front();
   if (methods.size() > 1) compared_ = methods;
 }
 
 bool Editor::methodFitsScene(const std::string& method) const {
   const MethodInfo& info = methodInfo(method);
-  return scene_.dim == 2 ? info.supports2d : info.supports3d;
+  return doc_.scene().dim == 2 ? info.supports2d : info.supports3d;
 }
 
 std::vector<std::string> Editor::comparedMethods() const {
   const std::vector<std::string>& set =
-      scene_.view.size() > 1 ? scene_.view : compared_.empty() ? sideBySideMethods() : compared_;
+      doc_.scene().view.size() > 1 ? doc_.scene().view : compared_.empty() ? sideBySideMethods() : compared_;
   std::vector<std::string> shown;
   for (const MethodInfo& m : deformationMethods())
     if (std::find(set.begin(), set.end(), m.name) != set.end() && methodFitsScene(m.name))
@@ -77,7 +77,7 @@ void Editor::toggleCompared(const std::string& method) {
     set = ordered;
   }
   compared_ = set;
-  if (scene_.view.size() > 1) showMethods(set);
+  if (doc_.scene().view.size() > 1) showMethods(set);
 }
 
 }  // namespace gc

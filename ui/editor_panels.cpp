@@ -107,16 +107,16 @@ void Editor::drawDeformerPanel() {
     if (!methodFitsScene(m.name)) continue;
     fitting.push_back(m.name);
     ImGui::SameLine();
-    if (ImGui::RadioButton(m.shortLabel.c_str(), scene_.view == std::vector<std::string>{m.name}))
+    if (ImGui::RadioButton(m.shortLabel.c_str(), doc_.scene().view == std::vector<std::string>{m.name}))
       showMethods({m.name});
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", m.label.c_str(), m.description.c_str());
   }
   if (fitting.size() <= 2) {
     ImGui::SameLine();
-    if (ImGui::RadioButton("Both", scene_.view.size() > 1)) showMethods(comparedMethods());
+    if (ImGui::RadioButton("Both", doc_.scene().view.size() > 1)) showMethods(comparedMethods());
   } else {
     // The compared set on a line of its own: the radio button shows it, the boxes choose it.
-    if (ImGui::RadioButton("Compare", scene_.view.size() > 1)) showMethods(comparedMethods());
+    if (ImGui::RadioButton("Compare", doc_.scene().view.size() > 1)) showMethods(comparedMethods());
     for (const std::string& name : fitting) {
       ImGui::SameLine();
       bool in = inComparedSet(name);
@@ -125,29 +125,29 @@ void Editor::drawDeformerPanel() {
       ImGui::PopID();
     }
   }
-  float blend = float(scene_.scaleBlend);
+  float blend = float(doc_.scene().scaleBlend);
   ImGui::SetNextItemWidth(-90.0f * options_.uiScale);
   if (ImGui::SliderFloat("s_j blend t", &blend, 0.0f, 1.0f, "%.2f")) {
-    scene_.scaleBlend = std::clamp(double(blend), 0.0, 1.0);
-    dirty_ = true;
+    doc_.scene().scaleBlend = std::clamp(double(blend), 0.0, 1.0);
+    doc_.markDirty();
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "Green's stretch factors s_j blended with 1 (paper fig. 7):\n"
         "t = 1 the conformal map with stretch, t = 0 no stretch");
-  ImGui::Text("Exit faces: %zu", scene_.exitFaces.size());
+  ImGui::Text("Exit faces: %zu", doc_.scene().exitFaces.size());
   ImGui::SameLine();
   if (ImGui::SmallButton(tool_ == Tool::ExitFaces ? "Done marking" : "Mark (E)"))
     tool_ = tool_ == Tool::ExitFaces ? Tool::Select : Tool::ExitFaces;
   ImGui::SameLine();
-  if (ImGui::SmallButton("Clear") && !scene_.exitFaces.empty()) {
-    scene_.exitFaces.clear();
+  if (ImGui::SmallButton("Clear") && !doc_.scene().exitFaces.empty()) {
+    doc_.scene().exitFaces.clear();
     commitEdit("cleared the exit faces");
   }
   ImGui::Checkbox("Bind automatically (small models)", &session_.autoBind);
   bool needsButton = false;
   for (MethodSlot& s : session_.slots()) {
-    if (!DeformationSession::shown(scene_, s.method) && !s.deformation && !s.job) continue;
+    if (!DeformationSession::shown(doc_.scene(), s.method) && !s.deformation && !s.job) continue;
     const char* name = methodInfo(s.method).shortLabel.c_str();
     ImGui::PushID(s.method.c_str());
     if (s.job) {
@@ -162,9 +162,9 @@ void Editor::drawDeformerPanel() {
       ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
       ImGui::TextWrapped("%s: %s", name, s.failure.c_str());
       ImGui::PopStyleColor();
-    } else if (!sceneHasCage(scene_)) {
+    } else if (!sceneHasCage(doc_.scene())) {
       ImGui::TextColored(kDimColour, "%s: no cage yet", name);
-    } else if (session_.current(s, scene_, versions())) {
+    } else if (session_.current(s, doc_.scene(), versions())) {
       ImGui::TextColored(kDimColour, "%s: bound in %.2f s%s", name, s.bindSeconds,
                          s.deformation->onGpu() ? ", deforming on the GPU" : "");
       if (s.outside > 0) {
@@ -175,7 +175,7 @@ void Editor::drawDeformerPanel() {
       }
     } else {
       ImGui::TextColored(kWarningColour, "%s: needs a bind (about %.1f s)", name,
-                         session_.estimatedBindSeconds(scene_, wantsDistortion()));
+                         session_.estimatedBindSeconds(doc_.scene(), wantsDistortion()));
       needsButton = true;
     }
     ImGui::PopID();
@@ -197,9 +197,9 @@ void Editor::drawToolsPanel() {
     if (active) ImGui::PopStyleColor();
   };
   toolButton("Select", Tool::Select);
-  if (scene_.dim == 2) {
+  if (doc_.scene().dim == 2) {
     ImGui::SameLine();
-    toolButton(sceneHasCage(scene_) ? "Add loop (P)" : "Draw cage (P)", Tool::DrawLoop);
+    toolButton(sceneHasCage(doc_.scene()) ? "Add loop (P)" : "Draw cage (P)", Tool::DrawLoop);
     ImGui::SameLine();
     toolButton("Insert (I)", Tool::InsertVertex);
     if (tool_ == Tool::DrawLoop) {
@@ -213,7 +213,7 @@ void Editor::drawToolsPanel() {
     ImGui::SameLine();
     if (ImGui::Button("Open cage...")) runMenuItem("File/Open cage", "");
   }
-  if (sceneHasCage(scene_)) {
+  if (sceneHasCage(doc_.scene())) {
     ImGui::SameLine();
     if (ImGui::Button("Reset")) resetCage();
   }
@@ -226,12 +226,12 @@ void Editor::drawToolsPanel() {
       glm::dvec3 p = editedCageVertices()[std::size_t(v)];
       double xyz[3] = {p.x, p.y, p.z};
       ImGui::SetNextItemWidth(-70.0f * options_.uiScale);
-      const bool changed = scene_.dim == 2 ? ImGui::InputScalarN("Position", ImGuiDataType_Double,
+      const bool changed = doc_.scene().dim == 2 ? ImGui::InputScalarN("Position", ImGuiDataType_Double,
                                                                  xyz, 2, nullptr, nullptr, "%.4f")
                                            : ImGui::InputScalarN("Position", ImGuiDataType_Double,
                                                                  xyz, 3, nullptr, nullptr, "%.4f");
       if (changed && std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]))
-        setEditedVertices({v}, {glm::dvec3(xyz[0], xyz[1], scene_.dim == 2 ? 0.0 : xyz[2])});
+        setEditedVertices({v}, {glm::dvec3(xyz[0], xyz[1], doc_.scene().dim == 2 ? 0.0 : xyz[2])});
       if (ImGui::IsItemDeactivatedAfterEdit())
         commitEdit("moved vertex " + std::to_string(v) + " to a typed position");
     }
@@ -239,13 +239,13 @@ void Editor::drawToolsPanel() {
 }
 
 void Editor::drawDistortionPanel() {
-  ImGui::Checkbox("Colours", &scene_.display.distortion);
+  ImGui::Checkbox("Colours", &doc_.scene().display.distortion);
   ImGui::SameLine();
-  ImGui::Checkbox("Histogram", &scene_.display.histogram);
-  float top = float(scene_.display.distortionMax);
+  ImGui::Checkbox("Histogram", &doc_.scene().display.histogram);
+  float top = float(doc_.scene().display.distortionMax);
   ImGui::SetNextItemWidth(-90.0f * options_.uiScale);
   if (ImGui::SliderFloat("scale top", &top, 1.5f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic))
-    scene_.display.distortionMax = DistortionScale::clampTop(double(top));
+    doc_.scene().display.distortionMax = DistortionScale::clampTop(double(top));
   // The legend: the scale's colours from position 0 to 1.
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -260,12 +260,12 @@ void Editor::drawDistortionPanel() {
   ImGui::Dummy(ImVec2(w, h));
   ImGui::TextColored(kDimColour, "1 (conformal)");
   ImGui::SameLine(std::max(0.0f, w - 60.0f * options_.uiScale));
-  ImGui::TextColored(kDimColour, "%.0f+", scene_.display.distortionMax);
+  ImGui::TextColored(kDimColour, "%.0f+", doc_.scene().display.distortionMax);
   if (!wantsDistortion()) {
     ImGui::TextColored(kDimColour, "sigma_max / sigma_min per vertex: turn on Colours");
     return;
   }
-  for (const std::string& method : scene_.view) {
+  for (const std::string& method : doc_.scene().view) {
     const MethodSlot& s = session_.slot(method);
     if (s.model().distortion.empty()) {
       ImGui::TextColored(kDimColour,
@@ -282,12 +282,12 @@ void Editor::drawDistortionPanel() {
 
 void Editor::drawStatsPanel() {
   const std::size_t faces =
-      scene_.dim == 2 ? scene_.restCage2.numFaces() : scene_.restCage3.numFaces();
+      doc_.scene().dim == 2 ? doc_.scene().restCage2.numFaces() : doc_.scene().restCage3.numFaces();
   ImGui::Text("Model: %s vertices, %s triangles",
-              formatCount(scene_.model.positions.size()).c_str(),
-              formatCount(scene_.model.triangles.size()).c_str());
+              formatCount(doc_.scene().model.positions.size()).c_str(),
+              formatCount(doc_.scene().model.triangles.size()).c_str());
   ImGui::Text("Cage: %d vertices, %zu %s", editedVertexCount(), faces,
-              scene_.dim == 2 ? "edges" : "triangles");
+              doc_.scene().dim == 2 ? "edges" : "triangles");
   const auto now = std::chrono::steady_clock::now();
   if (now - shown_.at > std::chrono::milliseconds(500) || shown_.frame.total == 0.0) {
     std::vector<double> sorted = frameHistory_;
@@ -345,7 +345,7 @@ void Editor::drawStatusBar() {
   if (ImGui::Begin("##status", nullptr, flags)) {
     ImGui::Text("%s | %s | %zu selected%s", toolName().c_str(),
                 mode_ == EditMode::Rest ? "Rest cage" : "Deform", selection_.size(),
-                dirty_ ? " | unsaved" : "");
+                doc_.dirty() ? " | unsaved" : "");
     if (tool_ == Tool::DrawLoop && !transform_) {
       ImGui::SameLine();
       ImGui::TextColored(
@@ -376,7 +376,7 @@ void Editor::drawPrompts() {
                             ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
       const std::string name =
-          scenePath_.empty() ? scene_.name : std::filesystem::path(scenePath_).filename().string();
+          doc_.path().empty() ? doc_.scene().name : std::filesystem::path(doc_.path()).filename().string();
       ImGui::Text("Save the changes to %s before you %s?", name.c_str(), promptWhat_.c_str());
       ImGui::TextColored(kDimColour, "Enter: Save   D: Don't save   Escape: Cancel");
       ImGui::Spacing();
@@ -391,9 +391,9 @@ void Editor::drawPrompts() {
         std::function<void()> then = std::move(afterPrompt_);
         afterPrompt_ = nullptr;
         if (save) {
-          if (!scenePath_.empty()) {
-            if (saveTo(scenePath_)) then();
-          } else if (!sceneHasCage(scene_)) {
+          if (!doc_.path().empty()) {
+            if (saveTo(doc_.path())) then();
+          } else if (!sceneHasCage(doc_.scene())) {
             log_.error("nothing to save yet: the scene has no cage; choose Don't save to go on");
           } else {
             askForPath("Save scene as", FileBrowserMode::Save, {{"Scenes (*.json)", {".json"}}},
@@ -416,7 +416,7 @@ void Editor::drawPrompts() {
 }
 
 void Editor::drawRecoveryBanner() {
-  if (!recovery_) return;
+  if (!doc_.recovery()) return;
   const float scale = options_.uiScale;
   ImGui::SetNextWindowPos(
       ImVec2(float(viewport_.x) + 12.0f * scale, float(viewport_.y) + 12.0f * scale));
@@ -425,9 +425,9 @@ void Editor::drawRecoveryBanner() {
                                  ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse |
                                  ImGuiWindowFlags_NoFocusOnAppearing;
   if (ImGui::Begin("Recover unsaved work?", nullptr, flags)) {
-    ImGui::Text("GreenCage autosaved unsaved work at %s:", recovery_->savedAt.c_str());
-    ImGui::Text("%s%s%s", recovery_->sceneName.c_str(),
-                recovery_->originalPath.empty() ? "" : " from ", recovery_->originalPath.c_str());
+    ImGui::Text("GreenCage autosaved unsaved work at %s:", doc_.recovery()->savedAt.c_str());
+    ImGui::Text("%s%s%s", doc_.recovery()->sceneName.c_str(),
+                doc_.recovery()->originalPath.empty() ? "" : " from ", doc_.recovery()->originalPath.c_str());
     if (ImGui::Button("Recover")) {
       guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); });
     }

@@ -50,7 +50,7 @@ bool Editor::overUi(glm::dvec2 mouse) const {
 SeenTest Editor::seenTest() const {
   // The cage is drawn as lines, so only the model hides a vertex: what the last frame's depth
   // buffer holds (the cage does not write depth). 2D has nothing in front of anything.
-  if (scene_.dim != 3 || !view_) return {};
+  if (doc_.scene().dim != 3 || !view_) return {};
   return [this](int, const glm::dvec3& pixel) {
     const float depth = view_->depthAt(int(std::floor(pixel.x)) - viewport_.x,
                                        int(std::floor(pixel.y)) - viewport_.y);
@@ -60,7 +60,7 @@ SeenTest Editor::seenTest() const {
 
 int Editor::hoveredVertexAt(glm::dvec2 mouse) const {
   const PickView* view = overUi(mouse) ? nullptr : viewAt(mouse);
-  if (!view || tool_ != Tool::Select || !sceneHasCage(scene_)) return -1;
+  if (!view || tool_ != Tool::Select || !sceneHasCage(doc_.scene())) return -1;
   return pickVertex(editedCageVertices(), nullptr, *view, mouse, kPickRadius * options_.uiScale,
                     seenTest());
 }
@@ -91,9 +91,9 @@ void Editor::viewportMouseDown(const InputEvent& e) {
   dragStart_ = mouse;
   dragButton_ = e.button;
   dragModifiers_ = e.modifiers;
-  dragCamera_ = scene_.camera;
+  dragCamera_ = doc_.scene().camera;
   if (e.button == MouseButton::Middle) {
-    drag_ = (scene_.dim == 3 && !(e.modifiers & kModShift)) ? Drag::Orbit : Drag::Pan;
+    drag_ = (doc_.scene().dim == 3 && !(e.modifiers & kModShift)) ? Drag::Orbit : Drag::Pan;
     return;
   }
   if (e.button == MouseButton::Right) {
@@ -101,12 +101,12 @@ void Editor::viewportMouseDown(const InputEvent& e) {
     return;
   }
   if (e.modifiers & kModAlt) {  // Alt-drag orbits (3D) or pans (2D), for a mouse without a wheel
-    drag_ = scene_.dim == 3 ? Drag::Orbit : Drag::Pan;
+    drag_ = doc_.scene().dim == 3 ? Drag::Orbit : Drag::Pan;
     return;
   }
   switch (tool_) {
     case Tool::DrawLoop: {
-      if (scene_.dim != 2) return;
+      if (doc_.scene().dim != 2) return;
       const glm::dvec3 p = unprojectAtDepthOf(*view, mouse, glm::dvec3(0.0));
       if (loopPoints_.size() >= 3) {
         const glm::dvec3 first =
@@ -118,7 +118,7 @@ void Editor::viewportMouseDown(const InputEvent& e) {
       }
       const glm::dvec2 q(p.x, p.y);
       if (!loopPoints_.empty() && glm::length(q - loopPoints_.back()) <= 0.0) return;
-      if (!loopPoints_.empty() && segmentCrossesCage(scene_.restCage2, loopPoints_.back(), q)) {
+      if (!loopPoints_.empty() && segmentCrossesCage(doc_.scene().restCage2, loopPoints_.back(), q)) {
         log_.warning("that edge would cross the cage; click elsewhere");
         return;
       }
@@ -134,7 +134,7 @@ void Editor::viewportMouseDown(const InputEvent& e) {
     case Tool::Select:
       break;
   }
-  if (!sceneHasCage(scene_)) return;
+  if (!sceneHasCage(doc_.scene())) return;
   const std::vector<glm::dvec3> vertices = editedCageVertices();
   const int v =
       pickVertex(vertices, nullptr, *view, mouse, kPickRadius * options_.uiScale, seenTest());
@@ -183,23 +183,23 @@ void Editor::viewportMouseMove(glm::dvec2 mouse) {
       return;
     case Drag::Orbit: {
       const glm::dvec2 d = mouse - dragStart_;
-      scene_.camera.yaw = dragCamera_.yaw - d.x * 0.008;
-      scene_.camera.pitch = std::clamp(dragCamera_.pitch + d.y * 0.008, -1.55, 1.55);
+      doc_.scene().camera.yaw = dragCamera_.yaw - d.x * 0.008;
+      doc_.scene().camera.pitch = std::clamp(dragCamera_.pitch + d.y * 0.008, -1.55, 1.55);
       return;
     }
     case Drag::Pan: {
       const glm::dvec2 d = mouse - dragStart_;
       const double h = std::max(1, viewport_.height);
-      if (scene_.dim == 2) {
+      if (doc_.scene().dim == 2) {
         const double perPixel = dragCamera_.viewHeight / h;
-        scene_.camera.center = dragCamera_.center + glm::dvec2(-d.x, d.y) * perPixel;
+        doc_.scene().camera.center = dragCamera_.center + glm::dvec2(-d.x, d.y) * perPixel;
       } else {
         const ViewMatrices m = viewMatrices(dragCamera_, 3, double(viewport_.width) / h);
         const glm::dvec3 right(m.view[0][0], m.view[1][0], m.view[2][0]);
         const glm::dvec3 up(m.view[0][1], m.view[1][1], m.view[2][1]);
         const double perPixel =
             2.0 * dragCamera_.distance * std::tan(glm::radians(dragCamera_.fovY) / 2.0) / h;
-        scene_.camera.target = dragCamera_.target + (-d.x * right + d.y * up) * perPixel;
+        doc_.scene().camera.target = dragCamera_.target + (-d.x * right + d.y * up) * perPixel;
       }
       return;
     }
@@ -226,7 +226,7 @@ void Editor::viewportMouseUp(const InputEvent& e) {
       return;
     case Drag::Box: {
       const PickView* view = viewAt(dragStart_);
-      if (!view || !sceneHasCage(scene_)) return;
+      if (!view || !sceneHasCage(doc_.scene())) return;
       const std::vector<int> hit =
           verticesInRect(editedCageVertices(), nullptr, *view, dragStart_, mouse_, seenTest());
       if (dragModifiers_ & kModShift)
@@ -242,17 +242,17 @@ void Editor::viewportMouseUp(const InputEvent& e) {
 
 void Editor::viewportScroll(const InputEvent& e) {
   const double factor = std::pow(0.88, e.y);
-  if (scene_.dim == 3) {
-    scene_.camera.distance = std::clamp(scene_.camera.distance * factor, 1e-6, 1e9);
+  if (doc_.scene().dim == 3) {
+    doc_.scene().camera.distance = std::clamp(doc_.scene().camera.distance * factor, 1e-6, 1e9);
     return;
   }
   // 2D: zoom about the point under the cursor.
   const PickView* view = viewAt(mouse_);
   if (!view) return;
   const glm::dvec3 before = unprojectAtDepthOf(*view, mouse_, glm::dvec3(0.0));
-  scene_.camera.viewHeight = std::clamp(scene_.camera.viewHeight * factor, 1e-9, 1e12);
-  const glm::dvec2 c = scene_.camera.center;
-  scene_.camera.center = glm::dvec2(before) + (c - glm::dvec2(before)) * factor;
+  doc_.scene().camera.viewHeight = std::clamp(doc_.scene().camera.viewHeight * factor, 1e-9, 1e12);
+  const glm::dvec2 c = doc_.scene().camera.center;
+  doc_.scene().camera.center = glm::dvec2(before) + (c - glm::dvec2(before)) * factor;
 }
 
 // ---- keys -------------------------------------------------------------------------------------
@@ -302,7 +302,7 @@ bool Editor::viewportKey(const InputEvent& e, bool modalOnly) {
       if (!loopPoints_.empty()) {
         loopPoints_.clear();
         log_.info("the loop was dropped");
-      } else if (sceneHasCage(scene_)) {
+      } else if (sceneHasCage(doc_.scene())) {
         tool_ = Tool::Select;
       }
       return true;
@@ -324,7 +324,7 @@ bool Editor::viewportKey(const InputEvent& e, bool modalOnly) {
       if (binding()) {
         cancelBinds();
         log_.info("binding cancelled; the previous binding is kept (Cage > Bind now binds again)");
-      } else if (tool_ != Tool::Select && sceneHasCage(scene_))
+      } else if (tool_ != Tool::Select && sceneHasCage(doc_.scene()))
         tool_ = Tool::Select;
       else
         selection_.clear();
@@ -349,9 +349,9 @@ void Editor::beginTransform(TransformMode mode, glm::dvec2 mouse) {
   transformIndices_ = selection_.indices();
   std::vector<glm::dvec3> start;
   for (int i : transformIndices_) start.push_back(all[std::size_t(i)]);
-  transformStart_ = captureCage();
+  transformStart_ = doc_.captureCage();
   try {
-    transform_.emplace(mode, scene_.dim, *view, start, mouse);
+    transform_.emplace(mode, doc_.scene().dim, *view, start, mouse);
   } catch (const std::exception& e) {
     reportError("the transform could not start", e);
     return;
@@ -378,11 +378,12 @@ void Editor::cancelTransform() {
   if (!transform_) return;
   transform_.reset();
   if (drag_ == Drag::Move) drag_ = Drag::None;
-  applyCage(transformStart_);
+  doc_.apply(transformStart_);
+  selection_.clampTo(editedVertexCount());
 }
 
 void Editor::frameModel() {
-  scene_.camera.autoFrame = true;
+  doc_.scene().camera.autoFrame = true;
 }
 
 // ---- what is drawn over the view ---------------------------------------------------------------
@@ -418,18 +419,18 @@ void Editor::updateCursorValue() {
     cursorValue_.clear();
     return;
   }
-  if (mouse_ == cursorValueMouse_ && cursorValueDeform_ == deformVersion_) return;
+  if (mouse_ == cursorValueMouse_ && cursorValueDeform_ == doc_.versions().deformed) return;
   cursorValueMouse_ = mouse_;
-  cursorValueDeform_ = deformVersion_;
+  cursorValueDeform_ = doc_.versions().deformed;
   cursorValue_.clear();
   if (overUi(mouse_)) return;
   for (std::size_t k = 0; k < views_.size(); ++k) {
     if (!inside(views_[k].viewport, mouse_)) continue;
     const MethodSlot& s = session_.slot(views_[k].method);
     const std::vector<glm::dvec3>& pts =
-        (s.model().positions.size() == scene_.model.positions.size() && !(s.deformation && s.deformation->evaluatedOnGpu()))
+        (s.model().positions.size() == doc_.scene().model.positions.size() && !(s.deformation && s.deformation->evaluatedOnGpu()))
             ? s.model().positions
-            : scene_.model.positions;
+            : doc_.scene().model.positions;
     if (s.model().distortion.size() != pts.size()) return;
     const double radius = 12.0 * options_.uiScale;
     double best = radius * radius;
@@ -470,11 +471,11 @@ void Editor::drawViewOverlays() {
     draw->AddCircle(ImVec2(float(p.x), float(p.y)), 7.5f * scale,
                     colour(palette::kSelectedVertex, 0.9f), 0, 2.0f * scale);
   }
-  if (hover && scene_.dim == 2 && sceneHasCage(scene_) && tool_ == Tool::InsertVertex) {
+  if (hover && doc_.scene().dim == 2 && sceneHasCage(doc_.scene()) && tool_ == Tool::InsertVertex) {
     const EdgePick e = cageEdgeAt(*hover, mouse_);
     if (e.edge >= 0) {
       const std::vector<glm::dvec3> vertices = editedCageVertices();
-      const auto& f = scene_.restCage2.faces[std::size_t(e.edge)];
+      const auto& f = doc_.scene().restCage2.faces[std::size_t(e.edge)];
       const glm::dvec3 q = vertices[std::size_t(f[0])] +
                            (vertices[std::size_t(f[1])] - vertices[std::size_t(f[0])]) * e.t;
       const glm::dvec3 p = projectToPixel(hover->matrices, hover->viewport, q);
@@ -531,7 +532,7 @@ void Editor::drawViewOverlays() {
       c = {0.2f, 0.35f, 0.9f};
     }
     const double len =
-        scene_.dim == 2 ? cageDiameter(scene_.deformedCage2) : cageDiameter(scene_.deformedCage3);
+        doc_.scene().dim == 2 ? cageDiameter(doc_.scene().deformedCage2) : cageDiameter(doc_.scene().deformedCage3);
     const glm::dvec3 a =
         projectToPixel(view.matrices, view.viewport, transform_->pivot() - axis * len);
     const glm::dvec3 b =
