@@ -89,6 +89,7 @@ Editor::Editor(const EditorOptions& options) : options_(options) {
               ") can be recovered");
   lastFrame_ = std::chrono::steady_clock::now();
   buildActions();
+  panels_ = makeSidePanels();
 }
 
 Editor::~Editor() {

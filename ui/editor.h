@@ -20,6 +20,7 @@
 #include "render/scene_renderer.h"
 #include "ui/deformation_session.h"
 #include "ui/document.h"
+#include "ui/panels/panel.h"
 #include "ui/cage_edits.h"
 #include "ui/edit_history.h"
 #include "ui/file_browser.h"
@@ -127,6 +128,44 @@ class Editor {
   /// Every frame's times since the start (with EditorOptions::recordFrames).
   const std::vector<FrameTimes>& frameTimes() const { return allFrames_; }
 
+  // ---- for the panels (ui/panels/) -----------------------------------------------------------
+  Document& document() { return doc_; }
+  DeformationSession& session() { return session_; }
+  const EditorOptions& options() const { return options_; }
+  const DocumentVersions& versions() const { return doc_.versions(); }
+  bool wantsDistortion() const { return DeformationSession::wantsDistortion(doc_.scene()); }
+  /// Binds the shown methods now (the Bind now button), however long the estimate.
+  void bindNow() { updateBinds(true); }
+  /// Shows `methods` (1-4 registered names); one method also becomes the scene's method.
+  void showMethods(const std::vector<std::string>& methods);
+  /// Whether the registered method is defined for the scene's dimension.
+  bool methodFitsScene(const std::string& method) const;
+  /// The methods "Side by side" shows: the scene's view when it shows several, else the last
+  /// compared set (at first the registry's first two), those defined for the scene, in registry
+  /// order.
+  std::vector<std::string> comparedMethods() const;
+  bool inComparedSet(const std::string& method) const;
+  /// Adds the method to the compared set or takes it out (2 to 4 stay); the view follows when it
+  /// shows the compared set.
+  void toggleCompared(const std::string& method);
+  /// Records the cage as it is as one undo step, logged as `description` (nothing when unchanged).
+  void commitEdit(const std::string& description);
+  EditMode mode() const { return mode_; }
+  void setMode(EditMode mode);
+  Tool tool() const { return tool_; }
+  void setTool(Tool tool) { tool_ = tool; }
+  /// The points of the 2D loop being clicked.
+  std::size_t loopPointCount() const { return loopPoints_.size(); }
+  void closeLoop();
+  void resetCage();
+  void openBoxCageDialog() { boxCageDialog_ = true; }
+  bool transforming() const { return transform_.has_value(); }
+  std::vector<glm::dvec3> editedCageVertices() const;  ///< the cage being edited, as 3D points
+  void setEditedVertices(const std::vector<int>& indices, const std::vector<glm::dvec3>& pos);
+  int editedVertexCount() const;
+  /// The distortion under the mouse ("" when none), for the Distortion panel.
+  const std::string& cursorValue() const { return cursorValue_; }
+
  private:
   enum class Drag { None, Pending, Move, Box, Orbit, Pan };
   enum class Prompt { None, Unsaved, Recovery };
@@ -165,41 +204,21 @@ class Editor {
   void rememberRecent(const std::string& path);
 
   // cage state and history (editor_cage.cpp)
-  void commitEdit(const std::string& description);
   void undo();
   void redo();
   void stepHistory(bool forward);  ///< undo (false) or redo (true)
-  void resetCage();
-  void closeLoop();
   void flipCageVertically();
   void deleteSelected();
   /// 2D: the cage edge (as the edited cage is drawn) near `mouse` in `view`.
   EdgePick cageEdgeAt(const PickView& view, glm::dvec2 mouse) const;
   void toggleExitFaceAt(glm::dvec2 mouse);
   void insertVertexAt(glm::dvec2 mouse);
-  std::vector<glm::dvec3> editedCageVertices() const;  ///< the cage being edited, as 3D points
-  void setEditedVertices(const std::vector<int>& indices, const std::vector<glm::dvec3>& pos);
-  int editedVertexCount() const;
 
   // deformation (editor_deform.cpp; the work is DeformationSession's)
-  const DocumentVersions& versions() const { return doc_.versions(); }
-  bool wantsDistortion() const { return DeformationSession::wantsDistortion(doc_.scene()); }
   /// Takes finished binds and starts the needed ones (none while the rest cage is dragged).
   void updateBinds(bool force);
   void cancelBinds() { session_.cancel(); }
   void evaluate();
-  /// Shows `methods` (1-4 registered names); one method also becomes the scene's method.
-  void showMethods(const std::vector<std::string>& methods);
-  /// Whether the registered method is defined for the scene's dimension.
-  bool methodFitsScene(const std::string& method) const;
-  /// The methods "Side by side" shows: the scene's view when it shows several, else the last
-  /// compared set (at first the registry's first two), those defined for the scene, in registry
-  /// order.
-  std::vector<std::string> comparedMethods() const;
-  bool inComparedSet(const std::string& method) const;
-  /// Adds the method to the compared set or takes it out (2 to 4 stay); the view follows when it
-  /// shows the compared set.
-  void toggleCompared(const std::string& method);
 
   // view and tools (editor_view.cpp)
   const PickView* viewAt(glm::dvec2 mouse) const;  ///< the view under the mouse (or null)
@@ -215,7 +234,6 @@ class Editor {
   /// Keys of the view: `modalOnly` handles only those of a running transform or a loop being
   /// clicked (they come before the menu shortcuts). Returns whether the key was used.
   bool viewportKey(const InputEvent& e, bool modalOnly);
-  void setMode(EditMode mode);
   void beginTransform(TransformMode mode, glm::dvec2 mouse);
   void updateTransform();
   void confirmTransform();
@@ -231,9 +249,6 @@ class Editor {
   bool shortcut(const InputEvent& e);
   void drawMenuBar();
   void drawSidePanel();
-  void drawDeformerPanel();
-  void drawToolsPanel();
-  void drawDistortionPanel();
   void drawStatsPanel();
   void drawLogPanel();
   void drawStatusBar();
@@ -255,6 +270,7 @@ class Editor {
   FileBrowser browser_;
   std::function<void(const std::string&)> browserThen_;
   std::vector<EditorAction> actions_;
+  std::vector<std::unique_ptr<Panel>> panels_;  ///< the side column (ui/panels/)
 
   Document doc_;  ///< the scene, its file, unsaved state, history and autosave
   DeformationSession session_{log_};  ///< one slot per registered method

@@ -1,5 +1,5 @@
-// The editor's panels (Deformer, Cage, Selection, Distortion, Stats, Log), the status bar, the
-// prompts (unsaved changes, recovery) and the dialogs (box cage, checkerboard, help, files).
+// The editor's side column (its panels are in ui/panels/), the Stats and Log windows, the status
+// bar, the prompts (unsaved changes, recovery) and the dialogs (box cage, checkerboard, help, files).
 #include <imgui.h>
 
 #include <algorithm>
@@ -12,31 +12,16 @@
 #include "core/deform/distortion_scale.h"
 #include "core/scene/scene_from_files.h"
 #include "ui/editor.h"
+#include "ui/panels/panel.h"
 
 namespace gc {
 
 namespace {
 
-const ImVec4 kErrorColour(0.80f, 0.10f, 0.08f, 1.0f);
-const ImVec4 kWarningColour(0.70f, 0.42f, 0.00f, 1.0f);
-const ImVec4 kDimColour(0.40f, 0.42f, 0.46f, 1.0f);
-
 std::string formatCount(std::size_t n) {
   std::string s = std::to_string(n);
   for (int i = int(s.size()) - 3; i > 0; i -= 3) s.insert(std::size_t(i), ",");
   return s;
-}
-
-/// Median and maximum of finite values (0, 0 when none).
-std::pair<double, double> medianAndMax(const std::vector<float>& values) {
-  std::vector<float> v;
-  v.reserve(values.size());
-  for (float x : values)
-    if (std::isfinite(x)) v.push_back(x);
-  if (v.empty()) return {0.0, 0.0};
-  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return {double(*mid), double(*std::max_element(v.begin(), v.end()))};
 }
 
 /// A key press for the current window, ignored on the frame it appears (the key that opened it,
@@ -85,10 +70,8 @@ void Editor::drawSidePanel() {
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                                  ImGuiWindowFlags_NoSavedSettings;
   if (ImGui::Begin("Panels", nullptr, fixed)) {
-    if (ImGui::CollapsingHeader("Deformer", ImGuiTreeNodeFlags_DefaultOpen)) drawDeformerPanel();
-    if (ImGui::CollapsingHeader("Cage", ImGuiTreeNodeFlags_DefaultOpen)) drawToolsPanel();
-    if (ImGui::CollapsingHeader("Distortion", ImGuiTreeNodeFlags_DefaultOpen))
-      drawDistortionPanel();
+    for (const auto& panel : panels_)
+      if (ImGui::CollapsingHeader(panel->title(), ImGuiTreeNodeFlags_DefaultOpen)) panel->draw(*this);
   }
   ImGui::End();
   ImGui::SetNextWindowPos(
@@ -96,188 +79,6 @@ void Editor::drawSidePanel() {
   ImGui::SetNextWindowSize(ImVec2(width, std::min(statsH, columnH)));
   if (ImGui::Begin("Stats", nullptr, fixed & ~ImGuiWindowFlags_NoTitleBar)) drawStatsPanel();
   ImGui::End();
-}
-
-void Editor::drawDeformerPanel() {
-  // One radio button per registered method of this dimension, and one for the compared set; with
-  // more than two methods, check boxes choose the compared set.
-  ImGui::TextUnformatted("Method");
-  std::vector<std::string> fitting;
-  for (const MethodInfo& m : deformationMethods()) {
-    if (!methodFitsScene(m.name)) continue;
-    fitting.push_back(m.name);
-    ImGui::SameLine();
-    if (ImGui::RadioButton(m.shortLabel.c_str(), doc_.scene().view == std::vector<std::string>{m.name}))
-      showMethods({m.name});
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", m.label.c_str(), m.description.c_str());
-  }
-  if (fitting.size() <= 2) {
-    ImGui::SameLine();
-    if (ImGui::RadioButton("Both", doc_.scene().view.size() > 1)) showMethods(comparedMethods());
-  } else {
-    // The compared set on a line of its own: the radio button shows it, the boxes choose it.
-    if (ImGui::RadioButton("Compare", doc_.scene().view.size() > 1)) showMethods(comparedMethods());
-    for (const std::string& name : fitting) {
-      ImGui::SameLine();
-      bool in = inComparedSet(name);
-      ImGui::PushID(name.c_str());
-      if (ImGui::Checkbox(methodInfo(name).shortLabel.c_str(), &in)) toggleCompared(name);
-      ImGui::PopID();
-    }
-  }
-  float blend = float(doc_.scene().scaleBlend);
-  ImGui::SetNextItemWidth(-90.0f * options_.uiScale);
-  if (ImGui::SliderFloat("s_j blend t", &blend, 0.0f, 1.0f, "%.2f")) {
-    doc_.scene().scaleBlend = std::clamp(double(blend), 0.0, 1.0);
-    doc_.markDirty();
-  }
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "Green's stretch factors s_j blended with 1 (paper fig. 7):\n"
-        "t = 1 the conformal map with stretch, t = 0 no stretch");
-  ImGui::Text("Exit faces: %zu", doc_.scene().exitFaces.size());
-  ImGui::SameLine();
-  if (ImGui::SmallButton(tool_ == Tool::ExitFaces ? "Done marking" : "Mark (E)"))
-    tool_ = tool_ == Tool::ExitFaces ? Tool::Select : Tool::ExitFaces;
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Clear") && !doc_.scene().exitFaces.empty()) {
-    doc_.scene().exitFaces.clear();
-    commitEdit("cleared the exit faces");
-  }
-  ImGui::Checkbox("Bind automatically (small models)", &session_.autoBind);
-  bool needsButton = false;
-  for (MethodSlot& s : session_.slots()) {
-    if (!DeformationSession::shown(doc_.scene(), s.method) && !s.deformation && !s.job) continue;
-    const char* name = methodInfo(s.method).shortLabel.c_str();
-    ImGui::PushID(s.method.c_str());
-    if (s.job) {
-      char label[64];
-      std::snprintf(label, sizeof label, "%s %.0f%%", name, 100.0 * s.job->progress());
-      ImGui::ProgressBar(float(s.job->progress()), ImVec2(-70.0f * options_.uiScale, 0.0f), label);
-      ImGui::SameLine();
-      if (ImGui::Button("Cancel")) {
-        s.job->cancel();
-      }
-    } else if (!s.failure.empty()) {
-      ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
-      ImGui::TextWrapped("%s: %s", name, s.failure.c_str());
-      ImGui::PopStyleColor();
-    } else if (!sceneHasCage(doc_.scene())) {
-      ImGui::TextColored(kDimColour, "%s: no cage yet", name);
-    } else if (session_.current(s, doc_.scene(), versions())) {
-      ImGui::TextColored(kDimColour, "%s: bound in %.2f s%s", name, s.bindSeconds,
-                         s.deformation->onGpu() ? ", deforming on the GPU" : "");
-      if (s.outside > 0) {
-        ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
-        ImGui::TextWrapped("%zu model points are outside the cage (%s)", s.outside,
-                           methodInfo(s.method).outsideNote.c_str());
-        ImGui::PopStyleColor();
-      }
-    } else {
-      ImGui::TextColored(kWarningColour, "%s: needs a bind (about %.1f s)", name,
-                         session_.estimatedBindSeconds(doc_.scene(), wantsDistortion()));
-      needsButton = true;
-    }
-    ImGui::PopID();
-  }
-  if (needsButton && !binding() && ImGui::Button("Bind now")) updateBinds(true);
-}
-
-void Editor::drawToolsPanel() {
-  int mode = int(mode_);
-  if (ImGui::RadioButton("Deform", mode == int(EditMode::Deform))) setMode(EditMode::Deform);
-  ImGui::SameLine();
-  if (ImGui::RadioButton("Edit rest cage (Tab)", mode == int(EditMode::Rest)))
-    setMode(EditMode::Rest);
-  auto toolButton = [this](const char* label, Tool tool) {
-    const bool active = tool_ == tool;
-    if (active)
-      ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-    if (ImGui::Button(label)) tool_ = tool;
-    if (active) ImGui::PopStyleColor();
-  };
-  toolButton("Select", Tool::Select);
-  if (doc_.scene().dim == 2) {
-    ImGui::SameLine();
-    toolButton(sceneHasCage(doc_.scene()) ? "Add loop (P)" : "Draw cage (P)", Tool::DrawLoop);
-    ImGui::SameLine();
-    toolButton("Insert (I)", Tool::InsertVertex);
-    if (tool_ == Tool::DrawLoop) {
-      ImGui::Text("%zu points clicked", loopPoints_.size());
-      ImGui::SameLine();
-      if (ImGui::SmallButton("Close loop (Enter)")) closeLoop();
-    }
-  } else {
-    ImGui::SameLine();
-    if (ImGui::Button("Box cage...")) boxCageDialog_ = true;
-    ImGui::SameLine();
-    if (ImGui::Button("Open cage...")) runMenuItem("File/Open cage", "");
-  }
-  if (sceneHasCage(doc_.scene())) {
-    ImGui::SameLine();
-    if (ImGui::Button("Reset")) resetCage();
-  }
-  // Selection and numeric entry.
-  const int count = editedVertexCount();
-  ImGui::Text("Cage vertices: %d, selected: %zu", count, selection_.size());
-  if (selection_.size() == 1 && !transform_) {
-    const int v = selection_.indices()[0];
-    if (v < count) {
-      glm::dvec3 p = editedCageVertices()[std::size_t(v)];
-      double xyz[3] = {p.x, p.y, p.z};
-      ImGui::SetNextItemWidth(-70.0f * options_.uiScale);
-      const bool changed = doc_.scene().dim == 2 ? ImGui::InputScalarN("Position", ImGuiDataType_Double,
-                                                                 xyz, 2, nullptr, nullptr, "%.4f")
-                                           : ImGui::InputScalarN("Position", ImGuiDataType_Double,
-                                                                 xyz, 3, nullptr, nullptr, "%.4f");
-      if (changed && std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]))
-        setEditedVertices({v}, {glm::dvec3(xyz[0], xyz[1], doc_.scene().dim == 2 ? 0.0 : xyz[2])});
-      if (ImGui::IsItemDeactivatedAfterEdit())
-        commitEdit("moved vertex " + std::to_string(v) + " to a typed position");
-    }
-  }
-}
-
-void Editor::drawDistortionPanel() {
-  ImGui::Checkbox("Colours", &doc_.scene().display.distortion);
-  ImGui::SameLine();
-  ImGui::Checkbox("Histogram", &doc_.scene().display.histogram);
-  float top = float(doc_.scene().display.distortionMax);
-  ImGui::SetNextItemWidth(-90.0f * options_.uiScale);
-  if (ImGui::SliderFloat("scale top", &top, 1.5f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic))
-    doc_.scene().display.distortionMax = DistortionScale::clampTop(double(top));
-  // The legend: the scale's colours from position 0 to 1.
-  ImDrawList* draw = ImGui::GetWindowDrawList();
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const float w = ImGui::GetContentRegionAvail().x, h = 12.0f * options_.uiScale;
-  const int steps = 48;
-  for (int i = 0; i < steps; ++i) {
-    const glm::vec3 c = viridis(double(i) / (steps - 1));
-    draw->AddRectFilled(ImVec2(origin.x + w * i / steps, origin.y),
-                        ImVec2(origin.x + w * (i + 1) / steps, origin.y + h),
-                        ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, 1.0f)));
-  }
-  ImGui::Dummy(ImVec2(w, h));
-  ImGui::TextColored(kDimColour, "1 (conformal)");
-  ImGui::SameLine(std::max(0.0f, w - 60.0f * options_.uiScale));
-  ImGui::TextColored(kDimColour, "%.0f+", doc_.scene().display.distortionMax);
-  if (!wantsDistortion()) {
-    ImGui::TextColored(kDimColour, "sigma_max / sigma_min per vertex: turn on Colours");
-    return;
-  }
-  for (const std::string& method : doc_.scene().view) {
-    const MethodSlot& s = session_.slot(method);
-    if (s.model().distortion.empty()) {
-      ImGui::TextColored(kDimColour,
-                         s.job ? "%s: binding gradients..." : "%s: needs a bind with gradients",
-                         methodInfo(s.method).shortLabel.c_str());
-      continue;
-    }
-    const auto [median, maximum] = medianAndMax(s.model().distortion);
-    ImGui::Text("%s: median %.3f, max %.3f", methodInfo(s.method).shortLabel.c_str(), median,
-                maximum);
-  }
-  ImGui::Text("Under the cursor: %s", cursorValue_.empty() ? "-" : cursorValue_.c_str());
 }
 
 void Editor::drawStatsPanel() {

@@ -1,0 +1,84 @@
+// The Cage panel: deform or edit the rest cage, the cage tools, and the selected vertex's position
+// typed in.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/scene/scene_from_files.h"
+#include "ui/editor.h"
+#include "ui/panels/panel.h"
+
+namespace gc {
+
+namespace {
+
+class CagePanel final : public Panel {
+ public:
+  const char* title() const override { return "Cage"; }
+  void draw(Editor& e) override {
+    int mode = int(e.mode());
+    if (ImGui::RadioButton("Deform", mode == int(EditMode::Deform))) e.setMode(EditMode::Deform);
+    ImGui::SameLine();
+    if (ImGui::RadioButton("Edit rest cage (Tab)", mode == int(EditMode::Rest)))
+      e.setMode(EditMode::Rest);
+    auto toolButton = [&e](const char* label, Tool tool) {
+      const bool active = e.tool() == tool;
+      if (active)
+        ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+      if (ImGui::Button(label)) e.setTool(tool);
+      if (active) ImGui::PopStyleColor();
+    };
+    toolButton("Select", Tool::Select);
+    if (e.document().scene().dim == 2) {
+      ImGui::SameLine();
+      toolButton(sceneHasCage(e.document().scene()) ? "Add loop (P)" : "Draw cage (P)", Tool::DrawLoop);
+      ImGui::SameLine();
+      toolButton("Insert (I)", Tool::InsertVertex);
+      if (e.tool() == Tool::DrawLoop) {
+        ImGui::Text("%zu points clicked", e.loopPointCount());
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Close loop (Enter)")) e.closeLoop();
+      }
+    } else {
+      ImGui::SameLine();
+      if (ImGui::Button("Box cage...")) e.openBoxCageDialog();
+      ImGui::SameLine();
+      if (ImGui::Button("Open cage...")) e.runMenuItem("File/Open cage", "");
+    }
+    if (sceneHasCage(e.document().scene())) {
+      ImGui::SameLine();
+      if (ImGui::Button("Reset")) e.resetCage();
+    }
+    // Selection and numeric entry.
+    const int count = e.editedVertexCount();
+    ImGui::Text("Cage vertices: %d, selected: %zu", count, e.selection().size());
+    if (e.selection().size() == 1 && !e.transforming()) {
+      const int v = e.selection().indices()[0];
+      if (v < count) {
+        glm::dvec3 p = e.editedCageVertices()[std::size_t(v)];
+        double xyz[3] = {p.x, p.y, p.z};
+        ImGui::SetNextItemWidth(-70.0f * e.options().uiScale);
+        const bool changed = e.document().scene().dim == 2 ? ImGui::InputScalarN("Position", ImGuiDataType_Double,
+                                                                   xyz, 2, nullptr, nullptr, "%.4f")
+                                             : ImGui::InputScalarN("Position", ImGuiDataType_Double,
+                                                                   xyz, 3, nullptr, nullptr, "%.4f");
+        if (changed && std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]))
+          e.setEditedVertices({v}, {glm::dvec3(xyz[0], xyz[1], e.document().scene().dim == 2 ? 0.0 : xyz[2])});
+        if (ImGui::IsItemDeactivatedAfterEdit())
+          e.commitEdit("moved vertex " + std::to_string(v) + " to a typed position");
+      }
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Panel> makeCagePanel() {
+  return std::make_unique<CagePanel>();
+}
+
+}  // namespace gc

@@ -1,0 +1,115 @@
+// The Deformer panel: the shown method or compared set, the methods' options (the s_j blend, exit
+// faces), and each shown method's bind (progress, cancel, Bind now, outside-the-cage warnings).
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/deform/deformation_method.h"
+#include "core/scene/scene_from_files.h"
+#include "ui/editor.h"
+#include "ui/panels/panel.h"
+
+namespace gc {
+
+namespace {
+
+class DeformerPanel final : public Panel {
+ public:
+  const char* title() const override { return "Deformer"; }
+  void draw(Editor& e) override {
+    // One radio button per registered method of this dimension, and one for the compared set; with
+    // more than two methods, check boxes choose the compared set.
+    ImGui::TextUnformatted("Method");
+    std::vector<std::string> fitting;
+    for (const MethodInfo& m : deformationMethods()) {
+      if (!e.methodFitsScene(m.name)) continue;
+      fitting.push_back(m.name);
+      ImGui::SameLine();
+      if (ImGui::RadioButton(m.shortLabel.c_str(), e.document().scene().view == std::vector<std::string>{m.name}))
+        e.showMethods({m.name});
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", m.label.c_str(), m.description.c_str());
+    }
+    if (fitting.size() <= 2) {
+      ImGui::SameLine();
+      if (ImGui::RadioButton("Both", e.document().scene().view.size() > 1)) e.showMethods(e.comparedMethods());
+    } else {
+      // The compared set on a line of its own: the radio button shows it, the boxes choose it.
+      if (ImGui::RadioButton("Compare", e.document().scene().view.size() > 1)) e.showMethods(e.comparedMethods());
+      for (const std::string& name : fitting) {
+        ImGui::SameLine();
+        bool in = e.inComparedSet(name);
+        ImGui::PushID(name.c_str());
+        if (ImGui::Checkbox(methodInfo(name).shortLabel.c_str(), &in)) e.toggleCompared(name);
+        ImGui::PopID();
+      }
+    }
+    float blend = float(e.document().scene().scaleBlend);
+    ImGui::SetNextItemWidth(-90.0f * e.options().uiScale);
+    if (ImGui::SliderFloat("s_j blend t", &blend, 0.0f, 1.0f, "%.2f")) {
+      e.document().scene().scaleBlend = std::clamp(double(blend), 0.0, 1.0);
+      e.document().markDirty();
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "Green's stretch factors s_j blended with 1 (paper fig. 7):\n"
+          "t = 1 the conformal map with stretch, t = 0 no stretch");
+    ImGui::Text("Exit faces: %zu", e.document().scene().exitFaces.size());
+    ImGui::SameLine();
+    if (ImGui::SmallButton(e.tool() == Tool::ExitFaces ? "Done marking" : "Mark (E)"))
+      e.setTool(e.tool() == Tool::ExitFaces ? Tool::Select : Tool::ExitFaces);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Clear") && !e.document().scene().exitFaces.empty()) {
+      e.document().scene().exitFaces.clear();
+      e.commitEdit("cleared the exit faces");
+    }
+    ImGui::Checkbox("Bind automatically (small models)", &e.session().autoBind);
+    bool needsButton = false;
+    for (MethodSlot& s : e.session().slots()) {
+      if (!DeformationSession::shown(e.document().scene(), s.method) && !s.deformation && !s.job) continue;
+      const char* name = methodInfo(s.method).shortLabel.c_str();
+      ImGui::PushID(s.method.c_str());
+      if (s.job) {
+        char label[64];
+        std::snprintf(label, sizeof label, "%s %.0f%%", name, 100.0 * s.job->progress());
+        ImGui::ProgressBar(float(s.job->progress()), ImVec2(-70.0f * e.options().uiScale, 0.0f), label);
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) {
+          s.job->cancel();
+        }
+      } else if (!s.failure.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+        ImGui::TextWrapped("%s: %s", name, s.failure.c_str());
+        ImGui::PopStyleColor();
+      } else if (!sceneHasCage(e.document().scene())) {
+        ImGui::TextColored(kDimColour, "%s: no cage yet", name);
+      } else if (e.session().current(s, e.document().scene(), e.versions())) {
+        ImGui::TextColored(kDimColour, "%s: bound in %.2f s%s", name, s.bindSeconds,
+                           s.deformation->onGpu() ? ", deforming on the GPU" : "");
+        if (s.outside > 0) {
+          ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
+          ImGui::TextWrapped("%zu model points are outside the cage (%s)", s.outside,
+                             methodInfo(s.method).outsideNote.c_str());
+          ImGui::PopStyleColor();
+        }
+      } else {
+        ImGui::TextColored(kWarningColour, "%s: needs a bind (about %.1f s)", name,
+                           e.session().estimatedBindSeconds(e.document().scene(), e.wantsDistortion()));
+        needsButton = true;
+      }
+      ImGui::PopID();
+    }
+    if (needsButton && !e.binding() && ImGui::Button("Bind now")) e.bindNow();
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Panel> makeDeformerPanel() {
+  return std::make_unique<DeformerPanel>();
+}
+
+}  // namespace gc
