@@ -4,6 +4,9 @@ add_library(greencage_core STATIC ${GREENCAGE_CORE_SOURCES})
 target_include_directories(greencage_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(greencage_core PUBLIC GLM_FORCE_XYZW_ONLY
   GREENCAGE_VERSION="${PROJECT_VERSION}")
+# The built-in scenes are read from the source tree's assets/ (GREENCAGE_ASSETS overrides it).
+target_compile_definitions(greencage_core PRIVATE
+  GREENCAGE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(greencage_core
   PUBLIC glm::glm Threads::Threads
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB)

@@ -1,5 +1,5 @@
-// Built-in scenes ("demo:NAME") that reproduce the set-ups of the paper's figures, all built
-// procedurally: models, pictures, rest cages and deformed cages.
+// Built-in scenes ("demo:NAME") that reproduce the set-ups of the paper's figures. They are scene
+// files in assets/demos/ with their cages, models and pictures, all made by this project.
 #pragma once
 
 #include <string>
@@ -9,17 +9,18 @@
 
 namespace gc {
 
+/// The folder of the project's assets: $GREENCAGE_ASSETS when set, else the source tree's
+/// assets/ (where the build found it).
+std::string assetsFolder();
+
 /// The names of the built-in scenes, without the "demo:" prefix, in a fixed order:
 /// l-checkerboard, bar-twist, planes-circles, torus, text, image, partial-cage.
 std::vector<std::string> demoSceneNames();
 
-/// Builds the built-in scene `name` ("bar-twist" or "demo:bar-twist"); its Scene::name is
-/// "demo:NAME" and its part paths are empty. Throws InvalidInput "unknown scene 'demo:x' (known:
-/// ...)" for another name, and for demo:text when its font (Debian package fonts-dejavu-core) is
-/// missing.
+/// Reads the built-in scene `name` ("bar-twist" or "demo:bar-twist") from
+/// assetsFolder()/demos/NAME.json; its Scene::name is "demo:NAME" and its part paths are empty
+/// (saving it writes its parts). Throws InvalidInput "unknown scene 'demo:x' (known: ...)" for
+/// another name, IoError when the file is missing.
 Scene makeDemoScene(const std::string& name);
-
-/// The TrueType font demo:text rasterises its word with.
-constexpr const char* kDemoTextFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
 
 }  // namespace gc

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -477,10 +478,12 @@ void appendJson(const OrderedJson& j, int indent, std::string& out) {
   }
 }
 
-std::string formatNumber(double v, int digits) {
+/// The shortest text that reads back as exactly `v` (of its own type: float or double).
+template <typename T>
+std::string formatShortest(T v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  return std::string(buf, end);
 }
 
 /// A plain OBJ of the model: `v x y z [r g b]`, `vt u v` (OBJ's v up) when it has texcoords, faces.
@@ -491,14 +494,14 @@ std::string encodeModelObj(const SceneModel& model) {
                     std::to_string(model.triangles.size()) + " triangles\n";
   for (std::size_t i = 0; i < model.positions.size(); ++i) {
     const glm::dvec3& p = model.positions[i];
-    out += "v " + formatNumber(p.x, 17) + ' ' + formatNumber(p.y, 17) + ' ' + formatNumber(p.z, 17);
+    out += "v " + formatShortest(p.x) + ' ' + formatShortest(p.y) + ' ' + formatShortest(p.z);
     if (colours)
-      for (int k = 0; k < 3; ++k) out += ' ' + formatNumber(model.colours[i][k], 9);
+      for (int k = 0; k < 3; ++k) out += ' ' + formatShortest(model.colours[i][k]);
     out += '\n';
   }
   if (uvs)
     for (const glm::vec2& t : model.texcoords)
-      out += "vt " + formatNumber(t.x, 9) + ' ' + formatNumber(1.0 - double(t.y), 17) + '\n';
+      out += "vt " + formatShortest(t.x) + ' ' + formatShortest(1.0 - double(t.y)) + '\n';
   for (const auto& t : model.triangles) {
     out += 'f';
     for (int k = 0; k < 3; ++k) {

@@ -19,15 +19,8 @@ using gc::test::invalidInputMessage;
 
 namespace {
 
-bool fontInstalled() { return std::filesystem::is_regular_file(kDemoTextFont); }
-
-/// The demo names this machine can build (demo:text needs its font package).
-std::vector<std::string> buildableDemos() {
-  std::vector<std::string> names;
-  for (const std::string& n : demoSceneNames())
-    if (n != "text" || fontInstalled()) names.push_back(n);
-  return names;
-}
+/// The demo names (each is a scene file in assets/demos/).
+std::vector<std::string> buildableDemos() { return demoSceneNames(); }
 
 double winding(const Scene& s, const glm::dvec3& p) {
   return s.dim == 2 ? windingNumber(s.restCage2, glm::dvec2(p.x, p.y)) : windingNumber(s.restCage3, p);
@@ -167,7 +160,6 @@ TEST_CASE("demo:torus has a genus-1 cage", "[scene][demo]") {
 
 TEST_CASE("2D demo pictures keep their alpha and drop fully transparent cells", "[scene][demo]") {
   for (const std::string& name : {std::string("l-checkerboard"), std::string("image"), std::string("text")}) {
-    if (name == "text" && !fontInstalled()) continue;
     INFO("demo:" << name);
     const Scene s = makeDemoScene(name);
     REQUIRE(s.model.texture);

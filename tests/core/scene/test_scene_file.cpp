@@ -299,7 +299,6 @@ TEST_CASE("mesh models: OBJ texture coordinates with a texture, glTF", "[scene]"
 TEST_CASE("every demo saves and loads back the same", "[scene]") {
   TempFolder dir("scene");
   for (const std::string& name : demoSceneNames()) {
-    if (name == "text" && !fs::is_regular_file(kDemoTextFont)) continue;
     INFO("demo:" << name);
     const Scene demo = makeDemoScene(name);
     const std::string path = dir.file(name + ".json");
