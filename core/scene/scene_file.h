@@ -9,6 +9,7 @@
 
 #include "core/io/image.h"
 #include "core/scene/scene.h"
+#include "core/scene/scene_models.h"
 
 namespace gc {
 
@@ -42,21 +43,5 @@ struct SavedSceneParts {
 /// file cannot be written.
 /// Returns the parts as the file names them, i.e. the paths loadScene(path) would give back.
 SavedSceneParts saveScene(const Scene& scene, const std::string& path);
-
-/// The model a scene field names: "checkerboard:NxM", a .png/.jpg/.jpeg picture (both made into
-/// a textured grid by makeImageModel), or an .obj/.gltf/.glb mesh (OBJ per-vertex colours
-/// `v x y z r g b` and `vt` texture coordinates are kept). Throws IoError / InvalidInput.
-SceneModel loadSceneModel(const std::string& pathOrProcedural, std::vector<std::string>& warnings);
-
-/// A picture as a 2D model: the image spans x in [0, width], y in [0, height] world units (pixels),
-/// y up, the first row at y = height; a grid of triangles (cells of about 1/64 of the larger side,
-/// at most 256 x 256 cells) with texture coordinates into `image`. Cells whose pixels are all fully
-/// transparent (alpha 0) are left out, with the vertices only they use (a fully transparent image
-/// keeps all); vertices are numbered row by row from the bottom, left to right.
-SceneModel makeImageModel(std::shared_ptr<const Image> image);
-
-/// A checkerboard picture of squaresX x squaresY squares (each 1 to 256), opaque, the bottom-left
-/// square dark; squares of 32 pixels (fewer when the image would exceed 4096 pixels a side).
-Image makeCheckerboardImage(int squaresX, int squaresY);
 
 }  // namespace gc

@@ -1,0 +1,35 @@
+// The models a scene names: meshes (OBJ with per-vertex colours and texture coordinates, glTF),
+// pictures (.png, .jpg) and checkerboards ("checkerboard:NxM"), pictures made into textured grids.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/io/image.h"
+#include "core/scene/scene.h"
+
+namespace gc {
+
+/// Whether a model field is a procedural checkerboard ("checkerboard:NxM").
+bool isCheckerboardSpec(const std::string& spec);
+/// Whether a path names a picture (.png, .jpg, .jpeg; any case).
+bool isPictureFile(const std::string& path);
+
+/// The model a scene field names: "checkerboard:NxM", a .png/.jpg/.jpeg picture (both made into
+/// a textured grid by makeImageModel), or an .obj/.gltf/.glb mesh (OBJ per-vertex colours
+/// `v x y z r g b` and `vt` texture coordinates are kept). Throws IoError / InvalidInput.
+SceneModel loadSceneModel(const std::string& pathOrProcedural, std::vector<std::string>& warnings);
+
+/// A picture as a 2D model: the image spans x in [0, width], y in [0, height] world units (pixels),
+/// y up, the first row at y = height; a grid of triangles (cells of about 1/64 of the larger side,
+/// at most 256 x 256 cells) with texture coordinates into `image`. Cells whose pixels are all fully
+/// transparent (alpha 0) are left out, with the vertices only they use (a fully transparent image
+/// keeps all); vertices are numbered row by row from the bottom, left to right.
+SceneModel makeImageModel(std::shared_ptr<const Image> image);
+
+/// A checkerboard picture of squaresX x squaresY squares (each 1 to 256), opaque, the bottom-left
+/// square dark; squares of 32 pixels (fewer when the image would exceed 4096 pixels a side).
+Image makeCheckerboardImage(int squaresX, int squaresY);
+
+}  // namespace gc
