@@ -20,14 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// A file's folder, made when missing (a path typed into Save as may name a new folder).
-void createParentFolder(const std::string& path) {
-  const fs::path parent = fs::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !fs::exists(parent, ec) && !fs::create_directories(parent, ec))
-    throw IoError(parent.string() + ": cannot create the folder (" + ec.message() + ")");
-}
-
 bool sameRest(const CageState& a, const CageState& b) {
   return a.cage2.rest.vertices == b.cage2.rest.vertices &&
          a.cage2.rest.faces == b.cage2.rest.faces &&

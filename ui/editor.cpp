@@ -30,14 +30,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// A file's folder, made when missing (a path typed into Save as may name a new folder).
-void createParentFolder(const std::string& path) {
-  const fs::path parent = fs::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !fs::exists(parent, ec) && !fs::create_directories(parent, ec))
-    throw IoError(parent.string() + ": cannot create the folder (" + ec.message() + ")");
-}
-
 double millisecondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }

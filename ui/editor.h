@@ -209,6 +209,9 @@ class Editor {
   void stepHistory(bool forward);  ///< undo (false) or redo (true)
   void flipCageVertically();
   void deleteSelected();
+  /// Takes the 2D cage of `state` (rest, deformed, exit faces) as an edit of the cage's topology:
+  /// the cage's file paths and the poses are dropped.
+  void takeEditedCage2(const CageState& state);
   /// 2D: the cage edge (as the edited cage is drawn) near `mouse` in `view`.
   EdgePick cageEdgeAt(const PickView& view, glm::dvec2 mouse) const;
   void toggleExitFaceAt(glm::dvec2 mouse);

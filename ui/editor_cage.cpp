@@ -146,6 +146,17 @@ void Editor::closeLoop() {
              std::to_string(added) + " vertices)");
 }
 
+void Editor::takeEditedCage2(const CageState& state) {
+  Scene& scene = doc_.scene();
+  scene.restCage2 = state.cage2.rest;
+  scene.deformedCage2 = state.cage2.deformed;
+  scene.exitFaces = state.cage2.exitFaces;
+  // An edited cage is no longer the file's, and poses no longer fit its vertices.
+  scene.cagePath.clear();
+  scene.deformedCagePath.clear();
+  scene.poses.clear();
+}
+
 void Editor::deleteSelected() {
   if (selection_.empty()) {
     log_.info("select cage vertices to delete first");
@@ -167,12 +178,7 @@ void Editor::deleteSelected() {
   }
   const std::size_t count = selection_.size();
   cancelTransform();
-  doc_.scene().restCage2 = state.cage2.rest;
-  doc_.scene().deformedCage2 = state.cage2.deformed;
-  doc_.scene().exitFaces = state.cage2.exitFaces;
-  doc_.scene().cagePath.clear();
-  doc_.scene().deformedCagePath.clear();
-  doc_.scene().poses.clear();
+  takeEditedCage2(state);
   selection_.clear();
   commitEdit("deleted " + std::to_string(count) + " cage vertices");
   if (doc_.scene().restCage2.numFaces() == 0) tool_ = Tool::DrawLoop;
@@ -223,12 +229,7 @@ void Editor::insertVertexAt(glm::dvec2 mouse) {
     reportError("no vertex inserted", e);
     return;
   }
-  doc_.scene().restCage2 = state.cage2.rest;
-  doc_.scene().deformedCage2 = state.cage2.deformed;
-  doc_.scene().exitFaces = state.cage2.exitFaces;
-  doc_.scene().cagePath.clear();
-  doc_.scene().deformedCagePath.clear();
-  doc_.scene().poses.clear();
+  takeEditedCage2(state);
   selection_.set({v});
   commitEdit("inserted vertex " + std::to_string(v) + " on edge " + std::to_string(pick.edge));
 }

@@ -218,4 +218,12 @@ void discardRecovery() {
     throw IoError(folder + ": cannot remove: " + ec.message());
 }
 
+/// A file's folder, made when missing (a path typed into Save as may name a new folder).
+void createParentFolder(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::exists(parent, ec) && !fs::create_directories(parent, ec))
+    throw IoError(parent.string() + ": cannot create the folder (" + ec.message() + ")");
+}
+
 }  // namespace gc

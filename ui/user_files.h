@@ -71,4 +71,8 @@ std::optional<RecoveryInfo> findRecovery();
 /// when something there cannot be removed.
 void discardRecovery();
 
+/// Makes the folder of `path` when it is missing (a path typed into Save as may name a new
+/// folder); IoError when it cannot be made.
+void createParentFolder(const std::string& path);
+
 }  // namespace gc

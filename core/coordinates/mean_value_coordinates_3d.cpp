@@ -1,4 +1,5 @@
 // 3D Mean Value Coordinates: scalar evaluation templated on double / Dual<3>, and AVX-512 batches.
+// (One file over 600 lines: the three paths share the private per-vertex and per-edge states.)
 #include "core/coordinates/mean_value_coordinates_3d.h"
 
 #include <algorithm>
