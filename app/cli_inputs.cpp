@@ -1,16 +1,15 @@
 // Command-line input helpers.
 #include "app/cli_inputs.h"
 
-#include "core/geometry/winding_number.h"
-
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
 
-#include "core/util/errors.h"
+#include "core/geometry/winding_number.h"
 #include "core/io/mesh.h"
 #include "core/io/points_io.h"
+#include "core/util/errors.h"
 
 namespace gc {
 
@@ -71,8 +70,7 @@ void reportBindWarnings(const BindWarningCounts& counts) {
                  "(the boundary rule)\n",
                  counts.onCage);
   if (counts.outside > counts.onCage)
-    std::fprintf(stderr,
-                 "greencage: warning: %zu point(s) lie outside the cage; %s\n",
+    std::fprintf(stderr, "greencage: warning: %zu point(s) lie outside the cage; %s\n",
                  counts.outside - counts.onCage, counts.outsideNote.c_str());
 }
 
@@ -98,10 +96,10 @@ void addBlockPointsOption(CLI::App* cmd, std::size_t& value) {
   cmd->add_option("--block-points", value, "Points bound at a time")->group("");
 }
 
-template void countBindWarnings<2>(const CageDeformer<2>&, const MethodOptions&,
-                                   const glm::dvec2*, std::size_t, BindWarningCounts&);
-template void countBindWarnings<3>(const CageDeformer<3>&, const MethodOptions&,
-                                   const glm::dvec3*, std::size_t, BindWarningCounts&);
+template void countBindWarnings<2>(const CageDeformer<2>&, const MethodOptions&, const glm::dvec2*,
+                                   std::size_t, BindWarningCounts&);
+template void countBindWarnings<3>(const CageDeformer<3>&, const MethodOptions&, const glm::dvec3*,
+                                   std::size_t, BindWarningCounts&);
 template std::size_t coefficientCount<2>(const DeformationMethod<2>&, const Cage2&);
 template std::size_t coefficientCount<3>(const DeformationMethod<3>&, const Cage3&);
 

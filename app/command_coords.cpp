@@ -10,9 +10,9 @@
 #include "core/deform/block_binding.h"
 #include "core/deform/cage_deformer.h"
 #include "core/deform/deformation_method.h"
-#include "core/util/memory_budget.h"
 #include "core/io/output_files.h"
 #include "core/io/points_io.h"
+#include "core/util/memory_budget.h"
 
 namespace gc {
 namespace {
@@ -78,8 +78,10 @@ Command addCoordsCommand(CLI::App& app) {
   for (const MethodInfo& m : deformationMethods())
     columns += (columns.empty() ? "" : "; ") + m.name + ": " + m.coordinateColumns;
   CLI::App* cmd = app.add_subcommand(
-      "coords", "Compute the coordinates of points with respect to a cage. CSV, one row per point, "
-                "%.17g: " + columns + ".");
+      "coords",
+      "Compute the coordinates of points with respect to a cage. CSV, one row per point, "
+      "%.17g: " +
+          columns + ".");
   cmd->add_option("--cage", opt->cage, "Rest cage (OBJ 3D or 2D, .cage2)")->required();
   cmd->add_option("--points", opt->points, "Points file: one point per line")->required();
   cmd->add_option("--method", opt->method, knownMethodNames())->required();

@@ -7,13 +7,13 @@
 #include "app/command.h"
 #include "app/image_size.h"
 #include "core/deform/block_binding.h"
-#include "core/util/errors.h"
 #include "core/io/image.h"
-#include "core/util/memory_budget.h"
 #include "core/io/output_files.h"
 #include "core/scene/scene_deformation.h"
 #include "core/scene/scene_file.h"
 #include "core/scene/scene_view.h"
+#include "core/util/errors.h"
+#include "core/util/memory_budget.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"
 #include "render/scene_renderer.h"
@@ -94,7 +94,9 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("scene", opt->scene, "Scene file or demo:NAME")->required();
   cmd->add_option("--out", opt->out, "Output PNG ('-': standard output)")->required();
   cmd->add_option("--size", opt->size, "Image size WxH")->capture_default_str();
-  cmd->add_option("--view", opt->view, "A method (" + knownMethodNames() + "), side-by-side, or 2-4 methods separated by commas (default: the scene's)");
+  cmd->add_option("--view", opt->view,
+                  "A method (" + knownMethodNames() +
+                      "), side-by-side, or 2-4 methods separated by commas (default: the scene's)");
   cmd->add_flag("--distortion", opt->distortion, "Colour the model by sigma_max/sigma_min");
   cmd->add_flag("--histogram", opt->histogram, "Draw the distortion histogram");
   cmd->add_option("--deform-on", opt->deformOn, "auto (the faster path for this GL), cpu or gpu")

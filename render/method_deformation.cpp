@@ -41,8 +41,9 @@ MethodDeformation::MethodDeformation(std::unique_ptr<SceneDeformation> binding, 
     else
       gpu_ = std::make_unique<GpuDeformer>(*binding_->deformer3());
   } catch (const std::exception& e) {
-    if (note) *note = std::string("GPU deformation is not available (") + e.what() +
-                      "); deforming on the CPU instead";
+    if (note)
+      *note = std::string("GPU deformation is not available (") + e.what() +
+              "); deforming on the CPU instead";
   }
 }
 
@@ -71,7 +72,8 @@ void MethodDeformation::evaluate(const Scene& scene, SceneRenderer* renderer, bo
 
 bool MethodDeformation::fill(ModelFrame& frame, std::size_t modelPoints,
                              bool withDistortion) const {
-  if (!evaluatedOnGpu_ && model_.positions.size() == modelPoints) frame.positions = &model_.positions;
+  if (!evaluatedOnGpu_ && model_.positions.size() == modelPoints)
+    frame.positions = &model_.positions;
   if (withDistortion && model_.distortion.size() == modelPoints)
     frame.distortion = &model_.distortion;
   return evaluatedOnGpu_;

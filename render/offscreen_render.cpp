@@ -40,9 +40,9 @@ OffscreenFrame renderOffscreen(const Scene& scene, SceneRenderer& renderer,
   frame.scene = &scene;
   for (auto& d : deformations) {
     d->evaluate(scene, &renderer, false, withDistortion);
-    frame.gpuPositions = d->fill(frame.of(d->method()), scene.model.positions.size(),
-                                 withDistortion) ||
-                         frame.gpuPositions;
+    frame.gpuPositions =
+        d->fill(frame.of(d->method()), scene.model.positions.size(), withDistortion) ||
+        frame.gpuPositions;
   }
   renderer.render(frame, target);
   result.image = target.read();

@@ -2,10 +2,9 @@
 // deform on the CPU or the GPU (MethodDeformation, as the editor does), draw, read the pixels back.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "core/io/image.h"
 #include "core/scene/scene.h"

@@ -11,9 +11,9 @@
 
 #include "core/deform/deformation_method.h"
 #include "core/deform/distortion_scale.h"
-#include "core/util/errors.h"
 #include "core/io/image.h"
 #include "core/scene/scene_view.h"
+#include "core/util/errors.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/scene_drawing.h"

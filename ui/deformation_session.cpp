@@ -163,8 +163,7 @@ void DeformationSession::update(const Scene& scene, const DocumentVersions& v, b
     if (s.job && s.jobModel == v.model && s.jobRest == v.rest &&
         (s.job->withDistortion() || !gradients))
       continue;  // the right bind is running
-    if (!s.failure.empty() && s.boundModel == v.model && s.boundRest == v.rest && !force)
-      continue;
+    if (!s.failure.empty() && s.boundModel == v.model && s.boundRest == v.rest && !force) continue;
     const bool cancelled = s.cancelledModel == v.model && s.cancelledRest == v.rest;
     if ((automatic && !cancelled) || force) start(s, scene, v);
   }

@@ -47,10 +47,10 @@ class DeformationSession {
   explicit DeformationSession(MessageLog& log);
   ~DeformationSession();
 
-  int bindThreads = 1;         ///< worker threads of a bind
-  bool autoBind = true;        ///< start binds estimated under kAutoBindSeconds by themselves
+  int bindThreads = 1;   ///< worker threads of a bind
+  bool autoBind = true;  ///< start binds estimated under kAutoBindSeconds by themselves
   DeformOn deformOn = DeformOn::Auto;
-  std::string glRenderer;      ///< the GL_RENDERER string (Auto uses the GPU on hardware GL)
+  std::string glRenderer;  ///< the GL_RENDERER string (Auto uses the GPU on hardware GL)
   /// Binds estimated to take longer than this wait for the Bind button.
   static constexpr double kAutoBindSeconds = 1.5;
 

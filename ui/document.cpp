@@ -128,8 +128,8 @@ void Document::exportModel(const std::string& path,
   if (ext == ".obj")
     writeFileAtomically(path, encodePlainObj(positions, scene_.model.triangles, normals));
   else if (ext == ".gltf" || ext == ".glb")
-    writeFileAtomically(
-        path, encodePlainGltf(positions, scene_.model.triangles, normals, ext == ".glb"));
+    writeFileAtomically(path,
+                        encodePlainGltf(positions, scene_.model.triangles, normals, ext == ".glb"));
   else
     throw InvalidInput(path + ": export as .obj, .gltf or .glb");
 }

@@ -158,8 +158,9 @@ void Editor::setScene(Scene scene, const std::string& path) {
   drag_ = Drag::None;
   mode_ = EditMode::Deform;
   tool_ = Tool::Select;
-  log_.info("opened " + doc_.scene().name + " (" + std::to_string(doc_.scene().model.positions.size()) +
-            " vertices, " + std::to_string(doc_.scene().dim) + "D)");
+  log_.info("opened " + doc_.scene().name + " (" +
+            std::to_string(doc_.scene().model.positions.size()) + " vertices, " +
+            std::to_string(doc_.scene().dim) + "D)");
   if (!sceneHasCage(doc_.scene())) {
     if (doc_.scene().dim == 2) {
       tool_ = Tool::DrawLoop;
@@ -256,9 +257,9 @@ void Editor::exportModel(const std::string& path) {
     // The first shown method's model.
     const Scene& scene = doc_.scene();
     MethodSlot& s = session_.slot(scene.view.front());
-    std::vector<glm::dvec3> positions =
-        s.model().positions.size() == scene.model.positions.size() ? s.model().positions
-                                                                   : scene.model.positions;
+    std::vector<glm::dvec3> positions = s.model().positions.size() == scene.model.positions.size()
+                                            ? s.model().positions
+                                            : scene.model.positions;
     if (session_.usable(s, versions()) &&
         (s.deformation->evaluatedOnGpu() || s.evaluatedDeform != versions().deformed))
       // The shown positions live on the GPU, or are older than the cage: compute them now.
@@ -281,7 +282,8 @@ void Editor::exportCage(const std::string& path) {
 
 void Editor::generateBoxCage(const std::array<int, 3>& n, double margin) {
   try {
-    if (doc_.scene().dim != 3) throw InvalidInput("box cages are for 3D models (in 2D, click a polygon)");
+    if (doc_.scene().dim != 3)
+      throw InvalidInput("box cages are for 3D models (in 2D, click a polygon)");
     const Cage3 box = makeBoxCageAround(doc_.scene().model.positions, n, margin);
     cancelTransform();
     doc_.scene().restCage3 = doc_.scene().deformedCage3 = box;
@@ -301,8 +303,11 @@ void Editor::generateBoxCage(const std::array<int, 3>& n, double margin) {
 void Editor::autosaveIfDue() {
   try {
     switch (doc_.autosaveIfDue(options_.autosaveSeconds)) {
-      case Document::Autosave::NotDue: break;
-      case Document::Autosave::Written: log_.info("autosaved to " + recoveryScenePath()); break;
+      case Document::Autosave::NotDue:
+        break;
+      case Document::Autosave::Written:
+        log_.info("autosaved to " + recoveryScenePath());
+        break;
       case Document::Autosave::Blocked:
         if (!autosaveBlockedNoted_)
           log_.warning(

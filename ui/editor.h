@@ -18,14 +18,14 @@
 #include "render/framebuffer.h"
 #include "render/method_deformation.h"
 #include "render/scene_renderer.h"
+#include "ui/cage_edits.h"
 #include "ui/deformation_session.h"
 #include "ui/document.h"
-#include "ui/panels/panel.h"
-#include "ui/cage_edits.h"
 #include "ui/edit_history.h"
 #include "ui/file_browser.h"
 #include "ui/input_event.h"
 #include "ui/message_log.h"
+#include "ui/panels/panel.h"
 #include "ui/picking.h"
 #include "ui/selection.h"
 #include "ui/transform_tool.h"
@@ -275,8 +275,8 @@ class Editor {
   std::vector<EditorAction> actions_;
   std::vector<std::unique_ptr<Panel>> panels_;  ///< the side column (ui/panels/)
 
-  Document doc_;  ///< the scene, its file, unsaved state, history and autosave
-  DeformationSession session_{log_};  ///< one slot per registered method
+  Document doc_;                       ///< the scene, its file, unsaved state, history and autosave
+  DeformationSession session_{log_};   ///< one slot per registered method
   std::vector<std::string> compared_;  ///< the compared set of the last side-by-side view
 
   EditMode mode_ = EditMode::Deform;

@@ -334,7 +334,7 @@ void Editor::askForPath(const std::string& title, FileBrowserMode mode,
                         std::vector<FileFilter> filters, const std::string& defaultName,
                         std::function<void(const std::string&)> then) {
   const std::string start = doc_.path().empty() ? fs::current_path().string()
-                                               : fs::path(doc_.path()).parent_path().string();
+                                                : fs::path(doc_.path()).parent_path().string();
   browser_.open(title, mode, std::move(filters), start, defaultName);
   browserThen_ = std::move(then);
 }

@@ -9,7 +9,6 @@
 
 namespace gc {
 
-
 namespace {
 
 constexpr double kEdgePickRadius = 8.0;  ///< pixels (times the UI scale)
@@ -47,7 +46,8 @@ void Editor::resetCage() {
 }
 
 int Editor::editedVertexCount() const {
-  return int(doc_.scene().dim == 2 ? doc_.scene().restCage2.numVertices() : doc_.scene().restCage3.numVertices());
+  return int(doc_.scene().dim == 2 ? doc_.scene().restCage2.numVertices()
+                                   : doc_.scene().restCage3.numVertices());
 }
 
 std::vector<glm::dvec3> Editor::editedCageVertices() const {
@@ -192,16 +192,17 @@ EdgePick Editor::cageEdgeAt(const PickView& view, glm::dvec2 mouse) const {
 void Editor::toggleExitFaceAt(glm::dvec2 mouse) {
   const PickView* view = viewAt(mouse);
   if (!view) return;
-  const int face = doc_.scene().dim == 2
-                       ? cageEdgeAt(*view, mouse).edge
-                       : pickTriangle(editedCageVertices(), doc_.scene().restCage3.faces, *view, mouse);
+  const int face = doc_.scene().dim == 2 ? cageEdgeAt(*view, mouse).edge
+                                         : pickTriangle(editedCageVertices(),
+                                                        doc_.scene().restCage3.faces, *view, mouse);
   if (face < 0) {
     log_.info(doc_.scene().dim == 2 ? "click on a cage edge to mark it as an exit face"
-                              : "click on a cage triangle to mark it as an exit face");
+                                    : "click on a cage triangle to mark it as an exit face");
     return;
   }
   CageState state = doc_.captureCage();
-  const bool was = std::binary_search(doc_.scene().exitFaces.begin(), doc_.scene().exitFaces.end(), face);
+  const bool was =
+      std::binary_search(doc_.scene().exitFaces.begin(), doc_.scene().exitFaces.end(), face);
   if (doc_.scene().dim == 2) {
     toggleExitFace(state.cage2, face);
     doc_.scene().exitFaces = state.cage2.exitFaces;

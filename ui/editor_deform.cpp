@@ -36,8 +36,9 @@ bool Editor::methodFitsScene(const std::string& method) const {
 }
 
 std::vector<std::string> Editor::comparedMethods() const {
-  const std::vector<std::string>& set =
-      doc_.scene().view.size() > 1 ? doc_.scene().view : compared_.empty() ? sideBySideMethods() : compared_;
+  const std::vector<std::string>& set = doc_.scene().view.size() > 1 ? doc_.scene().view
+                                        : compared_.empty()          ? sideBySideMethods()
+                                                                     : compared_;
   std::vector<std::string> shown;
   for (const MethodInfo& m : deformationMethods())
     if (std::find(set.begin(), set.end(), m.name) != set.end() && methodFitsScene(m.name))

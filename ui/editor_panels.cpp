@@ -1,5 +1,6 @@
 // The editor's side column (its panels are in ui/panels/), the Stats and Log windows, the status
-// bar, the prompts (unsaved changes, recovery) and the dialogs (box cage, checkerboard, help, files).
+// bar, the prompts (unsaved changes, recovery) and the dialogs (box cage, checkerboard, help,
+// files).
 #include <imgui.h>
 
 #include <algorithm>
@@ -71,7 +72,8 @@ void Editor::drawSidePanel() {
                                  ImGuiWindowFlags_NoSavedSettings;
   if (ImGui::Begin("Panels", nullptr, fixed)) {
     for (const auto& panel : panels_)
-      if (ImGui::CollapsingHeader(panel->title(), ImGuiTreeNodeFlags_DefaultOpen)) panel->draw(*this);
+      if (ImGui::CollapsingHeader(panel->title(), ImGuiTreeNodeFlags_DefaultOpen))
+        panel->draw(*this);
   }
   ImGui::End();
   ImGui::SetNextWindowPos(
@@ -176,8 +178,9 @@ void Editor::drawPrompts() {
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
                             ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-      const std::string name =
-          doc_.path().empty() ? doc_.scene().name : std::filesystem::path(doc_.path()).filename().string();
+      const std::string name = doc_.path().empty()
+                                   ? doc_.scene().name
+                                   : std::filesystem::path(doc_.path()).filename().string();
       ImGui::Text("Save the changes to %s before you %s?", name.c_str(), promptWhat_.c_str());
       ImGui::TextColored(kDimColour, "Enter: Save   D: Don't save   Escape: Cancel");
       ImGui::Spacing();
@@ -228,7 +231,8 @@ void Editor::drawRecoveryBanner() {
   if (ImGui::Begin("Recover unsaved work?", nullptr, flags)) {
     ImGui::Text("GreenCage autosaved unsaved work at %s:", doc_.recovery()->savedAt.c_str());
     ImGui::Text("%s%s%s", doc_.recovery()->sceneName.c_str(),
-                doc_.recovery()->originalPath.empty() ? "" : " from ", doc_.recovery()->originalPath.c_str());
+                doc_.recovery()->originalPath.empty() ? "" : " from ",
+                doc_.recovery()->originalPath.c_str());
     if (ImGui::Button("Recover")) {
       guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); });
     }
@@ -292,8 +296,8 @@ void Editor::drawDialogs() {
       for (const EditorAction& a : actions_)
         if (a.item.rfind("View/", 0) == 0 && a.item.find('/', 5) == std::string::npos &&
             a.shortcut.size() == 1 && std::isdigit(static_cast<unsigned char>(a.shortcut[0])))
-          viewKeys.emplace_back(a.shortcut, a.item == "View/Side by side" ? "side by side"
-                                                                           : a.item.substr(5));
+          viewKeys.emplace_back(a.shortcut,
+                                a.item == "View/Side by side" ? "side by side" : a.item.substr(5));
       std::sort(viewKeys.begin(), viewKeys.end());
       std::string keys, names;
       for (const auto& [key, name] : viewKeys) {

@@ -118,7 +118,8 @@ void Editor::viewportMouseDown(const InputEvent& e) {
       }
       const glm::dvec2 q(p.x, p.y);
       if (!loopPoints_.empty() && glm::length(q - loopPoints_.back()) <= 0.0) return;
-      if (!loopPoints_.empty() && segmentCrossesCage(doc_.scene().restCage2, loopPoints_.back(), q)) {
+      if (!loopPoints_.empty() &&
+          segmentCrossesCage(doc_.scene().restCage2, loopPoints_.back(), q)) {
         log_.warning("that edge would cross the cage; click elsewhere");
         return;
       }
@@ -428,7 +429,8 @@ void Editor::updateCursorValue() {
     if (!inside(views_[k].viewport, mouse_)) continue;
     const MethodSlot& s = session_.slot(views_[k].method);
     const std::vector<glm::dvec3>& pts =
-        (s.model().positions.size() == doc_.scene().model.positions.size() && !(s.deformation && s.deformation->evaluatedOnGpu()))
+        (s.model().positions.size() == doc_.scene().model.positions.size() &&
+         !(s.deformation && s.deformation->evaluatedOnGpu()))
             ? s.model().positions
             : doc_.scene().model.positions;
     if (s.model().distortion.size() != pts.size()) return;
@@ -531,8 +533,8 @@ void Editor::drawViewOverlays() {
       axis.z = 1;
       c = {0.2f, 0.35f, 0.9f};
     }
-    const double len =
-        doc_.scene().dim == 2 ? cageDiameter(doc_.scene().deformedCage2) : cageDiameter(doc_.scene().deformedCage3);
+    const double len = doc_.scene().dim == 2 ? cageDiameter(doc_.scene().deformedCage2)
+                                             : cageDiameter(doc_.scene().deformedCage3);
     const glm::dvec3 a =
         projectToPixel(view.matrices, view.viewport, transform_->pivot() - axis * len);
     const glm::dvec3 b =

@@ -15,7 +15,8 @@ double windingNumber(const Cage3& cage, const glm::dvec3& p, const std::vector<i
 double windingNumber(const Cage2& cage, const glm::dvec2& p, const std::vector<int>& faces = {});
 
 /// How many of the `count` points lie outside the closed cage (winding number below 1/2), the
-/// test every layer uses for "points outside the cage" (a point on a flat face, at 1/2, is not). `threads` as in parallelFor (0: all).
+/// test every layer uses for "points outside the cage" (a point on a flat face, at 1/2, is not).
+/// `threads` as in parallelFor (0: all).
 std::size_t countPointsOutside(const Cage3& cage, const glm::dvec3* points, std::size_t count,
                                int threads = 1);
 std::size_t countPointsOutside(const Cage2& cage, const glm::dvec2* points, std::size_t count,

@@ -5,10 +5,9 @@
 #include <tiny_gltf.h>
 
 #include <array>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "core/io/gltf_io.h"
 

@@ -1,10 +1,7 @@
 // glTF 2.0 reading: the world-space points of every instanced primitive (writing: gltf_write.cpp).
 #include "core/io/gltf_io.h"
-#include "core/io/gltf_document.h"
 
 #include <tiny_gltf.h>
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -12,12 +9,14 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/io/atomic_file.h"
 #include "core/io/bounded_read.h"
+#include "core/io/gltf_document.h"
 #include "core/util/errors.h"
 
 namespace gc {

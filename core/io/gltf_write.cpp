@@ -1,13 +1,12 @@
 // glTF 2.0 writing: the asset written back with deformed positions and normals, and plain meshes.
 #include <tiny_gltf.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -44,7 +43,8 @@ int appendView(tinygltf::Model& m, const void* bytes, std::size_t n, int target)
 
 int addVec3Accessor(tinygltf::Model& m, const std::vector<float>& xyz, bool minMax) {
   tinygltf::Accessor a;
-  a.bufferView = appendView(m, xyz.data(), xyz.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
+  a.bufferView =
+      appendView(m, xyz.data(), xyz.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
   a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
   a.type = TINYGLTF_TYPE_VEC3;
   a.count = xyz.size() / 3;
@@ -95,18 +95,20 @@ bool ownsItsBytes(const tinygltf::Model& m, int a) {
   const std::size_t stride = view.byteStride ? view.byteStride : 12;
   const std::size_t start = view.byteOffset + acc.byteOffset;
   const std::size_t end = start + (acc.count - 1) * stride + 12;
-  // [b0, b1) of buffer `buffer` read by someone else: shared when it meets [start, end), unless it is
-  // another field of the same interleaved view.
+  // [b0, b1) of buffer `buffer` read by someone else: shared when it meets [start, end), unless it
+  // is another field of the same interleaved view.
   auto clashes = [&](int bufferView, std::size_t offset, std::size_t bytes, std::size_t field,
                      bool sameStrideField) {
-    if (bufferView < 0 || static_cast<std::size_t>(bufferView) >= m.bufferViews.size()) return false;
+    if (bufferView < 0 || static_cast<std::size_t>(bufferView) >= m.bufferViews.size())
+      return false;
     const tinygltf::BufferView& other = m.bufferViews[bufferView];
     if (other.buffer != view.buffer) return false;
     const std::size_t b0 = other.byteOffset + offset, b1 = b0 + bytes;
     if (b1 <= start || end <= b0) return false;
     if (sameStrideField && bufferView == acc.bufferView && view.byteStride > 0) {
       const std::size_t mine = acc.byteOffset % stride, theirs = offset % stride;
-      if (mine + 12 <= stride && theirs + field <= stride && (mine + 12 <= theirs || theirs + field <= mine))
+      if (mine + 12 <= stride && theirs + field <= stride &&
+          (mine + 12 <= theirs || theirs + field <= mine))
         return false;
     }
     return true;
@@ -114,8 +116,10 @@ bool ownsItsBytes(const tinygltf::Model& m, int a) {
   for (std::size_t b = 0; b < m.accessors.size(); ++b) {
     if (static_cast<int>(b) == a) continue;
     const tinygltf::Accessor& o = m.accessors[b];
-    const std::size_t element = std::size_t(componentSize(o.componentType)) * componentCount(o.type);
-    if (o.bufferView >= 0 && static_cast<std::size_t>(o.bufferView) < m.bufferViews.size() && o.count > 0) {
+    const std::size_t element =
+        std::size_t(componentSize(o.componentType)) * componentCount(o.type);
+    if (o.bufferView >= 0 && static_cast<std::size_t>(o.bufferView) < m.bufferViews.size() &&
+        o.count > 0) {
       const tinygltf::BufferView& ov = m.bufferViews[o.bufferView];
       const std::size_t os = ov.byteStride ? ov.byteStride : element;
       if (clashes(o.bufferView, o.byteOffset, (o.count - 1) * os + element, element, os == stride))
@@ -123,14 +127,16 @@ bool ownsItsBytes(const tinygltf::Model& m, int a) {
     }
     if (o.sparse.isSparse) {
       if (clashes(o.sparse.indices.bufferView, o.sparse.indices.byteOffset,
-                  std::size_t(o.sparse.count) * componentSize(o.sparse.indices.componentType), 0, false) ||
+                  std::size_t(o.sparse.count) * componentSize(o.sparse.indices.componentType), 0,
+                  false) ||
           clashes(o.sparse.values.bufferView, o.sparse.values.byteOffset,
                   std::size_t(o.sparse.count) * element, 0, false))
         return false;
     }
   }
   for (const tinygltf::Image& image : m.images)
-    if (image.bufferView >= 0 && static_cast<std::size_t>(image.bufferView) < m.bufferViews.size() &&
+    if (image.bufferView >= 0 &&
+        static_cast<std::size_t>(image.bufferView) < m.bufferViews.size() &&
         clashes(image.bufferView, 0, m.bufferViews[image.bufferView].byteLength, 0, false))
       return false;
   return true;
@@ -280,7 +286,8 @@ std::vector<float> toFloats(const glm::dvec3* p, std::size_t n) {
 
 }  // namespace
 
-std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& points, bool binary) {
+std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& points,
+                       bool binary) {
   if (points.size() != doc.numPoints)
     throw std::invalid_argument("encodeGltf: " + std::to_string(points.size()) + " points for " +
                                 std::to_string(doc.numPoints));
@@ -291,7 +298,8 @@ std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& p
   // Meshes referenced by nodes the traversal did not reach must stay as they are.
   std::vector<char> usedOutside(m.meshes.size(), 0), claimed(m.meshes.size(), 0);
   for (std::size_t n = 0; n < m.nodes.size(); ++n)
-    if (!doc.reached[n] && m.nodes[n].mesh >= 0 && static_cast<std::size_t>(m.nodes[n].mesh) < m.meshes.size())
+    if (!doc.reached[n] && m.nodes[n].mesh >= 0 &&
+        static_cast<std::size_t>(m.nodes[n].mesh) < m.meshes.size())
       usedOutside[m.nodes[n].mesh] = 1;
 
   for (std::size_t ii = 0; ii < doc.instances.size(); ++ii) {
@@ -335,16 +343,19 @@ std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& p
       if (!normalAccessors.empty() && range.count > 0) {
         std::vector<glm::dvec3> sum(range.count, glm::dvec3(0.0));
         for (const auto* ref : refs)
-          for (std::size_t t = ref->firstTriangle; t < ref->firstTriangle + ref->numTriangles; ++t) {
+          for (std::size_t t = ref->firstTriangle; t < ref->firstTriangle + ref->numTriangles;
+               ++t) {
             const auto& tri = doc.triangles[t];
-            const glm::dvec3 n = glm::cross(points[tri[1]] - points[tri[0]], points[tri[2]] - points[tri[0]]);
+            const glm::dvec3 n =
+                glm::cross(points[tri[1]] - points[tri[0]], points[tri[2]] - points[tri[0]]);
             for (int k = 0; k < 3; ++k) sum[tri[k] - range.first] += n;
           }
         // Fallback for vertices on no triangle: the old normal, transformed to world space.
         const int oldNormals = *normalAccessors.begin();
         const std::vector<double> old = readAccessor(doc.model, doc.name, oldNormals, 3, "NORMAL");
         glm::dmat3 normalMatrix = glm::dmat3(inst.world);
-        if (std::abs(glm::determinant(normalMatrix)) > 0) normalMatrix = glm::transpose(glm::inverse(normalMatrix));
+        if (std::abs(glm::determinant(normalMatrix)) > 0)
+          normalMatrix = glm::transpose(glm::inverse(normalMatrix));
         std::vector<glm::dvec3> normals(range.count);
         for (std::size_t k = 0; k < range.count; ++k) {
           double len = glm::length(sum[k]);
@@ -371,8 +382,7 @@ std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& p
         }
         if (inPlace && normalAccessors.size() == 1 && isDenseFloatVec3(m, oldNormals) &&
             m.accessors[oldNormals].count == range.count && normalRefsHere == uses[oldNormals] &&
-            refsInRange == normalRefsHere && ownsItsBytes(m, oldNormals))
-        {
+            refsInRange == normalRefsHere && ownsItsBytes(m, oldNormals)) {
           overwriteVec3(m, oldNormals, nf, false);
           normalAccessor = oldNormals;
         } else {
@@ -383,13 +393,15 @@ std::string encodeGltf(const GltfDocument& doc, const std::vector<glm::dvec3>& p
       for (const auto* ref : refs) {
         tinygltf::Primitive& prim = m.meshes[meshIndex].primitives[ref->primitive];
         prim.attributes["POSITION"] = posAccessor;
-        if (normalAccessor >= 0 && prim.attributes.count("NORMAL")) prim.attributes["NORMAL"] = normalAccessor;
+        if (normalAccessor >= 0 && prim.attributes.count("NORMAL"))
+          prim.attributes["NORMAL"] = normalAccessor;
         if (inst.mirrored && isTriangleMode(prim.mode)) {
           // Baking a mirroring transform flips the winding: store the world-oriented triangles.
           std::vector<std::uint32_t> idx;
           idx.reserve(3 * ref->numTriangles);
           for (std::size_t t = ref->firstTriangle; t < ref->firstTriangle + ref->numTriangles; ++t)
-            for (int k = 0; k < 3; ++k) idx.push_back(static_cast<std::uint32_t>(doc.triangles[t][k] - range.first));
+            for (int k = 0; k < 3; ++k)
+              idx.push_back(static_cast<std::uint32_t>(doc.triangles[t][k] - range.first));
           if (!idx.empty()) {
             prim.indices = addIndexAccessor(m, idx);
             prim.mode = TINYGLTF_MODE_TRIANGLES;

@@ -43,8 +43,7 @@ void BindJob::run(Scene scene, int threads, Precision precision) {
     result_ = std::make_unique<SceneDeformation>(scene, method_, withDistortion_, options);
     result_->deformer2() ? result_->deformer2()->setThreads(0)
                          : result_->deformer3()->setThreads(0);
-    if (warnsOutsideCage(scene, method_))
-      outside_ = countModelPointsOutsideCage(scene, threads);
+    if (warnsOutsideCage(scene, method_)) outside_ = countModelPointsOutsideCage(scene, threads);
   } catch (const Cancelled&) {
     cancelled_ = true;
     exception_ = std::current_exception();

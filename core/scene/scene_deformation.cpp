@@ -20,7 +20,8 @@ MethodOptions methodOptionsFor(const Scene& scene, const std::string& method) {
 
 std::size_t countModelPointsOutsideCage(const Scene& scene, int threads) {
   const auto& points = scene.model.positions;
-  if (scene.dim == 3) return countPointsOutside(scene.restCage3, points.data(), points.size(), threads);
+  if (scene.dim == 3)
+    return countPointsOutside(scene.restCage3, points.data(), points.size(), threads);
   std::vector<glm::dvec2> planar;
   planar.reserve(points.size());
   for (const auto& p : points) planar.emplace_back(p.x, p.y);

@@ -10,22 +10,21 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <utility>
 
-#include <nlohmann/json.hpp>
-
+#include "core/geometry/cage_validation.h"
 #include "core/io/atomic_file.h"
 #include "core/io/bounded_read.h"
 #include "core/io/cage_io.h"
 #include "core/io/cage_loading.h"
-#include "core/geometry/cage_validation.h"
+#include "core/io/gltf_io.h"
+#include "core/io/obj_io.h"
 #include "core/scene/demo_scenes.h"
 #include "core/scene/scene_models.h"
 #include "core/scene/scene_view.h"
 #include "core/util/errors.h"
-#include "core/io/gltf_io.h"
-#include "core/io/obj_io.h"
 
 namespace gc {
 

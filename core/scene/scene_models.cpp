@@ -29,21 +29,22 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-
-
 /// "checkerboard:NxM" -> (N, M); InvalidInput otherwise.
 std::pair<int, int> parseCheckerboardSpec(const std::string& spec) {
   const std::string body = spec.substr(std::string(kCheckerboardPrefix).size());
   const std::size_t x = body.find_first_of("xX");
   auto number = [&](const std::string& s) {
-    if (s.empty() || s.size() > 4 || !std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+    if (s.empty() || s.size() > 4 || !std::all_of(s.begin(), s.end(), [](char c) {
+          return std::isdigit(static_cast<unsigned char>(c));
+        }))
       return -1;
     return std::stoi(s);
   };
   const int n = x == std::string::npos ? -1 : number(body.substr(0, x));
   const int m = x == std::string::npos ? -1 : number(body.substr(x + 1));
   if (n < 1 || n > 256 || m < 1 || m > 256)
-    throw InvalidInput("'" + spec + "': expected checkerboard:NxM with N and M from 1 to 256 squares");
+    throw InvalidInput("'" + spec +
+                       "': expected checkerboard:NxM with N and M from 1 to 256 squares");
   return {n, m};
 }
 
@@ -66,7 +67,8 @@ void scanObjVertexData(const std::string& text, std::vector<std::vector<double>>
     if (a == std::string::npos || line[a] != 'v') continue;
     const bool isVt = a + 1 < line.size() && line[a + 1] == 't';
     const std::size_t afterKey = a + (isVt ? 2 : 1);
-    if (afterKey < line.size() && !std::isspace(static_cast<unsigned char>(line[afterKey]))) continue;
+    if (afterKey < line.size() && !std::isspace(static_cast<unsigned char>(line[afterKey])))
+      continue;
     numbers.clear();
     const char* p = line.c_str() + afterKey;
     for (;;) {
@@ -99,13 +101,14 @@ SceneModel loadObjModel(const std::string& path, std::vector<std::string>& warni
       model.colours.reserve(v.size());
       for (const auto& n : v) model.colours.emplace_back(float(n[3]), float(n[4]), float(n[5]));
     } else if (coloured > 0) {
-      warnings.push_back(path + ": only " + std::to_string(coloured) + " of " + std::to_string(v.size()) +
-                         " vertices have colours; colours ignored");
+      warnings.push_back(path + ": only " + std::to_string(coloured) + " of " +
+                         std::to_string(v.size()) + " vertices have colours; colours ignored");
     }
   }
   // Per-vertex texture coordinates from the face corners (OBJ's v runs up; ours down the image).
   if (!obj.cornerVt.empty() && vt.size() == obj.numTexcoords) {
-    const bool everyCorner = std::all_of(obj.cornerVt.begin(), obj.cornerVt.end(), [](int t) { return t >= 0; });
+    const bool everyCorner =
+        std::all_of(obj.cornerVt.begin(), obj.cornerVt.end(), [](int t) { return t >= 0; });
     if (everyCorner) {
       std::vector<int> vtOf(obj.positions.size(), -1);
       bool seams = false;
@@ -118,8 +121,9 @@ SceneModel loadObjModel(const std::string& path, std::vector<std::string>& warni
         }
       }
       if (seams)
-        warnings.push_back(path + ": texture seams (a vertex with several `vt`) are not kept; "
-                                  "each vertex takes its first");
+        warnings.push_back(path +
+                           ": texture seams (a vertex with several `vt`) are not kept; "
+                           "each vertex takes its first");
       model.texcoords.reserve(obj.positions.size());
       for (int t : vtOf)
         model.texcoords.emplace_back(t < 0 ? glm::vec2(0.0f)
@@ -133,7 +137,9 @@ SceneModel loadObjModel(const std::string& path, std::vector<std::string>& warni
 
 }  // namespace
 
-bool isCheckerboardSpec(const std::string& spec) { return spec.rfind(kCheckerboardPrefix, 0) == 0; }
+bool isCheckerboardSpec(const std::string& spec) {
+  return spec.rfind(kCheckerboardPrefix, 0) == 0;
+}
 
 bool isPictureFile(const std::string& path) {
   const std::string ext = lowerExtension(path);
@@ -144,8 +150,8 @@ bool isPictureFile(const std::string& path) {
 
 Image makeCheckerboardImage(int squaresX, int squaresY) {
   if (squaresX < 1 || squaresX > 256 || squaresY < 1 || squaresY > 256)
-    throw InvalidInput("checkerboard: " + std::to_string(squaresX) + "x" + std::to_string(squaresY) +
-                       " squares (each count must be from 1 to 256)");
+    throw InvalidInput("checkerboard: " + std::to_string(squaresX) + "x" +
+                       std::to_string(squaresY) + " squares (each count must be from 1 to 256)");
   const int side = std::max(1, std::min(32, 4096 / std::max(squaresX, squaresY)));
   Image image(squaresX * side, squaresY * side);
   for (int y = 0; y < image.height; ++y)
@@ -176,7 +182,8 @@ SceneModel makeImageModel(std::shared_ptr<const Image> image) {
   if (transparent) {
     std::size_t kept = 0;
     for (int j = 0; j < ny; ++j) {
-      // World y in [j h / ny, (j + 1) h / ny] is rows [h - (j + 1) h / ny, h - j h / ny) from the top.
+      // World y in [j h / ny, (j + 1) h / ny] is rows [h - (j + 1) h / ny, h - j h / ny) from the
+      // top.
       const int r0 = std::max(0, static_cast<int>(std::floor(h - double(j + 1) * h / ny)));
       const int r1 = std::min(h, static_cast<int>(std::ceil(h - double(j) * h / ny)));
       for (int i = 0; i < nx; ++i) {
@@ -200,7 +207,8 @@ SceneModel makeImageModel(std::shared_ptr<const Image> image) {
   };
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
-      if (!(cellKept(i - 1, j - 1) || cellKept(i, j - 1) || cellKept(i - 1, j) || cellKept(i, j))) continue;
+      if (!(cellKept(i - 1, j - 1) || cellKept(i, j - 1) || cellKept(i - 1, j) || cellKept(i, j)))
+        continue;
       index[std::size_t(j) * (nx + 1) + i] = static_cast<int>(model.positions.size());
       model.positions.emplace_back(double(w) * i / nx, double(h) * j / ny, 0.0);
       model.texcoords.emplace_back(float(double(i) / nx), float(1.0 - double(j) / ny));
@@ -233,8 +241,9 @@ SceneModel loadSceneModel(const std::string& pathOrProcedural, std::vector<std::
     model.triangles = std::move(mesh.triangles);
     return model;
   }
-  throw InvalidInput(pathOrProcedural +
-                     ": unsupported model format (use .obj, .gltf, .glb, .png, .jpg or checkerboard:NxM)");
+  throw InvalidInput(
+      pathOrProcedural +
+      ": unsupported model format (use .obj, .gltf, .glb, .png, .jpg or checkerboard:NxM)");
 }
 
 }  // namespace gc

@@ -39,8 +39,8 @@ std::vector<std::string> parseView(const std::string& text) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = text.find(',', start);
-    std::string name = text.substr(start, comma == std::string::npos ? std::string::npos
-                                                                     : comma - start);
+    std::string name =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     bool known = false;
     for (const MethodInfo& m : deformationMethods()) known = known || m.name == name;
     if (!known)

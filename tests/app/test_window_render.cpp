@@ -1,12 +1,11 @@
 // The same frame headless (OSMesa) and in a real GLFW window (under Xvfb in CI): same pixels.
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 
-#include "core/scene/scene_view.h"
 #include "app/glfw_context.h"
 #include "core/scene/scene_deformation.h"
 #include "core/scene/scene_file.h"
+#include "core/scene/scene_view.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/scene_renderer.h"

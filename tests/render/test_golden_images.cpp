@@ -2,13 +2,12 @@
 // headless at 320x240 and compared per pixel. On failure the actual frame and a diff image are
 // written to golden-failures/ in the build folder. Refresh: GREENCAGE_UPDATE_GOLDEN=1 ctest -R golden
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 
-#include "core/scene/scene_view.h"
 #include "core/scene/demo_scenes.h"
 #include "core/scene/scene_file.h"
+#include "core/scene/scene_view.h"
 #include "render/gl_context.h"
 #include "render/offscreen_render.h"
 #include "support/headless_gl.h"

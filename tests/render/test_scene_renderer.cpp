@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "core/scene/scene_view.h"
-#include "core/scene/scene.h"
-#include "render/camera.h"
 #include "core/deform/distortion_scale.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_view.h"
+#include "render/camera.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/gl_context.h"

@@ -1,15 +1,14 @@
 // The editor's deformation session without GL: one slot per registered method, binds of the shown
 // methods only, automatic and forced binds, cancel, and the posed models handed to a frame.
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <thread>
 
 #include "core/deform/deformation_method.h"
 #include "core/scene/demo_scenes.h"
-#include "core/util/errors.h"
 #include "core/scene/scene_deformation.h"
 #include "core/scene/scene_view.h"
+#include "core/util/errors.h"
 #include "ui/deformation_session.h"
 
 using namespace gc;
@@ -127,7 +126,7 @@ TEST_CASE("a changed rest cage needs a new bind; cancelled binds wait for a forc
   session.update(scene, v, true, false);  // not restarted by itself for the cancelled cage
   CHECK_FALSE(session.binding());
   CHECK(session.slot("green").deformation);  // the previous binding is kept
-  session.update(scene, v, true, true);  // Bind now
+  session.update(scene, v, true, true);      // Bind now
   CHECK(session.binding());
   finishBinds(session, scene, v);
   CHECK(session.usable(session.slot("green"), v));

@@ -125,7 +125,7 @@ TEST_CASE("the autosave is written when due, never over an earlier one, and reco
   ScopedHome home(dir.path.string());
   Document doc;
   doc.replace(makeDemoScene("l-checkerboard"), "");
-  CHECK(doc.autosaveIfDue(0.0) == Document::Autosave::NotDue);  // autosave off
+  CHECK(doc.autosaveIfDue(0.0) == Document::Autosave::NotDue);   // autosave off
   CHECK(doc.autosaveIfDue(1e-9) == Document::Autosave::NotDue);  // nothing unsaved
   doc.scene().deformedCage2.vertices[0] += glm::dvec2(5.0, 0.0);
   doc.commit();

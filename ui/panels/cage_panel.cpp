@@ -35,7 +35,8 @@ class CagePanel final : public Panel {
     toolButton("Select", Tool::Select);
     if (e.document().scene().dim == 2) {
       ImGui::SameLine();
-      toolButton(sceneHasCage(e.document().scene()) ? "Add loop (P)" : "Draw cage (P)", Tool::DrawLoop);
+      toolButton(sceneHasCage(e.document().scene()) ? "Add loop (P)" : "Draw cage (P)",
+                 Tool::DrawLoop);
       ImGui::SameLine();
       toolButton("Insert (I)", Tool::InsertVertex);
       if (e.tool() == Tool::DrawLoop) {
@@ -62,12 +63,14 @@ class CagePanel final : public Panel {
         glm::dvec3 p = e.editedCageVertices()[std::size_t(v)];
         double xyz[3] = {p.x, p.y, p.z};
         ImGui::SetNextItemWidth(-70.0f * e.options().uiScale);
-        const bool changed = e.document().scene().dim == 2 ? ImGui::InputScalarN("Position", ImGuiDataType_Double,
-                                                                   xyz, 2, nullptr, nullptr, "%.4f")
-                                             : ImGui::InputScalarN("Position", ImGuiDataType_Double,
-                                                                   xyz, 3, nullptr, nullptr, "%.4f");
+        const bool changed = e.document().scene().dim == 2
+                                 ? ImGui::InputScalarN("Position", ImGuiDataType_Double, xyz, 2,
+                                                       nullptr, nullptr, "%.4f")
+                                 : ImGui::InputScalarN("Position", ImGuiDataType_Double, xyz, 3,
+                                                       nullptr, nullptr, "%.4f");
         if (changed && std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]))
-          e.setEditedVertices({v}, {glm::dvec3(xyz[0], xyz[1], e.document().scene().dim == 2 ? 0.0 : xyz[2])});
+          e.setEditedVertices(
+              {v}, {glm::dvec3(xyz[0], xyz[1], e.document().scene().dim == 2 ? 0.0 : xyz[2])});
         if (ImGui::IsItemDeactivatedAfterEdit())
           e.commitEdit("moved vertex " + std::to_string(v) + " to a typed position");
       }

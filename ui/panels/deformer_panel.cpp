@@ -29,16 +29,20 @@ class DeformerPanel final : public Panel {
       if (!e.methodFitsScene(m.name)) continue;
       fitting.push_back(m.name);
       ImGui::SameLine();
-      if (ImGui::RadioButton(m.shortLabel.c_str(), e.document().scene().view == std::vector<std::string>{m.name}))
+      if (ImGui::RadioButton(m.shortLabel.c_str(),
+                             e.document().scene().view == std::vector<std::string>{m.name}))
         e.showMethods({m.name});
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", m.label.c_str(), m.description.c_str());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s: %s", m.label.c_str(), m.description.c_str());
     }
     if (fitting.size() <= 2) {
       ImGui::SameLine();
-      if (ImGui::RadioButton("Both", e.document().scene().view.size() > 1)) e.showMethods(e.comparedMethods());
+      if (ImGui::RadioButton("Both", e.document().scene().view.size() > 1))
+        e.showMethods(e.comparedMethods());
     } else {
       // The compared set on a line of its own: the radio button shows it, the boxes choose it.
-      if (ImGui::RadioButton("Compare", e.document().scene().view.size() > 1)) e.showMethods(e.comparedMethods());
+      if (ImGui::RadioButton("Compare", e.document().scene().view.size() > 1))
+        e.showMethods(e.comparedMethods());
       for (const std::string& name : fitting) {
         ImGui::SameLine();
         bool in = e.inComparedSet(name);
@@ -69,13 +73,15 @@ class DeformerPanel final : public Panel {
     ImGui::Checkbox("Bind automatically (small models)", &e.session().autoBind);
     bool needsButton = false;
     for (MethodSlot& s : e.session().slots()) {
-      if (!DeformationSession::shown(e.document().scene(), s.method) && !s.deformation && !s.job) continue;
+      if (!DeformationSession::shown(e.document().scene(), s.method) && !s.deformation && !s.job)
+        continue;
       const char* name = methodInfo(s.method).shortLabel.c_str();
       ImGui::PushID(s.method.c_str());
       if (s.job) {
         char label[64];
         std::snprintf(label, sizeof label, "%s %.0f%%", name, 100.0 * s.job->progress());
-        ImGui::ProgressBar(float(s.job->progress()), ImVec2(-70.0f * e.options().uiScale, 0.0f), label);
+        ImGui::ProgressBar(float(s.job->progress()), ImVec2(-70.0f * e.options().uiScale, 0.0f),
+                           label);
         ImGui::SameLine();
         if (ImGui::Button("Cancel")) {
           s.job->cancel();
@@ -96,8 +102,9 @@ class DeformerPanel final : public Panel {
           ImGui::PopStyleColor();
         }
       } else {
-        ImGui::TextColored(kWarningColour, "%s: needs a bind (about %.1f s)", name,
-                           e.session().estimatedBindSeconds(e.document().scene(), e.wantsDistortion()));
+        ImGui::TextColored(
+            kWarningColour, "%s: needs a bind (about %.1f s)", name,
+            e.session().estimatedBindSeconds(e.document().scene(), e.wantsDistortion()));
         needsButton = true;
       }
       ImGui::PopID();

@@ -2,11 +2,12 @@
 // one its message.
 #include <catch2/catch.hpp>
 
-#include "core/scene/demo_scenes.h"
 #include "core/geometry/procedural_shapes.h"
 #include "core/scene/bind_job.h"
+#include "core/scene/demo_scenes.h"
 
-TEST_CASE("a background bind finishes with a deformation that poses the model", "[scene][bind-job]") {
+TEST_CASE("a background bind finishes with a deformation that poses the model",
+          "[scene][bind-job]") {
   const gc::Scene scene = gc::makeDemoScene("bar-twist");
   gc::BindJob job(scene, "green", false, 1);
   job.wait();
@@ -52,7 +53,8 @@ TEST_CASE("a failed background bind says why", "[scene][bind-job]") {
   CHECK(job.take() == nullptr);
 }
 
-TEST_CASE("Green without exit faces counts the model points outside the cage", "[scene][bind-job]") {
+TEST_CASE("Green without exit faces counts the model points outside the cage",
+          "[scene][bind-job]") {
   gc::Scene scene;
   scene.dim = 3;
   scene.restCage3 = scene.deformedCage3 =

@@ -20,7 +20,9 @@ using gc::test::invalidInputMessage;
 namespace {
 
 /// The demo names (each is a scene file in assets/demos/).
-std::vector<std::string> buildableDemos() { return demoSceneNames(); }
+std::vector<std::string> buildableDemos() {
+  return demoSceneNames();
+}
 
 double winding(const Scene& s, const glm::dvec3& p) {
   return s.dim == 2 ? windingNumber(s.restCage2, glm::dvec2(p.x, p.y)) : windingNumber(s.restCage3, p);
@@ -159,7 +161,8 @@ TEST_CASE("demo:torus has a genus-1 cage", "[scene][demo]") {
 }
 
 TEST_CASE("2D demo pictures keep their alpha and drop fully transparent cells", "[scene][demo]") {
-  for (const std::string& name : {std::string("l-checkerboard"), std::string("image"), std::string("text")}) {
+  for (const std::string& name :
+       {std::string("l-checkerboard"), std::string("image"), std::string("text")}) {
     INFO("demo:" << name);
     const Scene s = makeDemoScene(name);
     REQUIRE(s.model.texture);

@@ -1,20 +1,19 @@
 // Tests of scene files: loading every field, pictures and checkerboards as models, saving and
 // reloading (demos and file scenes), and clear errors for bad scene files.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "core/scene/scene_view.h"
+#include "core/geometry/procedural_shapes.h"
 #include "core/io/atomic_file.h"
 #include "core/io/cage_io.h"
-#include "core/scene/demo_scenes.h"
-#include "core/util/errors.h"
 #include "core/io/gltf_io.h"
-#include "core/geometry/procedural_shapes.h"
+#include "core/scene/demo_scenes.h"
 #include "core/scene/scene_file.h"
+#include "core/scene/scene_view.h"
+#include "core/util/errors.h"
 #include "support/temp_folder.h"
 
 namespace fs = std::filesystem;
