@@ -10,6 +10,7 @@
 #include "core/deform/deformation_method.h"
 #include "core/util/errors.h"
 #include "core/scene/scene_from_files.h"
+#include "ui/camera_navigation.h"
 #include "ui/editor.h"
 
 namespace gc {
@@ -182,28 +183,13 @@ void Editor::viewportMouseMove(glm::dvec2 mouse) {
       return;
     case Drag::Box:
       return;
-    case Drag::Orbit: {
-      const glm::dvec2 d = mouse - dragStart_;
-      doc_.scene().camera.yaw = dragCamera_.yaw - d.x * 0.008;
-      doc_.scene().camera.pitch = std::clamp(dragCamera_.pitch + d.y * 0.008, -1.55, 1.55);
+    case Drag::Orbit:
+      doc_.scene().camera = orbitCamera(dragCamera_, mouse - dragStart_);
       return;
-    }
-    case Drag::Pan: {
-      const glm::dvec2 d = mouse - dragStart_;
-      const double h = std::max(1, viewport_.height);
-      if (doc_.scene().dim == 2) {
-        const double perPixel = dragCamera_.viewHeight / h;
-        doc_.scene().camera.center = dragCamera_.center + glm::dvec2(-d.x, d.y) * perPixel;
-      } else {
-        const ViewMatrices m = viewMatrices(dragCamera_, 3, double(viewport_.width) / h);
-        const glm::dvec3 right(m.view[0][0], m.view[1][0], m.view[2][0]);
-        const glm::dvec3 up(m.view[0][1], m.view[1][1], m.view[2][1]);
-        const double perPixel =
-            2.0 * dragCamera_.distance * std::tan(glm::radians(dragCamera_.fovY) / 2.0) / h;
-        doc_.scene().camera.target = dragCamera_.target + (-d.x * right + d.y * up) * perPixel;
-      }
+    case Drag::Pan:
+      doc_.scene().camera = panCamera(dragCamera_, doc_.scene().dim, mouse - dragStart_,
+                                      viewport_.width, viewport_.height);
       return;
-    }
   }
 }
 
@@ -242,18 +228,15 @@ void Editor::viewportMouseUp(const InputEvent& e) {
 }
 
 void Editor::viewportScroll(const InputEvent& e) {
-  const double factor = std::pow(0.88, e.y);
-  if (doc_.scene().dim == 3) {
-    doc_.scene().camera.distance = std::clamp(doc_.scene().camera.distance * factor, 1e-6, 1e9);
-    return;
+  Scene& scene = doc_.scene();
+  glm::dvec2 anchor = scene.camera.center;
+  if (scene.dim == 2) {
+    // 2D: zoom about the point under the cursor.
+    const PickView* view = viewAt(mouse_);
+    if (!view) return;
+    anchor = glm::dvec2(unprojectAtDepthOf(*view, mouse_, glm::dvec3(0.0)));
   }
-  // 2D: zoom about the point under the cursor.
-  const PickView* view = viewAt(mouse_);
-  if (!view) return;
-  const glm::dvec3 before = unprojectAtDepthOf(*view, mouse_, glm::dvec3(0.0));
-  doc_.scene().camera.viewHeight = std::clamp(doc_.scene().camera.viewHeight * factor, 1e-9, 1e12);
-  const glm::dvec2 c = doc_.scene().camera.center;
-  doc_.scene().camera.center = glm::dvec2(before) + (c - glm::dvec2(before)) * factor;
+  scene.camera = zoomCamera(scene.camera, scene.dim, e.y, anchor);
 }
 
 // ---- keys -------------------------------------------------------------------------------------
