@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/cli_inputs.h"
 #include "app/command.h"
@@ -11,6 +12,7 @@
 #include "core/io/output_files.h"
 #include "core/scene/scene_deformation.h"
 #include "core/scene/scene_file.h"
+#include "core/scene/scene_from_files.h"
 #include "core/scene/scene_view.h"
 #include "core/util/errors.h"
 #include "core/util/memory_budget.h"
@@ -22,7 +24,8 @@ namespace gc {
 namespace {
 
 struct RenderOptions {
-  std::string scene, out, size = "960x720", view, deformOn = "auto", glBackend = "auto", maxMemory;
+  std::vector<std::string> scene;  ///< a scene file or demo:NAME, or a model and its cage
+  std::string out, size = "960x720", view, deformOn = "auto", glBackend = "auto", maxMemory;
   bool distortion = false, histogram = false;
 };
 
@@ -54,7 +57,10 @@ void checkRenderMemory(const Scene& scene, glm::ivec2 size, const std::string& m
 int runRender(const RenderOptions& opt) {
   parseDeformOn(opt.deformOn);  // refuse a bad value before any work
   const glm::ivec2 size = parseImageSize(opt.size);
-  Scene scene = loadScene(opt.scene);
+  Scene scene = sceneFromFiles(opt.scene);
+  for (const std::string& w : scene.warnings) std::fprintf(stderr, "greencage: warning: %s\n", w.c_str());
+  if (!sceneHasCage(scene))
+    throw InvalidInput(opt.scene.front() + ": the scene has no cage to deform with (name its cage)");
   if (!opt.view.empty()) {
     scene.view = parseView(opt.view);
     checkView(scene.view, scene.dim);
@@ -91,7 +97,10 @@ Command addRenderCommand(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render", "Render a scene (a .json scene file or demo:NAME) headless into a PNG.");
-  cmd->add_option("scene", opt->scene, "Scene file or demo:NAME")->required();
+  cmd->add_option("scene", opt->scene,
+                  "Scene file or demo:NAME, or a model and its cage (a picture is clipped to it)")
+      ->required()
+      ->expected(1, 2);
   cmd->add_option("--out", opt->out, "Output PNG ('-': standard output)")->required();
   cmd->add_option("--size", opt->size, "Image size WxH")->capture_default_str();
   cmd->add_option("--view", opt->view,

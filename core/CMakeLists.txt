@@ -14,3 +14,6 @@ target_link_libraries(greencage_core
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 target_link_libraries(greencage_core PRIVATE PkgConfig::SPNG PkgConfig::TURBOJPEG)
+# Meshing (pictures clipped to their cages): CGAL's constrained Delaunay triangulation.
+find_package(CGAL REQUIRED)
+target_link_libraries(greencage_core PRIVATE CGAL::CGAL)

@@ -213,6 +213,7 @@ void Editor::loadCageFile(const std::string& path) {
   try {
     std::vector<std::string> warnings;
     Scene next = doc_.scene();
+    next.model = SceneModel{};  // only the cage is taken; the picture follows it in commitEdit
     setSceneCage(next, path, warnings);
     for (const auto& w : warnings) log_.warning(w);
     cancelTransform();

@@ -148,8 +148,12 @@ class Editor {
   /// Adds the method to the compared set or takes it out (2 to 4 stay); the view follows when it
   /// shows the compared set.
   void toggleCompared(const std::string& method);
-  /// Records the cage as it is as one undo step, logged as `description` (nothing when unchanged).
+  /// Records the cage as it is as one undo step, logged as `description` (nothing when unchanged);
+  /// a picture follows a changed rest cage (pictureFollowsCage).
   void commitEdit(const std::string& description);
+  /// Clips the picture to the rest cage again (or shows it whole), as the scene asks; the model
+  /// is then bound anew.
+  void pictureFollowsCage();
   EditMode mode() const { return mode_; }
   void setMode(EditMode mode);
   Tool tool() const { return tool_; }
@@ -208,6 +212,8 @@ class Editor {
   void redo();
   void stepHistory(bool forward);  ///< undo (false) or redo (true)
   void flipCageVertically();
+  /// Scales and moves the cage (its poses too) onto the picture, aspect ratio kept.
+  void fitCageToPicture();
   void deleteSelected();
   /// Takes the 2D cage of `state` (rest, deformed, exit faces) as an edit of the cage's topology:
   /// the cage's file paths and the poses are dropped.

@@ -1,10 +1,13 @@
 // The editor's cage: undo/redo snapshots, committing edits, and the edits themselves (closing a
 // clicked loop, inserting and deleting vertices, exit faces, moving the edited vertices).
 #include <algorithm>
+#include <cstdio>
 
 #include "core/geometry/cage_validation.h"
 #include "core/util/errors.h"
 #include "core/scene/scene_from_files.h"
+#include "core/scene/picture_cage_fit.h"
+#include "core/scene/picture_clip.h"
 #include "ui/editor.h"
 
 namespace gc {
@@ -16,7 +19,20 @@ constexpr double kEdgePickRadius = 8.0;  ///< pixels (times the UI scale)
 }  // namespace
 
 void Editor::commitEdit(const std::string& description) {
-  if (doc_.commit()) log_.info(description);
+  const std::uint64_t rest = versions().rest;
+  if (!doc_.commit()) return;
+  log_.info(description);
+  if (versions().rest != rest) pictureFollowsCage();
+}
+
+void Editor::pictureFollowsCage() {
+  std::string warning;
+  if (applyPictureClip(doc_.scene(), &warning)) {
+    doc_.modelChanged();
+    renderer_->invalidateModel();
+    selection_.clampTo(editedVertexCount());
+  }
+  if (!warning.empty()) log_.warning(warning);
 }
 
 void Editor::undo() {
@@ -33,7 +49,9 @@ void Editor::stepHistory(bool forward) {
     log_.info(forward ? "nothing to redo" : "nothing to undo");
     return;
   }
+  const std::uint64_t rest = versions().rest;
   doc_.step(forward);
+  if (versions().rest != rest) pictureFollowsCage();
   selection_.clampTo(editedVertexCount());
   log_.info(forward ? "redone" : "undone");
 }
@@ -90,15 +108,42 @@ void Editor::setEditedVertices(const std::vector<int>& indices,
   if (rest) doc_.restChanged();
 }
 
+void Editor::fitCageToPicture() {
+  Scene& scene = doc_.scene();
+  if (scene.dim != 2 || !scene.model.texture || !sceneHasCage(scene)) {
+    log_.info("fitting a cage to its picture needs a picture with a cage");
+    return;
+  }
+  cancelTransform();
+  const Similarity2 s =
+      gc::fitCageToPicture(scene.restCage2, scene.model.texture->width, scene.model.texture->height);
+  for (auto& v : scene.restCage2.vertices) v = s.apply(v);
+  for (auto& v : scene.deformedCage2.vertices) v = s.apply(v);
+  for (auto& pose : scene.poses)
+    for (auto& v : pose.cage2.vertices) v = s.apply(v);
+  scene.cagePath.clear();
+  scene.deformedCagePath.clear();
+  for (auto& pose : scene.poses) pose.path.clear();
+  scene.camera.autoFrame = true;
+  char line[120];
+  std::snprintf(line, sizeof line, "fitted the cage to the picture (scaled by %.6g)", s.scale);
+  commitEdit(line);
+}
+
 void Editor::flipCageVertically() {
   if (doc_.scene().dim != 2 || !sceneHasCage(doc_.scene())) return;
   cancelTransform();
   // Mirror about the model's horizontal middle line: a cage given in picture rows (y down, as some
   // tools write them) lands on the picture (y up).
   double lo = 1e300, hi = -1e300;
-  for (const auto& p : doc_.scene().model.positions) {
-    lo = std::min(lo, p.y);
-    hi = std::max(hi, p.y);
+  if (const auto& picture = doc_.scene().model.texture) {
+    lo = 0.0;  // a picture spans y in [0, height] (its model may be clipped to the cage)
+    hi = picture->height;
+  } else {
+    for (const auto& p : doc_.scene().model.positions) {
+      lo = std::min(lo, p.y);
+      hi = std::max(hi, p.y);
+    }
   }
   if (!(hi >= lo)) return;
   Cage2 rest = doc_.scene().restCage2, deformed = doc_.scene().deformedCage2;

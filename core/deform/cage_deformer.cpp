@@ -28,7 +28,7 @@ template <int D>
 template <typename Real>
 void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>& kernel,
                                const std::vector<Vec>& points, const BindOptions& options,
-                               BindStats& stats) {
+                               BindStats& stats, const Cage<D>& rest) {
   const std::size_t n = points.size(), nc = static_cast<std::size_t>(kernel.numCoefficients());
   const int threads = resolveThreads(options.threads);
   const double coordShare = options.gradients ? 0.25 : 1.0;
@@ -44,7 +44,10 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
         kernel.evaluateMany(points.data() + begin, count, coeffs.data(), flags.get());
         std::size_t local = 0;
         for (int i = 0; i < count; ++i) {
-          storage.weights.setRow(begin + i, coeffs.data() + static_cast<std::size_t>(i) * nc);
+          double* row = coeffs.data() + static_cast<std::size_t>(i) * nc;
+          if (flags[i] && options.interiorOnCage)
+            method_->toInteriorLimit(rest, points[begin + std::size_t(i)], row);
+          storage.weights.setRow(begin + i, row);
           local += flags[i] ? 1 : 0;
         }
         onCage += local;
@@ -81,12 +84,12 @@ void CageDeformer<D>::bind(const Cage<D>& rest, const std::vector<Vec>& points,
   stats.points = points.size();
   if (options.precision == Precision::Double) {
     Storage<double> fresh;
-    bindInto(fresh, *kernel, points, options, stats);
+    bindInto(fresh, *kernel, points, options, stats, rest);
     double_ = std::move(fresh);
     single_ = Storage<float>();
   } else {
     Storage<float> fresh;
-    bindInto(fresh, *kernel, points, options, stats);
+    bindInto(fresh, *kernel, points, options, stats, rest);
     single_ = std::move(fresh);
     double_ = Storage<double>();
   }

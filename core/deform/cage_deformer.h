@@ -25,6 +25,10 @@ struct BindOptions {
   Precision precision = Precision::Double;
   std::function<void(double)> progress;     ///< fraction done, serialised calls from any thread
   const std::atomic<bool>* cancel = nullptr;///< set to stop; bind() then throws Cancelled
+  /// Points on the cage take the coordinates of the limit from inside the cage
+  /// (DeformationMethod::toInteriorLimit), so that they move with the interior; otherwise the
+  /// kernel's own value (Green: the principal value, which maps them to w f at rest).
+  bool interiorOnCage = false;
 };
 
 struct BindStats {
@@ -90,7 +94,8 @@ class CageDeformer {
   };
   template <typename Real>
   void bindInto(Storage<Real>& storage, const CoordinateKernel<D>& kernel,
-                const std::vector<Vec>& points, const BindOptions& options, BindStats& stats);
+                const std::vector<Vec>& points, const BindOptions& options, BindStats& stats,
+                const Cage<D>& rest);
 
   std::unique_ptr<DeformationMethod<D>> method_;
   Cage<D> rest_;

@@ -65,6 +65,14 @@ class DeformationMethod {
   /// vertices then s_j n(t'_j) per face (eq. 11 / 12; a collapsed face contributes 0).
   virtual void cageCoefficients(const Cage<D>& rest, const Cage<D>& deformed,
                                 std::vector<Vec>& C) const = 0;
+  /// Turns the coordinates `coeffs` of a point `eta` on the rest cage (as the kernel gives them)
+  /// into their limit from inside the cage, where the method's coordinates jump across the cage
+  /// (Green's principal value); the default keeps them (coordinates continuous there, as MVC's).
+  virtual void toInteriorLimit(const Cage<D>& rest, const Vec& eta, double* coeffs) const {
+    (void)rest;
+    (void)eta;
+    (void)coeffs;
+  }
 };
 
 /// Whether points outside the cage are misplaced by the method (not defined outside, or needing

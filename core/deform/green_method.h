@@ -16,6 +16,9 @@ class GreenMethod final : public DeformationMethod<D> {
   std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest) const override;
   void cageCoefficients(const Cage<D>& rest, const Cage<D>& deformed,
                         std::vector<Vec>& C) const override;
+  /// The double layer (phi) jumps by (1 - w) times the vertex hats at eta, w = sum phi the
+  /// principal value's winding fraction; the single layer (psi) is continuous.
+  void toInteriorLimit(const Cage<D>& rest, const Vec& eta, double* coeffs) const override;
 
  private:
   double scaleBlend_;

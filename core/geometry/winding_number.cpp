@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry/point_face_distance.h"
 #include "core/util/parallel_for.h"
 
 namespace gc {
@@ -97,9 +98,16 @@ namespace {
 template <class CageT, class Vec>
 std::size_t countOutside(const CageT& cage, const Vec* points, std::size_t count, int threads) {
   std::vector<unsigned char> outside(count, 0);
+  const double onCage = kOnCageRelativeTolerance * cageDiameter(cage);
   parallelFor(count, 1024, threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-      outside[i] = windingNumber(cage, points[i]) < 0.5 - 1e-9 ? 1 : 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (windingNumber(cage, points[i]) >= 0.5 - 1e-9) continue;
+      // A point on the cage (a convex corner's winding fraction is below 1/2) is not outside.
+      bool near = false;
+      for (std::size_t j = 0; j < cage.numFaces() && !near; ++j)
+        near = pointFaceDistance(cage, j, points[i]) <= onCage;
+      outside[i] = near ? 0 : 1;
+    }
   });
   std::size_t n = 0;
   for (unsigned char o : outside) n += o;

@@ -14,8 +14,9 @@ namespace gc {
 double windingNumber(const Cage3& cage, const glm::dvec3& p, const std::vector<int>& faces = {});
 double windingNumber(const Cage2& cage, const glm::dvec2& p, const std::vector<int>& faces = {});
 
-/// How many of the `count` points lie outside the closed cage (winding number below 1/2), the
-/// test every layer uses for "points outside the cage" (a point on a flat face, at 1/2, is not).
+/// How many of the `count` points lie outside the closed cage (winding number below 1/2 and not on
+/// the cage, i.e. farther than kOnCageRelativeTolerance of its diameter from every face), the test
+/// every layer uses for "points outside the cage".
 /// `threads` as in parallelFor (0: all).
 std::size_t countPointsOutside(const Cage3& cage, const glm::dvec3* points, std::size_t count,
                                int threads = 1);

@@ -49,6 +49,9 @@ struct SceneModel {
   /// picture vertex at (x, y) has u = x / width, v = 1 - y / height.
   std::vector<glm::vec2> texcoords;
   std::shared_ptr<const Image> texture;
+  /// A picture's grid clipped to the rest cage (clipModelToCage): made again from `texture` when
+  /// the rest cage changes, and saved as the picture.
+  bool clippedToCage = false;
 };
 
 /// A further deformed pose of the rest cage (e.g. the second manipulation of paper figure 13).
@@ -68,6 +71,9 @@ struct Scene {
   std::string method = "green";    ///< the method of single views (a registered name)
   double scaleBlend = 1.0;         ///< Green's s_j blend t
   std::vector<int> exitFaces;      ///< Green exit faces (partial cages)
+  /// 2D pictures: the model is the picture clipped to the rest cage (false: the whole picture,
+  /// for partial cages whose exit faces carry the outside along).
+  bool clipPicture = true;
   /// The methods shown, in the grid's order: one, or 2-4 side by side (see scene_view.h).
   std::vector<std::string> view{"green"};
   DisplayOptions display;

@@ -43,6 +43,8 @@ SceneDeformation::SceneDeformation(const Scene& scene, const std::string& method
     : method_(method), withDistortion_(withDistortion) {
   BindOptions bind = options;
   bind.gradients = withDistortion;
+  // A model point on the cage (a picture clipped to it) moves with the inside of the cage.
+  bind.interiorOnCage = true;
   const MethodOptions mopt = methodOptionsFor(scene, method);
   exitFaces_ = mopt.exitFaces;
   scaleBlend_ = mopt.scaleBlend.value_or(1.0);

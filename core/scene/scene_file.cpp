@@ -22,6 +22,7 @@
 #include "core/io/gltf_io.h"
 #include "core/io/obj_io.h"
 #include "core/scene/demo_scenes.h"
+#include "core/scene/picture_clip.h"
 #include "core/scene/scene_models.h"
 #include "core/scene/scene_view.h"
 #include "core/util/errors.h"
@@ -249,6 +250,7 @@ Scene parseSceneText(std::string_view text, const std::string& path, const std::
   d.showCage = f.flag("show_cage", d.showCage);
   d.showRestCage = f.flag("show_rest_cage", d.showRestCage);
   d.wireframe = f.flag("wireframe", d.wireframe);
+  scene.clipPicture = f.flag("clip_picture", scene.clipPicture);
   d.distortionMax = f.number("distortion_max", d.distortionMax);
   if (d.distortionMax <= 1) f.fail("distortion_max", "must be greater than 1");
   if (const Json* camera = f.find("camera")) {
@@ -272,7 +274,7 @@ Scene parseSceneText(std::string_view text, const std::string& path, const std::
   static const std::set<std::string> known = {
       "version", "dim", "model", "texture", "cage", "deformed_cage", "poses", "method",
       "scale_blend", "exit_faces", "view", "distortion", "histogram", "show_cage",
-      "show_rest_cage", "wireframe", "distortion_max", "camera"};
+      "show_rest_cage", "wireframe", "distortion_max", "clip_picture", "camera"};
   for (const auto& item : root.items())
     if (!known.count(item.key()))
       scene.warnings.push_back(path + ": unknown field '" + item.key() + "' ignored");
@@ -326,6 +328,10 @@ Scene parseSceneText(std::string_view text, const std::string& path, const std::
                                std::to_string(numFaces) + " faces)");
     if (!seen.insert(face).second) f.fail("exit_faces", "face " + std::to_string(face) + " is listed twice");
   }
+  // A picture deforms where its cage is (unless the scene keeps the whole picture).
+  std::string clipWarning;
+  applyPictureClip(scene, &clipWarning);
+  if (!clipWarning.empty()) scene.warnings.push_back(path + ": " + clipWarning);
   return scene;
 }
 
@@ -397,13 +403,6 @@ std::string encodeModelObj(const SceneModel& model) {
   return out;
 }
 
-bool isImageGrid(const SceneModel& model) {
-  if (!model.texture) return false;
-  const SceneModel grid = makeImageModel(model.texture);
-  return grid.positions == model.positions && grid.triangles == model.triangles &&
-         grid.texcoords == model.texcoords && model.colours.empty();
-}
-
 /// The extension a 2D cage keeps its numbering in: .cage2 when its loops list the vertices in
 /// order and no loop ends on its first vertex's position (a .cage2 reader drops such a vertex).
 std::string cageExtension(const Cage2& cage) {
@@ -454,7 +453,7 @@ class SceneWriter {
         textureRef = textureReference();
       return reference(source);
     }
-    if (isImageGrid(model)) {
+    if (isImageGrid(model) || model.clippedToCage) {  // a picture (clipped again when read)
       writePngFile(siblingPath("-image.png"), *model.texture);
       return siblingName("-image.png");
     }
@@ -582,6 +581,7 @@ SavedSceneParts saveScene(const Scene& scene, const std::string& path) {
   root["show_cage"] = d.showCage;
   root["show_rest_cage"] = d.showRestCage;
   root["wireframe"] = d.wireframe;
+  if (scene.dim == 2) root["clip_picture"] = scene.clipPicture;
   root["distortion_max"] = d.distortionMax;
   const Camera& c = scene.camera;
   OrderedJson camera;

@@ -7,6 +7,8 @@
 
 #include "core/io/cage_loading.h"
 #include "core/util/errors.h"
+#include "core/scene/picture_cage_fit.h"
+#include "core/scene/picture_clip.h"
 #include "core/scene/scene_file.h"
 
 namespace gc {
@@ -95,6 +97,14 @@ void setSceneCage(Scene& scene, const std::string& cagePath, std::vector<std::st
   scene.poses.clear();
   scene.cagePath = path;
   scene.deformedCagePath.clear();
+  // A picture: does the cage fit it (units, rows pointing down)? Then the model follows the cage.
+  if (scene.dim == 2 && scene.model.texture) {
+    const std::string advice = pictureCageAdvice(*scene.model.texture, scene.restCage2);
+    if (!advice.empty()) warnings.push_back(cagePath + ": " + advice);
+  }
+  std::string clipWarning;
+  applyPictureClip(scene, &clipWarning);
+  if (!clipWarning.empty()) warnings.push_back(cagePath + ": " + clipWarning);
 }
 
 namespace {

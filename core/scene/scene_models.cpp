@@ -246,4 +246,11 @@ SceneModel loadSceneModel(const std::string& pathOrProcedural, std::vector<std::
       ": unsupported model format (use .obj, .gltf, .glb, .png, .jpg or checkerboard:NxM)");
 }
 
+bool isImageGrid(const SceneModel& model) {
+  if (!model.texture) return false;
+  const SceneModel grid = makeImageModel(model.texture);
+  return grid.positions == model.positions && grid.triangles == model.triangles &&
+         grid.texcoords == model.texcoords && model.colours.empty();
+}
+
 }  // namespace gc

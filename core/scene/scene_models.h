@@ -32,4 +32,7 @@ SceneModel makeImageModel(std::shared_ptr<const Image> image);
 /// square dark; squares of 32 pixels (fewer when the image would exceed 4096 pixels a side).
 Image makeCheckerboardImage(int squaresX, int squaresY);
 
+/// Whether `model` is its texture's picture grid, as makeImageModel makes it.
+bool isImageGrid(const SceneModel& model);
+
 }  // namespace gc

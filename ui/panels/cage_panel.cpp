@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/scene/scene_from_files.h"
+#include "core/scene/scene_models.h"
 #include "ui/editor.h"
 #include "ui/panels/panel.h"
 
@@ -74,6 +75,21 @@ class CagePanel final : public Panel {
         if (ImGui::IsItemDeactivatedAfterEdit())
           e.commitEdit("moved vertex " + std::to_string(v) + " to a typed position");
       }
+    }
+    // A picture: deformed where the cage is, or whole (a partial cage with exit faces).
+    Scene& scene = e.document().scene();
+    if (scene.dim == 2 && scene.model.texture &&
+        (scene.model.clippedToCage || isImageGrid(scene.model))) {
+      bool clip = scene.clipPicture;
+      if (ImGui::Checkbox("Clip the picture to the cage", &clip)) {
+        scene.clipPicture = clip;
+        e.document().markDirty();
+        e.pictureFollowsCage();
+      }
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "On: the model is the part of the picture inside the cage.\n"
+            "Off: the whole picture (points outside need exit faces).");
     }
   }
 };

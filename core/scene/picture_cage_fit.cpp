@@ -1,0 +1,129 @@
+// Fitting cages to pictures.
+#include "core/scene/picture_cage_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/geometry/winding_number.h"
+
+namespace gc {
+
+Similarity2 fitCageToPicture(const Cage2& cage, int width, int height, double margin) {
+  Similarity2 s;
+  if (cage.vertices.empty() || width <= 0 || height <= 0) return s;
+  glm::dvec2 lo = cage.vertices[0], hi = cage.vertices[0];
+  for (const auto& v : cage.vertices) {
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  }
+  const glm::dvec2 size = hi - lo;
+  if (!(size.x > 0.0) && !(size.y > 0.0)) return s;
+  const double sx = size.x > 0.0 ? width / size.x : 1e300, sy = size.y > 0.0 ? height / size.y : 1e300;
+  s.scale = margin * std::min(sx, sy);
+  s.offset = glm::dvec2(0.5 * width, 0.5 * height) - s.scale * 0.5 * (lo + hi);
+  return s;
+}
+
+namespace {
+
+/// Whether a pixel belongs to the picture's shape.
+class ShapeTest {
+ public:
+  explicit ShapeTest(const Image& im) : im_(im) {
+    for (std::size_t i = 3; i < im.rgba.size() && !alpha_; i += 4) alpha_ = im.rgba[i] < 255;
+    // The border colour: the mean of the outermost pixels.
+    double sum[3] = {0, 0, 0};
+    std::size_t n = 0;
+    auto add = [&](int x, int y) {
+      const std::uint8_t* p = im.pixel(x, y);
+      for (int k = 0; k < 3; ++k) sum[k] += p[k];
+      ++n;
+    };
+    for (int x = 0; x < im.width; ++x) {
+      add(x, 0);
+      add(x, im.height - 1);
+    }
+    for (int y = 0; y < im.height; ++y) {
+      add(0, y);
+      add(im.width - 1, y);
+    }
+    for (int k = 0; k < 3; ++k) border_[k] = n ? sum[k] / double(n) : 0.0;
+  }
+
+  bool operator()(int x, int y) const {
+    const std::uint8_t* p = im_.pixel(x, y);
+    if (alpha_) return p[3] > 0;
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k) d += std::abs(p[k] - border_[k]);
+    return d > 48.0;
+  }
+
+ private:
+  const Image& im_;
+  bool alpha_ = false;
+  double border_[3] = {0, 0, 0};
+};
+
+PictureCover cover(const Image& im, const Cage2& cage, const ShapeTest& shape) {
+  PictureCover c;
+  if (cage.vertices.empty() || im.width <= 0 || im.height <= 0) return c;
+  glm::dvec2 lo = cage.vertices[0], hi = cage.vertices[0];
+  for (const auto& v : cage.vertices) {
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  }
+  const int n = 96;
+  std::size_t inside = 0, over = 0, overShape = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec2 p = lo + (hi - lo) * glm::dvec2((i + 0.5) / n, (j + 0.5) / n);
+      if (windingNumber(cage, p) < 0.5) continue;
+      ++inside;
+      // World y up, the first row at y = height.
+      const int x = int(std::floor(p.x)), row = int(std::floor(im.height - p.y));
+      if (x < 0 || row < 0 || x >= im.width || row >= im.height) continue;
+      ++over;
+      overShape += shape(x, row) ? 1 : 0;
+    }
+  if (inside > 0) c.overPicture = double(over) / double(inside);
+  if (over > 0) c.overShape = double(overShape) / double(over);
+  return c;
+}
+
+}  // namespace
+
+PictureCover pictureCover(const Image& picture, const Cage2& cage) {
+  return cover(picture, cage, ShapeTest(picture));
+}
+
+std::string pictureCageAdvice(const Image& picture, const Cage2& cage) {
+  if (cage.numFaces() < 3) return "";
+  const ShapeTest shape(picture);
+  const PictureCover asIs = cover(picture, cage, shape);
+  if (asIs.overPicture < 0.5) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "the cage lies mostly outside the picture (%.0f%% of it over the picture; other "
+                  "units?): Cage > Fit cage to picture puts it on the picture",
+                  100.0 * asIs.overPicture);
+    return line;
+  }
+  Cage2 mirrored = cage;
+  for (auto& v : mirrored.vertices) v.y = picture.height - v.y;
+  for (auto& f : mirrored.faces) std::swap(f[0], f[1]);  // keep the loops' orientation
+  const PictureCover flipped = cover(picture, mirrored, shape);
+  if (flipped.overPicture >= 0.5 && flipped.overShape > asIs.overShape + 0.15) {
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "the cage covers the picture's shape better mirrored top to bottom (%.0f%% "
+                  "against %.0f%%): its y may point down like picture rows; Cage > Flip cage "
+                  "vertically mirrors it",
+                  100.0 * flipped.overShape, 100.0 * asIs.overShape);
+    return line;
+  }
+  return "";
+}
+
+}  // namespace gc
