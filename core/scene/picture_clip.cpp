@@ -204,6 +204,10 @@ bool applyPictureClip(Scene& scene, std::string* warning) {
         *warning =
             "the cage does not overlap the picture (other units?): the whole picture is kept; "
             "Cage > Fit cage to picture scales the cage onto it";
+    } catch (const std::exception& e) {  // the triangulation's own checks (never seen so far)
+      if (warning)
+        *warning = std::string("the picture could not be clipped to the cage (") + e.what() +
+                   "): the whole picture is kept";
     }
   }
   scene.model = std::move(grid);
