@@ -945,3 +945,61 @@ TEST_CASE("a script in a real window draws what the headless run draws", "[ui][e
                    << d.worst);
   CHECK(gc::test::sameByGoldenRule(d));
 }
+
+TEST_CASE("a picture with a cage from elsewhere: clipped, fitted and flipped onto the picture",
+          "[ui][editor][clip]") {
+  Workspace w;
+  // A white picture with a black L (rows pointing down: the foot along the bottom rows).
+  gc::Image picture(100, 100);
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 100; ++x) {
+      std::uint8_t* p = picture.pixel(x, y);
+      const bool ink = x >= 10 && x < 90 && y >= 10 && y < 90 && (x < 40 || y >= 60);
+      p[0] = p[1] = p[2] = ink ? 0 : 255;
+      p[3] = 255;
+    }
+  gc::writePngFile(w.path("l.png"), picture);
+  // The L's cage in picture rows (y down), and the same cage in units of about 1.
+  w.write("rows.cage2", "10 90\n90 90\n90 60\n40 60\n40 10\n10 10\n");
+  w.write("unit.cage2", "-0.4 -0.4\n0.4 -0.4\n0.4 -0.1\n-0.1 -0.1\n-0.1 0.4\n-0.4 0.4\n");
+
+  const Run flip = w.script("flip.txt",
+                            "wait 2\n"
+                            "menu \"Cage/Flip cage vertically\"\n"
+                            "wait 2\n"
+                            "menu \"File/Save scene as\" flipped.json\n",
+                            "l.png rows.cage2");
+  INFO(flip.err);
+  REQUIRE(flip.status == 0);
+  CHECK_THAT(flip.err, Contains("better mirrored top to bottom"));
+  CHECK_THAT(flip.err, Contains("flipped the cage vertically"));
+  const gc::Scene flipped = gc::loadScene(w.path("flipped.json"));
+  CHECK(flipped.model.clippedToCage);
+  // Mirrored about the picture's middle (y -> 100 - y): the L's foot now along world y 10..40.
+  for (const glm::dvec2& v : flipped.restCage2.vertices) {
+    CHECK((v.y == Approx(10.0) || v.y == Approx(40.0) || v.y == Approx(90.0)));
+    CHECK(v.x >= 10.0 - 1e-9);
+  }
+
+  const Run fit = w.script("fit.txt",
+                           "wait 2\n"
+                           "menu \"Cage/Fit cage to picture\"\n"
+                           "wait 2\n"
+                           "menu \"File/Save scene as\" fitted.json\n",
+                           "l.png unit.cage2");
+  INFO(fit.err);
+  REQUIRE(fit.status == 0);
+  CHECK_THAT(fit.err, Contains("the cage lies mostly outside the picture"));
+  CHECK_THAT(fit.err, Contains("fitted the cage to the picture"));
+  const gc::Scene fitted = gc::loadScene(w.path("fitted.json"));
+  glm::dvec2 lo(1e9), hi(-1e9);
+  for (const glm::dvec2& v : fitted.restCage2.vertices) {
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  }
+  CHECK(lo.x == Approx(2.5));
+  CHECK(lo.y == Approx(2.5));
+  CHECK(hi.x == Approx(97.5));
+  CHECK(hi.y == Approx(97.5));
+  CHECK(fitted.model.clippedToCage);  // and the picture follows the fitted cage
+}
