@@ -50,6 +50,15 @@ std::string Document::title() const {
   return (dirty_ ? "*" : "") + name + " - GreenCage";
 }
 
+std::string Document::fileStem() const {
+  if (!path_.empty()) return fs::path(path_).stem().string();
+  const std::string& name = scene_.name;
+  if (name.rfind("demo:", 0) == 0) return name.substr(5);
+  if (name.rfind("checkerboard:", 0) == 0) return "checkerboard";
+  const std::string stem = fs::path(name).stem().string();
+  return stem.empty() ? "untitled" : stem;
+}
+
 std::string Document::replace(Scene scene, const std::string& path) {
   scene_ = std::move(scene);  // its camera as saved (autoFrame: framed on the first frame)
   path_ = path;
@@ -71,21 +80,25 @@ CageState Document::captureCage() const {
   return s;
 }
 
-bool Document::commit() {
-  const CageState now = captureCage();
+bool Document::commit(const std::string& label) {
+  CageState now = captureCage();
+  now.label = label;
   const CageState& before = history_->current();
   if (now == before) return false;
   if (!sameRest(now, before)) ++versions_.rest;
   if (!sameDeformed(now, before)) ++versions_.deformed;
-  history_->push(now);
-  dirty_ = true;
+  history_->push(std::move(now));
+  markDirty();
   return true;
 }
 
-void Document::step(bool forward) {
-  if (forward ? !history_->canRedo() : !history_->canUndo()) return;
-  apply(forward ? history_->redo() : history_->undo());
-  dirty_ = true;
+std::string Document::step(bool forward) {
+  if (forward ? !history_->canRedo() : !history_->canUndo()) return "";
+  const std::string undone = history_->current().label;
+  const CageState& now = forward ? history_->redo() : history_->undo();
+  apply(now);
+  markDirty();
+  return forward ? now.label : undone;
 }
 
 void Document::apply(const CageState& state) {
@@ -144,7 +157,8 @@ void Document::exportCage(const std::string& path) const {
 }
 
 Document::Autosave Document::autosaveIfDue(double intervalSeconds) {
-  if (intervalSeconds <= 0 || !dirty_ || !sceneHasCage(scene_)) return Autosave::NotDue;
+  if (intervalSeconds <= 0 || !dirty_ || !sceneHasCage(scene_) || changes_ == autosavedChanges_)
+    return Autosave::NotDue;
   const auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - lastAutosave_).count() < intervalSeconds)
     return Autosave::NotDue;
@@ -155,6 +169,7 @@ Document::Autosave Document::autosaveIfDue(double intervalSeconds) {
   saveScene(scene_, recoveryScenePath());
   writeRecoveryInfo({path_, scene_.name, ""});
   wroteRecovery_ = true;
+  autosavedChanges_ = changes_;
   return Autosave::Written;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,6 +23,8 @@ namespace gc {
 struct CageState {
   CagePair2 cage2;
   CagePair3 cage3;
+  std::string label;  ///< the edit that made it ("moved vertex 3"), for undo and redo messages
+  /// The cages alone (the label is not compared).
   bool operator==(const CageState& o) const { return cage2 == o.cage2 && cage3 == o.cage3; }
 };
 
@@ -35,7 +38,10 @@ class Document {
   const std::string& path() const { return path_; }
   bool dirty() const { return dirty_; }
   /// Marks a change that is not a cage edit (a display option, the blend).
-  void markDirty() { dirty_ = true; }
+  void markDirty() {
+    dirty_ = true;
+    ++changes_;
+  }
   const DocumentVersions& versions() const { return versions_; }
   /// The model's arrays changed in place (a new picture clip, say): everything is bound anew.
   void modelChanged();
@@ -45,6 +51,9 @@ class Document {
   void restChanged() { ++versions_.rest; }
   /// "*name - GreenCage" with the star while unsaved.
   std::string title() const;
+  /// The name a Save as suggests, without extension: the scene file's, else the picture's or
+  /// model's ("l.png": "l"), a demo's name, or "untitled".
+  std::string fileStem() const;
 
   /// Takes `scene` (loaded in full) as the document saved at `path` ("" none): nothing unsaved, a
   /// fresh history, every version new. The replaced document's own autosave is removed; when that
@@ -55,12 +64,13 @@ class Document {
   CageState captureCage() const;
   /// Puts the cage of `state` into the scene (no undo step; the versions follow what changed).
   void apply(const CageState& state);
-  /// Records the cage as it is now as one undo step; false when nothing changed.
-  bool commit();
+  /// Records the cage as it is now as one undo step named `label`; false when nothing changed.
+  bool commit(const std::string& label = "");
   bool canUndo() const { return history_->canUndo(); }
   bool canRedo() const { return history_->canRedo(); }
-  /// Steps back (false) or forward (true) through the history.
-  void step(bool forward);
+  /// Steps back (false) or forward (true) through the history; returns the label of the edit
+  /// undone or redone.
+  std::string step(bool forward);
 
   // Files.
   /// Saves the scene to `path` (its folder made when missing; generated parts beside it) and refers
@@ -74,8 +84,8 @@ class Document {
 
   // The autosave.
   enum class Autosave { NotDue, Written, Blocked };
-  /// Writes the autosave when there are unsaved changes and `intervalSeconds` (> 0) have passed
-  /// since the last try; Blocked when an earlier session's autosave waits (it is never written
+  /// Writes the autosave when there are unsaved changes not autosaved yet and `intervalSeconds`
+  /// (> 0) have passed since the last try; Blocked when an earlier session's autosave waits (it is never written
   /// over). Throws when writing fails.
   Autosave autosaveIfDue(double intervalSeconds);
   /// An earlier session's autosave, not yet recovered or discarded.
@@ -101,6 +111,8 @@ class Document {
   std::unique_ptr<EditHistory<CageState>> history_;
   std::optional<RecoveryInfo> recovery_;
   bool wroteRecovery_ = false;
+  std::uint64_t changes_ = 0;          ///< counts the changes, for the autosave
+  std::uint64_t autosavedChanges_ = 0;  ///< changes_ when the autosave was last written
   std::chrono::steady_clock::time_point lastAutosave_;
 };
 

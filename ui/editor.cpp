@@ -376,7 +376,13 @@ void Editor::requestQuit() {
 }
 
 void Editor::reportError(const std::string& what, const std::exception& e) {
-  log_.error(what + ": " + e.what());
+  // "could not open X" with "X: reason": the path once ("could not open X: reason").
+  std::string message = e.what();
+  const std::size_t space = what.rfind(' ');
+  const std::string subject = space == std::string::npos ? what : what.substr(space + 1);
+  if (!subject.empty() && message.rfind(subject + ": ", 0) == 0)
+    message = message.substr(subject.size() + 2);
+  log_.error(what + ": " + message);
 }
 
 void Editor::rememberRecent(const std::string& path) {
@@ -392,8 +398,12 @@ void Editor::rememberRecent(const std::string& path) {
 // ---- events and the frame ---------------------------------------------------------------------
 
 void Editor::handle(const InputEvent& e) {
-  input_->apply(e);
   using T = InputEvent::Type;
+  // Tab is the editor's (rest cage / deform) unless a text field is being typed into: given to
+  // ImGui it would move the keyboard focus into the next field, where the shortcuts then type.
+  const bool editorTab = (e.type == T::KeyDown || e.type == T::KeyUp) && e.key == Key::Tab &&
+                         !ImGui::GetIO().WantTextInput;
+  if (!editorTab) input_->apply(e);
   switch (e.type) {
     case T::Drop:
       if (!e.paths.empty()) openFiles(e.paths);

@@ -273,8 +273,7 @@ void Editor::runAction(const EditorAction& action, const std::string& path) {
       const std::string name = action.item.substr(action.item.rfind('/') + 1);
       std::string defaultName;
       if (action.browseMode == FileBrowserMode::Save) {
-        const std::string stem =
-            doc_.path().empty() ? "untitled" : fs::path(doc_.path()).stem().string();
+        const std::string stem = doc_.fileStem();
         const FileFilter& f = action.filters.front();
         defaultName = stem + (f.extensions.empty() ? "" : f.extensions.front());
       }

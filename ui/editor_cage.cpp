@@ -20,7 +20,7 @@ constexpr double kEdgePickRadius = 8.0;  ///< pixels (times the UI scale)
 
 void Editor::commitEdit(const std::string& description) {
   const std::uint64_t rest = versions().rest;
-  if (!doc_.commit()) return;
+  if (!doc_.commit(description)) return;
   log_.info(description);
   if (versions().rest != rest) pictureFollowsCage();
 }
@@ -50,10 +50,13 @@ void Editor::stepHistory(bool forward) {
     return;
   }
   const std::uint64_t rest = versions().rest;
-  doc_.step(forward);
+  const std::string what = doc_.step(forward);
   if (versions().rest != rest) pictureFollowsCage();
+  // A cage back from nothing (an undone delete of every vertex): the loop tool is done.
+  if (tool_ == Tool::DrawLoop && loopPoints_.empty() && sceneHasCage(doc_.scene()))
+    tool_ = Tool::Select;
   selection_.clampTo(editedVertexCount());
-  log_.info(forward ? "redone" : "undone");
+  log_.info(std::string(forward ? "redone: " : "undone: ") + (what.empty() ? "the edit" : what));
 }
 
 void Editor::resetCage() {

@@ -201,7 +201,7 @@ void Editor::drawPrompts() {
             log_.error("nothing to save yet: the scene has no cage; choose Don't save to go on");
           } else {
             askForPath("Save scene as", FileBrowserMode::Save, {{"Scenes (*.json)", {".json"}}},
-                       "untitled.json", [this, then](const std::string& p) {
+                       doc_.fileStem() + ".json", [this, then](const std::string& p) {
                          if (saveTo(withDefaultExtension(p, {"Scenes (*.json)", {".json"}})))
                            then();
                        });

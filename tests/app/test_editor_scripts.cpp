@@ -1003,3 +1003,39 @@ TEST_CASE("a picture with a cage from elsewhere: clipped, fitted and flipped ont
   CHECK(hi.y == Approx(97.5));
   CHECK(fitted.model.clippedToCage);  // and the picture follows the fitted cage
 }
+
+TEST_CASE("Tab after a click on a panel still switches the cage mode and keys stay shortcuts",
+          "[ui][editor]") {
+  Workspace w;
+  const Run r = w.script("tab.txt",
+                         "click 958 137\n"  // the auto-bind check box, on and off again
+                         "wait 1\n"
+                         "click 958 137\n"
+                         "wait 1\n"
+                         "key Tab\n"
+                         "wait 1\n"
+                         "key 2\n"
+                         "wait 1\n"
+                         "key Tab\n"
+                         "wait 1\n"
+                         "menu \"File/Save scene as\" after.json\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("editing the rest cage"));
+  CHECK_THAT(r.err, Contains("deforming: moving cage vertices poses the model"));
+  const gc::Scene s = gc::loadScene(w.path("after.json"));
+  CHECK(s.view == std::vector<std::string>{"mvc"});
+  CHECK(s.scaleBlend == 1.0);  // nothing was typed into the blend field
+}
+
+TEST_CASE("an error names the file once", "[ui][editor]") {
+  Workspace w;
+  w.write("broken.json", "{ not json");
+  const Run r = w.script("open.txt", "menu \"File/Open\" broken.json\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("broken.json: not valid JSON"));
+  const std::size_t first = r.err.find("broken.json");
+  REQUIRE(first != std::string::npos);
+  CHECK(r.err.find("broken.json", first + 1) == std::string::npos);  // named once
+}

@@ -152,3 +152,38 @@ TEST_CASE("the autosave is written when due, never over an earlier one, and reco
   CHECK(next.saveAs((dir.path / "recovered.json").string()).empty());
   CHECK_FALSE(fs::exists(recoveryScenePath()));
 }
+
+TEST_CASE("undo and redo name the edit; Save as suggests the scene's own name", "[ui][document]") {
+  Document doc;
+  doc.replace(makeDemoScene("l-checkerboard"), "");
+  CHECK(doc.fileStem() == "l-checkerboard");
+  doc.scene().deformedCage2.vertices[0] += glm::dvec2(5.0, 0.0);
+  doc.commit("moved vertex 0");
+  doc.scene().deformedCage2.vertices[1] += glm::dvec2(5.0, 0.0);
+  doc.commit("moved vertex 1");
+  CHECK(doc.step(false) == "moved vertex 1");
+  CHECK(doc.step(false) == "moved vertex 0");
+  CHECK(doc.step(true) == "moved vertex 0");
+  Scene picture = makeDemoScene("text");
+  picture.name = "gecko.png";
+  doc.replace(std::move(picture), "");
+  CHECK(doc.fileStem() == "gecko");
+  doc.replace(makeDemoScene("text"), "/tmp/some/scene.json");
+  CHECK(doc.fileStem() == "scene");
+  Document empty;
+  CHECK(empty.fileStem() == "untitled");
+}
+
+TEST_CASE("the autosave is written again only after a new change", "[ui][document]") {
+  test::TempFolder dir("document");
+  ScopedHome home(dir.path.string());
+  Document doc;
+  doc.replace(makeDemoScene("l-checkerboard"), "");
+  doc.scene().deformedCage2.vertices[0] += glm::dvec2(5.0, 0.0);
+  doc.commit("moved");
+  CHECK(doc.autosaveIfDue(1e-9) == Document::Autosave::Written);
+  CHECK(doc.autosaveIfDue(1e-9) == Document::Autosave::NotDue);  // nothing new
+  doc.markDirty();
+  CHECK(doc.autosaveIfDue(1e-9) == Document::Autosave::Written);
+  doc.discardOwnAutosave();
+}
