@@ -25,6 +25,8 @@ void Editor::evaluate() {
 void Editor::showMethods(const std::vector<std::string>& methods) {
   checkView(methods, doc_.scene().dim);
   if (methods == doc_.scene().view) return;
+  // Another grid of views: the model is framed for it (a single view's zoom would crop the halves).
+  if (methods.size() != doc_.scene().view.size()) frameModel();
   doc_.scene().view = methods;
   if (methods.size() == 1) doc_.scene().method = methods.front();
   if (methods.size() > 1) compared_ = methods;
