@@ -522,9 +522,15 @@ void Editor::drawViewOverlays() {
         projectToPixel(view.matrices, view.viewport, transform_->pivot() - axis * len);
     const glm::dvec3 b =
         projectToPixel(view.matrices, view.viewport, transform_->pivot() + axis * len);
-    if (a.z > 0 && b.z > 0)
+    if (a.z > 0 && b.z > 0) {
+      // Within its view (not across the other views or the panels).
+      const Viewport& v = view.viewport;
+      draw->PushClipRect(ImVec2(float(v.x), float(v.y)),
+                         ImVec2(float(v.x + v.width), float(v.y + v.height)), true);
       draw->AddLine(ImVec2(float(a.x), float(a.y)), ImVec2(float(b.x), float(b.y)), colour(c, 0.8f),
                     1.5f * scale);
+      draw->PopClipRect();
+    }
   }
 }
 
