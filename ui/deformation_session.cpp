@@ -53,6 +53,11 @@ double DeformationSession::estimatedBindSeconds(const Scene& scene, bool gradien
   // The costliest of the methods shown (the registry's costs are per thread).
   double seconds = 0.0;
   for (const std::string& method : scene.view) {
+    const auto learned = measured_.find({method, gradients});
+    if (learned != measured_.end()) {
+      seconds = std::max(seconds, pairs * learned->second / bindThreads);
+      continue;
+    }
     const BindCost& cost = methodInfo(method).cost;
     seconds = std::max(seconds, pairs * cost.secondsPerPointFace / bindThreads *
                                     (gradients ? cost.gradientFactor : 1.0));
@@ -135,6 +140,13 @@ void DeformationSession::take(MethodSlot& s, const Scene& scene, const DocumentV
   s.boundRest = s.jobRest;
   s.boundGradients = job->withDistortion();
   s.bindSeconds = job->seconds();
+  {
+    const double faces =
+        double(scene.dim == 2 ? scene.restCage2.numFaces() : scene.restCage3.numFaces());
+    const double pairs = faces * double(scene.model.positions.size());
+    // Binds of fewer than a million pairs are mostly set-up: they teach nothing about big ones.
+    if (pairs >= 1e6) measured_[{s.method, s.boundGradients}] = s.bindSeconds * bindThreads / pairs;
+  }
   s.outside = job->outsidePoints();
   if (s.outside > 0)
     log_.warning(outsideCageWarning(s.method, s.outside, scene.model.positions.size()) +

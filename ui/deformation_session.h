@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,7 +66,9 @@ class DeformationSession {
   static bool shown(const Scene& scene, const std::string& method);
   /// Whether the display needs coordinate gradients (distortion colours or histogram).
   static bool wantsDistortion(const Scene& scene);
-  /// The estimated seconds of binding the shown methods (the costliest; BindCost of the registry).
+  /// The estimated seconds of binding the shown methods (the costliest): from the last bind of the
+  /// method on this machine (its seconds per point-face pair and thread, with or without
+  /// gradients), else from the registry's BindCost.
   double estimatedBindSeconds(const Scene& scene, bool gradients) const;
   /// The binding fits the model and rest cage (it can pose the model) ...
   bool usable(const MethodSlot& s, const DocumentVersions& v) const;
@@ -94,6 +98,8 @@ class DeformationSession {
 
   MessageLog& log_;
   std::vector<MethodSlot> slots_;
+  /// Measured seconds per point-face pair and thread, by method and gradients.
+  std::map<std::pair<std::string, bool>, double> measured_;
 };
 
 }  // namespace gc

@@ -150,6 +150,7 @@ void Editor::setScene(Scene scene, const std::string& path) {
   for (const auto& w : scene.warnings) log_.warning(w);
   scene.warnings.clear();
   const std::string autosaveProblem = doc_.replace(std::move(scene), path);
+  bindOnOpen_ = true;
   if (!autosaveProblem.empty()) log_.error(autosaveProblem);
   renderer_->invalidateModel();
   selection_.clear();

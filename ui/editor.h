@@ -284,6 +284,9 @@ class Editor {
   Document doc_;                       ///< the scene, its file, unsaved state, history and autosave
   DeformationSession session_{log_};   ///< one slot per registered method
   std::vector<std::string> compared_;  ///< the compared set of the last side-by-side view
+  /// A document just opened: its binds start whatever their estimate (its saved pose shows as
+  /// soon as they are done).
+  bool bindOnOpen_ = false;
 
   EditMode mode_ = EditMode::Deform;
   Tool tool_ = Tool::Select;

@@ -14,7 +14,8 @@ bool Editor::binding() const {
 void Editor::updateBinds(bool force) {
   // No binds while the rest cage is being dragged; the model is shown at rest then anyway.
   const bool restDrag = mode_ == EditMode::Rest && (transform_ || drag_ == Drag::Move);
-  session_.update(doc_.scene(), versions(), !restDrag, force);
+  session_.update(doc_.scene(), versions(), !restDrag, force || bindOnOpen_);
+  bindOnOpen_ = false;
 }
 
 void Editor::evaluate() {

@@ -445,6 +445,28 @@ void Editor::updateCursorValue() {
 void Editor::drawViewOverlays() {
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const float scale = options_.uiScale;
+  // A view whose method cannot pose the model yet says so (the model is drawn at rest meanwhile).
+  if (mode_ == EditMode::Deform && sceneHasCage(doc_.scene()))
+    for (const ViewLayout& v : views_) {
+      const MethodSlot& s = session_.slot(v.method);
+      if (session_.usable(s, versions())) continue;
+      const std::string label = methodInfo(s.method).shortLabel;
+      char line[160];
+      if (s.job)
+        std::snprintf(line, sizeof line, "binding %s (%.0f%%): the model is shown at rest until then",
+                      label.c_str(), 100.0 * s.job->progress());
+      else if (!s.failure.empty())
+        std::snprintf(line, sizeof line, "%s could not bind (see the log)", label.c_str());
+      else
+        std::snprintf(line, sizeof line, "%s needs a bind: Cage > Bind now", label.c_str());
+      const ImVec2 at(float(v.viewport.x) + 10.0f * scale,
+                      float(v.viewport.y + v.viewport.height) - 26.0f * scale);
+      const ImVec2 size = ImGui::CalcTextSize(line);
+      draw->AddRectFilled(ImVec2(at.x - 4.0f * scale, at.y - 3.0f * scale),
+                          ImVec2(at.x + size.x + 4.0f * scale, at.y + size.y + 3.0f * scale),
+                          IM_COL32(255, 255, 255, 220), 3.0f * scale);
+      draw->AddText(at, colour(palette::kText, 1.0f), line);
+    }
   // What a click would take: the cage vertex under the mouse (Select; found when the mouse
   // moves), or where a vertex would be inserted (Insert vertex).
   const PickView* hover =

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "core/deform/deformation_method.h"
+#include "core/geometry/procedural_shapes.h"
 #include "core/scene/demo_scenes.h"
 #include "core/scene/scene_deformation.h"
 #include "core/scene/scene_view.h"
@@ -155,4 +156,31 @@ TEST_CASE("automatic binds follow the setting and the estimate", "[ui][session]"
   CHECK(session.estimatedBindSeconds(scene, false) == Approx(plain / 2));
   const Scene both = cpuScene("l-checkerboard", sideBySideMethods());
   CHECK(session.estimatedBindSeconds(both, false) >= session.estimatedBindSeconds(scene, false));
+}
+
+TEST_CASE("the bind estimate learns from the last bind of the method", "[ui][session]") {
+  MessageLog log;
+  DeformationSession session(log);
+  session.deformOn = DeformOn::Cpu;
+  // 1 million point-face pairs or more: worth learning from.
+  Scene scene;
+  scene.dim = 3;
+  scene.restCage3 = scene.deformedCage3 = makeUvSphereCage(9, 12, glm::dvec3(1.0));
+  scene.model.positions = samplePointsInEllipsoid(20000, glm::dvec3(0.8), 3);
+  scene.view = {"mvc"};
+  const double faces = double(scene.restCage3.numFaces());
+  REQUIRE(faces * double(scene.model.positions.size()) >= 1e6);
+  const double before = session.estimatedBindSeconds(scene, false);
+  finishBinds(session, scene, DocumentVersions{});
+  const MethodSlot& s = session.slot("mvc");
+  REQUIRE(s.deformation);
+  CHECK(session.estimatedBindSeconds(scene, false) == Approx(s.bindSeconds));
+  CHECK(session.estimatedBindSeconds(scene, false) != before);
+  // Green has not been bound: its estimate is still the registry's.
+  Scene green = scene;
+  green.view = {"green"};
+  const BindCost& cost = methodInfo("green").cost;
+  CHECK(session.estimatedBindSeconds(green, false) ==
+        Approx(faces * double(green.model.positions.size()) * cost.secondsPerPointFace /
+               session.bindThreads));
 }
