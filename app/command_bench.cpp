@@ -28,6 +28,7 @@ struct BenchOptions {
   int threads = 0;
   bool render = false;
   bool editor = false;
+  bool editorBind = false;
   int editorFrames = 60;
 };
 
@@ -145,6 +146,30 @@ int runEditorBench(const BenchOptions& opt) {
   return 0;
 }
 
+/// The editor's binds against the same binds made directly: the given files, or the generated
+/// 173K-point case.
+int runEditorBindBench(const BenchOptions& opt) {
+  const glm::ivec2 size(1280, 800);
+  printRendererLine();
+  if (!opt.cage.empty()) {
+    Scene scene = sceneFromFiles({opt.mesh, opt.cage});
+    scene.view = {opt.method};
+    benchEditorBind("", std::move(scene), size, opt.runs);
+    return 0;
+  }
+  const glm::dvec3 radii(1.0, 0.7, 1.6);
+  Scene scene;
+  scene.dim = 3;
+  scene.name = "armadillo173k";
+  const Cage3 mesh = makeUvSphereCage(294, 588, radii * 0.8);
+  scene.model.positions = mesh.vertices;
+  scene.model.triangles = mesh.faces;
+  scene.restCage3 = scene.deformedCage3 = makeUvSphereCage(9, 12, radii);
+  scene.view = {opt.method};
+  benchEditorBind("armadillo173k.", std::move(scene), size, opt.runs);
+  return 0;
+}
+
 int runBench(const BenchOptions& opt) {
   if (opt.runs < 1) throw InvalidInput("--runs must be at least 1");
   if (opt.cage.empty() != opt.mesh.empty())
@@ -154,6 +179,7 @@ int runBench(const BenchOptions& opt) {
   std::printf("threads: %d\n", resolveThreads(opt.threads));
   std::printf("runs: %d\n", opt.runs);
   if (opt.editor) return runEditorBench(opt);
+  if (opt.editorBind) return runEditorBindBench(opt);
   if (!opt.cage.empty()) {
     std::vector<std::string> warnings;
     const LoadedCage cage = loadCage(opt.cage, warnings);
@@ -203,6 +229,9 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_flag("--editor", opt->editor,
                 "Time the editor's frames (1280x800 headless window, UI included) while a cage "
                 "vertex is dragged, for the generated cases as meshes or for --cage/--mesh");
+  cmd->add_flag("--editor-bind", opt->editorBind,
+                "Time the editor's binds (opened in a headless window, drawing as the window does "
+                "while binding) beside the same binds made directly, without and with gradients");
   cmd->add_option("--editor-frames", opt->editorFrames, "Frames of the --editor drag")
       ->capture_default_str();
   addMaxMemoryOption(cmd, opt->maxMemory);

@@ -84,6 +84,7 @@ int runEditor(const EditorCommandOptions& opt) {
   window->setSwapInterval(1);
   GlfwInput input(window->window());
   options.uiScale = input.contentScale();
+  options.wake = GlfwContext::wake;
   Editor editor(options);
   editor.openInitial(opt.files);
   auto frameSize = [&window] {
@@ -117,8 +118,9 @@ int runEditor(const EditorCommandOptions& opt) {
     editor.frame(s.x, s.y);
     editor.windowFramebuffer().blitTo(0, 0, 0, s.y);
     window->swapBuffers();
-    // Sleep until input when nothing is moving; keep drawing while binding.
-    window->pollEvents(editor.binding() ? 0.0 : 0.25);
+    // Sleep until input (or a finished bind) when nothing is moving; while a bind runs, draw its
+    // progress twice a second and leave the cores to it.
+    window->pollEvents(editor.binding() ? 0.5 : 0.25);
   }
   reportFrames(editor, opt.frameReport);
   return 0;

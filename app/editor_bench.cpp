@@ -1,12 +1,17 @@
 // The editor's frame times while dragging.
 #include "app/editor_bench.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
 #include <cstdio>
 #include <vector>
 
 #include "app/frame_report.h"
 #include "app/render_bench.h"
+#include "core/scene/scene_deformation.h"
 #include "core/util/errors.h"
 #include "ui/editor.h"
 #include "ui/input_script.h"
@@ -71,6 +76,67 @@ void benchEditorDrag(const std::string& prefix, Scene scene, int frames, glm::iv
               f.deform.worst);
   std::printf("%seditor_drag_draw_ms: median %.1f worst %.1f\n", p, f.draw.median, f.draw.worst);
   std::printf("%seditor_drag_ui_ms: median %.1f worst %.1f\n", p, f.ui.median, f.ui.worst);
+}
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+void benchEditorBind(const std::string& prefix, Scene scene, glm::ivec2 size, int runs) {
+  const std::string method = scene.view.front();
+  for (const bool gradients : {false, true}) {
+    scene.display.distortion = gradients;
+    scene.display.histogram = false;
+    std::vector<double> kernel, inEditor;
+    for (int r = 0; r < runs; ++r) {
+      BindOptions options;
+      options.threads = 0;
+      options.precision = Precision::Single;
+      auto t0 = std::chrono::steady_clock::now();
+      { SceneDeformation direct(scene, method, gradients, options); }
+      kernel.push_back(secondsSince(t0));
+
+      std::mutex mutex;
+      std::condition_variable woken;
+      bool wake = false;
+      EditorOptions editorOptions;
+      editorOptions.glRenderer = benchGlRenderer();
+      editorOptions.autosaveSeconds = 0.0;
+      editorOptions.wake = [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        wake = true;
+        woken.notify_all();
+      };
+      Editor editor(editorOptions);
+      t0 = std::chrono::steady_clock::now();
+      editor.openScene(scene);
+      editor.frame(size.x, size.y);
+      while (editor.binding()) {
+        std::unique_lock<std::mutex> lock(mutex);
+        woken.wait_for(lock, std::chrono::milliseconds(500), [&] { return wake; });
+        wake = false;
+        lock.unlock();
+        editor.frame(size.x, size.y);
+      }
+      inEditor.push_back(secondsSince(t0));
+    }
+    const std::string suffix = gradients ? "_with_gradients" : "";
+    const double e = median(inEditor), k = median(kernel);
+    std::printf("%seditor_bind_seconds%s: %.6g\n", prefix.c_str(), suffix.c_str(), e);
+    std::printf("%skernel_bind_seconds%s: %.6g\n", prefix.c_str(), suffix.c_str(), k);
+    std::printf("%seditor_bind_ratio%s: %.3g\n", prefix.c_str(), suffix.c_str(), e / k);
+    std::fflush(stdout);
+  }
 }
 
 }  // namespace gc

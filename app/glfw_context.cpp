@@ -46,6 +46,8 @@ void GlfwContext::swapBuffers() { glfwSwapBuffers(window_); }
 
 void GlfwContext::setSwapInterval(int interval) { glfwSwapInterval(interval); }
 
+void GlfwContext::wake() { glfwPostEmptyEvent(); }
+
 void GlfwContext::pollEvents(double timeoutSeconds) {
   if (timeoutSeconds > 0.0)
     glfwWaitEventsTimeout(timeoutSeconds);

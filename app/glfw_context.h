@@ -31,6 +31,8 @@ class GlfwContext final : public GlContext {
   void setSwapInterval(int interval);
   /// Processes pending window events, waiting up to `timeoutSeconds` for one (0: no wait).
   void pollEvents(double timeoutSeconds);
+  /// Makes a waiting pollEvents() return now; may be called from any thread.
+  static void wake();
   /// Whether the user asked to close the window (its close button); `clear` resets the request.
   bool closeRequested() const;
   void clearCloseRequest();

@@ -90,7 +90,8 @@ void DeformationSession::start(MethodSlot& s, const Scene& scene, const Document
   copy.restCage3 = scene.restCage3;
   copy.exitFaces = scene.exitFaces;
   copy.scaleBlend = scene.scaleBlend;
-  s.job = std::make_unique<BindJob>(copy, s.method, wantsDistortion(scene), bindThreads);
+  s.job = std::make_unique<BindJob>(copy, s.method, wantsDistortion(scene), bindThreads,
+                                    Precision::Single, wake);
   s.jobModel = v.model;
   s.jobRest = v.rest;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <utility>
 #include <memory>
@@ -53,6 +54,9 @@ class DeformationSession {
   bool autoBind = true;  ///< start binds estimated under kAutoBindSeconds by themselves
   DeformOn deformOn = DeformOn::Auto;
   std::string glRenderer;  ///< the GL_RENDERER string (Auto uses the GPU on hardware GL)
+  /// Called from a bind's thread when it is done (a window's event loop waiting for input wakes
+  /// to take the result).
+  std::function<void()> wake;
   /// Binds estimated to take longer than this wait for the Bind button.
   static constexpr double kAutoBindSeconds = 1.5;
 

@@ -71,7 +71,9 @@ Editor::Editor(const EditorOptions& options) : options_(options) {
   if (!renderer_->hasText()) log_.warning(renderer_->textWarning());
   log_.echoToStderr(options_.logToStderr);
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  session_.bindThreads = int(std::max(1u, hw - 1));  // all cores but one: the UI keeps one
+  // Every core: while a bind runs the window draws only on input and twice a second.
+  session_.bindThreads = int(hw);
+  session_.wake = options_.wake;
   session_.deformOn = options_.deformOn;
   session_.glRenderer = options_.glRenderer;
   recent_.load();

@@ -49,6 +49,9 @@ struct EditorOptions {
   bool finishEachPart = false;
   /// Keep every frame's times for frameTimes() (benchmarks, --frame-report).
   bool recordFrames = false;
+  /// Called from another thread when the editor wants a frame (a bind finished): wakes an event
+  /// loop that waits for input.
+  std::function<void()> wake;
 };
 
 /// What the mouse and keys edit: the deformed cage (posing the model) or the rest cage (the bind

@@ -33,7 +33,11 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
   const int threads = resolveThreads(options.threads);
   const double coordShare = options.gradients ? 0.25 : 1.0;
   storage.weights = CoordinateMatrix<Real>(n, nc);
-  std::atomic<std::size_t> onCage{0};
+  std::atomic<std::size_t> onCage{0}, outside{0};
+  double probe = 0.0;
+  // Asked with no vertices: whether the method knows the winding number from its coordinates.
+  const bool countsOutside = method_->windingFromCoordinates(nullptr, 0, probe);
+  const std::size_t nv = rest.numVertices();
   auto t0 = std::chrono::steady_clock::now();
   parallelFor(
       n, kPointsPerChunk, threads,
@@ -42,21 +46,27 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
         std::vector<double> coeffs(static_cast<std::size_t>(count) * nc);
         std::unique_ptr<bool[]> flags(new bool[count]);
         kernel.evaluateMany(points.data() + begin, count, coeffs.data(), flags.get());
-        std::size_t local = 0;
+        std::size_t local = 0, localOutside = 0;
         for (int i = 0; i < count; ++i) {
           double* row = coeffs.data() + static_cast<std::size_t>(i) * nc;
+          double winding = 1.0;
+          if (countsOutside && !flags[i] && method_->windingFromCoordinates(row, nv, winding))
+            localOutside += winding < 0.5 - 1e-9 ? 1 : 0;
           if (flags[i] && options.interiorOnCage)
             method_->toInteriorLimit(rest, points[begin + std::size_t(i)], row);
           storage.weights.setRow(begin + i, row);
           local += flags[i] ? 1 : 0;
         }
         onCage += local;
+        outside += localOutside;
       },
       options.progress ? [&](double f) { options.progress(f * coordShare); }
                        : std::function<void(double)>(),
       options.cancel);
   stats.coordinateSeconds = secondsSince(t0);
   stats.pointsOnCage = onCage.load();
+  stats.outsideCounted = countsOutside;
+  stats.pointsOutside = outside.load();
   if (!options.gradients) return;
   for (auto& g : storage.gradients) g = GradientMatrix<Real>(n, nc);
   t0 = std::chrono::steady_clock::now();

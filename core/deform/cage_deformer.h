@@ -34,6 +34,10 @@ struct BindOptions {
 struct BindStats {
   std::size_t points = 0;
   std::size_t pointsOnCage = 0;     ///< points closer than 1e-12 of the cage diameter to the cage
+  /// Points outside the cage (winding below 1/2, not on it), counted from the coordinates when the
+  /// method knows the winding number from them (DeformationMethod::windingFromCoordinates).
+  bool outsideCounted = false;
+  std::size_t pointsOutside = 0;
   double coordinateSeconds = 0.0;   ///< the coordinate pass alone
   double gradientSeconds = 0.0;     ///< the gradient pass alone (0 without gradients)
 };

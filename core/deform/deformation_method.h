@@ -65,6 +65,16 @@ class DeformationMethod {
   /// vertices then s_j n(t'_j) per face (eq. 11 / 12; a collapsed face contributes 0).
   virtual void cageCoefficients(const Cage<D>& rest, const Cage<D>& deformed,
                                 std::vector<Vec>& C) const = 0;
+  /// The winding number of the cage around a point, from its coordinates `coeffs` (as the kernel
+  /// gives them, for a cage of `numVertices` vertices), when the method knows it from them (Green
+  /// without exit faces: the sum of phi, exactly); false otherwise.
+  virtual bool windingFromCoordinates(const double* coeffs, std::size_t numVertices,
+                                      double& winding) const {
+    (void)coeffs;
+    (void)numVertices;
+    (void)winding;
+    return false;
+  }
   /// Turns the coordinates `coeffs` of a point `eta` on the rest cage (as the kernel gives them)
   /// into their limit from inside the cage, where the method's coordinates jump across the cage
   /// (Green's principal value); the default keeps them (coordinates continuous there, as MVC's).

@@ -19,6 +19,14 @@ class GreenMethod final : public DeformationMethod<D> {
   /// The double layer (phi) jumps by (1 - w) times the vertex hats at eta, w = sum phi the
   /// principal value's winding fraction; the single layer (psi) is continuous.
   void toInteriorLimit(const Cage<D>& rest, const Vec& eta, double* coeffs) const override;
+  /// Without exit faces the sum of phi is the winding number (paper section 3; MATH_NOTES).
+  bool windingFromCoordinates(const double* coeffs, std::size_t numVertices,
+                              double& winding) const override {
+    if (!exitFaces_.empty()) return false;
+    winding = 0.0;
+    for (std::size_t i = 0; i < numVertices; ++i) winding += coeffs[i];
+    return true;
+  }
 
  private:
   double scaleBlend_;

@@ -9,8 +9,8 @@
 namespace gc {
 
 BindJob::BindJob(const Scene& scene, const std::string& method, bool withDistortion, int threads,
-                 Precision precision)
-    : method_(method), withDistortion_(withDistortion) {
+                 Precision precision, std::function<void()> onDone)
+    : method_(method), withDistortion_(withDistortion), onDone_(std::move(onDone)) {
   thread_ = std::thread(&BindJob::run, this, scene, threads, precision);
 }
 
@@ -43,7 +43,12 @@ void BindJob::run(Scene scene, int threads, Precision precision) {
     result_ = std::make_unique<SceneDeformation>(scene, method_, withDistortion_, options);
     result_->deformer2() ? result_->deformer2()->setThreads(0)
                          : result_->deformer3()->setThreads(0);
-    if (warnsOutsideCage(scene, method_)) outside_ = countModelPointsOutsideCage(scene, threads);
+    if (warnsOutsideCage(scene, method_)) {
+      // Counted by the bind when the method knows the winding number from its coordinates.
+      const BindStats& stats = result_->bindStats();
+      outside_ = stats.outsideCounted ? stats.pointsOutside
+                                      : countModelPointsOutsideCage(scene, threads);
+    }
   } catch (const Cancelled&) {
     cancelled_ = true;
     exception_ = std::current_exception();
@@ -56,6 +61,7 @@ void BindJob::run(Scene scene, int threads, Precision precision) {
   }
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   done_.store(true);
+  if (onDone_) onDone_();
 }
 
 }  // namespace gc

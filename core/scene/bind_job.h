@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -21,7 +22,7 @@ class BindJob {
   /// Starts binding the registered `method` for `scene` (copied), with gradients when
   /// `withDistortion`, storing the coordinates in `precision` (the editor: float32).
   BindJob(const Scene& scene, const std::string& method, bool withDistortion, int threads,
-          Precision precision = Precision::Single);
+          Precision precision = Precision::Single, std::function<void()> onDone = nullptr);
   ~BindJob();
   BindJob(const BindJob&) = delete;
   BindJob& operator=(const BindJob&) = delete;
@@ -52,6 +53,8 @@ class BindJob {
 
  private:
   void run(Scene scene, int threads, Precision precision);
+
+  std::function<void()> onDone_;  ///< called on the bind's thread when it is done (wakes a UI)
 
   std::string method_;
   bool withDistortion_;

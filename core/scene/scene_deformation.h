@@ -42,6 +42,8 @@ class SceneDeformation {
   double scaleBlend() const { return scaleBlend_; }
 
   const std::string& method() const { return method_; }
+  /// The bind's figures (points on the cage, and outside it when the method counted them).
+  const BindStats& bindStats() const { return d2_ ? d2_->stats() : d3_->stats(); }
   bool hasDistortion() const { return withDistortion_; }
   /// The underlying deformer (2D or 3D; the other is null).
   const CageDeformer<2>* deformer2() const { return d2_.get(); }

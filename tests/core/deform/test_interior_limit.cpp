@@ -5,6 +5,9 @@
 
 #include "core/deform/cage_deformer.h"
 #include "core/geometry/procedural_shapes.h"
+#include "core/geometry/winding_number.h"
+
+#include <cmath>
 
 using namespace gc;
 
@@ -75,4 +78,28 @@ TEST_CASE("3D points on the cage move with the inside", "[deform][on-cage]") {
     const auto b = deformed<3>(method, rest, moved, near, true);
     for (std::size_t i = 0; i < onCage.size(); ++i) CHECK(glm::length(a[i] - b[i]) < 1e-5);
   }
+}
+
+TEST_CASE("a Green bind counts the points outside the cage from its coordinates",
+          "[deform][on-cage]") {
+  const Cage3 cage = makeBoxCage(glm::dvec3(-1.0), glm::dvec3(1.0), {2, 1, 1});
+  std::vector<glm::dvec3> points;
+  for (int i = 0; i < 400; ++i)
+    points.push_back(glm::dvec3(std::sin(1.3 * i), std::cos(0.7 * i), std::sin(0.31 * i)) * 1.4);
+  points.push_back({1.0, 0.2, 0.1});  // on the cage: neither inside nor outside
+  CageDeformer<3> green(makeDeformationMethod<3>("green", {}));
+  green.bind(cage, points, {});
+  REQUIRE(green.stats().outsideCounted);
+  CHECK(green.stats().pointsOnCage == 1);
+  CHECK(green.stats().pointsOutside == countPointsOutside(cage, points.data(), points.size()));
+  CHECK(green.stats().pointsOutside > 50);
+  // MVC does not know the winding from its coordinates; Green with exit faces neither.
+  CageDeformer<3> mvc(makeDeformationMethod<3>("mvc", {}));
+  mvc.bind(cage, points, {});
+  CHECK_FALSE(mvc.stats().outsideCounted);
+  MethodOptions exits;
+  exits.exitFaces = {0};
+  CageDeformer<3> partial(makeDeformationMethod<3>("green", exits));
+  partial.bind(cage, points, {});
+  CHECK_FALSE(partial.stats().outsideCounted);
 }
