@@ -54,10 +54,9 @@ class BindJob {
  private:
   void run(Scene scene, int threads, Precision precision);
 
-  std::function<void()> onDone_;  ///< called on the bind's thread when it is done (wakes a UI)
-
   std::string method_;
   bool withDistortion_;
+  std::function<void()> onDone_;  ///< called on the bind's thread when it is done (wakes a UI)
   std::atomic<double> progress_{0.0};
   std::atomic<bool> cancel_{false};
   std::atomic<bool> done_{false};
