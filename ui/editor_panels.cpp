@@ -222,17 +222,21 @@ void Editor::drawPrompts() {
 void Editor::drawRecoveryBanner() {
   if (!doc_.recovery()) return;
   const float scale = options_.uiScale;
-  ImGui::SetNextWindowPos(
-      ImVec2(float(viewport_.x) + 12.0f * scale, float(viewport_.y) + 12.0f * scale));
+  // In the view's bottom-right corner: clear of the method labels along its top.
+  ImGui::SetNextWindowPos(ImVec2(float(viewport_.x + viewport_.width) - 12.0f * scale,
+                                 float(viewport_.y + viewport_.height) - 12.0f * scale),
+                          ImGuiCond_Always, ImVec2(1.0f, 1.0f));
   ImGui::SetNextWindowBgAlpha(0.97f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
                                  ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse |
                                  ImGuiWindowFlags_NoFocusOnAppearing;
   if (ImGui::Begin("Recover unsaved work?", nullptr, flags)) {
     ImGui::Text("GreenCage autosaved unsaved work at %s:", doc_.recovery()->savedAt.c_str());
-    ImGui::Text("%s%s%s", doc_.recovery()->sceneName.c_str(),
-                doc_.recovery()->originalPath.empty() ? "" : " from ",
-                doc_.recovery()->originalPath.c_str());
+    // The scene's name, and the file it came from when that says more (not the same path twice).
+    const RecoveryInfo& info = *doc_.recovery();
+    const bool fromFile = !info.originalPath.empty() && info.originalPath != info.sceneName;
+    ImGui::Text("%s%s%s", info.sceneName.c_str(), fromFile ? " from " : "",
+                fromFile ? info.originalPath.c_str() : "");
     if (ImGui::Button("Recover")) {
       guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); });
     }
