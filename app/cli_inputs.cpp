@@ -60,7 +60,10 @@ void countBindWarnings(const CageDeformer<D>& deformer, const MethodOptions& opt
   counts.onCage += onCage;
   if (!warnsOutsideCage(deformer.method().info(), !options.exitFaces.empty())) return;
   counts.outsideNote = deformer.method().info().outsideNote;
-  counts.outside += countPointsOutside(deformer.restCage(), points, count, 0);
+  // The bind counted them already when the method knows the winding number (Green's sum of phi).
+  const BindStats& stats = deformer.stats();
+  counts.outside += stats.outsideCounted ? stats.pointsOutside
+                                         : countPointsOutside(deformer.restCage(), points, count, 0);
 }
 
 void reportBindWarnings(const BindWarningCounts& counts) {
@@ -69,9 +72,10 @@ void reportBindWarnings(const BindWarningCounts& counts) {
                  "greencage: warning: %zu point(s) lie on the cage; they get the principal value "
                  "(the boundary rule)\n",
                  counts.onCage);
-  if (counts.outside > counts.onCage)
+  // Points on the cage are not among the outside ones (countPointsOutside, BindStats).
+  if (counts.outside > 0)
     std::fprintf(stderr, "greencage: warning: %zu point(s) lie outside the cage; %s\n",
-                 counts.outside - counts.onCage, counts.outsideNote.c_str());
+                 counts.outside, counts.outsideNote.c_str());
 }
 
 template <int D>

@@ -27,7 +27,7 @@ void printWarnings(const std::vector<std::string>& warnings);
 /// What a bind found worth a warning, summed over the blocks of a job.
 struct BindWarningCounts {
   std::size_t onCage = 0;   ///< points on the cage
-  std::size_t outside = 0;  ///< winding below 1/2 (counted when warnsOutsideCage only)
+  std::size_t outside = 0;  ///< winding below 1/2, not on the cage (when warnsOutsideCage only)
   std::string outsideNote;  ///< the method's MethodInfo::outsideNote
 };
 

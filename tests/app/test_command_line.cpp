@@ -216,6 +216,28 @@ TEST_CASE("deform 2D: distortion has the conformality residual, Green conformal"
   CHECK(o[0].size() == 2);
 }
 
+TEST_CASE("points outside the cage are counted apart from those on it", "[cli]") {
+  Workspace w;
+  w.write("cube.obj", kCube);
+  // One on a face, one at a corner, two outside, one inside.
+  w.write("p.txt", "0.5 0.5 0\n1 1 1\n3 3 3\n-2 0.5 0.5\n0.5 0.5 0.5\n");
+  for (const std::string command : {"coords", "deform"}) {
+    INFO(command);
+    const std::string job = command == "coords"
+                                ? "coords --cage cube.obj --points p.txt --method green --out o.txt"
+                                : "deform --cage cube.obj --deformed-cage cube.obj --points p.txt "
+                                  "--method green --out o.txt";
+    const Result r = w.run(job);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.err, Contains("2 point(s) lie on the cage"));
+    CHECK_THAT(r.err, Contains("2 point(s) lie outside the cage"));
+  }
+  w.write("in.txt", "0.5 0.5 0\n1 1 1\n0.5 0.5 0.5\n");
+  const Result onlyOn = w.run("coords --cage cube.obj --points in.txt --method green --out o.txt");
+  CHECK(onlyOn.status == 0);
+  CHECK_THAT(onlyOn.err, !Contains("outside"));
+}
+
 TEST_CASE("points on the cage are valid input: a warning with their count", "[cli]") {
   Workspace w;
   w.write("cube.obj", kCube);
