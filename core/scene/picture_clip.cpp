@@ -190,11 +190,11 @@ SceneModel clipModelToCage(const SceneModel& model, const Cage2& cage) {
 
 bool applyPictureClip(Scene& scene, std::string* warning) {
   if (scene.dim != 2 || !scene.model.texture) return false;
-  const bool picture = scene.model.clippedToCage || isImageGrid(scene.model);
-  if (!picture) return false;
   const bool clip = scene.clipPicture && sceneHasCage(scene);
-  if (!clip && !scene.model.clippedToCage) return false;
+  if (!clip && !scene.model.clippedToCage) return false;  // whole already (or a textured mesh)
   SceneModel grid = makeImageModel(scene.model.texture);
+  const bool whole = !scene.model.clippedToCage && isImageGrid(scene.model, grid);
+  if (!scene.model.clippedToCage && !whole) return false;  // a textured mesh, not a picture
   if (clip) {
     try {
       scene.model = clipModelToCage(grid, scene.restCage2);
@@ -210,6 +210,7 @@ bool applyPictureClip(Scene& scene, std::string* warning) {
                    "): the whole picture is kept";
     }
   }
+  if (whole) return false;  // the cage missed the picture, which stays whole as it was
   scene.model = std::move(grid);
   return true;
 }

@@ -247,8 +247,10 @@ SceneModel loadSceneModel(const std::string& pathOrProcedural, std::vector<std::
 }
 
 bool isImageGrid(const SceneModel& model) {
-  if (!model.texture) return false;
-  const SceneModel grid = makeImageModel(model.texture);
+  return model.texture && isImageGrid(model, makeImageModel(model.texture));
+}
+
+bool isImageGrid(const SceneModel& model, const SceneModel& grid) {
   return grid.positions == model.positions && grid.triangles == model.triangles &&
          grid.texcoords == model.texcoords && model.colours.empty();
 }

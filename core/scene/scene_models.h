@@ -34,5 +34,7 @@ Image makeCheckerboardImage(int squaresX, int squaresY);
 
 /// Whether `model` is its texture's picture grid, as makeImageModel makes it.
 bool isImageGrid(const SceneModel& model);
+/// The same against that grid, made already (makeImageModel(model.texture)).
+bool isImageGrid(const SceneModel& model, const SceneModel& grid);
 
 }  // namespace gc
