@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "app/command.h"
 #include "app/editor_bench.h"
 #include "app/machine_info.h"
+#include "app/median.h"
 #include "app/render_bench.h"
 #include "core/deform/block_binding.h"
 #include "core/deform/cage_deformer.h"
@@ -31,12 +33,6 @@ struct BenchOptions {
   bool editorBind = false;
   int editorFrames = 60;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 template <typename F>
 double timeSeconds(F&& f) {
@@ -114,15 +110,17 @@ void benchCase(const std::string& prefix, const Cage<D>& cage,
   std::fflush(stdout);
 }
 
-/// The editor dragging a vertex: the given files, or the generated cases as meshes.
-int runEditorBench(const BenchOptions& opt) {
-  const glm::ivec2 size(1280, 800);
-  printRendererLine();
+/// Runs `bench` on each of the editor benchmarks' scenes, with the prefix of its figures: the given
+/// files (no prefix), or the generated cases as meshes in their cages (`generatedCases` of them:
+/// the 173K Armadillo size, then the 1M Raptor size, each made when its turn comes), showing
+/// --method.
+void forEachEditorBenchScene(const BenchOptions& opt, int generatedCases,
+                             const std::function<void(const std::string&, Scene)>& bench) {
   if (!opt.cage.empty()) {
     Scene scene = sceneFromFiles({opt.mesh, opt.cage});
     scene.view = {opt.method};
-    benchEditorDrag("", std::move(scene), opt.editorFrames, size);
-    return 0;
+    bench("", std::move(scene));
+    return;
   }
   const glm::dvec3 radii(1.0, 0.7, 1.6);
   auto generated = [&](const std::string& name, const Cage3& cage, const Cage3& mesh) {
@@ -133,40 +131,29 @@ int runEditorBench(const BenchOptions& opt) {
     scene.model.triangles = mesh.faces;
     scene.restCage3 = scene.deformedCage3 = cage;
     scene.view = {opt.method};
-    return scene;
+    bench(name + ".", std::move(scene));
   };
-  benchEditorDrag("armadillo173k.",
-                  generated("armadillo173k", makeUvSphereCage(9, 12, radii),
-                            makeUvSphereCage(294, 588, radii * 0.8)),
-                  opt.editorFrames, size);
-  benchEditorDrag("raptor1m.",
-                  generated("raptor1m", makeUvSphereCage(2, 7, radii),
-                            makeUvSphereCage(707, 1414, radii * 0.6)),
-                  opt.editorFrames, size);
+  generated("armadillo173k", makeUvSphereCage(9, 12, radii),
+            makeUvSphereCage(294, 588, radii * 0.8));
+  if (generatedCases > 1)
+    generated("raptor1m", makeUvSphereCage(2, 7, radii), makeUvSphereCage(707, 1414, radii * 0.6));
+}
+
+/// The editor dragging a vertex.
+int runEditorBench(const BenchOptions& opt) {
+  printRendererLine();
+  forEachEditorBenchScene(opt, 2, [&](const std::string& prefix, Scene scene) {
+    benchEditorDrag(prefix, std::move(scene), opt.editorFrames, glm::ivec2(1280, 800));
+  });
   return 0;
 }
 
-/// The editor's binds against the same binds made directly: the given files, or the generated
-/// 173K-point case.
+/// The editor's binds against the same binds made directly (the 173K case when generated).
 int runEditorBindBench(const BenchOptions& opt) {
-  const glm::ivec2 size(1280, 800);
   printRendererLine();
-  if (!opt.cage.empty()) {
-    Scene scene = sceneFromFiles({opt.mesh, opt.cage});
-    scene.view = {opt.method};
-    benchEditorBind("", std::move(scene), size, opt.runs);
-    return 0;
-  }
-  const glm::dvec3 radii(1.0, 0.7, 1.6);
-  Scene scene;
-  scene.dim = 3;
-  scene.name = "armadillo173k";
-  const Cage3 mesh = makeUvSphereCage(294, 588, radii * 0.8);
-  scene.model.positions = mesh.vertices;
-  scene.model.triangles = mesh.faces;
-  scene.restCage3 = scene.deformedCage3 = makeUvSphereCage(9, 12, radii);
-  scene.view = {opt.method};
-  benchEditorBind("armadillo173k.", std::move(scene), size, opt.runs);
+  forEachEditorBenchScene(opt, 1, [&](const std::string& prefix, Scene scene) {
+    benchEditorBind(prefix, std::move(scene), glm::ivec2(1280, 800), opt.runs);
+  });
   return 0;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/frame_report.h"
+#include "app/median.h"
 #include "app/render_bench.h"
 #include "core/scene/scene_deformation.h"
 #include "core/util/errors.h"
@@ -79,12 +80,6 @@ void benchEditorDrag(const std::string& prefix, Scene scene, int frames, glm::iv
 }
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();

@@ -1,0 +1,16 @@
+// The median the benchmarks report.
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+namespace gc {
+
+/// The median of `v` (the mean of the middle two for an even count); `v` must not be empty.
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace gc
