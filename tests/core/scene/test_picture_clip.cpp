@@ -11,6 +11,7 @@
 #include "core/scene/picture_clip.h"
 #include "core/scene/scene_models.h"
 #include "core/util/errors.h"
+#include "support/model_area.h"
 
 using namespace gc;
 
@@ -23,16 +24,6 @@ SceneModel picture(int w, int h) {
   im.height = h;
   im.rgba.assign(std::size_t(w) * h * 4, 255);
   return makeImageModel(std::make_shared<const Image>(std::move(im)));
-}
-
-double area(const SceneModel& m) {
-  double a = 0.0;
-  for (const auto& t : m.triangles) {
-    const glm::dvec2 p(m.positions[std::size_t(t[0])]), q(m.positions[std::size_t(t[1])]),
-        r(m.positions[std::size_t(t[2])]);
-    a += 0.5 * ((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x));
-  }
-  return a;
 }
 
 Cage2 loops(const std::vector<std::vector<glm::dvec2>>& rings) {
@@ -66,7 +57,7 @@ void checkClip(const SceneModel& grid, const Cage2& cage, double expectedArea, i
   const SceneModel clipped = clipModelToCage(grid, cage);
   CHECK(clipped.clippedToCage);
   CHECK(clipped.texture == grid.texture);
-  CHECK(area(clipped) == Approx(expectedArea).epsilon(1e-12));
+  CHECK(test::modelArea(clipped) == Approx(expectedArea).epsilon(1e-12));
   REQUIRE(clipped.texcoords.size() == clipped.positions.size());
   for (std::size_t i = 0; i < clipped.positions.size(); ++i) {
     const glm::dvec3 p = clipped.positions[i];
@@ -127,7 +118,7 @@ TEST_CASE("a cage that misses the picture is refused", "[scene][clip]") {
   const SceneModel grid = picture(200, 100);
   const Cage2 far = loops({{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}}});
   // A cage in other units overlaps only a corner cell's quarter pixel: still a model.
-  CHECK(area(clipModelToCage(grid, far)) == Approx(0.25));
+  CHECK(test::modelArea(clipModelToCage(grid, far)) == Approx(0.25));
   const Cage2 away = loops({{{300, 300}, {310, 300}, {310, 310}}});
   CHECK_THROWS_AS(clipModelToCage(grid, away), InvalidInput);
 }

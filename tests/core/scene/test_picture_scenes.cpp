@@ -11,22 +11,14 @@
 #include "core/scene/picture_cage_fit.h"
 #include "core/scene/scene_file.h"
 #include "core/scene/scene_from_files.h"
+#include "support/model_area.h"
 #include "support/temp_folder.h"
 
 using namespace gc;
+using gc::test::modelArea;
 using gc::test::TempFolder;
 
 namespace {
-
-double modelArea(const SceneModel& m) {
-  double a = 0.0;
-  for (const auto& t : m.triangles) {
-    const glm::dvec2 p(m.positions[std::size_t(t[0])]), q(m.positions[std::size_t(t[1])]),
-        r(m.positions[std::size_t(t[2])]);
-    a += 0.5 * ((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x));
-  }
-  return a;
-}
 
 /// A 100 x 100 picture: white, with a black L (rows 10..89 of column band 10..39, and the bottom
 /// band rows 60..89 from column 10 to 89), as rows pointing down.
