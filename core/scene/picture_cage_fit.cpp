@@ -28,6 +28,12 @@ Similarity2 fitCageToPicture(const Cage2& cage, int width, int height, double ma
 
 namespace {
 
+/// The fraction of the cage's area over the picture, and of that the part over its shape.
+struct PictureCover {
+  double overPicture = 0.0;
+  double overShape = 0.0;
+};
+
 /// Whether a pixel belongs to the picture's shape.
 class ShapeTest {
  public:
@@ -93,10 +99,6 @@ PictureCover cover(const Image& im, const Cage2& cage, const ShapeTest& shape) {
 }
 
 }  // namespace
-
-PictureCover pictureCover(const Image& picture, const Cage2& cage) {
-  return cover(picture, cage, ShapeTest(picture));
-}
 
 std::string pictureCageAdvice(const Image& picture, const Cage2& cage) {
   if (cage.numFaces() < 3) return "";

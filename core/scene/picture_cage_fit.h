@@ -23,18 +23,11 @@ struct Similarity2 {
 /// of the picture left around it).
 Similarity2 fitCageToPicture(const Cage2& cage, int width, int height, double margin = 0.95);
 
-/// The fraction of the cage's area over the picture, and of that the part over the picture's
-/// shape (pixels with alpha when it has transparency, else pixels whose colour differs from the
-/// border's), measured on a grid of samples.
-struct PictureCover {
-  double overPicture = 0.0;
-  double overShape = 0.0;
-};
-PictureCover pictureCover(const Image& picture, const Cage2& cage);
-
 /// Advice when the cage does not fit its picture ("" when it does): it lies mostly outside it
-/// (other units: Cage > Fit cage to picture), or it covers the picture's shape clearly better
-/// mirrored top to bottom (its y points down: Cage > Flip cage vertically).
+/// (other units: Cage > Fit cage to picture), or it covers the picture's shape (pixels with alpha
+/// when it has transparency, else pixels whose colour differs from the border's) clearly better
+/// mirrored top to bottom (its y points down: Cage > Flip cage vertically). Both measured on a
+/// grid of samples over the cage.
 std::string pictureCageAdvice(const Image& picture, const Cage2& cage);
 
 }  // namespace gc
