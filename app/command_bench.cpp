@@ -69,12 +69,12 @@ void benchCase(const std::string& prefix, const Cage<D>& cage,
   std::vector<double> bindTimes, gradientTimes;
   for (int r = 0; r < opt.runs; ++r) {
     deformer.bind(cage, points, bind);
-    bindTimes.push_back(deformer.stats().coordinateSeconds);
+    bindTimes.push_back(deformer.stats().seconds);
   }
   bind.gradients = true;
   for (int r = 0; r < opt.runs; ++r) {
     deformer.bind(cage, points, bind);
-    gradientTimes.push_back(deformer.stats().gradientSeconds);
+    gradientTimes.push_back(deformer.stats().seconds);
   }
   // A moderate edit, then one cage vertex moved for the partial update.
   Cage<D> edited = cage;
@@ -100,7 +100,8 @@ void benchCase(const std::string& prefix, const Cage<D>& cage,
   print(prefix, "coefficients", double(deformer.numCoefficients()));
   print(prefix, "bind_seconds", median(bindTimes));
   print(prefix, "bind_pairs_per_second", pairs / median(bindTimes));
-  print(prefix, "gradient_seconds", median(gradientTimes));
+  print(prefix, "bind_with_gradients_seconds", median(gradientTimes));
+  print(prefix, "gradient_cost", median(gradientTimes) / median(bindTimes));
   print(prefix, "deform_seconds", median(deformTimes));
   print(prefix, "partial_deform_seconds", median(partialTimes));
   print(prefix, "jacobian_seconds", median(jacobianTimes));

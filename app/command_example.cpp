@@ -105,7 +105,7 @@ int runExample(const ExampleOptions& opt) {
     std::sort(sorted.begin(), sorted.end());
     std::printf("  %-5s bind %.3f s, sigma_max/sigma_min median %.3f, max %.3f -> %sbar_%s.obj\n",
                 method.c_str(),
-                deformer.stats().coordinateSeconds + deformer.stats().gradientSeconds,
+                deformer.stats().seconds,
                 sorted[sorted.size() / 2], sorted.back(), dir.c_str(), method.c_str());
   }
   // A picture of both results, when a headless GL context can be opened.

@@ -27,11 +27,14 @@ class CoordinateKernel {
   /// gradients are finite but not meaningful. Never writes NaN or inf for finite eta.
   virtual bool evaluate(const Vec& eta, double* coeffs, double* grads) const = 0;
 
-  /// Coefficients only, for count points at once (a kernel may vectorise across points):
-  /// coeffs is count x numCoefficients() row-major; onCage[i] as evaluate() returns.
-  virtual void evaluateMany(const Vec* etas, int count, double* coeffs, bool* onCage) const {
-    const int nc = numCoefficients();
-    for (int i = 0; i < count; ++i) onCage[i] = evaluate(etas[i], coeffs + std::size_t(i) * nc, nullptr);
+  /// Many points at once (a kernel may vectorise across points): coeffs is count x
+  /// numCoefficients() row-major; grads, when not null, count x (D * numCoefficients()) row-major,
+  /// each row as evaluate() writes it; onCage[i] as evaluate() returns. One pass computes both, so
+  /// a bind with gradients shares every term with the coefficients.
+  virtual void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const {
+    const std::size_t nc = static_cast<std::size_t>(numCoefficients());
+    for (int i = 0; i < count; ++i)
+      onCage[i] = evaluate(etas[i], coeffs + std::size_t(i) * nc, grads ? grads + std::size_t(i) * D * nc : nullptr);
   }
 };
 

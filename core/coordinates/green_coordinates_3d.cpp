@@ -329,16 +329,17 @@ bool GreenCoordinates3D::evaluate(const Vec& etaIn, double* coeffs, double* grad
   return onCage;
 }
 
-void GreenCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs, bool* onCage) const {
+void GreenCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs, double* grads,
+                                          bool* onCage) const {
   if (count <= 0) return;
 #if GC_GREEN3D_AVX512
   static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
-  if (hasAvx512) {
+  if (hasAvx512 && !grads) {
     evaluateManyAvx512(etas, count, coeffs, onCage);
     return;
   }
 #endif
-  CoordinateKernel<3>::evaluateMany(etas, count, coeffs, onCage);
+  CoordinateKernel<3>::evaluateMany(etas, count, coeffs, grads, onCage);
 }
 
 #if GC_GREEN3D_AVX512

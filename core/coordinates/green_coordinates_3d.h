@@ -40,7 +40,7 @@ class GreenCoordinates3D final : public CoordinateKernel<3> {
   /// Coefficients only for count points: coeffs is count x (nv + nf) row-major, onCage[i] as
   /// evaluate() returns. Vectorised over 8 points at a time where the CPU has AVX-512 (the same
   /// values as evaluate() to about 1e-14).
-  void evaluateMany(const Vec* etas, int count, double* coeffs, bool* onCage) const override;
+  void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const override;
 
  private:
   /// Per-face constants, corners k = 0, 1, 2; face edge k runs from corner k to corner k + 1.

@@ -525,17 +525,17 @@ template bool MeanValueCoordinates3D::nearFace<Dual<3>>(const FaceData&, const D
 template bool MeanValueCoordinates3D::evaluateWith<double>(const Vec&, double*, double*) const;
 template bool MeanValueCoordinates3D::evaluateWith<Dual<3>>(const Vec&, double*, double*) const;
 
-void MeanValueCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs,
+void MeanValueCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs, double* grads,
                                           bool* onCage) const {
   if (count <= 0) return;
 #if GC_MVC3D_AVX512
   static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
-  if (hasAvx512 && nv_ > 0) {
+  if (hasAvx512 && nv_ > 0 && !grads) {
     evaluateManyAvx512(etas, count, coeffs, onCage);
     return;
   }
 #endif
-  CoordinateKernel<3>::evaluateMany(etas, count, coeffs, onCage);
+  CoordinateKernel<3>::evaluateMany(etas, count, coeffs, grads, onCage);
 }
 
 #if GC_MVC3D_AVX512
@@ -750,7 +750,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
 #else
 void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs,
                                                  bool* onCage) const {
-  CoordinateKernel<3>::evaluateMany(etas, count, coeffs, onCage);
+  CoordinateKernel<3>::evaluateMany(etas, count, coeffs, nullptr, onCage);
 }
 #endif
 

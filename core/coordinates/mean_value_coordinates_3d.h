@@ -62,7 +62,7 @@ class MeanValueCoordinates3D final : public CoordinateKernel<3> {
   /// evaluate() (agreeing to about 1e-14 inside; outside, where the formula amplifies rounding, to
   /// about 1e-11 at a diameter). Faces near their plane are patched in by the scalar code; points
   /// on the cage, at a vertex, on an edge's line or beyond 4 diameters are redone by evaluate().
-  void evaluateMany(const Vec* etas, int count, double* coeffs, bool* onCage) const override;
+  void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const override;
 
  private:
   /// Per-face constants; face edge k runs from corner k to corner k + 1, opposite corner k + 2.

@@ -31,21 +31,25 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
                                BindStats& stats, const Cage<D>& rest) {
   const std::size_t n = points.size(), nc = static_cast<std::size_t>(kernel.numCoefficients());
   const int threads = resolveThreads(options.threads);
-  const double coordShare = options.gradients ? 0.25 : 1.0;
   storage.weights = CoordinateMatrix<Real>(n, nc);
+  if (options.gradients)
+    for (auto& g : storage.gradients) g = GradientMatrix<Real>(n, nc);
   std::atomic<std::size_t> onCage{0}, outside{0};
   double probe = 0.0;
   // Asked with no vertices: whether the method knows the winding number from its coordinates.
   const bool countsOutside = method_->windingFromCoordinates(nullptr, 0, probe);
   const std::size_t nv = rest.numVertices();
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   parallelFor(
       n, kPointsPerChunk, threads,
       [&](std::size_t begin, std::size_t end) {
         const int count = static_cast<int>(end - begin);
+        // Coefficients and gradients of the chunk from one pass of the kernel.
         std::vector<double> coeffs(static_cast<std::size_t>(count) * nc);
+        std::vector<double> grads(options.gradients ? static_cast<std::size_t>(count) * nc * D : 0);
         std::unique_ptr<bool[]> flags(new bool[count]);
-        kernel.evaluateMany(points.data() + begin, count, coeffs.data(), flags.get());
+        kernel.evaluateMany(points.data() + begin, count, coeffs.data(),
+                            options.gradients ? grads.data() : nullptr, flags.get());
         std::size_t local = 0, localOutside = 0;
         for (int i = 0; i < count; ++i) {
           double* row = coeffs.data() + static_cast<std::size_t>(i) * nc;
@@ -55,34 +59,20 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
           if (flags[i] && options.interiorOnCage)
             method_->toInteriorLimit(rest, points[begin + std::size_t(i)], row);
           storage.weights.setRow(begin + i, row);
+          if (options.gradients) {
+            const double* gradRow = grads.data() + static_cast<std::size_t>(i) * nc * D;
+            for (int k = 0; k < D; ++k) storage.gradients[k].setRowStrided(begin + i, gradRow + k, D);
+          }
           local += flags[i] ? 1 : 0;
         }
         onCage += local;
         outside += localOutside;
       },
-      options.progress ? [&](double f) { options.progress(f * coordShare); }
-                       : std::function<void(double)>(),
-      options.cancel);
-  stats.coordinateSeconds = secondsSince(t0);
+      options.progress, options.cancel);
+  stats.seconds = secondsSince(t0);
   stats.pointsOnCage = onCage.load();
   stats.outsideCounted = countsOutside;
   stats.pointsOutside = outside.load();
-  if (!options.gradients) return;
-  for (auto& g : storage.gradients) g = GradientMatrix<Real>(n, nc);
-  t0 = std::chrono::steady_clock::now();
-  parallelFor(
-      n, kPointsPerChunk, threads,
-      [&](std::size_t begin, std::size_t end) {
-        std::vector<double> coeffs(nc), grads(nc * D);
-        for (std::size_t p = begin; p < end; ++p) {
-          kernel.evaluate(points[p], coeffs.data(), grads.data());
-          for (int k = 0; k < D; ++k) storage.gradients[k].setRowStrided(p, grads.data() + k, D);
-        }
-      },
-      options.progress ? [&](double f) { options.progress(coordShare + f * (1.0 - coordShare)); }
-                       : std::function<void(double)>(),
-      options.cancel);
-  stats.gradientSeconds = secondsSince(t0);
 }
 
 template <int D>

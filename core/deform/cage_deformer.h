@@ -38,8 +38,8 @@ struct BindStats {
   /// method knows the winding number from them (DeformationMethod::windingFromCoordinates).
   bool outsideCounted = false;
   std::size_t pointsOutside = 0;
-  double coordinateSeconds = 0.0;   ///< the coordinate pass alone
-  double gradientSeconds = 0.0;     ///< the gradient pass alone (0 without gradients)
+  /// The bind's one pass over the points: coordinates, and their gradients when asked for.
+  double seconds = 0.0;
 };
 
 template <int D>

@@ -208,7 +208,7 @@ double evaluateChecked(const CoordinateKernel<D>& kernel, const typename Cage<D>
   kernel.evaluate(p, coeffs2.data(), nullptr);
   FUZZ_CHECK(fuzz::allFinite(coeffs2.data(), coeffs2.size()));
   bool many = false;
-  kernel.evaluateMany(&p, 1, coeffs2.data(), &many);
+  kernel.evaluateMany(&p, 1, coeffs2.data(), nullptr, &many);
   FUZZ_CHECK(fuzz::allFinite(coeffs2.data(), coeffs2.size()));
   double sum = 0;
   absSum = 0;

@@ -60,7 +60,7 @@ void checkFar(const std::string& method, const MethodOptions& options) {
   std::vector<double> coeffs(nc), grads(std::size_t(nc) * D);
   std::vector<double> many(points.size() * nc);
   std::unique_ptr<bool[]> onCage(new bool[points.size()]);
-  kernel->evaluateMany(points.data(), static_cast<int>(points.size()), many.data(), onCage.get());
+  kernel->evaluateMany(points.data(), static_cast<int>(points.size()), many.data(), nullptr, onCage.get());
   for (std::size_t p = 0; p < points.size(); ++p) {
     INFO(method << " " << D << "D, point " << p << " at |x| = " << std::abs(points[p][0]));
     CHECK_FALSE(kernel->evaluate(points[p], coeffs.data(), grads.data()));

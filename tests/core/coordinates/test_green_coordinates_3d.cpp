@@ -518,7 +518,7 @@ TEST_CASE("green3d: evaluateMany matches evaluate point by point", "[green3d]") 
     for (int count : {1, 5, 8, 13, 37}) {
       std::vector<double> many(std::size_t(count) * nc);
       std::unique_ptr<bool[]> onCage(new bool[count]);
-      g.evaluateMany(pts.data(), count, many.data(), onCage.get());
+      g.evaluateMany(pts.data(), count, many.data(), nullptr, onCage.get());
       for (int i = 0; i < count; ++i) {
         INFO("point " << i << " of " << count);
         std::vector<double> one(nc);

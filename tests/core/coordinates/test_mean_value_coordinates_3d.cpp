@@ -440,7 +440,7 @@ TEST_CASE("MVC 3D: no NaN on faces, edges, vertices, face planes and edge lines"
       {1.0 + 1e-13, 0.5, 0.5}, {0.5, 0.5, 0.5}};
   std::vector<double> many(points.size() * 8);
   std::vector<char> onMany(points.size());
-  k.evaluateMany(points.data(), int(points.size()), many.data(),
+  k.evaluateMany(points.data(), int(points.size()), many.data(), nullptr,
                  reinterpret_cast<bool*>(onMany.data()));
   CHECK(allFinite(many));
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -518,7 +518,7 @@ TEST_CASE("MVC 3D: evaluateMany agrees with evaluate", "[mvc3d]") {
     }
     std::vector<double> many(points.size() * nv);
     std::vector<char> onMany(points.size());
-    k.evaluateMany(points.data(), int(points.size()), many.data(),
+    k.evaluateMany(points.data(), int(points.size()), many.data(), nullptr,
                    reinterpret_cast<bool*>(onMany.data()));
     for (std::size_t i = 0; i < points.size(); ++i) {
       bool on = false;
