@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "core/geometry/cage.h"
 
@@ -28,13 +29,19 @@ class CoordinateKernel {
   virtual bool evaluate(const Vec& eta, double* coeffs, double* grads) const = 0;
 
   /// Many points at once (a kernel may vectorise across points): coeffs is count x
-  /// numCoefficients() row-major; grads, when not null, count x (D * numCoefficients()) row-major,
-  /// each row as evaluate() writes it; onCage[i] as evaluate() returns. One pass computes both, so
-  /// a bind with gradients shares every term with the coefficients.
+  /// numCoefficients() row-major, onCage[i] as evaluate() returns. grads, when not null, holds the
+  /// gradients in D * numCoefficients() columns of count values (a batch of points fills them with
+  /// whole vector stores, and the binding copies them into its tiles as runs):
+  ///   grads[(c * D + k) * count + i] = d coeff_c / d eta_k at etas[i].
+  /// One pass computes both, so a bind with gradients shares every term with the coefficients.
   virtual void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const {
-    const std::size_t nc = static_cast<std::size_t>(numCoefficients());
-    for (int i = 0; i < count; ++i)
-      onCage[i] = evaluate(etas[i], coeffs + std::size_t(i) * nc, grads ? grads + std::size_t(i) * D * nc : nullptr);
+    const std::size_t nc = static_cast<std::size_t>(numCoefficients()), n = static_cast<std::size_t>(count);
+    std::vector<double> row(grads ? D * nc : 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      onCage[i] = evaluate(etas[i], coeffs + i * nc, grads ? row.data() : nullptr);
+      if (grads)
+        for (std::size_t j = 0; j < D * nc; ++j) grads[j * n + i] = row[j];
+    }
   }
 };
 

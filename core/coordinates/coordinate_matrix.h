@@ -42,6 +42,19 @@ class CoordinateMatrix {
     Real* base = &data_[t * cols_ * kTile + p % kTile];
     for (std::size_t c = 0; c < cols_; ++c) base[c * n] = Real(values[c * stride]);
   }
+  /// Stores rows [first, first + count) from columns of values: column c at columns[c * stride],
+  /// one value per row.
+  void setColumns(std::size_t first, std::size_t count, const double* columns, std::size_t stride) {
+    for (std::size_t p = first, end = first + count; p < end;) {
+      const std::size_t t = p / kTile, n = tileRows(t), offset = p % kTile;
+      const std::size_t run = std::min(end, t * kTile + n) - p;
+      Real* base = &data_[t * cols_ * kTile + offset];
+      const double* from = columns + (p - first);
+      for (std::size_t c = 0; c < cols_; ++c)
+        for (std::size_t i = 0; i < run; ++i) base[c * n + i] = Real(from[c * stride + i]);
+      p += run;
+    }
+  }
   /// The tileRows(t) values of column c in tile t.
   const Real* tileColumn(std::size_t t, std::size_t c) const {
     return &data_[t * cols_ * kTile + c * tileRows(t)];

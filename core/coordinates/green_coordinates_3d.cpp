@@ -334,8 +334,11 @@ void GreenCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs
   if (count <= 0) return;
 #if GC_GREEN3D_AVX512
   static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
-  if (hasAvx512 && !grads) {
-    evaluateManyAvx512(etas, count, coeffs, onCage);
+  if (hasAvx512) {
+    if (grads)
+      evaluateManyAvx512<true>(etas, count, coeffs, grads, onCage);
+    else
+      evaluateManyAvx512<false>(etas, count, coeffs, nullptr, onCage);
     return;
   }
 #endif
@@ -350,11 +353,42 @@ void GreenCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs
 extern "C" __m512d _ZGVeN8v_log1p(__m512d);
 extern "C" __m512d _ZGVeN8vv_atan2(__m512d, __m512d);
 
-void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs,
+namespace {
+
+/// Writes the lanes of (x, y, z) as coefficient c's gradient of points first.. of a batch, into
+/// gradient columns of n values (CoordinateKernel::evaluateMany's layout).
+void storeGradient(double* grads, std::size_t n, int first, int lanes, std::size_t c, __m512d x, __m512d y,
+                   __m512d z) {
+  const __mmask8 mask = __mmask8((1u << lanes) - 1u);
+  double* g = grads + 3 * c * n + std::size_t(first);
+  _mm512_mask_storeu_pd(g, mask, x);
+  _mm512_mask_storeu_pd(g + n, mask, y);
+  _mm512_mask_storeu_pd(g + 2 * n, mask, z);
+}
+
+/// 1 / x for positive normal x, to about an ulp, without a division: the 14-bit estimate refined
+/// by two Newton steps (faster than vdivpd, whose throughput bounded the gradient pass).
+__m512d reciprocal(__m512d x) {
+  const __m512d two = _mm512_set1_pd(2.0);
+  __m512d y = _mm512_maskz_rcp14_pd(0xFF, x);
+  y = y * _mm512_fnmadd_pd(x, y, two);
+  y = y * _mm512_fnmadd_pd(x, y, two);
+  return y;
+}
+
+}  // namespace
+
+template <bool Gradients>
+void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads,
                                             bool* onCage) const {
-  const int nc = nv_ + nf_;
-  // 8-double lanes, 64-byte aligned: A (x, y, z, |A|) and phi per vertex, I_e and a.b per edge.
-  std::vector<double> storage(8 * (std::size_t(5) * nv_ + std::size_t(2) * ne_ + 1));
+  const std::size_t nc = std::size_t(nv_) + std::size_t(nf_);
+  // 8-double lanes, 64-byte aligned: A (x, y, z, |A|) and phi per vertex, I_e and a.b per edge;
+  // with gradients also 1 / |A| and grad phi (x, y, z) per vertex, grad I_e and the Biot-Savart
+  // term grad Omega_e (x, y, z each) per edge.
+  // Also h and Omega per face. The library calls (log1p, atan2) run in loops with little else, so
+  // that the loops doing most of the arithmetic keep their values in registers.
+  const std::size_t perVertex = Gradients ? 9 : 5, perEdge = Gradients ? 8 : 2;
+  std::vector<double> storage(8 * (perVertex * nv_ + perEdge * ne_ + 2 * std::size_t(nf_) + 1));
   const std::uintptr_t raw = reinterpret_cast<std::uintptr_t>(storage.data());
   __m512d* ax = reinterpret_cast<__m512d*>((raw + 63) & ~std::uintptr_t(63));
   __m512d* ay = ax + nv_;
@@ -363,12 +397,25 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
   __m512d* phi = al + nv_;
   __m512d* ie = phi + nv_;
   __m512d* de = ie + ne_;
+  __m512d* invL = de + ne_;  // the gradient arrays follow (used only with Gradients)
+  __m512d* gPhiX = invL + nv_;
+  __m512d* gPhiY = gPhiX + nv_;
+  __m512d* gPhiZ = gPhiY + nv_;
+  __m512d* gIx = gPhiZ + nv_;
+  __m512d* gIy = gIx + ne_;
+  __m512d* gIz = gIy + ne_;
+  __m512d* gOx = gIz + ne_;
+  __m512d* gOy = gOx + ne_;
+  __m512d* gOz = gOy + ne_;
+  __m512d* faceH = Gradients ? gOz + ne_ : de + ne_;
+  __m512d* faceOmega = faceH + nf_;
   const __m512d zero = _mm512_setzero_pd();
+  const __m512d one = _mm512_set1_pd(1.0);
   const __m512d tol = _mm512_set1_pd(onCageTol_);
   const __m512d inv4Pi = _mm512_set1_pd(kInv4Pi);
   const __m512d tiny = _mm512_set1_pd(kTinyRatio);
   alignas(64) double lane[8];
-
+  const std::size_t n = std::size_t(count);
   for (int first = 0; first < count; first += 8) {
     const int lanes = std::min(8, count - first);
     alignas(64) double px[8], py[8], pz[8];
@@ -398,6 +445,11 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
       az[v] = z;
       al[v] = _mm512_maskz_sqrt_pd(0xFF, x * x + y * y + z * z);
       phi[v] = zero;
+      if constexpr (Gradients) {
+        const __mmask8 away = _mm512_cmp_pd_mask(al[v], zero, _CMP_GT_OQ);
+        invL[v] = _mm512_maskz_mov_pd(away, reciprocal(_mm512_mask_mov_pd(one, away, al[v])));
+        gPhiX[v] = gPhiY[v] = gPhiZ[v] = zero;
+      }
     }
     for (int e = 0; e < ne_; ++e) {
       const int a = edgeVerts_[e][0], b = edgeVerts_[e][1];
@@ -413,11 +465,32 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
       const __m512d len = _mm512_set1_pd(edgeLen_[e]);
       const __m512d t = len * (al[a] + al[b] + len);
       const __mmask8 ok = _mm512_cmp_pd_mask(q, tiny * t, _CMP_GT_OQ);
-      const __m512d ratio = _mm512_maskz_div_pd(ok, t, _mm512_mask_mov_pd(_mm512_set1_pd(1.0), ok, q));
-      ie[e] = _mm512_maskz_mov_pd(ok, _ZGVeN8v_log1p(ratio));
+      const __m512d safeQ = _mm512_mask_mov_pd(one, ok, q);
+      // With gradients 1 / q is needed anyway: one division gives both.
+      __m512d invQ = zero, ratio;
+      if constexpr (Gradients) {
+        invQ = _mm512_maskz_mov_pd(ok, reciprocal(safeQ));
+        ratio = t * invQ;
+      } else {
+        ratio = _mm512_maskz_div_pd(ok, t, safeQ);
+      }
+      ie[e] = ratio;  // 0 where not ok: log1p below keeps it 0
       de[e] = dot;
       redoMask |= _mm512_cmp_pd_mask(q, _mm512_set1_pd(kNearEdge) * ll, _CMP_LT_OQ);
+      if constexpr (Gradients) {
+        // grad I_e = (L / q) (A / |A| + B / |B|); grad of the solid angle's edge term:
+        // (|A| + |B|) / (|A||B| q) (A x B) (see evaluate()).
+        const __m512d sI = len * invQ;
+        gIx[e] = sI * (ax[a] * invL[a] + ax[b] * invL[b]);
+        gIy[e] = sI * (ay[a] * invL[a] + ay[b] * invL[b]);
+        gIz[e] = sI * (az[a] * invL[a] + az[b] * invL[b]);
+        const __m512d sO = (al[a] + al[b]) * invQ * invL[a] * invL[b];
+        gOx[e] = sO * cx;
+        gOy[e] = sO * cy;
+        gOz[e] = sO * cz;
+      }
     }
+    for (int e = 0; e < ne_; ++e) ie[e] = _ZGVeN8v_log1p(ie[e]);
     for (int j = 0; j < nf_; ++j) {
       const FaceData& f = faces_[j];
       const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
@@ -441,34 +514,95 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
       if (planar)
         for (int l = 0; l < lanes; ++l)
           if (((planar >> l) & 1u) && faceDistance2(etas[first + l], j) <= onCageTol_ * onCageTol_) redoMask |= 1u << l;
-      const __m512d omega = _ZGVeN8vv_atan2(num, den) * _mm512_set1_pd(2.0);
+      faceH[j] = h;
+      faceOmega[j] = _ZGVeN8vv_atan2(num, den) * _mm512_set1_pd(2.0);
+    }
+    for (int j = 0; j < nf_; ++j) {
+      const FaceData& f = faces_[j];
+      const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
+      const __m512d nx = _mm512_set1_pd(f.n.x), ny = _mm512_set1_pd(f.n.y), nz = _mm512_set1_pd(f.n.z);
+      const __m512d h = faceH[j], omega = faceOmega[j];
       const __m512d i[3] = {ie[f.edge[0]], ie[f.edge[1]], ie[f.edge[2]]};
       const int ic[3] = {i0, i1, i2};
       __m512d psi = -h * omega;
+      __m512d d[3];
       for (int k = 0; k < 3; ++k) {
         const int v = ic[k];
-        const __m512d d = _mm512_set1_pd(f.m[k].x) * ax[v] + _mm512_set1_pd(f.m[k].y) * ay[v] +
-                          _mm512_set1_pd(f.m[k].z) * az[v];
-        psi += d * i[k];
+        d[k] = _mm512_set1_pd(f.m[k].x) * ax[v] + _mm512_set1_pd(f.m[k].y) * ay[v] +
+               _mm512_set1_pd(f.m[k].z) * az[v];
+        psi += d[k] * i[k];
       }
       _mm512_store_pd(lane, psi * inv4Pi);
       for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + nv_ + j] = lane[l];
+      __m512d gamma[3], sum[3];
       for (int k = 0; k < 3; ++k) {
         const int v = ic[(k + 1) % 3];
-        const __m512d gamma = -(_mm512_set1_pd(f.beta[k].x) * ax[v] + _mm512_set1_pd(f.beta[k].y) * ay[v] +
-                                _mm512_set1_pd(f.beta[k].z) * az[v]);
-        const __m512d sum = _mm512_set1_pd(f.c[k][0]) * i[0] + _mm512_set1_pd(f.c[k][1]) * i[1] +
-                            _mm512_set1_pd(f.c[k][2]) * i[2];
-        phi[ic[k]] += gamma * omega - h * sum;
+        gamma[k] = -(_mm512_set1_pd(f.beta[k].x) * ax[v] + _mm512_set1_pd(f.beta[k].y) * ay[v] +
+                     _mm512_set1_pd(f.beta[k].z) * az[v]);
+        sum[k] = _mm512_set1_pd(f.c[k][0]) * i[0] + _mm512_set1_pd(f.c[k][1]) * i[1] +
+                 _mm512_set1_pd(f.c[k][2]) * i[2];
+        phi[ic[k]] += gamma[k] * omega - h * sum[k];
+      }
+      if constexpr (Gradients) {
+        // grad h = -n, grad d_e = -m_e, grad Gamma_k = beta_k (see evaluate()).
+        __m512d gox = zero, goy = zero, goz = zero;
+        for (int e = 0; e < 3; ++e) {
+          const __m512d sign = _mm512_set1_pd(f.edgeDir[e]);
+          gox += sign * gOx[f.edge[e]];
+          goy += sign * gOy[f.edge[e]];
+          goz += sign * gOz[f.edge[e]];
+        }
+        __m512d px = nx * omega - h * gox, py = ny * omega - h * goy, pz = nz * omega - h * goz;
+        for (int e = 0; e < 3; ++e) {
+          const int g = f.edge[e];
+          px += d[e] * gIx[g] - i[e] * _mm512_set1_pd(f.m[e].x);
+          py += d[e] * gIy[g] - i[e] * _mm512_set1_pd(f.m[e].y);
+          pz += d[e] * gIz[g] - i[e] * _mm512_set1_pd(f.m[e].z);
+        }
+        storeGradient(grads, n, first, lanes, std::size_t(nv_) + j, px * inv4Pi, py * inv4Pi, pz * inv4Pi);
+        // Corners 0 and 1 in full; corner 2 from them, since the hats sum to 1 (the gamma_k sum
+        // to 1, the beta_k, c[k][e] and sum[k] to 0): the face's three gPhi sum to gOmega.
+        const int e0 = f.edge[0], e1 = f.edge[1], e2 = f.edge[2];
+        __m512d rx = gox, ry = goy, rz = goz;
+        for (int k = 0; k < 2; ++k) {
+          const __m512d c0 = _mm512_set1_pd(f.c[k][0]), c1 = _mm512_set1_pd(f.c[k][1]),
+                        c2 = _mm512_set1_pd(f.c[k][2]);
+          const __m512d sx = c0 * gIx[e0] + c1 * gIx[e1] + c2 * gIx[e2];
+          const __m512d sy = c0 * gIy[e0] + c1 * gIy[e1] + c2 * gIy[e2];
+          const __m512d sz = c0 * gIz[e0] + c1 * gIz[e1] + c2 * gIz[e2];
+          const __m512d qx = _mm512_set1_pd(f.beta[k].x) * omega + gamma[k] * gox + nx * sum[k] - h * sx;
+          const __m512d qy = _mm512_set1_pd(f.beta[k].y) * omega + gamma[k] * goy + ny * sum[k] - h * sy;
+          const __m512d qz = _mm512_set1_pd(f.beta[k].z) * omega + gamma[k] * goz + nz * sum[k] - h * sz;
+          gPhiX[ic[k]] += qx;
+          gPhiY[ic[k]] += qy;
+          gPhiZ[ic[k]] += qz;
+          rx -= qx;
+          ry -= qy;
+          rz -= qz;
+        }
+        gPhiX[i2] += rx;
+        gPhiY[i2] += ry;
+        gPhiZ[i2] += rz;
       }
     }
     for (int v = 0; v < nv_; ++v) {
       _mm512_store_pd(lane, phi[v] * inv4Pi);
       for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + v] = lane[l];
+      if constexpr (Gradients) storeGradient(grads, n, first, lanes, std::size_t(v), gPhiX[v] * inv4Pi, gPhiY[v] * inv4Pi,
+                                                  gPhiZ[v] * inv4Pi);
     }
-    for (int l = 0; l < lanes; ++l)
-      if (((farMask | redoMask) >> l) & 1u)
-        onCage[first + l] = evaluate(etas[first + l], coeffs + std::size_t(first + l) * nc, nullptr);
+    for (int l = 0; l < lanes; ++l) {
+      if (!(((farMask | redoMask) >> l) & 1u)) continue;
+      double* row = coeffs + std::size_t(first + l) * nc;
+      if constexpr (Gradients) {
+        thread_local std::vector<double> gradRow;
+        gradRow.resize(3 * nc);
+        onCage[first + l] = evaluate(etas[first + l], row, gradRow.data());
+        for (std::size_t j = 0; j < 3 * nc; ++j) grads[j * n + std::size_t(first + l)] = gradRow[j];
+      } else {
+        onCage[first + l] = evaluate(etas[first + l], row, nullptr);
+      }
+    }
   }
 }
 

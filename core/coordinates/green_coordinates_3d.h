@@ -37,9 +37,9 @@ class GreenCoordinates3D final : public CoordinateKernel<3> {
   /// there) replaces the closed form, whose phi loses ~1e-8 relative to cancellation that far out.
   bool evaluate(const Vec& eta, double* coeffs, double* grads) const override;
 
-  /// Coefficients only for count points: coeffs is count x (nv + nf) row-major, onCage[i] as
-  /// evaluate() returns. Vectorised over 8 points at a time where the CPU has AVX-512 (the same
-  /// values as evaluate() to about 1e-14).
+  /// count points at once: coeffs is count x (nv + nf) row-major, grads (optional) count x 3 (nv +
+  /// nf), onCage[i] as evaluate() returns. Vectorised over 8 points at a time where the CPU has
+  /// AVX-512, gradients in the same pass (the same values as evaluate() to about 1e-14).
   void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const override;
 
  private:
@@ -66,7 +66,9 @@ class GreenCoordinates3D final : public CoordinateKernel<3> {
   /// offset W = A - (A.u) u derived from x = A x B (face orientation), without the cancellation of
   /// the van Oosterom-Strackee denominator there.
   double solidAngleNearEdge(const FaceData& f, int k, const glm::dvec3& x, const Vec& eta) const;
-  void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, bool* onCage) const;
+  /// The AVX-512 batches of evaluateMany(), with or without gradients (grads ignored without).
+  template <bool Gradients>
+  void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const;
 
   int nv_ = 0, nf_ = 0, ne_ = 0;
   std::vector<glm::dvec3> verts_;

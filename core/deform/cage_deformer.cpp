@@ -13,6 +13,17 @@ namespace gc {
 namespace {
 
 constexpr std::size_t kPointsPerChunk = 128;
+/// A chunk's coefficients and gradients should stay in the core's cache (256 KiB of doubles),
+/// between the kernel writing them and the copy into the bound matrices reading them back.
+constexpr double kChunkScratchBytes = 256.0 * 1024;
+
+/// Points per parallel chunk: kPointsPerChunk, fewer (whole 16-point gradient tiles, at least
+/// one) when that many points' coefficients and gradients would outgrow kChunkScratchBytes.
+std::size_t pointsPerChunk(std::size_t coefficients, int dim, bool gradients) {
+  const double perPoint = 8.0 * double(coefficients) * (gradients ? 1.0 + dim : 1.0);
+  const std::size_t fit = std::size_t(kChunkScratchBytes / std::max(perPoint, 1.0)) / 16 * 16;
+  return std::clamp<std::size_t>(fit, 16, kPointsPerChunk);
+}
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -41,15 +52,24 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
   const std::size_t nv = rest.numVertices();
   const auto t0 = std::chrono::steady_clock::now();
   parallelFor(
-      n, kPointsPerChunk, threads,
+      n, pointsPerChunk(nc, D, options.gradients), threads,
       [&](std::size_t begin, std::size_t end) {
         const int count = static_cast<int>(end - begin);
-        // Coefficients and gradients of the chunk from one pass of the kernel.
-        std::vector<double> coeffs(static_cast<std::size_t>(count) * nc);
-        std::vector<double> grads(options.gradients ? static_cast<std::size_t>(count) * nc * D : 0);
-        std::unique_ptr<bool[]> flags(new bool[count]);
+        // Coefficients and gradients of the chunk from one pass of the kernel, into buffers each
+        // thread keeps (a fresh gradient buffer per chunk is large enough for malloc to map and
+        // zero new pages every time: that cost as much as the gradients themselves).
+        thread_local std::vector<double> coeffs, grads;
+        thread_local std::unique_ptr<bool[]> flagStore;
+        thread_local std::size_t flagCapacity = 0;
+        coeffs.resize(static_cast<std::size_t>(count) * nc);
+        if (options.gradients) grads.resize(static_cast<std::size_t>(count) * nc * D);
+        if (flagCapacity < static_cast<std::size_t>(count)) {
+          flagStore.reset(new bool[static_cast<std::size_t>(count)]);
+          flagCapacity = static_cast<std::size_t>(count);
+        }
+        bool* flags = flagStore.get();
         kernel.evaluateMany(points.data() + begin, count, coeffs.data(),
-                            options.gradients ? grads.data() : nullptr, flags.get());
+                            options.gradients ? grads.data() : nullptr, flags);
         std::size_t local = 0, localOutside = 0;
         for (int i = 0; i < count; ++i) {
           double* row = coeffs.data() + static_cast<std::size_t>(i) * nc;
@@ -59,12 +79,13 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
           if (flags[i] && options.interiorOnCage)
             method_->toInteriorLimit(rest, points[begin + std::size_t(i)], row);
           storage.weights.setRow(begin + i, row);
-          if (options.gradients) {
-            const double* gradRow = grads.data() + static_cast<std::size_t>(i) * nc * D;
-            for (int k = 0; k < D; ++k) storage.gradients[k].setRowStrided(begin + i, gradRow + k, D);
-          }
           local += flags[i] ? 1 : 0;
         }
+        if (options.gradients)
+          for (int k = 0; k < D; ++k)
+            storage.gradients[k].setColumns(begin, static_cast<std::size_t>(count),
+                                            grads.data() + static_cast<std::size_t>(k) * count,
+                                            static_cast<std::size_t>(D) * count);
         onCage += local;
         outside += localOutside;
       },

@@ -518,17 +518,41 @@ TEST_CASE("green3d: evaluateMany matches evaluate point by point", "[green3d]") 
     for (int count : {1, 5, 8, 13, 37}) {
       std::vector<double> many(std::size_t(count) * nc);
       std::unique_ptr<bool[]> onCage(new bool[count]);
+      // Coefficients alone, and coefficients with gradients from the same pass.
+      std::vector<double> withGrads(std::size_t(count) * nc), grads(std::size_t(count) * nc * 3);
+      std::unique_ptr<bool[]> onCageGrads(new bool[count]);
       g.evaluateMany(pts.data(), count, many.data(), nullptr, onCage.get());
+      g.evaluateMany(pts.data(), count, withGrads.data(), grads.data(), onCageGrads.get());
       for (int i = 0; i < count; ++i) {
         INFO("point " << i << " of " << count);
-        std::vector<double> one(nc);
-        const bool on = g.evaluate(pts[i], one.data(), nullptr);
+        std::vector<double> one(nc), oneGrads(std::size_t(nc) * 3);
+        const bool on = g.evaluate(pts[i], one.data(), oneGrads.data());
         CHECK(on == onCage[i]);
+        CHECK(on == onCageGrads[i]);
         const std::vector<double> row(many.begin() + std::size_t(i) * nc, many.begin() + std::size_t(i + 1) * nc);
+        const std::vector<double> rowG(withGrads.begin() + std::size_t(i) * nc,
+                                       withGrads.begin() + std::size_t(i + 1) * nc);
+        std::vector<double> gradRow(std::size_t(nc) * 3);  // column j holds count values
+        for (std::size_t j = 0; j < gradRow.size(); ++j) gradRow[j] = grads[j * count + i];
         REQUIRE(allFinite(row));
-        double worst = 0;
-        for (int k = 0; k < nc; ++k) worst = std::max(worst, std::abs(row[k] - one[k]) / (1 + std::abs(one[k])));
+        REQUIRE(allFinite(gradRow));
+        double worst = 0, worstG = 0, worstGrad = 0;
+        for (int k = 0; k < nc; ++k) {
+          worst = std::max(worst, std::abs(row[k] - one[k]) / (1 + std::abs(one[k])));
+          worstG = std::max(worstG, std::abs(rowG[k] - one[k]) / (1 + std::abs(one[k])));
+        }
+        // Compared relative to the row's largest gradient. Near a cage vertex the gradient's terms
+        // grow like diameter / distance and cancel, so both paths carry rounding of eps times that
+        // ratio (16 eps allowed for it there).
+        double scale = 1, nearest = std::numeric_limits<double>::infinity();
+        for (double v : oneGrads) scale = std::max(scale, std::abs(v));
+        for (const auto& v : cage.vertices) nearest = std::min(nearest, glm::length(v - pts[i]));
+        const double gradTol =
+            std::max(1e-12, 16 * std::numeric_limits<double>::epsilon() * diam / nearest);
+        for (int k = 0; k < 3 * nc; ++k) worstGrad = std::max(worstGrad, std::abs(gradRow[k] - oneGrads[k]) / scale);
         CHECK(worst <= 1e-13);
+        CHECK(worstG <= 1e-13);
+        CHECK(worstGrad <= gradTol);
       }
     }
   }
