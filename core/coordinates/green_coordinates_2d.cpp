@@ -192,14 +192,19 @@ bool GreenCoordinates2D::accumulate(const Vec& eta, double* coeffs, double* grad
   return onCage;
 }
 
-bool GreenCoordinates2D::valuesFast(const Vec& eta, double* coeffs) const {
+template <bool kGrad>
+bool GreenCoordinates2D::fastPath(const Vec& eta, double* coeffs, double* grads) const {
   const int nv = numVertices_, ne = int(edges_.size());
   std::fill(coeffs, coeffs + nv + numFaces_, 0.0);
+  if constexpr (kGrad) std::fill(grads, grads + 2 * std::size_t(nv + numFaces_), 0.0);
   const double ex = eta.x, ey = eta.y, tol = tol_;
   double lra = 0;
   for (int start = 0; start < ne; start += kBlock) {
     // Angles, foot points and distances of kBlock edges; no calls, no branches: vectorises.
     double theta[kBlock], along[kBlock], dist[kBlock], r2aBlock[kBlock], r2bBlock[kBlock];
+    // With gradients: grad theta and grad (log r_b - log r_a) of each edge.
+    double gtxBlock[kGrad ? kBlock : 1], gtyBlock[kGrad ? kBlock : 1], glxBlock[kGrad ? kBlock : 1],
+        glyBlock[kGrad ? kBlock : 1];
     int near = 0;
     // (__restrict: the block arrays do not alias the edge data, which lets GCC vectorise at -O2.)
     const double* __restrict ax = &soa_.ax[start];
@@ -223,6 +228,15 @@ bool GreenCoordinates2D::valuesFast(const Vec& eta, double* coeffs) const {
       r2aBlock[k] = r2a;
       r2bBlock[k] = r2b;
       near |= int((std::fabs(d) <= tol) & (u >= -tol) & (u <= len[k] + tol) & (len[k] > 0));
+      if constexpr (kGrad) {
+        // (Infinite at a vertex on eta, or a padding edge at eta: such values are never used,
+        // since the point is then near an edge and the block returns false, or the edge is padding.)
+        const double ia = 1.0 / r2a, ib = 1.0 / r2b;
+        gtxBlock[k] = pby * ib - pay * ia;
+        gtyBlock[k] = pax * ia - pbx * ib;
+        glxBlock[k] = pax * ia - pbx * ib;
+        glyBlock[k] = pay * ia - pby * ib;
+      }
     }
     if (near) return false;
     const int count = std::min(kBlock, ne - start);
@@ -232,10 +246,23 @@ bool GreenCoordinates2D::valuesFast(const Vec& eta, double* coeffs) const {
       const double lrb = 0.5 * std::log(r2bBlock[k]);
       if (e.len > 0) {
         const double u = along[k], d = dist[k], l = e.len, lba = lrb - lra;
-        const double phiB = kInv2Pi * e.invLen * (u * theta[k] + d * lba);
+        const double c = kInv2Pi * e.invLen;
+        const double phiB = c * (u * theta[k] + d * lba);
         coeffs[e.b] += phiB;
         coeffs[e.a] += kInv2Pi * theta[k] - phiB;
         coeffs[nv + e.face] = -kInv2Pi * (l * lrb - u * lba - l + d * theta[k]);
+        if constexpr (kGrad) {
+          // The gradients of accumulate(), from the block's grad theta and grad L.
+          const double nx = e.ty, ny = -e.tx;
+          const double gbx = c * (e.tx * theta[k] + u * gtxBlock[k] - nx * lba + d * glxBlock[k]);
+          const double gby = c * (e.ty * theta[k] + u * gtyBlock[k] - ny * lba + d * glyBlock[k]);
+          grads[2 * e.b] += gbx;
+          grads[2 * e.b + 1] += gby;
+          grads[2 * e.a] += kInv2Pi * gtxBlock[k] - gbx;
+          grads[2 * e.a + 1] += kInv2Pi * gtyBlock[k] - gby;
+          grads[2 * (nv + e.face)] = kInv2Pi * (e.tx * lba + nx * theta[k]);
+          grads[2 * (nv + e.face) + 1] = kInv2Pi * (e.ty * lba + ny * theta[k]);
+        }
       }
       lra = lrb;
     }
@@ -252,11 +279,15 @@ bool GreenCoordinates2D::dispatch(const Vec& eta, double* coeffs, double* grads)
     return accumulate<Real, false, false, true>(eta, coeffs, grads);
   }
   if (grads) {
-    if (!accumulate<Real, false, true, false>(eta, coeffs, grads)) return false;
+    if constexpr (std::is_same_v<Real, double>) {
+      if (fastPath<true>(eta, coeffs, grads)) return false;
+    } else {
+      if (!accumulate<Real, false, true, false>(eta, coeffs, grads)) return false;
+    }
     return accumulate<Real, true, true, false>(eta, coeffs, grads);
   }
   if constexpr (std::is_same_v<Real, double>) {
-    if (valuesFast(eta, coeffs)) return false;
+    if (fastPath<false>(eta, coeffs, nullptr)) return false;
   } else {
     if (!accumulate<Real, false, false, false>(eta, coeffs, grads)) return false;
   }

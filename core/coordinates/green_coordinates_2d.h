@@ -62,12 +62,14 @@ class GreenCoordinates2D final : public CoordinateKernel<2> {
   bool accumulate(const Vec& eta, double* coeffs, double* grads) const;
   template <typename Real>
   bool dispatch(const Vec& eta, double* coeffs, double* grads) const;
-  /// The common case (double, values only, eta not far): the angles of a block of edges in one
-  /// vectorisable loop, then logs and sums per edge. Returns false, leaving coeffs unspecified,
-  /// when eta may be on the cage (the caller then runs accumulate).
-  bool valuesFast(const Vec& eta, double* coeffs) const;
+  /// The common case (double, eta not far), with or without gradients: the angles (and their
+  /// gradients) of a block of edges in one vectorisable loop, then logs and sums per edge. Returns
+  /// false, leaving coeffs and grads unspecified, when eta may be on the cage (the caller then runs
+  /// accumulate).
+  template <bool kGrad>
+  bool fastPath(const Vec& eta, double* coeffs, double* grads) const;
 
-  /// Edges per block of valuesFast; the edge arrays below are padded to a multiple of it.
+  /// Edges per block of fastPath; the edge arrays below are padded to a multiple of it.
   static constexpr int kBlock = 32;
   /// Structure-of-arrays copy of edges_ for the vectorised loop (padding: zero-length edges).
   struct EdgeArrays {
