@@ -4,7 +4,8 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <vector>
+
+#include "core/util/page_buffer.h"
 
 namespace gc {
 
@@ -14,6 +15,8 @@ namespace gc {
 /// the point count (one point in a million-face cage takes a million values, not 256 times that).
 /// Weights use 256-point tiles (partial updates read 1 KB runs per column); gradients, which are
 /// only ever combined in full, use 16-point tiles so the Jacobian accumulators stay in registers.
+/// Values are unspecified until set (a bind sets every one); large storage reuses the pages of
+/// matrices released before (PageBuffer).
 template <typename Real, std::size_t Tile = 256>
 class CoordinateMatrix {
  public:
@@ -21,7 +24,7 @@ class CoordinateMatrix {
 
   CoordinateMatrix() = default;
   CoordinateMatrix(std::size_t rows, std::size_t cols)
-      : rows_(rows), cols_(cols), data_(rows * cols, Real(0)) {}
+      : rows_(rows), cols_(cols), data_(rows * cols) {}
 
   std::size_t rows() const { return rows_; }
   std::size_t cols() const { return cols_; }
@@ -66,7 +69,7 @@ class CoordinateMatrix {
     return t * cols_ * kTile + c * tileRows(t) + p % kTile;
   }
   std::size_t rows_ = 0, cols_ = 0;
-  std::vector<Real> data_;
+  PageBuffer<Real> data_;  // unspecified until written (a bind writes every value)
 };
 
 }  // namespace gc

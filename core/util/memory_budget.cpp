@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/util/errors.h"
+#include "core/util/page_buffer.h"
 
 namespace gc {
 
@@ -43,7 +44,8 @@ double availableMemoryBytes() {
     if (line.rfind("MemAvailable:", 0) != 0) continue;
     std::istringstream fields(line.substr(13));
     double kib = 0;
-    if (fields >> kib) return kib * 1024.0;
+    // Pages this process keeps for its next matrices count as available to it.
+    if (fields >> kib) return kib * 1024.0 + double(cachedPageBytes());
   }
   return 0;
 }

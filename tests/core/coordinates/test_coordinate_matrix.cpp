@@ -2,6 +2,7 @@
 // the tile-wise combinations equal to a plain row-by-row sum for every tile shape.
 #include <catch2/catch.hpp>
 #include <glm/glm.hpp>
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -67,5 +68,28 @@ TEST_CASE("tile-wise combinations equal the plain sums with partial last tiles",
           expected + plain[p * cols + 2] * C[2] - plain[p * cols + 9] * C[9];
       CHECK(glm::length(partial[p] - expectedPartial) <= 1e-13);
     }
+  }
+}
+
+TEST_CASE("setColumns stores the same values as set, across tiles and a partial last tile", "[matrix]") {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t rows : {7u, 16u, 40u, 300u}) {
+    INFO("rows " << rows);
+    const std::size_t cols = 5;
+    GradientMatrix<float> byColumns(rows, cols), bySet(rows, cols);
+    // Chunks of 24 points (not tile-aligned): columns of `count` values each.
+    for (std::size_t first = 0; first < rows; first += 24) {
+      const std::size_t count = std::min<std::size_t>(24, rows - first);
+      std::vector<double> columns(cols * count);
+      for (std::size_t c = 0; c < cols; ++c)
+        for (std::size_t i = 0; i < count; ++i) {
+          columns[c * count + i] = u(rng);
+          bySet.set(first + i, c, columns[c * count + i]);
+        }
+      byColumns.setColumns(first, count, columns.data(), count);
+    }
+    for (std::size_t p = 0; p < rows; ++p)
+      for (std::size_t c = 0; c < cols; ++c) REQUIRE(byColumns.get(p, c) == bySet.get(p, c));
   }
 }
