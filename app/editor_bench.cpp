@@ -14,6 +14,7 @@
 #include "app/render_bench.h"
 #include "core/scene/scene_deformation.h"
 #include "core/util/errors.h"
+#include "render/draw_floor.h"
 #include "ui/editor.h"
 #include "ui/input_script.h"
 #include "ui/script_runner.h"
@@ -77,6 +78,19 @@ void benchEditorDrag(const std::string& prefix, Scene scene, int frames, glm::iv
               f.deform.worst);
   std::printf("%seditor_drag_draw_ms: median %.1f worst %.1f\n", p, f.draw.median, f.draw.worst);
   std::printf("%seditor_drag_ui_ms: median %.1f worst %.1f\n", p, f.ui.median, f.ui.worst);
+  // The floor: the same mesh, deformed as the drag left it, drawn plain in the same context at
+  // the first view's size.
+  if (!editor.views().empty()) {
+    const PickView& view = editor.views().front();
+    std::vector<glm::dvec3> positions = editor.scene().model.positions;
+    const DeformedModel& shown = editor.session().slot(editor.scene().view.front()).model();
+    if (shown.positions.size() == positions.size()) positions = shown.positions;
+    const double floor = plainDrawMilliseconds(positions, editor.scene().model.triangles, view.matrices,
+                                               view.viewport.width, view.viewport.height, frames);
+    std::printf("%seditor_view: %dx%d\n", p, view.viewport.width, view.viewport.height);
+    std::printf("%splain_draw_ms: median %.1f\n", p, floor);
+    std::printf("%seditor_draw_over_plain: %.2f\n", p, f.draw.median / floor);
+  }
 }
 
 namespace {

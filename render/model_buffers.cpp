@@ -9,7 +9,6 @@
 #include <utility>
 
 #include "core/util/errors.h"
-#include "core/io/mesh.h"
 #include "render/gl.h"
 
 namespace gc {
@@ -52,7 +51,7 @@ void ModelBuffers::setModel(const SceneModel& model, bool withNormals) {
   release();
   numVertices_ = int(n);
   numTriangles_ = int(model.triangles.size());
-  triangles_ = model.triangles;
+  vertexNormals_ = VertexNormals(model.triangles, n);
 
   // Unique edges for the wireframe, each (min, max) once.
   std::vector<std::pair<unsigned, unsigned>> edges;
@@ -147,9 +146,7 @@ void ModelBuffers::uploadPositions(const std::vector<glm::dvec3>& positions, boo
   glBindBuffer(GL_ARRAY_BUFFER, positions_);
   glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(scratch_.size() * sizeof(float)), scratch_.data());
   if (!withNormals) return;
-  const std::vector<glm::dvec3> normals = computeVertexNormals(positions, triangles_);
-  for (std::size_t i = 0; i < normals.size(); ++i)
-    for (int k = 0; k < 3; ++k) scratch_[3 * i + k] = float(normals[i][k]);
+  vertexNormals_.compute(positions, scratch_.data(), 0);
   glBindBuffer(GL_ARRAY_BUFFER, normals_);
   glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(scratch_.size() * sizeof(float)), scratch_.data());
 }

@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "core/geometry/vertex_normals.h"
 #include "core/scene/scene.h"
 
 namespace gc {
@@ -69,7 +70,7 @@ class ModelBuffers {
   unsigned triangleIndices_ = 0, edgeIndices_ = 0;
   int numVertices_ = 0, numTriangles_ = 0, numEdges_ = 0;
   bool hasColours_ = false, hasTexcoords_ = false, hasDistortion_ = false;
-  std::vector<std::array<int, 3>> triangles_;
+  VertexNormals vertexNormals_;  ///< the model's triangles, for the normals of each upload
   std::vector<float> scratch_;
 };
 

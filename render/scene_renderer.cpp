@@ -32,8 +32,7 @@ bool SceneRenderer::ModelKey::operator==(const ModelKey& o) const {
 }
 
 SceneRenderer::SceneRenderer(const std::string& fontPath)
-    : modelProgram_("model", shaderFiles("model.vert", "", "model.frag")),
-      flatProgram_("flat", shaderFiles("flat.vert", "", "flat.frag")),
+    : flatProgram_("flat", shaderFiles("flat.vert", "", "flat.frag")),
       lineProgram_("line", shaderFiles("line.vert", "line.geom", "line.frag")),
       pointProgram_("point", shaderFiles("point.vert", "", "point.frag")) {
   try {
@@ -54,6 +53,21 @@ SceneRenderer::SceneRenderer(const std::string& fontPath)
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, streamIndices_);
   glBindVertexArray(0);
   checkGl("SceneRenderer()");
+}
+
+const ShaderProgram& SceneRenderer::modelProgram(int colourMode, bool textureAlpha, bool lit,
+                                                 bool screenNormals) {
+  const int key = colourMode | (textureAlpha ? 4 : 0) | (lit ? 8 : 0) | (screenNormals ? 16 : 0);
+  auto it = modelPrograms_.find(key);
+  if (it == modelPrograms_.end()) {
+    const ShaderSources sources = withDefines(shaderFiles("model.vert", "", "model.frag"),
+                                              {{"COLOUR_MODE", colourMode},
+                                               {"TEXTURE_ALPHA", textureAlpha ? 1 : 0},
+                                               {"LIT", lit ? 1 : 0},
+                                               {"SCREEN_NORMALS", screenNormals ? 1 : 0}});
+    it = modelPrograms_.emplace(key, ShaderProgram("model", sources)).first;
+  }
+  return it->second;
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -479,20 +493,18 @@ void SceneRenderer::drawModel(const FrameInput& in, const ViewLayout& view) {
     colourMode = 1;
 
   const glm::mat4 viewMatrix(view.matrices.view), projection(view.matrices.projection);
-  modelProgram_.use();
-  modelProgram_.setMat4("uView", viewMatrix);
-  modelProgram_.setMat4("uProjection", projection);
-  modelProgram_.setFloat("uLogMax", float(DistortionScale(scene.display.distortionMax).logTop()));
-  modelProgram_.setInt("uColourMode", colourMode);
-  modelProgram_.setInt("uTextureAlpha", textured ? 1 : 0);
-  modelProgram_.setInt("uLit", is3d ? 1 : 0);
-  modelProgram_.setInt("uScreenNormals", in.gpuPositions ? 1 : 0);
-  modelProgram_.setVec3("uMaterial", palette::kMaterial);
-  modelProgram_.setVec3("uFillDirection", glm::normalize(glm::vec3(-0.55f, 0.75f, 0.35f)));
+  const bool textureAlpha = textured && colourMode == 3;
+  const ShaderProgram& program = modelProgram(colourMode, textureAlpha, is3d, is3d && in.gpuPositions);
+  program.use();
+  program.setMat4("uView", viewMatrix);
+  program.setMat4("uProjection", projection);
+  program.setFloat("uLogMax", float(DistortionScale(scene.display.distortionMax).logTop()));
+  program.setVec3("uMaterial", palette::kMaterial);
+  program.setVec3("uFillDirection", glm::normalize(glm::vec3(-0.55f, 0.75f, 0.35f)));
   glm::vec3 stops[9];
   for (int i = 0; i < 9; ++i) stops[i] = distortionColourStops()[std::size_t(i)];
-  modelProgram_.setVec3Array("uMap", stops, 9);
-  modelProgram_.setInt("uTexture", 0);
+  program.setVec3Array("uMap", stops, 9);
+  program.setInt("uTexture", 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, texture_);
 
@@ -508,8 +520,14 @@ void SceneRenderer::drawModel(const FrameInput& in, const ViewLayout& view) {
   } else {
     glDisable(GL_DEPTH_TEST);
   }
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  // Only a picture's texels can be transparent (premultiplied); other fragments are opaque and
+  // need no read of the frame (costly on a software rasteriser).
+  if (colourMode == 2 || textureAlpha) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  } else {
+    glDisable(GL_BLEND);
+  }
   if (scene.display.wireframe && is3d) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);

@@ -173,7 +173,11 @@ class SceneRenderer {
                   const glm::vec4& outline);
   void uploadTexture(const Image& picture);
 
-  ShaderProgram modelProgram_, flatProgram_, lineProgram_, pointProgram_;
+  /// The model program of one variant (model.frag explains them), compiled on first use.
+  const ShaderProgram& modelProgram(int colourMode, bool textureAlpha, bool lit, bool screenNormals);
+
+  std::map<int, ShaderProgram> modelPrograms_;  ///< by variant (modelProgram's bits)
+  ShaderProgram flatProgram_, lineProgram_, pointProgram_;
   std::unique_ptr<TextRenderer> text_;
   std::string textWarning_;
   std::string textureWarning_;

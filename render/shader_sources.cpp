@@ -25,4 +25,17 @@ ShaderSources shaderFiles(const std::string& vertex, const std::string& geometry
   return sources;
 }
 
+ShaderSources withDefines(ShaderSources sources,
+                          const std::vector<std::pair<std::string, int>>& defines) {
+  std::string block;
+  for (const auto& [name, value] : defines)
+    block += "#define " + name + " " + std::to_string(value) + "\n";
+  for (std::string* text : {&sources.vertex, &sources.geometry, &sources.fragment}) {
+    const std::size_t end = text->find('\n');
+    if (text->empty() || end == std::string::npos) continue;
+    text->insert(end + 1, block + "#line 2\n");
+  }
+  return sources;
+}
+
 }  // namespace gc

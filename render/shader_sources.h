@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/shader_program.h"
@@ -24,5 +25,10 @@ std::string shaderSource(const std::string& name);
 /// files named for compile errors.
 ShaderSources shaderFiles(const std::string& vertex, const std::string& geometry,
                           const std::string& fragment);
+
+/// `sources` with "#define NAME VALUE" lines put after each stage's #version line (and a #line
+/// directive, so compile errors keep naming the file's own line numbers).
+ShaderSources withDefines(ShaderSources sources,
+                          const std::vector<std::pair<std::string, int>>& defines);
 
 }  // namespace gc

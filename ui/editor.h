@@ -120,6 +120,8 @@ class Editor {
   void saveScreenshot(const std::string& path) const;
   const std::vector<EditorAction>& actions() const { return actions_; }
   const Scene& scene() const { return doc_.scene(); }
+  /// The views drawn by the last frame: their matrices and their pixels in the window.
+  const std::vector<PickView>& views() const { return pickViews_; }
   const MessageLog& log() const { return log_; }
   const Selection& selection() const { return selection_; }
   bool dirty() const { return doc_.dirty(); }

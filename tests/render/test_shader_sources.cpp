@@ -42,3 +42,28 @@ TEST_CASE("a shader that fails to compile is reported with its file and line",
     CHECK(message.find("0:" + std::to_string(lines)) != std::string::npos);
   }
 }
+
+TEST_CASE("defines go after the version line and keep the file's line numbers in errors",
+          "[render][shaders]") {
+  const ShaderSources plain = shaderFiles("model.vert", "", "model.frag");
+  const ShaderSources defined = withDefines(plain, {{"COLOUR_MODE", 3}, {"LIT", 0}});
+  CHECK(defined.fragment.rfind("#version 330 core\n#define COLOUR_MODE 3\n#define LIT 0\n#line 2\n", 0) == 0);
+  CHECK(defined.fragment.substr(defined.fragment.find("#line 2\n") + 8) ==
+        plain.fragment.substr(plain.fragment.find('\n') + 1));
+  CHECK(defined.vertex.find("#define COLOUR_MODE 3\n") != std::string::npos);
+  CHECK(defined.geometry.empty());
+  const std::unique_ptr<GlContext> ctx = test::headlessContextOrSkip();
+  if (!ctx) return;
+  ShaderSources broken = withDefines(shaderFiles("flat.vert", "", "flat.frag"), {{"UNUSED", 1}});
+  broken.fragment += "this is not GLSL;\n";
+  const std::string original = shaderFiles("flat.vert", "", "flat.frag").fragment;
+  const int lines = int(std::count(original.begin(), original.end(), '\n')) + 1;
+  try {
+    ShaderProgram program("flat", broken);
+    FAIL("the broken shader compiled");
+  } catch (const GlError& e) {
+    const std::string message = e.what();
+    INFO(message);
+    CHECK(message.find("0:" + std::to_string(lines)) != std::string::npos);
+  }
+}

@@ -1,0 +1,32 @@
+// Area-weighted vertex normals of a triangle mesh, recomputed every frame a model moves.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace gc {
+
+/// The sum of the (area-weighted) normals of a vertex's triangles, normalised (zero where it
+/// vanishes or is not finite): the same as computeVertexNormals, in parallel. The vertex-triangle
+/// incidence is built once, so each frame is two parallel passes (face normals, then each
+/// vertex's sum of its faces' in a fixed order: the result does not depend on the threads).
+class VertexNormals {
+ public:
+  VertexNormals() = default;
+  /// Triangles referring to vertices 0..numVertices - 1 (checked by the caller).
+  VertexNormals(const std::vector<std::array<int, 3>>& triangles, std::size_t numVertices);
+
+  /// Writes 3 floats per vertex of `points` (numVertices of them) to `out`.
+  void compute(const std::vector<glm::dvec3>& points, float* out, int threads) const;
+
+ private:
+  std::vector<std::array<int, 3>> triangles_;
+  std::vector<std::size_t> first_;  ///< CSR: vertex v's triangles are faces_[first_[v]..first_[v+1])
+  std::vector<int> faces_;
+  mutable std::vector<glm::dvec3> faceNormals_;
+};
+
+}  // namespace gc
