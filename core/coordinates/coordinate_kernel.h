@@ -1,6 +1,7 @@
 // The per-point contract shared by every coordinate kind (Green, Mean Value; 2D and 3D).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -36,11 +37,21 @@ class CoordinateKernel {
   /// One pass computes both, so a bind with gradients shares every term with the coefficients.
   virtual void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const {
     const std::size_t nc = static_cast<std::size_t>(numCoefficients()), n = static_cast<std::size_t>(count);
-    std::vector<double> row(grads ? D * nc : 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      onCage[i] = evaluate(etas[i], coeffs + i * nc, grads ? row.data() : nullptr);
-      if (grads)
-        for (std::size_t j = 0; j < D * nc; ++j) grads[j * n + i] = row[j];
+    if (!grads) {
+      for (std::size_t i = 0; i < n; ++i) onCage[i] = evaluate(etas[i], coeffs + i * nc, nullptr);
+      return;
+    }
+    // Gradient rows of kRows points at a time, then written out as runs of kRows values per
+    // column (one cache line each, instead of a line per value).
+    constexpr std::size_t kRows = 8;
+    const std::size_t width = D * nc;
+    std::vector<double> rows(kRows * width);
+    for (std::size_t first = 0; first < n; first += kRows) {
+      const std::size_t m = std::min(kRows, n - first);
+      for (std::size_t i = 0; i < m; ++i)
+        onCage[first + i] = evaluate(etas[first + i], coeffs + (first + i) * nc, rows.data() + i * width);
+      for (std::size_t j = 0; j < width; ++j)
+        for (std::size_t i = 0; i < m; ++i) grads[j * n + first + i] = rows[i * width + j];
     }
   }
 };
