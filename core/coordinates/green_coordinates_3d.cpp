@@ -466,14 +466,11 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
       const __m512d t = len * (al[a] + al[b] + len);
       const __mmask8 ok = _mm512_cmp_pd_mask(q, tiny * t, _CMP_GT_OQ);
       const __m512d safeQ = _mm512_mask_mov_pd(one, ok, q);
-      // With gradients 1 / q is needed anyway: one division gives both.
-      __m512d invQ = zero, ratio;
-      if constexpr (Gradients) {
-        invQ = _mm512_maskz_mov_pd(ok, reciprocal(safeQ));
-        ratio = t * invQ;
-      } else {
-        ratio = _mm512_maskz_div_pd(ok, t, safeQ);
-      }
+      // (The coefficients are the same bits with or without gradients: 1 / q for the gradients
+      // does not replace the division.)
+      const __m512d ratio = _mm512_maskz_div_pd(ok, t, safeQ);
+      __m512d invQ = zero;
+      if constexpr (Gradients) invQ = _mm512_maskz_mov_pd(ok, reciprocal(safeQ));
       ie[e] = ratio;  // 0 where not ok: log1p below keeps it 0
       de[e] = dot;
       redoMask |= _mm512_cmp_pd_mask(q, _mm512_set1_pd(kNearEdge) * ll, _CMP_LT_OQ);

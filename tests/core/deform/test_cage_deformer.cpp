@@ -125,6 +125,39 @@ TEMPLATE_TEST_CASE_SIG("partial update equals full deformation", "[deformer]", (
       }
 }
 
+TEMPLATE_TEST_CASE_SIG("a bind with gradients stores the same coordinates as one without",
+                       "[deformer]", ((int D), D), 2, 3) {
+  // Distortion colours on or off must not move the model: the one pass that computes gradients
+  // gives the coefficients of the pass without, to the bit (inside, outside and near the cage).
+  std::vector<Cage<D>> cages;
+  if constexpr (D == 2) cages = cages2(); else cages = cages3();
+  for (const auto& cage : cages) {
+    typename Cage<D>::Vec lo = cage.vertices[0], hi = cage.vertices[0];
+    for (const auto& v : cage.vertices) {
+      lo = glm::min(lo, v);
+      hi = glm::max(hi, v);
+    }
+    auto pts = test::randomPointsInBox<D>(9, 300, lo - 0.3 * (hi - lo), hi + 0.3 * (hi - lo));
+    pts.push_back(cage.vertices[0]);
+    pts.push_back(0.5 * (cage.vertices[0] + cage.vertices[1]));
+    for (const std::string method : {"green", "mvc"}) {
+      INFO(method << ", cage of " << cage.numVertices() << " vertices");
+      BindOptions values, withGradients;
+      values.precision = withGradients.precision = Precision::Double;
+      withGradients.gradients = true;
+      auto a = bound(method, cage, pts, values), b = bound(method, cage, pts, withGradients);
+      std::vector<double> ra(a.numCoefficients()), rb(b.numCoefficients());
+      std::size_t differing = 0;
+      for (std::size_t p = 0; p < pts.size(); ++p) {
+        a.coordinateRow(p, ra.data());
+        b.coordinateRow(p, rb.data());
+        differing += ra == rb ? 0 : 1;
+      }
+      CHECK(differing == 0);
+    }
+  }
+}
+
 TEMPLATE_TEST_CASE_SIG("results do not depend on the thread count", "[deformer]", ((int D), D), 2, 3) {
   std::vector<Cage<D>> cages;
   if constexpr (D == 2) cages = cages2(); else cages = cages3();
