@@ -381,6 +381,9 @@ void Editor::drawMenuBar() {
         runAction(a, "");
     }
     if (subOpen) ImGui::EndMenu();
+    // Escape closes the open menu with its submenus (the editor ignores keys while a menu is
+    // open, so the same press does nothing else).
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) ImGui::CloseCurrentPopup();
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();

@@ -1039,3 +1039,40 @@ TEST_CASE("an error names the file once", "[ui][editor]") {
   REQUIRE(first != std::string::npos);
   CHECK(r.err.find("broken.json", first + 1) == std::string::npos);  // named once
 }
+
+namespace {
+
+gc::Image cropOf(const Workspace& w, const std::string& name, const PixelRect& rect) {
+  return gc::test::crop(gc::readImageFile(w.path(name)), rect);
+}
+
+const PixelRect kMenuBar{0, 0, 960, 21};
+
+}  // namespace
+
+TEST_CASE("Escape closes an open menu, and the same press does nothing else", "[ui][editor]") {
+  Workspace w;
+  // Two points of a loop being clicked: Escape given to the view would drop them.
+  const Run r = w.script("menu.txt",
+                         "menu \"File/New 2D scene from checkerboard\" 8x8\n"
+                         "click 110 35\n"
+                         "click 510 35\n"
+                         "screenshot before.png\n"
+                         "click 20 10\n"  // File
+                         "screenshot open.png\n"
+                         "key ESCAPE\n"
+                         "mouse-move 510 35\n"
+                         "screenshot closed.png\n"
+                         "click 510 435\n"
+                         "click 110 435\n"
+                         "click 110 35\n"
+                         "menu \"File/Save scene as\" saved.json\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(clearlyDifferent(w.view("before.png"), w.view("open.png")));  // the menu is over the view
+  CHECK(samePicture(w.view("before.png"), w.view("closed.png")));
+  CHECK(samePicture(cropOf(w, "before.png", kMenuBar), cropOf(w, "closed.png", kMenuBar)));
+  CHECK_THAT(r.err, !Contains("the loop was dropped"));
+  CHECK_THAT(r.err, Contains("closed the cage (4 vertices)"));
+  CHECK(gc::loadScene(w.path("saved.json")).restCage2.numVertices() == 4);
+}
