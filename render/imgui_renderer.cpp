@@ -23,9 +23,10 @@ std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t bytes) {
   return h;
 }
 
-/// Whether the rectangles share pixels (anti-aliasing fringes of up to a pixel do not count).
-bool overlaps(const ImGuiRenderer::Rect& a, const ImGuiRenderer::Rect& b) {
-  constexpr float f = 1.0f;
+/// Whether the rectangles share more than `fringe` pixels across (anti-aliasing fringes do not
+/// count).
+bool overlaps(const ImGuiRenderer::Rect& a, const ImGuiRenderer::Rect& b, float fringe = 1.0f) {
+  const float f = fringe;
   return a.x + f < b.x + b.width && b.x + f < a.x + a.width && a.y + f < b.y + b.height &&
          b.y + f < a.y + a.height;
 }
@@ -58,6 +59,8 @@ std::vector<ImGuiRenderer::ListState> ImGuiRenderer::describe(ImDrawData* data) 
     std::uint64_t h = 1469598103934665603ull;
     h = fnv1a(h, list->VtxBuffer.Data, std::size_t(list->VtxBuffer.Size) * sizeof(ImDrawVert));
     h = fnv1a(h, list->IdxBuffer.Data, std::size_t(list->IdxBuffer.Size) * sizeof(ImDrawIdx));
+    // What the list covers: each command's triangles within its clip rectangle (a window's items
+    // scrolled partly out of it have vertices beyond it), united.
     float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
     for (const ImDrawCmd& c : list->CmdBuffer) {
       h = fnv1a(h, &c.ClipRect, sizeof c.ClipRect);
@@ -65,13 +68,24 @@ std::vector<ImGuiRenderer::ListState> ImGuiRenderer::describe(ImDrawData* data) 
       h = fnv1a(h, &c.ElemCount, sizeof c.ElemCount);
       h = fnv1a(h, &c.IdxOffset, sizeof c.IdxOffset);
       h = fnv1a(h, &c.VtxOffset, sizeof c.VtxOffset);
-    }
-    // What the list covers: its vertices' bounding box.
-    for (const ImDrawVert& v : list->VtxBuffer) {
-      x0 = std::min(x0, v.pos.x);
-      y0 = std::min(y0, v.pos.y);
-      x1 = std::max(x1, v.pos.x);
-      y1 = std::max(y1, v.pos.y);
+      if (c.UserCallback || c.ElemCount == 0) continue;
+      float cx0 = 1e30f, cy0 = 1e30f, cx1 = -1e30f, cy1 = -1e30f;
+      for (unsigned i = c.IdxOffset; i < c.IdxOffset + c.ElemCount; ++i) {
+        const ImDrawVert& v = list->VtxBuffer[int(c.VtxOffset + list->IdxBuffer[int(i)])];
+        cx0 = std::min(cx0, v.pos.x);
+        cy0 = std::min(cy0, v.pos.y);
+        cx1 = std::max(cx1, v.pos.x);
+        cy1 = std::max(cy1, v.pos.y);
+      }
+      cx0 = std::max(cx0, c.ClipRect.x);
+      cy0 = std::max(cy0, c.ClipRect.y);
+      cx1 = std::min(cx1, c.ClipRect.z);
+      cy1 = std::min(cy1, c.ClipRect.w);
+      if (cx1 <= cx0 || cy1 <= cy0) continue;
+      x0 = std::min(x0, cx0);
+      y0 = std::min(y0, cy0);
+      x1 = std::max(x1, cx1);
+      y1 = std::max(y1, cy1);
     }
     s.hash = h;
     if (x1 > x0 && y1 > y0) s.bounds = {x0, y0, x1 - x0, y1 - y0};
@@ -81,11 +95,18 @@ std::vector<ImGuiRenderer::ListState> ImGuiRenderer::describe(ImDrawData* data) 
 }
 
 bool ImGuiRenderer::fullRedrawNeeded(ImDrawData* data, int width, int height) {
-  if (width != width_ || height != height_ || int(lists_.size()) != data->CmdListsCount)
-    return true;
-  for (int n = 0; n < data->CmdListsCount; ++n) {
-    const char* owner = data->CmdLists[n]->_OwnerName;
-    if (lists_[std::size_t(n)].owner != (owner ? owner : "")) return true;
+  described_ = describe(data);
+  describedData_ = data;
+  if (width != width_ || height != height_ || lists_.size() != described_.size()) return true;
+  for (std::size_t n = 0; n < described_.size(); ++n)
+    if (lists_[n].owner != described_[n].owner) return true;
+  // A changed list drawn again over the kept pixels of another (a dialog over the panels) would
+  // blend its translucent parts over what it drew there last frame: everything is drawn afresh.
+  // Neighbours sharing an anti-aliased edge (a pixel on each side) do not count.
+  for (std::size_t n = 0; n < described_.size(); ++n) {
+    if (described_[n].hash == lists_[n].hash) continue;
+    for (std::size_t m = 0; m < described_.size(); ++m)
+      if (m != n && overlaps(described_[n].bounds, described_[m].bounds, 2.0f)) return true;
   }
   return false;
 }
@@ -94,7 +115,8 @@ void ImGuiRenderer::render(ImDrawData* data, unsigned framebuffer, int width, in
                            const Rect& live) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, width, height);
-  std::vector<ListState> now = describe(data);
+  std::vector<ListState> now = data == describedData_ ? std::move(described_) : describe(data);
+  describedData_ = nullptr;
   if (full) {
     ImGui_ImplOpenGL3_RenderDrawData(data);
   } else {

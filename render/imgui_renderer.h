@@ -17,8 +17,10 @@ namespace gc {
 /// from one frame to the next. So render() can keep the target's pixels from the last frame: a
 /// window (draw list) is drawn again only when its vertices, indices or commands changed, or when
 /// it overlaps the `live` rectangle that the caller has redrawn this frame (the 3D view under the
-/// panels). When the set of windows changes (a menu, popup or tooltip opens or closes) everything
-/// is drawn, and the caller must have cleared the target first (fullRedrawNeeded()).
+/// panels). When the set of windows changes (a menu, popup or tooltip opens or closes), or a
+/// changed window overlaps another one (its translucent parts would blend over what it drew
+/// there last frame: a dialog's edges, a modal's dimming), everything is drawn, and the caller
+/// must have cleared the target first (fullRedrawNeeded()).
 class ImGuiRenderer {
  public:
   /// Throws GlError when the backend's shaders or font texture cannot be made.
@@ -36,7 +38,8 @@ class ImGuiRenderer {
   };
 
   /// Whether `data` must be drawn whole onto a cleared target (its windows are not those of the
-  /// last frame drawn into this target size, or forget() was called).
+  /// last frame drawn into this target size, a changed window overlaps another, or forget() was
+  /// called).
   bool fullRedrawNeeded(ImDrawData* data, int width, int height);
 
   /// Draws `data` into framebuffer object `framebuffer` (0: the default one) of width x height:
@@ -56,6 +59,9 @@ class ImGuiRenderer {
   std::vector<ListState> describe(ImDrawData* data) const;
 
   std::vector<ListState> lists_;
+  /// fullRedrawNeeded()'s description of the frame it was given, for render() of the same frame.
+  std::vector<ListState> described_;
+  const ImDrawData* describedData_ = nullptr;
   int width_ = 0, height_ = 0;
 };
 

@@ -46,6 +46,9 @@ void applyStyle(float scale) {
   style.Colors[ImGuiCol_WindowBg] = ImVec4(0.96f, 0.96f, 0.97f, 1.0f);
   style.Colors[ImGuiCol_PopupBg] = ImVec4(0.98f, 0.98f, 0.99f, 1.0f);
   style.Colors[ImGuiCol_Header] = ImVec4(0.80f, 0.86f, 0.95f, 1.0f);
+  // Dialogs do not darken the window behind them: the scene, the panels and the log stay readable
+  // while a file name is typed (a dialog is modal all the same: clicks outside it do nothing).
+  style.Colors[ImGuiCol_ModalWindowDimBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.0f);
   style.ScaleAllSizes(scale);
 }
 

@@ -1076,3 +1076,31 @@ TEST_CASE("Escape closes an open menu, and the same press does nothing else", "[
   CHECK_THAT(r.err, Contains("closed the cage (4 vertices)"));
   CHECK(gc::loadScene(w.path("saved.json")).restCage2.numVertices() == 4);
 }
+
+namespace {
+
+/// The window parts of a 960x600 frame outside the file browser (centred, x in [193, 767),
+/// y in [90, 510)) besides the menu bar: the side column's top beside the browser, the log's lines
+/// at its left end (below its title, which loses its focus colour to the dialog) and the status
+/// bar.
+const PixelRect kColumnBesideDialog{780, 21, 180, 400};
+const PixelRect kLogLeft{0, 472, 180, 106};
+const PixelRect kStatusBar{0, 580, 960, 20};
+
+}  // namespace
+
+TEST_CASE("typing into a dialog's field leaves the menu bar, panels and log drawn as they were",
+          "[ui][editor]") {
+  Workspace w;
+  std::string typing = "screenshot before.png\nmenu \"File/Save scene as\"\n";
+  for (const char* c : {"s", "c", "e", "n", "e", "-", "2"})
+    typing += std::string("type ") + c + "\nwait 2\n";
+  const Run r = w.script("type.txt", typing + "screenshot typing.png\nkey ESCAPE\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(clearlyDifferent(w.view("before.png"), w.view("typing.png")));  // the browser is open
+  for (const PixelRect& part : {kMenuBar, kColumnBesideDialog, kLogLeft, kStatusBar}) {
+    INFO("x " << part.x << " y " << part.y << " " << part.width << "x" << part.height);
+    CHECK(samePicture(cropOf(w, "before.png", part), cropOf(w, "typing.png", part)));
+  }
+}
