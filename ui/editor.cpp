@@ -461,6 +461,9 @@ void Editor::frame(int width, int height) {
   input_->beginFrame(width, height, dt);
   imguiRenderer_->newFrame();
   ImGui::NewFrame();
+  // A menu, prompt or dialog drawn in this frame (one that closes now was still drawn).
+  const bool popupAtStart =
+      ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   floatingRects_.clear();
   // The fixed panels have no borders: they end exactly where the view begins (imgui_renderer.h).
   ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
@@ -547,6 +550,9 @@ void Editor::frame(int width, int height) {
                                  float(viewport_.height)};
   imguiRenderer_->render(ui, window_->handle(), width, height, full, live);
   if (options_.finishEachPart) waitForGl();
+  if (!pendingScreenshot_.empty() && !popupAtStart && !modalOpen_ && !browser_.isOpen() &&
+      prompt_ == Prompt::None)
+    writePendingScreenshot();
   last_.total = millisecondsSince(start);
   last_.deform = deformMs;
   last_.scene = sceneMs;
@@ -560,6 +566,17 @@ void Editor::saveScreenshot(const std::string& path) const {
   if (!window_) throw InvalidInput("no frame has been drawn yet");
   createParentFolder(path);
   writePngFile(path, window_->read());
+}
+
+void Editor::writePendingScreenshot() {
+  const std::string path = std::move(pendingScreenshot_);
+  pendingScreenshot_.clear();
+  try {
+    saveScreenshot(path);
+    log_.info("saved a screenshot to " + path);
+  } catch (const std::exception& e) {
+    reportError("could not save the screenshot " + path, e);
+  }
 }
 
 }  // namespace gc

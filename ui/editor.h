@@ -116,7 +116,8 @@ class Editor {
   std::optional<glm::dvec2> cageVertexPixel(int vertex, std::string* why) const;
   /// Whether a bind is running.
   bool binding() const;
-  /// Writes the last frame as a PNG (atomically).
+  /// Writes the last frame as a PNG (atomically). File > Save screenshot instead writes the next
+  /// frame drawn without a menu, prompt or dialog (the browser that asked for the file included).
   void saveScreenshot(const std::string& path) const;
   const std::vector<EditorAction>& actions() const { return actions_; }
   const Scene& scene() const { return doc_.scene(); }
@@ -269,6 +270,8 @@ class Editor {
   void drawRecoveryBanner();
   void askForPath(const std::string& title, FileBrowserMode mode, std::vector<FileFilter> filters,
                   const std::string& defaultName, std::function<void(const std::string&)> then);
+  /// Writes pendingScreenshot_ from this frame (called at the end of a frame without popups).
+  void writePendingScreenshot();
   std::string toolName() const;
 
   EditorOptions options_;
@@ -314,6 +317,8 @@ class Editor {
   std::vector<PickView> pickViews_;                  ///< views_ for picking
   std::vector<std::array<float, 4>> floatingRects_;  ///< ImGui windows over the view (x, y, w, h)
   bool modalOpen_ = false;
+  /// File > Save screenshot's file, written at the end of the next frame without popups.
+  std::string pendingScreenshot_;
   bool drawFailed_ = false;  ///< reported once, not every frame
   bool showLog_ = true;
   bool showHelp_ = false;

@@ -98,13 +98,8 @@ void Editor::buildActions() {
        }});
   add({"File/Save screenshot", "F12", true, FileBrowserMode::Save, {kPng}, false, nullptr, nullptr,
        [this](const std::string& p) {
-         const std::string path = withDefaultExtension(absolute(p), kPng);
-         try {
-           saveScreenshot(path);
-           log_.info("saved a screenshot to " + path);
-         } catch (const std::exception& e) {
-           reportError("could not save the screenshot " + path, e);
-         }
+         // Of the next frame without the menu or the file browser over the scene.
+         pendingScreenshot_ = withDefaultExtension(absolute(p), kPng);
        }});
   add({"File/Recover autosave", "", false, {}, {}, true, [this] { return doc_.recovery().has_value(); }, nullptr,
        [this](const std::string&) { guardUnsaved("recover the autosave", [this] { recoverFromAutosave(); }); }});

@@ -1104,3 +1104,35 @@ TEST_CASE("typing into a dialog's field leaves the menu bar, panels and log draw
     CHECK(samePicture(cropOf(w, "before.png", part), cropOf(w, "typing.png", part)));
   }
 }
+
+TEST_CASE("F12 and File > Save screenshot save the window without the file browser",
+          "[ui][editor]") {
+  Workspace w;
+  const Run r = w.script("shots.txt",
+                         "key F12\n"
+                         "type f12.png\n"
+                         "key ENTER\n"
+                         "wait 2\n"
+                         "screenshot after-f12.png\n"
+                         "click 20 10\n"   // File
+                         "click 70 371\n"  // Save screenshot...
+                         "wait 2\n"        // the browser appears, its name field focused
+                         "type menu.png\n"
+                         "key ENTER\n"
+                         "wait 2\n"
+                         "screenshot after-menu.png\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("saved a screenshot to " + w.path("f12.png")));
+  CHECK_THAT(r.err, Contains("saved a screenshot to " + w.path("menu.png")));
+  // The scene and the panels as they are without the browser (the log and the Stats times go on).
+  const PixelRect deformerPanel{622, 21, 336, 160};
+  const std::pair<std::string, std::string> shots[] = {{"f12.png", "after-f12.png"},
+                                                       {"menu.png", "after-menu.png"}};
+  for (const auto& [shot, reference] : shots) {
+    INFO(shot);
+    CHECK(samePicture(w.view(shot), w.view(reference)));
+    CHECK(samePicture(cropOf(w, shot, kMenuBar), cropOf(w, reference, kMenuBar)));
+    CHECK(samePicture(cropOf(w, shot, deformerPanel), cropOf(w, reference, deformerPanel)));
+  }
+}
