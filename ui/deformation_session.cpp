@@ -80,6 +80,50 @@ bool DeformationSession::binding() const {
   return false;
 }
 
+std::string bindEstimateText(double seconds) {
+  char text[48];
+  if (!(seconds >= 0.1))
+    return "under 0.1 s";
+  else if (seconds < 9.95)
+    std::snprintf(text, sizeof text, "about %.1f s", seconds);
+  else if (seconds < 119.5)
+    std::snprintf(text, sizeof text, "about %.0f s", seconds);
+  else
+    std::snprintf(text, sizeof text, "about %.0f min", seconds / 60.0);
+  return text;
+}
+
+namespace {
+
+bool failedForThisCage(const MethodSlot& s, const DocumentVersions& v) {
+  return !s.failure.empty() && s.boundModel == v.model && s.boundRest == v.rest;
+}
+
+bool cancelledForThisCage(const MethodSlot& s, const DocumentVersions& v) {
+  return s.cancelledModel == v.model && s.cancelledRest == v.rest;
+}
+
+}  // namespace
+
+bool DeformationSession::startsAutomatically(const MethodSlot& s, const Scene& scene,
+                                             const DocumentVersions& v) const {
+  return autoBind && !failedForThisCage(s, v) && !cancelledForThisCage(s, v) &&
+         estimatedBindSeconds(scene, wantsDistortion(scene)) <= kAutoBindSeconds;
+}
+
+BindStatus DeformationSession::status(const MethodSlot& s, const Scene& scene,
+                                      const DocumentVersions& v, bool mayStart) const {
+  if (s.job) return BindStatus::Binding;
+  if (failedForThisCage(s, v)) return BindStatus::Failed;
+  if (!sceneHasCage(scene)) return BindStatus::NoCage;
+  if (current(s, scene, v)) return BindStatus::Current;
+  if (!shown(scene, s.method)) return BindStatus::NotShown;  // update() binds shown methods only
+  if (startsAutomatically(s, scene, v)) return mayStart ? BindStatus::Starting : BindStatus::Paused;
+  if (cancelledForThisCage(s, v)) return BindStatus::Cancelled;
+  if (!autoBind) return BindStatus::Manual;
+  return BindStatus::TooLarge;
+}
+
 void DeformationSession::start(MethodSlot& s, const Scene& scene, const DocumentVersions& v) {
   s.job.reset();  // cancels a bind for an older cage
   s.failure.clear();
@@ -170,15 +214,12 @@ void DeformationSession::update(const Scene& scene, const DocumentVersions& v, b
     if (s.job && s.job->done()) take(s, scene, v);
   if (!sceneHasCage(scene) || !mayStart) return;
   const bool gradients = wantsDistortion(scene);
-  const bool automatic = autoBind && estimatedBindSeconds(scene, gradients) <= kAutoBindSeconds;
   for (auto& s : slots_) {
     if (!shown(scene, s.method) || current(s, scene, v)) continue;
     if (s.job && s.jobModel == v.model && s.jobRest == v.rest &&
         (s.job->withDistortion() || !gradients))
       continue;  // the right bind is running
-    if (!s.failure.empty() && s.boundModel == v.model && s.boundRest == v.rest && !force) continue;
-    const bool cancelled = s.cancelledModel == v.model && s.cancelledRest == v.rest;
-    if ((automatic && !cancelled) || force) start(s, scene, v);
+    if (force || startsAutomatically(s, scene, v)) start(s, scene, v);
   }
 }
 

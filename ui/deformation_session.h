@@ -42,6 +42,24 @@ struct MethodSlot {
   const DeformedModel& model() const;
 };
 
+/// What a shown method's binding is doing, as the Deformer panel says it.
+enum class BindStatus {
+  NoCage,     ///< nothing to bind yet
+  Current,    ///< bound for this model and rest cage, with the gradients the display needs
+  Binding,    ///< its bind is running (MethodSlot::job has the progress)
+  Starting,   ///< automatic binding starts it at the next update
+  Paused,     ///< automatic binding starts it once the rest cage is let go (binds may not start)
+  Failed,     ///< the last bind of this cage failed (MethodSlot::failure says why)
+  Cancelled,  ///< the user cancelled its bind: it waits for Bind now (or a cage change)
+  TooLarge,   ///< automatic binding is on, the estimate over kAutoBindSeconds: Bind now
+  Manual,     ///< automatic binding is off: Bind now
+  NotShown,   ///< not in the scene's view, and its binding (if any) is not current
+};
+
+/// A bind estimate as the panel shows it: "under 0.1 s", "about 1.4 s", "about 42 s",
+/// "about 12 min" (a small model's estimate is a few milliseconds, never "about 0.0 s").
+std::string bindEstimateText(double seconds);
+
 /// Binds and poses the shown methods of a scene. Everything runs on the caller's thread except the
 /// binds (BindJob); GL calls need the caller's current context.
 class DeformationSession {
@@ -80,6 +98,9 @@ class DeformationSession {
   bool current(const MethodSlot& s, const Scene& scene, const DocumentVersions& v) const;
   /// Whether a bind is running.
   bool binding() const;
+  /// What the slot's binding is doing for the scene; `mayStart` as update() is given it.
+  BindStatus status(const MethodSlot& s, const Scene& scene, const DocumentVersions& v,
+                    bool mayStart) const;
 
   /// Takes finished binds (logging each), then starts the binds the shown methods need: by
   /// themselves when `mayStart` and autoBind and the estimate is small, always with `force`.
@@ -97,6 +118,9 @@ class DeformationSession {
   bool fill(FrameInput& in, const Scene& scene, bool withDistortion) const;
 
  private:
+  /// Whether update() starts the slot's bind without being forced (it is not current then).
+  bool startsAutomatically(const MethodSlot& s, const Scene& scene,
+                           const DocumentVersions& v) const;
   void start(MethodSlot& s, const Scene& scene, const DocumentVersions& v);
   void take(MethodSlot& s, const Scene& scene, const DocumentVersions& v);
 

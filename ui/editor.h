@@ -140,6 +140,8 @@ class Editor {
   bool wantsDistortion() const { return DeformationSession::wantsDistortion(doc_.scene()); }
   /// Binds the shown methods now (the Bind now button), however long the estimate.
   void bindNow() { updateBinds(true); }
+  /// Whether binds may start now (not while the rest cage is being dragged or transformed).
+  bool bindsMayStart() const;
   /// Shows `methods` (1-4 registered names); one method also becomes the scene's method.
   void showMethods(const std::vector<std::string>& methods);
   /// Whether the registered method is defined for the scene's dimension.

@@ -11,10 +11,13 @@ bool Editor::binding() const {
   return session_.binding();
 }
 
-void Editor::updateBinds(bool force) {
+bool Editor::bindsMayStart() const {
   // No binds while the rest cage is being dragged; the model is shown at rest then anyway.
-  const bool restDrag = mode_ == EditMode::Rest && (transform_ || drag_ == Drag::Move);
-  session_.update(doc_.scene(), versions(), !restDrag, force || bindOnOpen_);
+  return !(mode_ == EditMode::Rest && (transform_ || drag_ == Drag::Move));
+}
+
+void Editor::updateBinds(bool force) {
+  session_.update(doc_.scene(), versions(), bindsMayStart(), force || bindOnOpen_);
   bindOnOpen_ = false;
 }
 

@@ -184,3 +184,72 @@ TEST_CASE("the bind estimate learns from the last bind of the method", "[ui][ses
         Approx(faces * double(green.model.positions.size()) * cost.secondsPerPointFace /
                session.bindThreads));
 }
+
+TEST_CASE("a shown method about to bind by itself is binding, not waiting for Bind now",
+          "[ui][session]") {
+  MessageLog log;
+  DeformationSession session(log);
+  session.deformOn = DeformOn::Cpu;
+  const Scene scene = cpuScene("l-checkerboard", {"mvc"});
+  DocumentVersions v;
+  const MethodSlot& mvc = session.slot("mvc");
+  // Shown, not bound yet: automatic binding takes it at the next update (the panel is drawn
+  // before that update when the view was changed from a menu or a panel).
+  CHECK(session.status(mvc, scene, v, true) == BindStatus::Starting);
+  CHECK(session.status(mvc, scene, v, false) == BindStatus::Paused);  // the rest cage is dragged
+  session.update(scene, v, true, false);
+  CHECK(session.status(mvc, scene, v, true) == BindStatus::Binding);
+  finishBinds(session, scene, v);
+  CHECK(session.status(mvc, scene, v, true) == BindStatus::Current);
+
+  // A new rest cage: starting again; cancelled, it waits for Bind now.
+  v.rest = 2;
+  CHECK(session.status(mvc, scene, v, true) == BindStatus::Starting);
+  session.update(scene, v, true, false);
+  session.cancel();
+  CHECK(session.status(mvc, scene, v, true) == BindStatus::Cancelled);
+  session.update(scene, v, true, false);
+  CHECK_FALSE(session.binding());
+
+  // Automatic binding off: Bind now, however small the model.
+  v.rest = 3;
+  session.autoBind = false;
+  CHECK(session.status(mvc, scene, v, true) == BindStatus::Manual);
+  session.autoBind = true;
+
+  // Too long to start by itself: ten times the automatic limit (with gradients).
+  Scene large = cpuScene("l-checkerboard", {"mvc"});
+  large.display.distortion = true;
+  const double perPoint =
+      session.estimatedBindSeconds(large, true) / double(large.model.positions.size());
+  large.model.positions.resize(std::size_t(10.0 * DeformationSession::kAutoBindSeconds / perPoint),
+                               glm::dvec3(0.0));
+  REQUIRE(session.estimatedBindSeconds(large, true) > DeformationSession::kAutoBindSeconds);
+  CHECK(session.status(mvc, large, v, true) == BindStatus::TooLarge);
+
+  // Not shown: update() does not bind it, so it is not "starting" either.
+  CHECK(session.status(session.slot("green"), scene, v, true) == BindStatus::NotShown);
+
+  // Shown, but no cage yet.
+  Scene bare = scene;
+  bare.restCage2 = bare.deformedCage2 = Cage2{};
+  CHECK(session.status(session.slot("green"), bare, v, true) == BindStatus::NoCage);
+}
+
+TEST_CASE("bind estimates read as a person would say them, never 'about 0.0 s'", "[ui][session]") {
+  CHECK(bindEstimateText(0.0) == "under 0.1 s");
+  CHECK(bindEstimateText(0.0006) == "under 0.1 s");
+  CHECK(bindEstimateText(0.099) == "under 0.1 s");
+  CHECK(bindEstimateText(0.1) == "about 0.1 s");
+  CHECK(bindEstimateText(1.44) == "about 1.4 s");
+  CHECK(bindEstimateText(9.96) == "about 10 s");
+  CHECK(bindEstimateText(42.3) == "about 42 s");
+  CHECK(bindEstimateText(725.0) == "about 12 min");
+  // The demo's estimate: a few milliseconds (3201 points x 15 edges at the registry's cost per
+  // pair and thread; binds under a million pairs teach the estimate nothing), shown as such.
+  MessageLog log;
+  DeformationSession session(log);
+  const Scene demo = cpuScene("l-checkerboard", sideBySideMethods());
+  CHECK(session.estimatedBindSeconds(demo, false) < 0.05);
+  CHECK(bindEstimateText(session.estimatedBindSeconds(demo, false)) == "under 0.1 s");
+}

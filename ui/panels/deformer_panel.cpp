@@ -72,40 +72,69 @@ class DeformerPanel final : public Panel {
     }
     ImGui::Checkbox("Bind automatically (small models)", &e.session().autoBind);
     bool needsButton = false;
+    const Scene& scene = e.document().scene();
+    const float barWidth = -70.0f * e.options().uiScale;  // room for Cancel
     for (MethodSlot& s : e.session().slots()) {
-      if (!DeformationSession::shown(e.document().scene(), s.method) && !s.deformation && !s.job)
-        continue;
+      if (!DeformationSession::shown(scene, s.method) && !s.deformation && !s.job) continue;
       const char* name = methodInfo(s.method).shortLabel.c_str();
+      const std::string estimate =
+          bindEstimateText(e.session().estimatedBindSeconds(scene, e.wantsDistortion()));
       ImGui::PushID(s.method.c_str());
-      if (s.job) {
-        char label[64];
-        std::snprintf(label, sizeof label, "%s %.0f%%", name, 100.0 * s.job->progress());
-        ImGui::ProgressBar(float(s.job->progress()), ImVec2(-70.0f * e.options().uiScale, 0.0f),
-                           label);
-        ImGui::SameLine();
-        if (ImGui::Button("Cancel")) {
-          s.job->cancel();
-        }
-      } else if (!s.failure.empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
-        ImGui::TextWrapped("%s: %s", name, s.failure.c_str());
-        ImGui::PopStyleColor();
-      } else if (!sceneHasCage(e.document().scene())) {
-        ImGui::TextColored(kDimColour, "%s: no cage yet", name);
-      } else if (e.session().current(s, e.document().scene(), e.versions())) {
-        ImGui::TextColored(kDimColour, "%s: bound in %.2f s%s", name, s.bindSeconds,
-                           s.deformation->onGpu() ? ", deforming on the GPU" : "");
-        if (s.outside > 0) {
-          ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
-          ImGui::TextWrapped("%zu model points are outside the cage (%s)", s.outside,
-                             methodInfo(s.method).outsideNote.c_str());
+      char label[96];
+      switch (e.session().status(s, scene, e.versions(), e.bindsMayStart())) {
+        case BindStatus::Binding:
+          std::snprintf(label, sizeof label, "%s: binding %.0f%%", name, 100.0 * s.job->progress());
+          ImGui::ProgressBar(float(s.job->progress()), ImVec2(barWidth, 0.0f), label);
+          ImGui::SameLine();
+          if (ImGui::Button("Cancel")) s.job->cancel();
+          break;
+        case BindStatus::Starting:
+          // Automatic binding starts it with the next frame: the bar it will fill.
+          std::snprintf(label, sizeof label, "%s: binding...", name);
+          ImGui::ProgressBar(0.0f, ImVec2(barWidth, 0.0f), label);
+          break;
+        case BindStatus::Paused:
+          ImGui::TextColored(kDimColour, "%s: binds when the rest cage is let go", name);
+          break;
+        case BindStatus::Failed:
+          ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+          ImGui::TextWrapped("%s: %s", name, s.failure.c_str());
           ImGui::PopStyleColor();
-        }
-      } else {
-        ImGui::TextColored(
-            kWarningColour, "%s: needs a bind (about %.1f s)", name,
-            e.session().estimatedBindSeconds(e.document().scene(), e.wantsDistortion()));
-        needsButton = true;
+          break;
+        case BindStatus::NotShown:
+          ImGui::TextColored(kDimColour, "%s: not shown", name);
+          break;
+        case BindStatus::NoCage:
+          ImGui::TextColored(kDimColour, "%s: no cage yet", name);
+          break;
+        case BindStatus::Current:
+          ImGui::TextColored(kDimColour, "%s: bound in %.2f s%s", name, s.bindSeconds,
+                             s.deformation->onGpu() ? ", deforming on the GPU" : "");
+          if (s.outside > 0) {
+            ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
+            ImGui::TextWrapped("%zu model points are outside the cage (%s)", s.outside,
+                               methodInfo(s.method).outsideNote.c_str());
+            ImGui::PopStyleColor();
+          }
+          break;
+        case BindStatus::Cancelled:
+          ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
+          ImGui::TextWrapped("%s: bind cancelled, the previous binding is kept (a bind takes %s)",
+                             name, estimate.c_str());
+          ImGui::PopStyleColor();
+          needsButton = true;
+          break;
+        case BindStatus::TooLarge:
+          ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
+          ImGui::TextWrapped("%s: needs a bind (%s, too long to start by itself)", name,
+                             estimate.c_str());
+          ImGui::PopStyleColor();
+          needsButton = true;
+          break;
+        case BindStatus::Manual:
+          ImGui::TextColored(kWarningColour, "%s: needs a bind (%s)", name, estimate.c_str());
+          needsButton = true;
+          break;
       }
       ImGui::PopID();
     }
