@@ -217,6 +217,8 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
   bool legend = false;
   if (scene.display.distortion)
     for (const std::string& m : methods) legend = legend || frameOf(in, m).distortion != nullptr;
+  // The legend's margin: made when it is drawn, or kept for it (in.keepLegendPlace).
+  const bool legendPlace = legend || in.keepLegendPlace;
   const bool histogram = scene.display.histogram;
   const glm::ivec2 frame(width, height);
   const int gap = panelGap(height);
@@ -231,8 +233,8 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
   if (severalViews && text_)
     for (const std::string& m : methods)
       panels.labels.push_back(labelBoxSize(methodInfo(m).shortLabel, height));
-  panels.legend = legend;
-  if (legend) {
+  panels.legend = legendPlace;
+  if (legendPlace) {
     panels.legendVertical = legendGeometry(scale, frame, false).size;
     panels.legendHorizontal = legendGeometry(scale, frame, true).size;
   }
@@ -243,7 +245,7 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
 
   // The points to frame: all of them for autoFrame; otherwise only to choose the arrangement, and
   // then a sample of the model's points is enough (and none when there is no choice).
-  const bool choice = viewGrids(panels.views).size() > 1 || legend;
+  const bool choice = viewGrids(panels.views).size() > 1 || legendPlace;
   std::vector<glm::dvec3> points;
   if (scene.camera.autoFrame)
     points = shownPoints(in, 0);
@@ -257,6 +259,7 @@ FrameLayout SceneRenderer::frameLayout(const FrameInput& in, int width, int heig
     return scene.dim == 2 ? v.height / c.viewHeight : v.height / c.distance;
   };
   FrameLayout best = arrangeFrame(panels, scaleIn);
+  if (!legend) best.legend = Viewport{};  // its place kept empty
   for (std::size_t k = 0; k < best.views.size(); ++k) {
     best.views[k].method = methods[k];
     best.views[k].camera = scene.camera;

@@ -46,6 +46,11 @@ struct FrameInput {
   /// (normalize(cross(dFdx(p), dFdy(p))): flat per pixel, turned to face the viewer) instead of the
   /// per-vertex normals recomputed on the CPU from ModelFrame::positions.
   bool gpuPositions = false;
+  /// Lays the frame out as if the distortion legend were drawn, whether it is or not: a view that
+  /// turns distortion colours on and off (the editor) keeps its views and the legend's place
+  /// where they are; the place stays empty while the colours are off. Off: the legend's margin
+  /// is made only when it is drawn (`greencage render`, one picture).
+  bool keepLegendPlace = false;
 };
 
 /// The renderer's colours (RGB in [0, 1]), for tests and for UI elements that should match.
@@ -105,7 +110,9 @@ class SceneRenderer {
   /// fit (the view grids of viewGrids(); the legend in a column on the right or in a band at
   /// the bottom, where the histogram goes) it takes the one that shows the points above largest
   /// with the scene camera's orientation (without autoFrame: a sample of them), preferring the
-  /// first listed on (near) ties; deterministic.
+  /// first listed on (near) ties; deterministic. The legend is drawn when the scene shows
+  /// distortion colours and a shown method has them; its place is made for it then, or always
+  /// with in.keepLegendPlace (FrameLayout::legend has width 0 when it is not drawn).
   FrameLayout frameLayout(const FrameInput& in, int width, int height) const;
 
   /// Makes the model buffers of the shown methods (and of any made before) match scene.model

@@ -485,6 +485,7 @@ void Editor::frame(int width, int height) {
   // Layout of the view; the camera stays where it was framed.
   FrameInput in;
   in.scene = &doc_.scene();
+  in.keepLegendPlace = true;  // turning distortion colours on or off moves no view
   const bool rest = mode_ == EditMode::Rest;
   if (rest) {
     std::swap(doc_.scene().deformedCage2, doc_.scene().restCage2);

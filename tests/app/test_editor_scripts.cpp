@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
 #include <vector>
@@ -36,6 +37,10 @@ constexpr const char* kWindowSize = "960x600";
 /// 20 is the menu bar, row 449 the log's title, column 620 the side panel). At 1280x800 the same
 /// layout gives x in [0, 940), y in [21, 649).
 constexpr PixelRect kView{0, 21, 620, 428};
+/// The view of one method in kView: the distortion legend's column (54 pixels, 7-pixel gaps) is
+/// kept on its right whether distortion colours are on or off (measured on a screenshot: the
+/// legend's panel spans columns [559, 613)).
+constexpr PixelRect kSingleView{0, 21, 552, 428};
 
 struct Run {
   int status = -1;
@@ -190,28 +195,30 @@ const char* kClickedCage =
 /// Where the four clicks were, in window pixels.
 const glm::dvec2 kClicks[4] = {{110, 35}, {510, 35}, {510, 435}, {110, 435}};
 
-/// The world point under window pixel `p` of a 2D view (orthographic: camera.center at the view's
-/// centre, camera.viewHeight world units from bottom to top, y up).
+/// The world point under window pixel `p` of a 2D single view (orthographic: camera.center at the
+/// view's centre, camera.viewHeight world units from bottom to top, y up).
 glm::dvec2 unproject2d(const gc::Camera& c, glm::dvec2 p) {
-  const double perPixel = c.viewHeight / kView.height;
-  return c.center +
-         glm::dvec2(p.x - (kView.x + kView.width / 2.0), (kView.y + kView.height / 2.0) - p.y) *
-             perPixel;
+  const double perPixel = c.viewHeight / kSingleView.height;
+  return c.center + glm::dvec2(p.x - (kSingleView.x + kSingleView.width / 2.0),
+                               (kSingleView.y + kSingleView.height / 2.0) - p.y) *
+                        perPixel;
 }
 
-/// Where world point `p` lands in the view of a 3D orbit camera (docs/scene-format.md: the eye at
-/// target + distance (cos p sin y, sin p, cos p cos y), y up, vertical field of view fov_y):
+/// Where world point `p` lands in the single view of a 3D orbit camera (docs/scene-format.md: the
+/// eye at target + distance (cos p sin y, sin p, cos p cos y), y up, vertical field of view fov_y):
 /// (x, y) window pixels and z the depth along the viewing direction.
 glm::dvec3 project3d(const gc::Camera& c, const glm::dvec3& p) {
   const glm::dvec3 eye =
       c.target + c.distance * glm::dvec3(std::cos(c.pitch) * std::sin(c.yaw), std::sin(c.pitch),
                                          std::cos(c.pitch) * std::cos(c.yaw));
   const glm::dmat4 view = glm::lookAt(eye, c.target, glm::dvec3(0, 1, 0));
-  const glm::dmat4 proj = glm::perspective(glm::radians(c.fovY), double(kView.width) / kView.height,
-                                           0.01 * c.distance, 100.0 * c.distance);
+  const glm::dmat4 proj =
+      glm::perspective(glm::radians(c.fovY), double(kSingleView.width) / kSingleView.height,
+                       0.01 * c.distance, 100.0 * c.distance);
   glm::dvec4 q = proj * view * glm::dvec4(p, 1.0);
   q /= q.w;
-  return {kView.x + (q.x * 0.5 + 0.5) * kView.width, kView.y + (0.5 - q.y * 0.5) * kView.height,
+  return {kSingleView.x + (q.x * 0.5 + 0.5) * kSingleView.width,
+          kSingleView.y + (0.5 - q.y * 0.5) * kSingleView.height,
           glm::dot(p - eye, glm::normalize(c.target - eye))};
 }
 
@@ -232,7 +239,7 @@ TEST_CASE("a 2D cage clicked around a new checkerboard and a vertex dragged", "[
   REQUIRE(saved.dim == 2);
   REQUIRE(saved.restCage2.numVertices() == 4);
   REQUIRE(saved.deformedCage2.numVertices() == 4);
-  const double perPixel = saved.camera.viewHeight / kView.height;
+  const double perPixel = saved.camera.viewHeight / kSingleView.height;
   // The rest cage is where it was clicked (half a pixel: the view's centre pixel rounding).
   for (int k = 0; k < 4; ++k) {
     const glm::dvec2 expected = unproject2d(saved.camera, kClicks[k]);
@@ -282,7 +289,7 @@ TEST_CASE("a 3D cage vertex selected and dragged", "[ui][editor]") {
   CHECK(to.z == Approx(from.z).margin(1e-6));
   // ... by the pixels the mouse moved times the world size of a pixel at that depth.
   const double perPixel =
-      2.0 * from.z * std::tan(glm::radians(saved.camera.fovY) / 2.0) / kView.height;
+      2.0 * from.z * std::tan(glm::radians(saved.camera.fovY) / 2.0) / kSingleView.height;
   const double pixels = glm::length(glm::dvec2(470, 90) - glm::dvec2(from));
   CHECK(pixels > 20.0);
   CHECK(glm::length(moved - rest) == Approx(pixels * perPixel).epsilon(0.03));
@@ -1135,4 +1142,80 @@ TEST_CASE("F12 and File > Save screenshot save the window without the file brows
     CHECK(samePicture(cropOf(w, shot, kMenuBar), cropOf(w, reference, kMenuBar)));
     CHECK(samePicture(cropOf(w, shot, deformerPanel), cropOf(w, reference, deformerPanel)));
   }
+}
+
+namespace {
+
+/// The pixels of `rect` in `image` for which `test(r, g, b)` holds: their count and centroid.
+struct PixelSet {
+  std::size_t count = 0;
+  glm::dvec2 centroid{0.0};
+};
+
+PixelSet pixelsWhere(const gc::Image& image, const PixelRect& rect,
+                     const std::function<bool(int, int, int)>& test) {
+  PixelSet s;
+  for (int y = rect.y; y < rect.y + rect.height; ++y)
+    for (int x = rect.x; x < rect.x + rect.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      if (!test(p[0], p[1], p[2])) continue;
+      ++s.count;
+      s.centroid += glm::dvec2(x, y);
+    }
+  if (s.count) s.centroid /= double(s.count);
+  return s;
+}
+
+/// Selected cage vertices (palette::kSelectedVertex, 0.95 0.18 0.12); no distortion colour is red.
+bool selectionRed(int r, int g, int b) {
+  return r > 200 && g < 100 && b < 90;
+}
+
+/// The top of the distortion colour map (viridis yellow), which only the legend shows here.
+bool legendYellow(int r, int g, int b) {
+  return r > 200 && g > 190 && b < 90;
+}
+
+}  // namespace
+
+TEST_CASE("distortion colours on and off leave the views and the legend where they are",
+          "[ui][editor]") {
+  Workspace w;
+  // The selected cage vertices are drawn on top, in red, whatever colours the model has: where
+  // they land says where the views are.
+  const Run r = w.script("toggle.txt",
+                         "key A\n"
+                         "key 3\n"
+                         "screenshot side-off.png\n"
+                         "key D\n"
+                         "screenshot side-on.png\n"
+                         "key D\n"
+                         "key 1\n"
+                         "screenshot one-off.png\n"
+                         "key D\n"
+                         "screenshot one-on.png\n"
+                         "key D\n"
+                         "screenshot one-off-again.png\n");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const PixelRect leftHalf{kView.x, kView.y, kView.width / 2, kView.height};
+  const PixelRect rightHalf{kView.x + kView.width / 2, kView.y, kView.width / 2, kView.height};
+  auto sameVertices = [&](const std::string& a, const std::string& b, const PixelRect& part) {
+    INFO(a << " and " << b << " at x " << part.x);
+    const PixelSet pa = pixelsWhere(gc::readImageFile(w.path(a)), part, selectionRed);
+    const PixelSet pb = pixelsWhere(gc::readImageFile(w.path(b)), part, selectionRed);
+    REQUIRE(pa.count > 50);
+    CHECK(double(pb.count) == Approx(double(pa.count)).epsilon(0.1));
+    CHECK(pb.centroid.x == Approx(pa.centroid.x).margin(0.5));
+    CHECK(pb.centroid.y == Approx(pa.centroid.y).margin(0.5));
+  };
+  sameVertices("side-off.png", "side-on.png", leftHalf);
+  sameVertices("side-off.png", "side-on.png", rightHalf);
+  sameVertices("one-off.png", "one-on.png", kView);
+  sameVertices("one-off.png", "one-off-again.png", kView);
+  // The legend shows with the colours only.
+  for (const char* on : {"side-on.png", "one-on.png"})
+    CHECK(pixelsWhere(gc::readImageFile(w.path(on)), kView, legendYellow).count > 20);
+  for (const char* off : {"side-off.png", "one-off.png", "one-off-again.png"})
+    CHECK(pixelsWhere(gc::readImageFile(w.path(off)), kView, legendYellow).count == 0);
 }

@@ -592,6 +592,55 @@ TEST_CASE("frame layout: panels beside the views, not over the model, wide conte
   }
 }
 
+TEST_CASE("with the legend's place kept, distortion colours on and off lay out the same views",
+          "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  for (int views : {1, 2}) {
+    for (glm::ivec2 size : {glm::ivec2(320, 240), glm::ivec2(620, 428), glm::ivec2(1280, 720)}) {
+      Scene scene = squareScene(11);
+      if (views == 2) scene.view = sideBySideMethods();
+      std::vector<float> ratios(scene.model.positions.size(), 2.0f);
+      FrameInput in;
+      in.scene = &scene;
+      for (const std::string& m : scene.view) in.of(m).distortion = &ratios;
+      INFO(views << " views, " << size.x << "x" << size.y);
+      scene.display.distortion = true;
+      const FrameLayout on = renderer.frameLayout(in, size.x, size.y);
+      REQUIRE(on.legend.width > 0);
+      scene.display.distortion = false;
+      const FrameLayout plain = renderer.frameLayout(in, size.x, size.y);
+      in.keepLegendPlace = true;
+      const FrameLayout kept = renderer.frameLayout(in, size.x, size.y);
+      // Kept: the views of the frame with the legend, and no legend drawn in its place.
+      CHECK(kept.legend.width == 0);
+      REQUIRE(kept.views.size() == on.views.size());
+      CHECK(kept.stacked == on.stacked);
+      for (std::size_t k = 0; k < on.views.size(); ++k) {
+        CHECK(kept.views[k].viewport.x == on.views[k].viewport.x);
+        CHECK(kept.views[k].viewport.y == on.views[k].viewport.y);
+        CHECK(kept.views[k].viewport.width == on.views[k].viewport.width);
+        CHECK(kept.views[k].viewport.height == on.views[k].viewport.height);
+        CHECK(kept.views[k].camera.center == on.views[k].camera.center);
+        CHECK(kept.views[k].camera.viewHeight == on.views[k].camera.viewHeight);
+      }
+      // Not kept (a single picture, `greencage render`): the views take the legend's margin.
+      REQUIRE(plain.views.size() == on.views.size());
+      CHECK(plain.legend.width == 0);
+      CHECK(plain.views[0].viewport.width * plain.views[0].viewport.height >
+            on.views[0].viewport.width * on.views[0].viewport.height);
+      // And drawn: the frame with the place kept shows no legend while the colours are off.
+      Framebuffer fb(size.x, size.y);
+      renderer.render(in, fb);
+      CHECK_FALSE(anyPixelNear(fb.read(), 0, 0, size.x, size.y, viridis(1.0), 0.05f));
+      scene.display.distortion = true;
+      renderer.render(in, fb);
+      CHECK(anyPixelNear(fb.read(), 0, 0, size.x, size.y, viridis(1.0), 0.07f));
+    }
+  }
+}
+
 TEST_CASE("identical input gives identical pixels", "[render][scene]") {
   auto ctx = openContext();
   if (!ctx) return;
