@@ -124,12 +124,16 @@ void Editor::openInitial(const std::vector<std::string>& files) {
     if (cageFailed) {
       std::string why = opened.cageError;  // it usually starts with the cage's name already
       if (why.rfind(opened.cagePath + ":", 0) != 0) why = opened.cagePath + ": " + why;
-      log_.error("could not load the cage " + why + " (the model is opened without a cage)");
+      const std::string message = "could not load the cage " + why;
+      log_.error(message + " (the model is opened without a cage)");
+      startupError_ = {"Could not load the cage", message, "The model is open without a cage."};
     }
   } catch (const std::exception& e) {
     // Nothing of the files could be opened: the demo, with the error shown last.
     setScene(makeDemoScene("l-checkerboard"), "");
-    reportError("could not open " + files[0], e);
+    const std::string message = reportError("could not open " + files[0], e);
+    startupError_ = {"Could not open " + fs::path(files[0]).filename().string(), message,
+                     "The demo scene is open instead."};
   }
 }
 
@@ -151,6 +155,7 @@ bool Editor::openNow(const std::vector<std::string>& files) {
 
 void Editor::setScene(Scene scene, const std::string& path) {
   session_.reset();
+  dismissStartupError();  // it was about the files the editor started with
   if (scene.view.size() > 1) compared_ = scene.view;
   for (const auto& w : scene.warnings) log_.warning(w);
   scene.warnings.clear();
@@ -381,7 +386,7 @@ void Editor::requestQuit() {
   });
 }
 
-void Editor::reportError(const std::string& what, const std::exception& e) {
+std::string Editor::reportError(const std::string& what, const std::exception& e) {
   // "could not open X" with "X: reason": the path once ("could not open X: reason").
   std::string message = e.what();
   const std::size_t space = what.rfind(' ');
@@ -389,6 +394,7 @@ void Editor::reportError(const std::string& what, const std::exception& e) {
   if (!subject.empty() && message.rfind(subject + ": ", 0) == 0)
     message = message.substr(subject.size() + 2);
   log_.error(what + ": " + message);
+  return what + ": " + message;
 }
 
 void Editor::rememberRecent(const std::string& path) {
@@ -474,7 +480,7 @@ void Editor::frame(int width, int height) {
   ImGui::PopStyleVar();
   drawDialogs();
   drawPrompts();
-  drawRecoveryBanner();
+  drawStartupErrorBanner(drawRecoveryBanner());
   modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
 
   // The deformation for this frame.

@@ -209,7 +209,8 @@ class Editor {
   /// save changes nothing by itself: `then` replacing the document (setScene) drops the changes
   /// and their autosave, and a `then` that fails leaves them as they were.
   void guardUnsaved(const std::string& what, std::function<void()> then);
-  void reportError(const std::string& what, const std::exception& e);
+  /// Logs "what: reason" as an error and returns it.
+  std::string reportError(const std::string& what, const std::exception& e);
   /// Adds a file to the recent list; a list that cannot be written is a warning, not a failure.
   void rememberRecent(const std::string& path);
 
@@ -269,7 +270,11 @@ class Editor {
   void drawStatusBar();
   void drawPrompts();
   void drawDialogs();
-  void drawRecoveryBanner();
+  /// Returns the banner's top edge (window pixels), the view's bottom when there is none.
+  float drawRecoveryBanner();
+  /// The command line's error over the view, above the recovery banner (whose top is `above`).
+  void drawStartupErrorBanner(float above);
+  void dismissStartupError() { startupError_ = {}; }
   void askForPath(const std::string& title, FileBrowserMode mode, std::vector<FileFilter> filters,
                   const std::string& defaultName, std::function<void(const std::string&)> then);
   /// Writes pendingScreenshot_ from this frame (called at the end of a frame without popups).
@@ -329,6 +334,15 @@ class Editor {
   float boxMargin_ = 0.05f;
   bool checkerDialog_ = false;
   std::array<int, 2> checkerSquares_{8, 8};
+
+  /// The files of the command line could not be opened (or their cage not loaded): shown in a
+  /// banner on the view, and in the status bar instead of the log's last line, until dismissed
+  /// (its close button or Escape) or another document opens.
+  struct StartupError {
+    std::string title;    ///< the banner's title ("" when there is no error)
+    std::string message;  ///< what was logged
+    std::string note;     ///< what the editor did instead
+  } startupError_;
 
   Prompt prompt_ = Prompt::None;
   std::string promptWhat_;

@@ -156,7 +156,10 @@ void Editor::drawStatusBar() {
           "| %zu points: click the first to close, Enter closes, Backspace undoes a point",
           loopPoints_.size());
     }
-    const LogEntry& last = log_.last();
+    // The command line's error stays here until its banner is dismissed; then the log's last line.
+    const LogEntry& last = startupError_.title.empty()
+                               ? log_.last()
+                               : LogEntry{LogLevel::Error, startupError_.message, ""};
     if (!last.text.empty()) {
       ImGui::SameLine();
       ImGui::TextUnformatted("|");
@@ -219,9 +222,11 @@ void Editor::drawPrompts() {
   }
 }
 
-void Editor::drawRecoveryBanner() {
-  if (!doc_.recovery()) return;
+float Editor::drawRecoveryBanner() {
+  const float viewBottom = float(viewport_.y + viewport_.height);
+  if (!doc_.recovery()) return viewBottom;
   const float scale = options_.uiScale;
+  float top = viewBottom;
   // In the view's bottom-right corner: clear of the method labels along its top.
   ImGui::SetNextWindowPos(ImVec2(float(viewport_.x + viewport_.width) - 12.0f * scale,
                                  float(viewport_.y + viewport_.height) - 12.0f * scale),
@@ -246,8 +251,41 @@ void Editor::drawRecoveryBanner() {
     }
     const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
     floatingRects_.push_back({p.x, p.y, s.x, s.y});
+    top = p.y;
   }
   ImGui::End();
+  return top;
+}
+
+void Editor::drawStartupErrorBanner(float above) {
+  if (startupError_.title.empty()) return;
+  const float scale = options_.uiScale;
+  // Where the recovery banner is (bottom-right of the view), above it when both are shown.
+  const float gap = 12.0f * scale;
+  const float bottom = std::min(above, float(viewport_.y + viewport_.height)) - gap;
+  ImGui::SetNextWindowPos(ImVec2(float(viewport_.x + viewport_.width) - gap, bottom),
+                          ImGuiCond_Always, ImVec2(1.0f, 1.0f));
+  ImGui::SetNextWindowBgAlpha(0.97f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoFocusOnAppearing;
+  bool open = true;
+  const std::string title = startupError_.title + "###startup-error";
+  if (ImGui::Begin(title.c_str(), &open, flags)) {
+    ImGui::PushTextWrapPos(std::max(200.0f * scale, float(viewport_.width) * 0.6f));
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+    ImGui::TextWrapped("%s", startupError_.message.c_str());
+    ImGui::PopStyleColor();
+    ImGui::TextWrapped("%s", startupError_.note.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("Dismiss")) open = false;
+    ImGui::SameLine();
+    ImGui::TextColored(kDimColour, "(or Escape)");
+    const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
+    floatingRects_.push_back({p.x, p.y, s.x, s.y});
+  }
+  ImGui::End();
+  if (!open) dismissStartupError();
 }
 
 void Editor::drawDialogs() {

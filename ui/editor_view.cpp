@@ -273,6 +273,13 @@ bool Editor::viewportKey(const InputEvent& e, bool modalOnly) {
         break;
     }
   }
+  // Escape dismisses the command line's error banner before anything else it does, unless a
+  // loop is being clicked (dropping its points comes first then).
+  if (e.key == Key::Escape && !(mods & kModCtrl) && !startupError_.title.empty() &&
+      loopPoints_.empty()) {
+    dismissStartupError();
+    return true;
+  }
   if (tool_ == Tool::DrawLoop && !(mods & kModCtrl)) {
     if (e.key == Key::Enter) {
       closeLoop();

@@ -1219,3 +1219,43 @@ TEST_CASE("distortion colours on and off leave the views and the legend where th
   for (const char* off : {"side-off.png", "one-off.png", "one-off-again.png"})
     CHECK(pixelsWhere(gc::readImageFile(w.path(off)), kView, legendYellow).count == 0);
 }
+
+namespace {
+
+/// The editor's error colour (kErrorColour, 0.80 0.10 0.08), anti-aliased text included.
+bool errorRed(int r, int g, int b) {
+  return r > 150 && g < 90 && b < 90 && r > 2 * g;
+}
+
+}  // namespace
+
+TEST_CASE("a command-line error stays on the view and in the status bar until dismissed",
+          "[ui][editor]") {
+  Workspace w;
+  w.write("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 x\n");
+  const Run r = w.script("start.txt",
+                         "screenshot start.png\n"
+                         "key ESCAPE\n"
+                         "screenshot dismissed.png\n",
+                         "bad.obj");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("error: could not open bad.obj"));
+  // Routine messages came after it (the demo's binds) ...
+  CHECK_THAT(lastLogLine(r.err), Contains("bound"));
+  const Run plain = w.script("plain.txt", "screenshot plain.png\n");
+  REQUIRE(plain.status == 0);
+  const gc::Image start = gc::readImageFile(w.path("start.png"));
+  const gc::Image dismissed = gc::readImageFile(w.path("dismissed.png"));
+  // ... but the status bar still shows the error, in red, and a banner in the view's bottom-right
+  // quarter says it too.
+  CHECK(pixelsWhere(start, kStatusBar, errorRed).count > 40);
+  const PixelRect bottomRight{kView.x + kView.width / 2, kView.y + kView.height / 2,
+                              kView.width / 2, kView.height / 2};
+  CHECK(pixelsWhere(start, bottomRight, errorRed).count > 40);
+  CHECK(clearlyDifferent(w.view("start.png"), w.view("plain.png")));
+  // Escape dismissed both: the view and the status bar as after a start without an error.
+  CHECK(pixelsWhere(dismissed, kStatusBar, errorRed).count == 0);
+  CHECK(pixelsWhere(dismissed, bottomRight, errorRed).count == 0);
+  CHECK(samePicture(w.view("dismissed.png"), w.view("plain.png")));
+}
