@@ -126,14 +126,15 @@ void Editor::openInitial(const std::vector<std::string>& files) {
       if (why.rfind(opened.cagePath + ":", 0) != 0) why = opened.cagePath + ": " + why;
       const std::string message = "could not load the cage " + why;
       log_.error(message + " (the model is opened without a cage)");
-      startupError_ = {"Could not load the cage", message, "The model is open without a cage."};
+      startupError_ = {"Could not load the cage", message, "The model is open without a cage.",
+                       log_.entries().size()};
     }
   } catch (const std::exception& e) {
     // Nothing of the files could be opened: the demo, with the error shown last.
     setScene(makeDemoScene("l-checkerboard"), "");
     const std::string message = reportError("could not open " + files[0], e);
     startupError_ = {"Could not open " + fs::path(files[0]).filename().string(), message,
-                     "The demo scene is open instead."};
+                     "The demo scene is open instead.", log_.entries().size()};
   }
 }
 

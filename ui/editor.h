@@ -336,12 +336,14 @@ class Editor {
   std::array<int, 2> checkerSquares_{8, 8};
 
   /// The files of the command line could not be opened (or their cage not loaded): shown in a
-  /// banner on the view, and in the status bar instead of the log's last line, until dismissed
-  /// (its close button or Escape) or another document opens.
+  /// banner on the view, and in the status bar instead of the log's routine lines after it (a
+  /// later warning or error shows), until dismissed (its close button or Escape) or another
+  /// document opens.
   struct StartupError {
     std::string title;    ///< the banner's title ("" when there is no error)
     std::string message;  ///< what was logged
     std::string note;     ///< what the editor did instead
+    std::size_t logged = 0;  ///< the log's size once it was logged
   } startupError_;
 
   Prompt prompt_ = Prompt::None;

@@ -156,10 +156,13 @@ void Editor::drawStatusBar() {
           "| %zu points: click the first to close, Enter closes, Backspace undoes a point",
           loopPoints_.size());
     }
-    // The command line's error stays here until its banner is dismissed; then the log's last line.
-    const LogEntry& last = startupError_.title.empty()
-                               ? log_.last()
-                               : LogEntry{LogLevel::Error, startupError_.message, ""};
+    // The log's last line, but the command line's error stays here until its banner is
+    // dismissed, over the routine lines logged after it (not over a newer warning or error).
+    const bool pinned =
+        !startupError_.title.empty() &&
+        (log_.entries().size() <= startupError_.logged || log_.last().level == LogLevel::Info);
+    const LogEntry& last =
+        pinned ? LogEntry{LogLevel::Error, startupError_.message, ""} : log_.last();
     if (!last.text.empty()) {
       ImGui::SameLine();
       ImGui::TextUnformatted("|");

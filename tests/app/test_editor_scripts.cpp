@@ -1258,4 +1258,18 @@ TEST_CASE("a command-line error stays on the view and in the status bar until di
   CHECK(pixelsWhere(dismissed, kStatusBar, errorRed).count == 0);
   CHECK(pixelsWhere(dismissed, bottomRight, errorRed).count == 0);
   CHECK(samePicture(w.view("dismissed.png"), w.view("plain.png")));
+
+  // A newer error is not hidden behind it: the status bar shows that one (the banner stays).
+  const Run newer = w.script("newer.txt",
+                             "screenshot start.png\n"
+                             "menu \"File/Open\" missing.obj\n"
+                             "screenshot newer.png\n",
+                             "bad.obj");
+  INFO(newer.err);
+  REQUIRE(newer.status == 0);
+  CHECK_THAT(lastLogLine(newer.err), Contains("error: could not open"));
+  const gc::Image later = gc::readImageFile(w.path("newer.png"));
+  CHECK(pixelsWhere(later, kStatusBar, errorRed).count > 40);
+  CHECK(clearlyDifferent(cropOf(w, "start.png", kStatusBar), cropOf(w, "newer.png", kStatusBar)));
+  CHECK(pixelsWhere(later, bottomRight, errorRed).count > 40);
 }
