@@ -46,6 +46,9 @@ void applyStyle(float scale) {
   style.Colors[ImGuiCol_WindowBg] = ImVec4(0.96f, 0.96f, 0.97f, 1.0f);
   style.Colors[ImGuiCol_PopupBg] = ImVec4(0.98f, 0.98f, 0.99f, 1.0f);
   style.Colors[ImGuiCol_Header] = ImVec4(0.80f, 0.86f, 0.95f, 1.0f);
+  // Dialogs do not darken the window behind them: the scene, the panels and the log stay readable
+  // while a file name is typed (a dialog is modal all the same: clicks outside it do nothing).
+  style.Colors[ImGuiCol_ModalWindowDimBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.0f);
   style.ScaleAllSizes(scale);
 }
 
@@ -121,12 +124,17 @@ void Editor::openInitial(const std::vector<std::string>& files) {
     if (cageFailed) {
       std::string why = opened.cageError;  // it usually starts with the cage's name already
       if (why.rfind(opened.cagePath + ":", 0) != 0) why = opened.cagePath + ": " + why;
-      log_.error("could not load the cage " + why + " (the model is opened without a cage)");
+      const std::string message = "could not load the cage " + why;
+      log_.error(message + " (the model is opened without a cage)");
+      startupError_ = {"Could not load the cage", message, "The model is open without a cage.",
+                       log_.entries().size()};
     }
   } catch (const std::exception& e) {
     // Nothing of the files could be opened: the demo, with the error shown last.
     setScene(makeDemoScene("l-checkerboard"), "");
-    reportError("could not open " + files[0], e);
+    const std::string message = reportError("could not open " + files[0], e);
+    startupError_ = {"Could not open " + fs::path(files[0]).filename().string(), message,
+                     "The demo scene is open instead.", log_.entries().size()};
   }
 }
 
@@ -148,6 +156,7 @@ bool Editor::openNow(const std::vector<std::string>& files) {
 
 void Editor::setScene(Scene scene, const std::string& path) {
   session_.reset();
+  dismissStartupError();  // it was about the files the editor started with
   if (scene.view.size() > 1) compared_ = scene.view;
   for (const auto& w : scene.warnings) log_.warning(w);
   scene.warnings.clear();
@@ -378,7 +387,7 @@ void Editor::requestQuit() {
   });
 }
 
-void Editor::reportError(const std::string& what, const std::exception& e) {
+std::string Editor::reportError(const std::string& what, const std::exception& e) {
   // "could not open X" with "X: reason": the path once ("could not open X: reason").
   std::string message = e.what();
   const std::size_t space = what.rfind(' ');
@@ -386,6 +395,7 @@ void Editor::reportError(const std::string& what, const std::exception& e) {
   if (!subject.empty() && message.rfind(subject + ": ", 0) == 0)
     message = message.substr(subject.size() + 2);
   log_.error(what + ": " + message);
+  return what + ": " + message;
 }
 
 void Editor::rememberRecent(const std::string& path) {
@@ -458,6 +468,9 @@ void Editor::frame(int width, int height) {
   input_->beginFrame(width, height, dt);
   imguiRenderer_->newFrame();
   ImGui::NewFrame();
+  // A menu, prompt or dialog drawn in this frame (one that closes now was still drawn).
+  const bool popupAtStart =
+      ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   floatingRects_.clear();
   // The fixed panels have no borders: they end exactly where the view begins (imgui_renderer.h).
   ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
@@ -468,7 +481,7 @@ void Editor::frame(int width, int height) {
   ImGui::PopStyleVar();
   drawDialogs();
   drawPrompts();
-  drawRecoveryBanner();
+  drawStartupErrorBanner(drawRecoveryBanner());
   modalOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
 
   // The deformation for this frame.
@@ -479,6 +492,7 @@ void Editor::frame(int width, int height) {
   // Layout of the view; the camera stays where it was framed.
   FrameInput in;
   in.scene = &doc_.scene();
+  in.keepLegendPlace = true;  // turning distortion colours on or off moves no view
   const bool rest = mode_ == EditMode::Rest;
   if (rest) {
     std::swap(doc_.scene().deformedCage2, doc_.scene().restCage2);
@@ -544,6 +558,9 @@ void Editor::frame(int width, int height) {
                                  float(viewport_.height)};
   imguiRenderer_->render(ui, window_->handle(), width, height, full, live);
   if (options_.finishEachPart) waitForGl();
+  if (!pendingScreenshot_.empty() && !popupAtStart && !modalOpen_ && !browser_.isOpen() &&
+      prompt_ == Prompt::None)
+    writePendingScreenshot();
   last_.total = millisecondsSince(start);
   last_.deform = deformMs;
   last_.scene = sceneMs;
@@ -557,6 +574,17 @@ void Editor::saveScreenshot(const std::string& path) const {
   if (!window_) throw InvalidInput("no frame has been drawn yet");
   createParentFolder(path);
   writePngFile(path, window_->read());
+}
+
+void Editor::writePendingScreenshot() {
+  const std::string path = std::move(pendingScreenshot_);
+  pendingScreenshot_.clear();
+  try {
+    saveScreenshot(path);
+    log_.info("saved a screenshot to " + path);
+  } catch (const std::exception& e) {
+    reportError("could not save the screenshot " + path, e);
+  }
 }
 
 }  // namespace gc

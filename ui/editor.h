@@ -116,7 +116,8 @@ class Editor {
   std::optional<glm::dvec2> cageVertexPixel(int vertex, std::string* why) const;
   /// Whether a bind is running.
   bool binding() const;
-  /// Writes the last frame as a PNG (atomically).
+  /// Writes the last frame as a PNG (atomically). File > Save screenshot instead writes the next
+  /// frame drawn without a menu, prompt or dialog (the browser that asked for the file included).
   void saveScreenshot(const std::string& path) const;
   const std::vector<EditorAction>& actions() const { return actions_; }
   const Scene& scene() const { return doc_.scene(); }
@@ -141,6 +142,8 @@ class Editor {
   bool wantsDistortion() const { return DeformationSession::wantsDistortion(doc_.scene()); }
   /// Binds the shown methods now (the Bind now button), however long the estimate.
   void bindNow() { updateBinds(true); }
+  /// Whether binds may start now (not while the rest cage is being dragged or transformed).
+  bool bindsMayStart() const;
   /// Shows `methods` (1-4 registered names); one method also becomes the scene's method.
   void showMethods(const std::vector<std::string>& methods);
   /// Whether the registered method is defined for the scene's dimension.
@@ -208,7 +211,8 @@ class Editor {
   /// save changes nothing by itself: `then` replacing the document (setScene) drops the changes
   /// and their autosave, and a `then` that fails leaves them as they were.
   void guardUnsaved(const std::string& what, std::function<void()> then);
-  void reportError(const std::string& what, const std::exception& e);
+  /// Logs "what: reason" as an error and returns it.
+  std::string reportError(const std::string& what, const std::exception& e);
   /// Adds a file to the recent list; a list that cannot be written is a warning, not a failure.
   void rememberRecent(const std::string& path);
 
@@ -268,9 +272,15 @@ class Editor {
   void drawStatusBar();
   void drawPrompts();
   void drawDialogs();
-  void drawRecoveryBanner();
+  /// Returns the banner's top edge (window pixels), the view's bottom when there is none.
+  float drawRecoveryBanner();
+  /// The command line's error over the view, above the recovery banner (whose top is `above`).
+  void drawStartupErrorBanner(float above);
+  void dismissStartupError() { startupError_ = {}; }
   void askForPath(const std::string& title, FileBrowserMode mode, std::vector<FileFilter> filters,
                   const std::string& defaultName, std::function<void(const std::string&)> then);
+  /// Writes pendingScreenshot_ from this frame (called at the end of a frame without popups).
+  void writePendingScreenshot();
   std::string toolName() const;
 
   EditorOptions options_;
@@ -316,6 +326,8 @@ class Editor {
   std::vector<PickView> pickViews_;                  ///< views_ for picking
   std::vector<std::array<float, 4>> floatingRects_;  ///< ImGui windows over the view (x, y, w, h)
   bool modalOpen_ = false;
+  /// File > Save screenshot's file, written at the end of the next frame without popups.
+  std::string pendingScreenshot_;
   bool drawFailed_ = false;  ///< reported once, not every frame
   bool showLog_ = true;
   bool showHelp_ = false;
@@ -324,6 +336,17 @@ class Editor {
   float boxMargin_ = 0.05f;
   bool checkerDialog_ = false;
   std::array<int, 2> checkerSquares_{8, 8};
+
+  /// The files of the command line could not be opened (or their cage not loaded): shown in a
+  /// banner on the view, and in the status bar instead of the log's routine lines after it (a
+  /// later warning or error shows), until dismissed (its close button or Escape) or another
+  /// document opens.
+  struct StartupError {
+    std::string title;    ///< the banner's title ("" when there is no error)
+    std::string message;  ///< what was logged
+    std::string note;     ///< what the editor did instead
+    std::size_t logged = 0;  ///< the log's size once it was logged
+  } startupError_;
 
   Prompt prompt_ = Prompt::None;
   std::string promptWhat_;
