@@ -81,7 +81,6 @@ void benchEditorDrag(const std::string& prefix, Scene scene, int frames, glm::iv
   // The floor: the same mesh, deformed as the drag left it, drawn plain in the same context at
   // the first view's size.
   if (!editor.views().empty()) {
-    std::fprintf(stderr, "binding during floor: %d\n", int(editor.binding()));
     const PickView& view = editor.views().front();
     std::vector<glm::dvec3> positions = editor.scene().model.positions;
     const DeformedModel& shown = editor.session().slot(editor.scene().view.front()).model();

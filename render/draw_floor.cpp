@@ -24,7 +24,9 @@ double plainDrawMilliseconds(const std::vector<glm::dvec3>& positions,
     for (int k = 0; k < 3; ++k) indices.push_back(unsigned(t[k]));
 
   const Framebuffer target(width, height);
-  const ShaderProgram program("flat", shaderFiles("flat.vert", "", "flat.frag"));
+  // Position only: any other attribute, even a constant one, slows llvmpipe's vertex fetch (a
+  // constant colour attribute doubled this draw of 173K vertices).
+  const ShaderProgram program("plain", shaderFiles("plain.vert", "", "plain.frag"));
   unsigned vao = 0, vbo = 0, ibo = 0;
   glGenVertexArrays(1, &vao);
   glGenBuffers(1, &vbo);
@@ -34,14 +36,12 @@ double plainDrawMilliseconds(const std::vector<glm::dvec3>& positions,
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(xyz.size() * sizeof(float)), xyz.data(), GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glDisableVertexAttribArray(1);
-  glVertexAttrib4f(1, 0.7f, 0.72f, 0.78f, 1.0f);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(unsigned)), indices.data(),
                GL_STATIC_DRAW);
   program.use();
   program.setMat4("uMatrix", glm::mat4(matrices.projection * matrices.view));
-  program.setVec4("uTint", glm::vec4(1.0f));
+  program.setVec4("uColour", glm::vec4(0.7f, 0.72f, 0.78f, 1.0f));
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);

@@ -11,7 +11,7 @@
 namespace gc {
 
 /// Median milliseconds, over `frames` frames, of drawing `triangles` of `positions` in one flat
-/// colour (position only, depth-tested, no blending, no lines) into a width x height framebuffer
+/// colour (position only, depth-tested, no blending, no lines, no culling) into a width x height framebuffer
 /// of the current context, with glFinish after each; the positions are uploaded once, before the
 /// timed frames. Needs a current GL context with GL loaded.
 double plainDrawMilliseconds(const std::vector<glm::dvec3>& positions,

@@ -33,6 +33,7 @@ bool SceneRenderer::ModelKey::operator==(const ModelKey& o) const {
 
 SceneRenderer::SceneRenderer(const std::string& fontPath)
     : flatProgram_("flat", shaderFiles("flat.vert", "", "flat.frag")),
+      plainProgram_("plain", shaderFiles("plain.vert", "", "plain.frag")),
       lineProgram_("line", shaderFiles("line.vert", "line.geom", "line.frag")),
       pointProgram_("point", shaderFiles("point.vert", "", "point.frag")) {
   try {
@@ -540,10 +541,10 @@ void SceneRenderer::drawModel(const FrameInput& in, const ViewLayout& view) {
   glDisable(GL_POLYGON_OFFSET_FILL);
 
   if (scene.display.wireframe && buffers.numEdges() > 0) {
-    flatProgram_.use();
-    flatProgram_.setMat4("uMatrix", projection * viewMatrix);
-    flatProgram_.setVec4("uTint", glm::vec4(1.0f));
-    glVertexAttrib4f(1, 0.08f, 0.10f, 0.16f, is3d ? 0.45f : 0.35f);
+    // Positions only (a constant colour attribute would slow llvmpipe's vertex fetch).
+    plainProgram_.use();
+    plainProgram_.setMat4("uMatrix", projection * viewMatrix);
+    plainProgram_.setVec4("uColour", glm::vec4(0.08f, 0.10f, 0.16f, is3d ? 0.45f : 0.35f));
     if (is3d) {
       glDepthFunc(GL_LEQUAL);
       glDepthMask(GL_FALSE);

@@ -184,7 +184,7 @@ class SceneRenderer {
   const ShaderProgram& modelProgram(int colourMode, bool textureAlpha, bool lit, bool screenNormals);
 
   std::map<int, ShaderProgram> modelPrograms_;  ///< by variant (modelProgram's bits)
-  ShaderProgram flatProgram_, lineProgram_, pointProgram_;
+  ShaderProgram flatProgram_, plainProgram_, lineProgram_, pointProgram_;
   std::unique_ptr<TextRenderer> text_;
   std::string textWarning_;
   std::string textureWarning_;

@@ -20,7 +20,8 @@ TEST_CASE("every shader file of assets/shaders is embedded", "[render][shaders]"
   }
   for (const char* name :
        {"model.vert", "model.frag", "flat.vert", "flat.frag", "line.vert", "line.geom", "line.frag",
-        "point.vert", "point.frag", "gpu_deform.vert", "text.vert", "text.frag"})
+        "point.vert", "point.frag", "gpu_deform.vert", "text.vert", "text.frag", "plain.vert",
+        "plain.frag"})
     CHECK(names.count(name) == 1);
   CHECK_THROWS_AS(shaderSource("missing.frag"), GlError);
 }

@@ -1,0 +1,5 @@
+#version 330 core
+// plain.frag: one colour
+uniform vec4 uColour;
+out vec4 fragColour;
+void main() { fragColour = uColour; }
