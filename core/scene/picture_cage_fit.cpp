@@ -1,4 +1,4 @@
-// Fitting cages to pictures.
+// Fitting cages to pictures and pictures to cages, and whether a cage fits its picture.
 #include "core/scene/picture_cage_fit.h"
 
 #include <algorithm>
@@ -24,6 +24,29 @@ Similarity2 fitCageToPicture(const Cage2& cage, int width, int height, double ma
   s.scale = margin * std::min(sx, sy);
   s.offset = glm::dvec2(0.5 * width, 0.5 * height) - s.scale * 0.5 * (lo + hi);
   return s;
+}
+
+namespace {
+
+/// The cage with every vertex mapped by `s`.
+Cage2 mapped(const Cage2& cage, const Similarity2& s) {
+  Cage2 out = cage;
+  for (auto& v : out.vertices) v = s.apply(v);
+  return out;
+}
+
+}  // namespace
+
+Similarity2 fitCageToPicture(const Cage2& cage, int width, int height, const Similarity2& placement,
+                             double margin) {
+  if (placement.isIdentity()) return fitCageToPicture(cage, width, height, margin);
+  const Similarity2 toPixels = placement.inverse();
+  const Similarity2 inPixels = fitCageToPicture(mapped(cage, toPixels), width, height, margin);
+  return placement.after(inPixels.after(toPixels));
+}
+
+Similarity2 fitPictureToCage(const Cage2& cage, int width, int height, double margin) {
+  return fitCageToPicture(cage, width, height, margin).inverse();
 }
 
 namespace {
@@ -100,15 +123,20 @@ PictureCover cover(const Image& im, const Cage2& cage, const ShapeTest& shape) {
 
 }  // namespace
 
-std::string pictureCageAdvice(const Image& picture, const Cage2& cage) {
-  if (cage.numFaces() < 3) return "";
+std::string pictureCageAdvice(const Image& picture, const Cage2& placedCage,
+                              const Similarity2& placement) {
+  if (placedCage.numFaces() < 3) return "";
+  // Measured in pixels (world x in [0, width], y in [0, height]).
+  const Cage2 cage = placement.isIdentity() ? placedCage : mapped(placedCage, placement.inverse());
   const ShapeTest shape(picture);
   const PictureCover asIs = cover(picture, cage, shape);
   if (asIs.overPicture < 0.5) {
-    char line[200];
+    char line[300];
     std::snprintf(line, sizeof line,
                   "the cage lies mostly outside the picture (%.0f%% of it over the picture; other "
-                  "units?): Cage > Fit cage to picture puts it on the picture",
+                  "units?): Cage > Fit cage to picture puts the cage on the picture (in its "
+                  "pixels), Cage > Fit picture to cage puts the picture under the cage (the cage "
+                  "keeps its units)",
                   100.0 * asIs.overPicture);
     return line;
   }

@@ -146,6 +146,7 @@ SceneModel clipModelToCage(const SceneModel& model, const Cage2& cage) {
 
   SceneModel out;
   out.texture = model.texture;
+  out.placement = model.placement;
   out.clippedToCage = true;
   const bool uvs = model.texcoords.size() == model.positions.size() && !model.texcoords.empty();
   const bool colours = model.colours.size() == model.positions.size() && !model.colours.empty();
@@ -192,7 +193,7 @@ bool applyPictureClip(Scene& scene, std::string* warning) {
   if (scene.dim != 2 || !scene.model.texture) return false;
   const bool clip = scene.clipPicture && sceneHasCage(scene);
   if (!clip && !scene.model.clippedToCage) return false;  // whole already (or a textured mesh)
-  SceneModel grid = makeImageModel(scene.model.texture);
+  SceneModel grid = makeImageModel(scene.model.texture, scene.model.placement);
   const bool whole = !scene.model.clippedToCage && isImageGrid(scene.model, grid);
   if (!scene.model.clippedToCage && !whole) return false;  // a textured mesh, not a picture
   if (clip) {
@@ -203,7 +204,8 @@ bool applyPictureClip(Scene& scene, std::string* warning) {
       if (warning)
         *warning =
             "the cage does not overlap the picture (other units?): the whole picture is kept; "
-            "Cage > Fit cage to picture scales the cage onto it";
+            "Cage > Fit cage to picture scales the cage onto it, Cage > Fit picture to cage the "
+            "picture under it";
     } catch (const std::exception& e) {  // the triangulation's own checks (never seen so far)
       if (warning)
         *warning = std::string("the picture could not be clipped to the cage (") + e.what() +

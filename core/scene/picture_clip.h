@@ -16,13 +16,14 @@ namespace gc {
 /// model vertex inside, adds the cage vertices inside the model and the points where cage edges
 /// cross the model's boundary, and interpolates texture coordinates and colours linearly in the
 /// model's triangles (so a picture keeps its texture exactly). The texture is shared; the result
-/// has clippedToCage set. InvalidInput when the cage and the model do not overlap.
+/// has clippedToCage set and the model's placement. InvalidInput when the cage and the model do
+/// not overlap.
 SceneModel clipModelToCage(const SceneModel& model, const Cage2& cage);
 
-/// The scene's picture model made again from its picture and clipped to its rest cage when the
-/// scene asks for it (Scene::clipPicture, a picture with a closed cage); the whole picture
-/// otherwise. Returns whether the model changed. A cage that misses the picture keeps the whole
-/// picture, and `warning` (when not null) says so.
+/// The scene's picture model made again from its picture at its placement and clipped to its
+/// rest cage when the scene asks for it (Scene::clipPicture, a picture with a closed cage); the
+/// whole picture otherwise. Returns whether the model changed. A cage that misses the picture
+/// keeps the whole picture, and `warning` (when not null) says so.
 bool applyPictureClip(Scene& scene, std::string* warning = nullptr);
 
 }  // namespace gc

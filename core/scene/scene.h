@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "core/geometry/cage.h"
+#include "core/geometry/similarity_2d.h"
 #include "core/io/image.h"
 
 namespace gc {
@@ -36,11 +37,11 @@ struct Camera {
   bool autoFrame = true;
 };
 
-/// The model: a triangle mesh (3D, or 2D in the x-y plane) with optional per-vertex colours and, for
-/// 2D pictures, texture coordinates into `texture` (a picture or a checkerboard, alpha respected).
-/// Texture coordinates address the Image as stored (top-down): (u, v) is the pixel position
-/// (u * width, v * height) with v = 0 at the image's first (top) row, so a 2D picture's vertex at
-/// world (x, y) has u = x / width, v = 1 - y / height.
+/// The model: a triangle mesh (3D, or 2D in the x-y plane) with optional per-vertex colours and,
+/// for 2D pictures, texture coordinates into `texture` (a picture or a checkerboard, alpha
+/// respected). Texture coordinates address the Image as stored (top-down): (u, v) is the pixel
+/// position (u * width, v * height) with v = 0 at the image's first (top) row, so a 2D picture's
+/// vertex at pixel (x, y) (world placement^-1 of it) has u = x / width, v = 1 - y / height.
 struct SceneModel {
   std::vector<glm::dvec3> positions;
   std::vector<std::array<int, 3>> triangles;
@@ -52,6 +53,10 @@ struct SceneModel {
   /// A picture's grid clipped to the rest cage (clipModelToCage): made again from `texture` when
   /// the rest cage changes, and saved as the picture.
   bool clippedToCage = false;
+  /// A picture's place in the world: world = placement(pixel), the picture's pixels spanning
+  /// x in [0, width], y in [0, height] (y up). The identity (a unit per pixel) unless the picture
+  /// was fitted to its cage (fitPictureToCage) or the scene file says otherwise; meshes keep it.
+  Similarity2 placement;
 };
 
 /// A further deformed pose of the rest cage (e.g. the second manipulation of paper figure 13).

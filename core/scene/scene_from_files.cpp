@@ -99,7 +99,8 @@ void setSceneCage(Scene& scene, const std::string& cagePath, std::vector<std::st
   scene.deformedCagePath.clear();
   // A picture: does the cage fit it (units, rows pointing down)? Then the model follows the cage.
   if (scene.dim == 2 && scene.model.texture) {
-    const std::string advice = pictureCageAdvice(*scene.model.texture, scene.restCage2);
+    const std::string advice =
+        pictureCageAdvice(*scene.model.texture, scene.restCage2, scene.model.placement);
     if (!advice.empty()) warnings.push_back(cagePath + ": " + advice);
   }
   std::string clipWarning;

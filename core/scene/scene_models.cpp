@@ -165,7 +165,7 @@ Image makeCheckerboardImage(int squaresX, int squaresY) {
   return image;
 }
 
-SceneModel makeImageModel(std::shared_ptr<const Image> image) {
+SceneModel makeImageModel(std::shared_ptr<const Image> image, const Similarity2& placement) {
   if (!image || image->width <= 0 || image->height <= 0 ||
       image->rgba.size() != std::size_t(image->width) * image->height * 4)
     throw InvalidInput("an empty or malformed image cannot be a model");
@@ -201,6 +201,7 @@ SceneModel makeImageModel(std::shared_ptr<const Image> image) {
 
   SceneModel model;
   model.texture = image;
+  model.placement = placement;
   std::vector<int> index(std::size_t(nx + 1) * (ny + 1), -1);
   auto cellKept = [&](int i, int j) {
     return i >= 0 && j >= 0 && i < nx && j < ny && keep[std::size_t(j) * nx + i];
@@ -210,7 +211,8 @@ SceneModel makeImageModel(std::shared_ptr<const Image> image) {
       if (!(cellKept(i - 1, j - 1) || cellKept(i, j - 1) || cellKept(i - 1, j) || cellKept(i, j)))
         continue;
       index[std::size_t(j) * (nx + 1) + i] = static_cast<int>(model.positions.size());
-      model.positions.emplace_back(double(w) * i / nx, double(h) * j / ny, 0.0);
+      const glm::dvec2 p = placement.apply({double(w) * i / nx, double(h) * j / ny});
+      model.positions.emplace_back(p.x, p.y, 0.0);
       model.texcoords.emplace_back(float(double(i) / nx), float(1.0 - double(j) / ny));
     }
   auto at = [&](int i, int j) { return index[std::size_t(j) * (nx + 1) + i]; };
@@ -247,12 +249,16 @@ SceneModel loadSceneModel(const std::string& pathOrProcedural, std::vector<std::
 }
 
 bool isImageGrid(const SceneModel& model) {
-  return model.texture && isImageGrid(model, makeImageModel(model.texture));
+  return model.texture && isImageGrid(model, makeImageModel(model.texture, model.placement));
 }
 
 bool isImageGrid(const SceneModel& model, const SceneModel& grid) {
   return grid.positions == model.positions && grid.triangles == model.triangles &&
          grid.texcoords == model.texcoords && model.colours.empty();
+}
+
+bool isPictureModel(const SceneModel& model) {
+  return model.texture && (model.clippedToCage || isImageGrid(model));
 }
 
 }  // namespace gc

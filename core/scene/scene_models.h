@@ -21,20 +21,24 @@ bool isPictureFile(const std::string& path);
 /// `v x y z r g b` and `vt` texture coordinates are kept). Throws IoError / InvalidInput.
 SceneModel loadSceneModel(const std::string& pathOrProcedural, std::vector<std::string>& warnings);
 
-/// A picture as a 2D model: the image spans x in [0, width], y in [0, height] world units (pixels),
-/// y up, the first row at y = height; a grid of triangles (cells of about 1/64 of the larger side,
-/// at most 256 x 256 cells) with texture coordinates into `image`. Cells whose pixels are all fully
-/// transparent (alpha 0) are left out, with the vertices only they use (a fully transparent image
-/// keeps all); vertices are numbered row by row from the bottom, left to right.
-SceneModel makeImageModel(std::shared_ptr<const Image> image);
+/// A picture as a 2D model: the image spans x in [0, width], y in [0, height] pixels, y up, the
+/// first row at y = height, placed in the world by `placement` (world = placement(pixel); the
+/// identity: one world unit per pixel); a grid of triangles (cells of about 1/64 of the larger
+/// side, at most 256 x 256 cells) with texture coordinates into `image` (those of the pixels,
+/// whatever the placement). Cells whose pixels are all fully transparent (alpha 0) are left out,
+/// with the vertices only they use (a fully transparent image keeps all); vertices are numbered
+/// row by row from the bottom, left to right. The model keeps `placement`.
+SceneModel makeImageModel(std::shared_ptr<const Image> image, const Similarity2& placement = {});
 
 /// A checkerboard picture of squaresX x squaresY squares (each 1 to 256), opaque, the bottom-left
 /// square dark; squares of 32 pixels (fewer when the image would exceed 4096 pixels a side).
 Image makeCheckerboardImage(int squaresX, int squaresY);
 
-/// Whether `model` is its texture's picture grid, as makeImageModel makes it.
+/// Whether `model` is its texture's picture grid at its placement, as makeImageModel makes it.
 bool isImageGrid(const SceneModel& model);
-/// The same against that grid, made already (makeImageModel(model.texture)).
+/// The same against that grid, made already (makeImageModel(model.texture, model.placement)).
 bool isImageGrid(const SceneModel& model, const SceneModel& grid);
+/// Whether `model` is a picture: its grid, or the grid clipped to a cage (not a textured mesh).
+bool isPictureModel(const SceneModel& model);
 
 }  // namespace gc

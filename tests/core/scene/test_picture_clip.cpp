@@ -1,11 +1,14 @@
 // Pictures clipped to their cages: the clipped model covers exactly the picture inside the cage
 // (holes and several loops included), its boundary lies on the cage's edges or the picture's
-// border, and its texture coordinates are the picture's own at every vertex.
+// border, and its texture coordinates are the picture's own at every vertex, also for a picture
+// placed in other units than its pixels.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <map>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "core/geometry/winding_number.h"
 #include "core/scene/picture_clip.h"
@@ -121,4 +124,69 @@ TEST_CASE("a cage that misses the picture is refused", "[scene][clip]") {
   CHECK(test::modelArea(clipModelToCage(grid, far)) == Approx(0.25));
   const Cage2 away = loops({{{300, 300}, {310, 300}, {310, 310}}});
   CHECK_THROWS_AS(clipModelToCage(grid, away), InvalidInput);
+}
+
+TEST_CASE("a picture placed in a cage's units is clipped there, its texture still its pixels",
+          "[scene][clip]") {
+  Image im;
+  im.width = 200;
+  im.height = 100;
+  im.rgba.assign(std::size_t(200) * 100 * 4, 255);
+  const auto image = std::make_shared<const Image>(std::move(im));
+  // The picture at 1/100 unit a pixel, its corner at (-1, -0.5): it covers [-1, 1] x [-0.5, 0.5].
+  const Similarity2 placement{0.01, {-1.0, -0.5}};
+  const SceneModel grid = makeImageModel(image, placement);
+  CHECK(grid.placement == placement);
+  CHECK(isImageGrid(grid));
+  CHECK(isPictureModel(grid));
+  CHECK(test::modelArea(grid) == Approx(2.0 * 1.0));
+  // An L in those units, inside the picture, and a diamond over its left edge (half of it out).
+  const Cage2 l =
+      loops({{{-0.8, -0.4}, {-0.2, -0.4}, {-0.2, 0.1}, {-0.5, 0.1}, {-0.5, 0.4}, {-0.8, 0.4}}});
+  const Cage2 diamond = loops({{{-1.0, -0.4}, {-0.6, 0.0}, {-1.0, 0.4}, {-1.4, 0.0}}});
+  const std::vector<std::pair<Cage2, double>> cases = {{l, 0.6 * 0.5 + 0.3 * 0.3}, {diamond, 0.16}};
+  for (const auto& c : cases) {
+    const Cage2& cage = c.first;
+    const double area = c.second;
+    const SceneModel clipped = clipModelToCage(grid, cage);
+    CHECK(clipped.clippedToCage);
+    CHECK(clipped.placement == placement);
+    CHECK(isPictureModel(clipped));
+    CHECK(test::modelArea(clipped) == Approx(area).epsilon(1e-12));
+    REQUIRE(clipped.texcoords.size() == clipped.positions.size());
+    // The texture coordinates are those of the pixel under each vertex.
+    for (std::size_t i = 0; i < clipped.positions.size(); ++i) {
+      const glm::dvec2 pixel = placement.inverse().apply(glm::dvec2(clipped.positions[i]));
+      CHECK(clipped.texcoords[i].x == Approx(pixel.x / 200.0).margin(1e-6));
+      CHECK(clipped.texcoords[i].y == Approx(1.0 - pixel.y / 100.0).margin(1e-6));
+    }
+    // Every boundary edge lies on the cage or on the placed picture's border.
+    std::map<std::pair<int, int>, int> uses;
+    for (const auto& t : clipped.triangles) {
+      const glm::dvec2 a(clipped.positions[std::size_t(t[0])]),
+          b(clipped.positions[std::size_t(t[1])]), c(clipped.positions[std::size_t(t[2])]);
+      CHECK(windingNumber(cage, (a + b + c) / 3.0) == Approx(1.0).margin(1e-9));
+      for (int k = 0; k < 3; ++k)
+        ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+    }
+    Cage2 inPixels = cage;
+    for (auto& v : inPixels.vertices) v = placement.inverse().apply(v);
+    auto onEdge = [&](const glm::dvec2& world) {
+      return onBoundary(placement.inverse().apply(world), inPixels, 200, 100);
+    };
+    for (const auto& [edge, n] : uses) {
+      if (n != 1) continue;
+      const glm::dvec2 a(clipped.positions[std::size_t(edge.first)]);
+      const glm::dvec2 b(clipped.positions[std::size_t(edge.second)]);
+      CHECK(onEdge(a));
+      CHECK(onEdge(b));
+      CHECK(onEdge(0.5 * (a + b)));
+    }
+  }
+  // The same clip as the picture in pixels with the cage brought there (Fit cage to picture's
+  // overlap), scaled: the areas agree by the square of the scale.
+  Cage2 lInPixels = l;
+  for (auto& v : lInPixels.vertices) v = placement.inverse().apply(v);
+  CHECK(test::modelArea(clipModelToCage(makeImageModel(image), lInPixels)) * 1e-4 ==
+        Approx(test::modelArea(clipModelToCage(grid, l))).epsilon(1e-12));
 }
