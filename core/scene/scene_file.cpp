@@ -156,6 +156,20 @@ Camera readCamera(const Json& j, const std::string& file) {
   return c;
 }
 
+/// "picture_placement": {"scale": s, "offset": [x, y]}, both optional (the identity's values).
+Similarity2 readPlacement(const Json& j, const std::string& file,
+                          std::vector<std::string>& warnings) {
+  FieldReader placement(j, file, "picture_placement.");
+  Similarity2 s;
+  s.scale = placement.number("scale", s.scale);
+  if (s.scale <= 0) placement.fail("scale", "must be positive");
+  s.offset = placement.vector<2>("offset", s.offset);
+  for (const auto& item : j.items())
+    if (item.key() != "scale" && item.key() != "offset")
+      warnings.push_back(file + ": unknown field 'picture_placement." + item.key() + "' ignored");
+  return s;
+}
+
 std::string resolvePath(const std::string& baseDir, const std::string& relative) {
   const fs::path p(relative);
   if (p.is_absolute() || baseDir.empty()) return p.string();
@@ -257,6 +271,12 @@ Scene parseSceneText(std::string_view text, const std::string& path, const std::
     f.expect("camera", *camera, camera->is_object(), "an object");
     scene.camera = readCamera(*camera, path);
   }
+  const Json* placementField = f.find("picture_placement");
+  Similarity2 placement;
+  if (placementField) {
+    f.expect("picture_placement", *placementField, placementField->is_object(), "an object");
+    placement = readPlacement(*placementField, path, scene.warnings);
+  }
   struct PoseSpec {
     std::string name, path;
   };
@@ -274,7 +294,8 @@ Scene parseSceneText(std::string_view text, const std::string& path, const std::
   static const std::set<std::string> known = {
       "version", "dim", "model", "texture", "cage", "deformed_cage", "poses", "method",
       "scale_blend", "exit_faces", "view", "distortion", "histogram", "show_cage",
-      "show_rest_cage", "wireframe", "distortion_max", "clip_picture", "camera"};
+      "show_rest_cage", "wireframe", "distortion_max", "clip_picture", "picture_placement",
+      "camera"};
   for (const auto& item : root.items())
     if (!known.count(item.key()))
       scene.warnings.push_back(path + ": unknown field '" + item.key() + "' ignored");
@@ -287,7 +308,17 @@ Scene parseSceneText(std::string_view text, const std::string& path, const std::
     f.fail("model", "'" + scene.modelPath + "' is a picture, a 2D model, but the scene's dim is 3");
   if (picture && !scene.texturePath.empty())
     f.fail("texture", "applies to mesh models only (a picture is its own texture)");
+  if (!picture && placementField)
+    f.fail("picture_placement",
+           "applies to pictures only, not to the mesh '" + scene.modelPath + "'");
   scene.model = inField(path, "model", [&] { return loadSceneModel(modelFile, scene.warnings); });
+  if (picture && !placement.isIdentity()) {
+    const Image& im = *scene.model.texture;
+    const glm::dvec2 far = placement.apply({double(im.width), double(im.height)});
+    if (!std::isfinite(far.x) || !std::isfinite(far.y))
+      f.fail("picture_placement", "puts the picture's far corner beyond the finite numbers");
+    scene.model = makeImageModel(scene.model.texture, placement);
+  }
   if (scene.dim == 2) {
     for (const glm::dvec3& p : scene.model.positions)
       if (p.z != 0.0)
@@ -453,7 +484,7 @@ class SceneWriter {
         textureRef = textureReference();
       return reference(source);
     }
-    if (isImageGrid(model) || model.clippedToCage) {  // a picture (clipped again when read)
+    if (isPictureModel(model)) {  // a picture (placed and clipped again when read)
       writePngFile(siblingPath("-image.png"), *model.texture);
       return siblingName("-image.png");
     }
@@ -582,6 +613,12 @@ SavedSceneParts saveScene(const Scene& scene, const std::string& path) {
   root["show_rest_cage"] = d.showRestCage;
   root["wireframe"] = d.wireframe;
   if (scene.dim == 2) root["clip_picture"] = scene.clipPicture;
+  if (scene.dim == 2 && isPictureModel(scene.model)) {
+    OrderedJson placement;
+    placement["scale"] = scene.model.placement.scale;
+    placement["offset"] = {scene.model.placement.offset.x, scene.model.placement.offset.y};
+    root["picture_placement"] = placement;
+  }
   root["distortion_max"] = d.distortionMax;
   const Camera& c = scene.camera;
   OrderedJson camera;

@@ -1,5 +1,6 @@
-// Tests of scene files: loading every field, pictures and checkerboards as models, saving and
-// reloading (demos and file scenes), and clear errors for bad scene files.
+// Tests of scene files: loading every field, pictures and checkerboards as models (placed in the
+// world by picture_placement), saving and reloading (demos and file scenes), and clear errors for
+// bad scene files.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <functional>
@@ -10,6 +11,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/cage_io.h"
 #include "core/io/gltf_io.h"
+#include "core/io/image.h"
 #include "core/scene/demo_scenes.h"
 #include "core/scene/scene_file.h"
 #include "core/scene/scene_view.h"
@@ -86,6 +88,7 @@ void checkSameScene(const Scene& a, const Scene& b) {
   CHECK(a.model.triangles == b.model.triangles);
   CHECK(a.model.colours == b.model.colours);
   CHECK(a.model.texcoords == b.model.texcoords);
+  CHECK(a.model.placement == b.model.placement);
   REQUIRE(bool(a.model.texture) == bool(b.model.texture));
   if (a.model.texture) {
     CHECK(a.model.texture->width == b.model.texture->width);
@@ -441,4 +444,90 @@ TEST_CASE("bad scene files give one clear line naming the file and the field", "
     CHECK(contains(message, "gone."));
   }
   CHECK_NOTHROW(loadScene(dir.file("ok.json")));
+}
+
+TEST_CASE("a picture's placement is read, saved and read back; bad placements name the field",
+          "[scene]") {
+  TempFolder dir("scene");
+  Image picture(80, 40);
+  for (std::size_t i = 0; i < picture.rgba.size(); ++i) picture.rgba[i] = std::uint8_t(i % 251);
+  writePngFile(dir.file("p.png"), picture);
+  // The picture at 1/100 unit a pixel from (-0.3, 0.2): it covers [-0.3, 0.5] x [0.2, 0.6]; a
+  // square cage of side 0.2 inside it, in those units.
+  dir.write("square.cage2", "0 0.3\n0.2 0.3\n0.2 0.5\n0 0.5\n");
+  const std::string base = R"("version": 1, "dim": 2, "model": "p.png", "cage": "square.cage2")";
+  const Scene s = loadScene(
+      dir.write("placed.json",
+                "{" + base + R"(, "picture_placement": {"scale": 0.01, "offset": [-0.3, 0.2]}})"));
+  CHECK(s.warnings.empty());
+  CHECK(s.model.placement == Similarity2{0.01, {-0.3, 0.2}});
+  CHECK(s.model.clippedToCage);  // the cage is on the placed picture
+  double area = 0.0;
+  for (const auto& t : s.model.triangles) {
+    const glm::dvec2 a(s.model.positions[std::size_t(t[0])]),
+        b(s.model.positions[std::size_t(t[1])]), c(s.model.positions[std::size_t(t[2])]);
+    area += 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  }
+  CHECK(area == Approx(0.04).epsilon(1e-12));
+  for (std::size_t i = 0; i < s.model.positions.size(); ++i) {
+    const glm::dvec3 p = s.model.positions[i];
+    CHECK(s.model.texcoords[i].x == Approx((p.x + 0.3) / 0.01 / 80.0).margin(1e-6));
+    CHECK(s.model.texcoords[i].y == Approx(1.0 - (p.y - 0.2) / 0.01 / 40.0).margin(1e-6));
+  }
+
+  // Saved elsewhere, the placement is written and read back exactly.
+  fs::create_directories(dir.file("out"));
+  saveScene(s, dir.file("out/again.json"));
+  CHECK(contains(readFileBytes(dir.file("out/again.json")), "\"picture_placement\""));
+  checkSameScene(loadScene(dir.file("out/again.json")), s);
+  // An odd scale survives the text: the shortest digits that read back as the same double.
+  Scene odd = s;
+  odd.model = makeImageModel(s.model.texture, Similarity2{1.0 / 3.0, {0.1, -1.0 / 7.0}});
+  saveScene(odd, dir.file("out/odd.json"));
+  CHECK(loadScene(dir.file("out/odd.json")).model.placement == odd.model.placement);
+
+  // Without the field, a picture lies at its pixels, and saving writes the identity.
+  const Scene plain = loadScene(dir.write("plain.json", "{" + base + "}"));
+  CHECK(plain.model.placement.isIdentity());
+  saveScene(plain, dir.file("out/plain.json"));
+  CHECK(contains(readFileBytes(dir.file("out/plain.json")), R"("scale": 1.0)"));
+  CHECK(loadScene(dir.file("out/plain.json")).model.placement.isIdentity());
+  // An unknown member is a warning.
+  const Scene typo =
+      loadScene(dir.write("typo.json", "{" + base + R"(, "picture_placement": {"scael": 2}})"));
+  REQUIRE(typo.warnings.size() == 1);
+  CHECK(contains(typo.warnings[0], "unknown field 'picture_placement.scael' ignored"));
+
+  struct Case {
+    std::string fields;
+    std::string expected;
+  };
+  writeCageFile(dir.file("cage.obj"), cube(1));
+  dir.write("model.obj", kColouredTetra);
+  const std::vector<Case> invalid = {
+      {base + R"(, "picture_placement": 2)", "picture_placement: must be an object, not number"},
+      {base + R"(, "picture_placement": {"scale": 0})",
+       "picture_placement.scale: must be positive"},
+      {base + R"(, "picture_placement": {"scale": -0.5})",
+       "picture_placement.scale: must be positive"},
+      {base + R"(, "picture_placement": {"scale": "1"})",
+       "picture_placement.scale: must be a number"},
+      {base + R"(, "picture_placement": {"offset": [1]})",
+       "picture_placement.offset: must be an array of 2 numbers, not 1"},
+      {base + R"(, "picture_placement": {"offset": [1, "a"]})",
+       "picture_placement.offset: must be an array of 2 numbers"},
+      {base + R"(, "picture_placement": {"offset": {"x": 1}})",
+       "picture_placement.offset: must be an array of 2 numbers"},
+      {base + R"(, "picture_placement": {"scale": 1e308})",
+       "picture_placement: puts the picture's far corner beyond the finite numbers"},
+      {R"("version": 1, "dim": 3, "model": "model.obj", "cage": "cage.obj", "picture_placement": {})",
+       "picture_placement: applies to pictures only"},
+  };
+  for (const Case& c : invalid) {
+    INFO(c.fields);
+    const std::string path = dir.write("bad.json", "{" + c.fields + "}");
+    const std::string message = errorMessage<InvalidInput>([&] { loadScene(path); });
+    CHECK(contains(message, path + ": " + c.expected));
+    CHECK(message.find('\n') == std::string::npos);
+  }
 }
