@@ -10,6 +10,7 @@
 #include "core/io/gltf_io.h"
 #include "core/io/mesh.h"
 #include "core/io/obj_io.h"
+#include "core/scene/picture_placement.h"
 #include "core/scene/scene_file.h"
 #include "core/scene/scene_from_files.h"
 #include "core/util/errors.h"
@@ -77,6 +78,7 @@ CageState Document::captureCage() const {
   s.cage3.rest = scene_.restCage3;
   s.cage3.deformed = scene_.deformedCage3;
   (scene_.dim == 2 ? s.cage2.exitFaces : s.cage3.exitFaces) = scene_.exitFaces;
+  s.picturePlacement = scene_.model.placement;
   return s;
 }
 
@@ -92,16 +94,16 @@ bool Document::commit(const std::string& label) {
   return true;
 }
 
-std::string Document::step(bool forward) {
+std::string Document::step(bool forward, std::string* warning) {
   if (forward ? !history_->canRedo() : !history_->canUndo()) return "";
   const std::string undone = history_->current().label;
   const CageState& now = forward ? history_->redo() : history_->undo();
-  apply(now);
+  apply(now, warning);
   markDirty();
   return forward ? now.label : undone;
 }
 
-void Document::apply(const CageState& state) {
+void Document::apply(const CageState& state, std::string* warning) {
   const CageState now = captureCage();
   scene_.restCage2 = state.cage2.rest;
   scene_.deformedCage2 = state.cage2.deformed;
@@ -110,6 +112,10 @@ void Document::apply(const CageState& state) {
   scene_.exitFaces = scene_.dim == 2 ? state.cage2.exitFaces : state.cage3.exitFaces;
   if (!sameRest(now, state)) ++versions_.rest;
   if (!sameDeformed(now, state)) ++versions_.deformed;
+  // After the cages: the picture, made again at its placement, is clipped to the new rest cage.
+  if (now.picturePlacement != state.picturePlacement &&
+      placePicture(scene_, state.picturePlacement, warning))
+    modelChanged();
 }
 
 std::string Document::saveAs(const std::string& path) {

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/geometry/similarity_2d.h"
 #include "core/scene/scene.h"
 #include "ui/cage_edits.h"
 #include "ui/deformation_session.h"
@@ -19,13 +20,16 @@
 
 namespace gc {
 
-/// The cage as undo/redo keeps it.
+/// The cage as undo/redo keeps it, with the picture's placement under it (Fit picture to cage).
 struct CageState {
   CagePair2 cage2;
   CagePair3 cage3;
+  Similarity2 picturePlacement;  ///< SceneModel::placement (the identity for meshes)
   std::string label;  ///< the edit that made it ("moved vertex 3"), for undo and redo messages
-  /// The cages alone (the label is not compared).
-  bool operator==(const CageState& o) const { return cage2 == o.cage2 && cage3 == o.cage3; }
+  /// The cages and the placement (the label is not compared).
+  bool operator==(const CageState& o) const {
+    return cage2 == o.cage2 && cage3 == o.cage3 && picturePlacement == o.picturePlacement;
+  }
 };
 
 class Document {
@@ -63,14 +67,16 @@ class Document {
   // The cage's history.
   CageState captureCage() const;
   /// Puts the cage of `state` into the scene (no undo step; the versions follow what changed).
-  void apply(const CageState& state);
+  /// A picture placed elsewhere is made again there and clipped to the cage (placePicture; the
+  /// model's version moves on), `warning` (when not null) set when the cage misses it there.
+  void apply(const CageState& state, std::string* warning = nullptr);
   /// Records the cage as it is now as one undo step named `label`; false when nothing changed.
   bool commit(const std::string& label = "");
   bool canUndo() const { return history_->canUndo(); }
   bool canRedo() const { return history_->canRedo(); }
   /// Steps back (false) or forward (true) through the history; returns the label of the edit
-  /// undone or redone.
-  std::string step(bool forward);
+  /// undone or redone (`warning` as for apply).
+  std::string step(bool forward, std::string* warning = nullptr);
 
   // Files.
   /// Saves the scene to `path` (its folder made when missing; generated parts beside it) and refers

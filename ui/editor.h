@@ -217,8 +217,14 @@ class Editor {
   void redo();
   void stepHistory(bool forward);  ///< undo (false) or redo (true)
   void flipCageVertically();
-  /// Scales and moves the cage (its poses too) onto the picture, aspect ratio kept.
+  /// Scales and moves the cage (its poses too) onto the picture where it lies, aspect ratio kept.
   void fitCageToPicture();
+  /// The reverse: places the picture under the cage (scaled uniformly, centred, as fitCageToPicture
+  /// would fit the cage on it), the cage's coordinates kept.
+  void fitPictureToCage();
+  /// The model was made again by the document (a picture placed anew by undo or redo): drawn and
+  /// selected afresh.
+  void modelReplaced();
   void deleteSelected();
   /// Takes the 2D cage of `state` (rest, deformed, exit faces) as an edit of the cage's topology:
   /// the cage's file paths and the poses are dropped.

@@ -159,9 +159,13 @@ void Editor::buildActions() {
        }});
   add({"Cage/Flip cage vertically", "", false, {}, {}, false, has2dCage, nullptr,
        [this](const std::string&) { flipCageVertically(); }});
-  add({"Cage/Fit cage to picture", "", false, {}, {}, false,
-       [this] { return doc_.scene().dim == 2 && doc_.scene().model.texture && sceneHasCage(doc_.scene()); },
-       nullptr, [this](const std::string&) { fitCageToPicture(); }});
+  const auto pictureWithCage = [this] {
+    return doc_.scene().dim == 2 && doc_.scene().model.texture && sceneHasCage(doc_.scene());
+  };
+  add({"Cage/Fit cage to picture", "", false, {}, {}, false, pictureWithCage, nullptr,
+       [this](const std::string&) { fitCageToPicture(); }});
+  add({"Cage/Fit picture to cage", "", false, {}, {}, false, pictureWithCage, nullptr,
+       [this](const std::string&) { fitPictureToCage(); }});
   add({"Cage/Open cage", "", true, FileBrowserMode::Open, {kCages, kAll}, false, nullptr, nullptr,
        [this](const std::string& p) { loadCageFile(absolute(p)); }});
   add({"Cage/Bind now", "", false, {}, {}, true, hasCage, nullptr,

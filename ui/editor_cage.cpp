@@ -4,10 +4,12 @@
 #include <cstdio>
 
 #include "core/geometry/cage_validation.h"
-#include "core/util/errors.h"
-#include "core/scene/scene_from_files.h"
 #include "core/scene/picture_cage_fit.h"
 #include "core/scene/picture_clip.h"
+#include "core/scene/picture_placement.h"
+#include "core/scene/scene_from_files.h"
+#include "core/scene/scene_models.h"
+#include "core/util/errors.h"
 #include "ui/editor.h"
 
 namespace gc {
@@ -29,10 +31,14 @@ void Editor::pictureFollowsCage() {
   std::string warning;
   if (applyPictureClip(doc_.scene(), &warning)) {
     doc_.modelChanged();
-    renderer_->invalidateModel();
-    selection_.clampTo(editedVertexCount());
+    modelReplaced();
   }
   if (!warning.empty()) log_.warning(warning);
+}
+
+void Editor::modelReplaced() {
+  renderer_->invalidateModel();
+  selection_.clampTo(editedVertexCount());
 }
 
 void Editor::undo() {
@@ -49,9 +55,15 @@ void Editor::stepHistory(bool forward) {
     log_.info(forward ? "nothing to redo" : "nothing to undo");
     return;
   }
-  const std::uint64_t rest = versions().rest;
-  const std::string what = doc_.step(forward);
-  if (versions().rest != rest) pictureFollowsCage();
+  const DocumentVersions before = versions();
+  std::string warning;
+  const std::string what = doc_.step(forward, &warning);
+  if (versions().model != before.model) {
+    modelReplaced();  // the picture back at another placement, clipped to the cage already
+    if (!warning.empty()) log_.warning(warning);
+  } else if (versions().rest != before.rest) {
+    pictureFollowsCage();
+  }
   // A cage back from nothing (an undone delete of every vertex): the loop tool is done.
   if (tool_ == Tool::DrawLoop && loopPoints_.empty() && sceneHasCage(doc_.scene()))
     tool_ = Tool::Select;
@@ -118,8 +130,8 @@ void Editor::fitCageToPicture() {
     return;
   }
   cancelTransform();
-  const Similarity2 s =
-      gc::fitCageToPicture(scene.restCage2, scene.model.texture->width, scene.model.texture->height);
+  const Similarity2 s = gc::fitCageToPicture(scene.restCage2, scene.model.texture->width,
+                                             scene.model.texture->height, scene.model.placement);
   for (auto& v : scene.restCage2.vertices) v = s.apply(v);
   for (auto& v : scene.deformedCage2.vertices) v = s.apply(v);
   for (auto& pose : scene.poses)
@@ -133,6 +145,41 @@ void Editor::fitCageToPicture() {
   commitEdit(line);
 }
 
+void Editor::fitPictureToCage() {
+  Scene& scene = doc_.scene();
+  if (scene.dim != 2 || !scene.model.texture || !sceneHasCage(scene)) {
+    log_.info("fitting a picture to its cage needs a picture with a cage");
+    return;
+  }
+  if (!isPictureModel(scene.model)) {
+    log_.info("only a picture can be fitted to its cage (this model is a textured mesh)");
+    return;
+  }
+  cancelTransform();
+  const Similarity2 placement = gc::fitPictureToCage(scene.restCage2, scene.model.texture->width,
+                                                     scene.model.texture->height);
+  std::string warning;
+  try {
+    if (!placePicture(scene, placement, &warning)) {
+      log_.info("the picture is fitted to the cage already");
+      return;
+    }
+  } catch (const std::exception& e) {
+    reportError("the picture was not fitted to the cage", e);
+    return;
+  }
+  doc_.modelChanged();
+  modelReplaced();
+  if (!warning.empty()) log_.warning(warning);
+  scene.camera.autoFrame = true;
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "fitted the picture to the cage (%.6g world units per pixel; the cage keeps its "
+                "coordinates)",
+                placement.scale);
+  commitEdit(line);
+}
+
 void Editor::flipCageVertically() {
   if (doc_.scene().dim != 2 || !sceneHasCage(doc_.scene())) return;
   cancelTransform();
@@ -140,8 +187,10 @@ void Editor::flipCageVertically() {
   // tools write them) lands on the picture (y up).
   double lo = 1e300, hi = -1e300;
   if (const auto& picture = doc_.scene().model.texture) {
-    lo = 0.0;  // a picture spans y in [0, height] (its model may be clipped to the cage)
-    hi = picture->height;
+    // A picture spans pixel y in [0, height] at its placement (its model may be clipped).
+    const Similarity2& placement = doc_.scene().model.placement;
+    lo = placement.apply({0.0, 0.0}).y;
+    hi = placement.apply({0.0, double(picture->height)}).y;
   } else {
     for (const auto& p : doc_.scene().model.positions) {
       lo = std::min(lo, p.y);

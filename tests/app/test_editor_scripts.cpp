@@ -19,6 +19,7 @@
 #include "core/scene/scene_file.h"
 #include "core/geometry/winding_number.h"
 #include "support/image_region.h"
+#include "support/model_area.h"
 #include "support/run_in_folder.h"
 #include "support/temp_folder.h"
 
@@ -1002,6 +1003,101 @@ TEST_CASE("a picture with a cage from elsewhere: clipped, fitted and flipped ont
   CHECK(hi.x == Approx(97.5));
   CHECK(hi.y == Approx(97.5));
   CHECK(fitted.model.clippedToCage);  // and the picture follows the fitted cage
+}
+
+TEST_CASE("a picture fitted to a cage in small units: the cage keeps its coordinates, undo restores",
+          "[ui][editor][clip]") {
+  Workspace w;
+  // A 100 x 50 white picture with a black band, and an L cage of about +-0.5 units: the cage's
+  // width takes 95% of the picture's, so the picture is placed at 1/95 unit a pixel, centred.
+  gc::Image picture(100, 50);
+  for (int y = 0; y < 50; ++y)
+    for (int x = 0; x < 100; ++x) {
+      std::uint8_t* p = picture.pixel(x, y);
+      p[0] = p[1] = p[2] = x >= 10 && x < 90 && y >= 20 && y < 35 ? 0 : 255;
+      p[3] = 255;
+    }
+  gc::writePngFile(w.path("band.png"), picture);
+  w.write("small.cage2", "-0.5 -0.2\n0.5 -0.2\n0.5 0\n0 0\n0 0.2\n-0.5 0.2\n");
+  const std::vector<glm::dvec2> cage = {{-0.5, -0.2}, {0.5, -0.2}, {0.5, 0.0},
+                                        {0.0, 0.0},   {0.0, 0.2},  {-0.5, 0.2}};
+  const Run fit = w.script("fit.txt",
+                           "wait 2\n"
+                           "menu \"Cage/Fit picture to cage\"\n"
+                           "wait 2\n"
+                           "menu \"File/Save scene as\" fitted.json\n"
+                           "screenshot fitted.png\n"
+                           "menu \"Edit/Undo\"\n"
+                           "wait 2\n"
+                           "menu \"File/Save scene as\" undone.json\n"
+                           "screenshot undone.png\n"
+                           "menu \"Edit/Redo\"\n"
+                           "wait 2\n"
+                           "menu \"File/Save scene as\" redone.json\n",
+                           "band.png small.cage2");
+  INFO(fit.err);
+  REQUIRE(fit.status == 0);
+  CHECK_THAT(fit.err, Contains("the cage lies mostly outside the picture"));
+  CHECK_THAT(fit.err, Contains("Cage > Fit picture to cage puts the picture under the cage"));
+  CHECK_THAT(fit.err, Contains("fitted the picture to the cage"));
+  CHECK_THAT(fit.err, Contains("undone: fitted the picture to the cage"));
+
+  const gc::Scene fitted = gc::loadScene(w.path("fitted.json"));
+  CHECK(fitted.restCage2.vertices == cage);  // the cage's own coordinates, bit for bit
+  CHECK(fitted.deformedCage2.vertices == cage);
+  CHECK(fitted.model.placement.scale == Approx(1.0 / 95.0));
+  CHECK(fitted.model.placement.offset.x == Approx(-50.0 / 95.0));
+  CHECK(fitted.model.placement.offset.y == Approx(-25.0 / 95.0));
+  // The model is the picture inside the cage: it covers the L, in the cage's units.
+  CHECK(fitted.model.clippedToCage);
+  CHECK(gc::test::modelArea(fitted.model) == Approx(1.0 * 0.2 + 0.5 * 0.2).epsilon(1e-9));
+  for (const auto& t : fitted.model.triangles) {
+    const glm::dvec3 c = (fitted.model.positions[std::size_t(t[0])] +
+                          fitted.model.positions[std::size_t(t[1])] +
+                          fitted.model.positions[std::size_t(t[2])]) /
+                         3.0;
+    CHECK(gc::windingNumber(fitted.restCage2, glm::dvec2(c)) == Approx(1.0).margin(1e-9));
+  }
+  // Undone, the picture is back at its pixels and the cage as it was.
+  const gc::Scene undone = gc::loadScene(w.path("undone.json"));
+  CHECK(undone.model.placement.isIdentity());
+  CHECK(undone.restCage2.vertices == cage);
+  for (const glm::dvec3& p : undone.model.positions) {
+    CHECK(p.x >= 0.0);
+    CHECK(p.x <= 100.0);
+    CHECK(p.y >= 0.0);
+    CHECK(p.y <= 50.0);
+  }
+  CHECK(clearlyDifferent(w.view("fitted.png"), w.view("undone.png")));
+  const gc::Scene redone = gc::loadScene(w.path("redone.json"));
+  CHECK(redone.model.placement == fitted.model.placement);
+  CHECK(redone.model.positions == fitted.model.positions);
+
+  // Fitting the cage to the placed picture leaves it where it is; the flip mirrors it about the
+  // placed picture's middle (y = 0 here).
+  const Run more = w.script("more.txt",
+                            "wait 2\n"
+                            "menu \"Cage/Fit cage to picture\"\n"
+                            "wait 2\n"
+                            "menu \"File/Save scene as\" refit.json\n"
+                            "menu \"Cage/Flip cage vertically\"\n"
+                            "wait 2\n"
+                            "menu \"File/Save scene as\" flipped.json\n",
+                            "fitted.json");
+  INFO(more.err);
+  REQUIRE(more.status == 0);
+  const gc::Scene refit = gc::loadScene(w.path("refit.json"));
+  const gc::Scene flipped = gc::loadScene(w.path("flipped.json"));
+  REQUIRE(refit.restCage2.vertices.size() == cage.size());
+  REQUIRE(flipped.restCage2.vertices.size() == cage.size());
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    CHECK(refit.restCage2.vertices[i].x == Approx(cage[i].x).margin(1e-12));
+    CHECK(refit.restCage2.vertices[i].y == Approx(cage[i].y).margin(1e-12));
+    CHECK(flipped.restCage2.vertices[i].x == Approx(cage[i].x).margin(1e-12));
+    CHECK(flipped.restCage2.vertices[i].y == Approx(-cage[i].y).margin(1e-12));
+  }
+  CHECK(flipped.model.placement == fitted.model.placement);
+  CHECK(flipped.model.clippedToCage);
 }
 
 TEST_CASE("Tab after a click on a panel still switches the cage mode and keys stay shortcuts",

@@ -1,11 +1,14 @@
-// The editor's document without a UI: versions, dirty state and history of cage edits, saving,
-// exports and the autosave (written only when due, never over an earlier session's).
+// The editor's document without a UI: versions, dirty state and history of cage edits (and of the
+// picture's placement), saving, exports and the autosave (written only when due, never over an
+// earlier session's).
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include "core/scene/demo_scenes.h"
+#include "core/scene/picture_clip.h"
+#include "core/scene/picture_placement.h"
 #include "core/scene/scene_file.h"
 #include "core/util/errors.h"
 #include "support/temp_folder.h"
@@ -75,6 +78,50 @@ TEST_CASE("cage edits are undo steps that move the versions they change", "[ui][
   doc.step(true);
   CHECK(doc.scene().deformedCage2.vertices[0] == original + glm::dvec2(5.0, 0.0));
   CHECK(doc.canRedo());
+}
+
+TEST_CASE("a picture placed anew is an undo step: undo and redo put the picture back",
+          "[ui][document]") {
+  Scene gecko = makeDemoScene("image");
+  gecko.clipPicture = true;  // the picture clipped to its cage
+  applyPictureClip(gecko);
+  Document doc;
+  doc.replace(std::move(gecko), "");
+  const SceneModel before = doc.scene().model;
+  REQUIRE(before.clippedToCage);
+  const Cage2 cage = doc.scene().restCage2;
+  // The picture at half its size, its corner at (-100, 50): the cage (in pixels) stays put.
+  const Similarity2 placement{0.5, {-100.0, 50.0}};
+  REQUIRE(placePicture(doc.scene(), placement));
+  doc.modelChanged();
+  const SceneModel placed = doc.scene().model;
+  const DocumentVersions v0 = doc.versions();
+  REQUIRE(doc.commit("placed the picture"));
+  CHECK(doc.versions().rest == v0.rest);  // the cages did not change
+  CHECK(doc.canUndo());
+
+  CHECK(doc.step(false) == "placed the picture");
+  CHECK(doc.scene().model.placement.isIdentity());
+  CHECK(doc.scene().model.clippedToCage);  // made again and clipped to the cage
+  CHECK(doc.scene().model.positions == before.positions);
+  CHECK(doc.scene().model.triangles == before.triangles);
+  CHECK(doc.scene().model.texcoords == before.texcoords);
+  CHECK(doc.scene().restCage2.vertices == cage.vertices);
+  CHECK(doc.versions().model > v0.model);  // everything binds anew
+
+  const DocumentVersions v1 = doc.versions();
+  CHECK(doc.step(true) == "placed the picture");
+  CHECK(doc.scene().model.placement == placement);
+  CHECK(doc.scene().model.positions == placed.positions);
+  CHECK(doc.scene().model.triangles == placed.triangles);
+  CHECK(doc.versions().model > v1.model);
+  // A cage edit after it keeps the placement through its own undo.
+  doc.scene().deformedCage2.vertices[0] += glm::dvec2(5.0, 0.0);
+  REQUIRE(doc.commit("moved vertex 0"));
+  const DocumentVersions v2 = doc.versions();
+  doc.step(false);
+  CHECK(doc.scene().model.placement == placement);
+  CHECK(doc.versions().model == v2.model);  // the picture stayed where it was
 }
 
 TEST_CASE("saving writes a scene that reads back and clears the unsaved state", "[ui][document]") {
