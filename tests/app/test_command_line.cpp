@@ -13,15 +13,18 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "core/io/image.h"
 #include "core/io/obj_io.h"
 #include "core/io/points_io.h"
 #include "core/geometry/procedural_shapes.h"
 #include "core/io/temporary_files.h"
+#include "support/image_region.h"
 #include "support/run_in_folder.h"
 #include "support/temp_folder.h"
 
@@ -466,6 +469,66 @@ bool isFifo(const std::string& path) {
 }
 
 }  // namespace
+
+TEST_CASE("render: a picture placed in its cage's units draws as the same picture in pixels",
+          "[cli][render]") {
+  Workspace w;
+  // A 64 x 32 picture of colour ramps, a cage around most of it and a bent pose, in pixels; the
+  // same scene with the cage in other units (world = s * pixel + o) and the picture placed there.
+  gc::Image picture(64, 32);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 64; ++x) {
+      std::uint8_t* p = picture.pixel(x, y);
+      p[0] = std::uint8_t(4 * x);
+      p[1] = std::uint8_t(8 * y);
+      p[2] = std::uint8_t((x / 8 + y / 8) % 2 ? 230 : 40);
+      p[3] = 255;
+    }
+  gc::writePngFile(w.path("ramp.png"), picture);
+  const std::vector<std::pair<double, double>> rest = {{4, 4}, {60, 4}, {60, 28}, {4, 28}};
+  const std::vector<std::pair<double, double>> bent = {{4, 4}, {60, 10}, {66, 34}, {4, 28}};
+  const double s = 1.0 / 40.0, ox = -0.8, oy = -0.4;
+  auto cageText = [](const std::vector<std::pair<double, double>>& v, double scale, double x0,
+                     double y0) {
+    std::string text;
+    char line[80];
+    for (const auto& [x, y] : v) {
+      std::snprintf(line, sizeof line, "%.17g %.17g\n", scale * x + x0, scale * y + y0);
+      text += line;
+    }
+    return text;
+  };
+  w.write("rest.cage2", cageText(rest, 1, 0, 0));
+  w.write("bent.cage2", cageText(bent, 1, 0, 0));
+  w.write("rest-units.cage2", cageText(rest, s, ox, oy));
+  w.write("bent-units.cage2", cageText(bent, s, ox, oy));
+  const std::string common = R"("version": 1, "dim": 2, "model": "ramp.png", "view": "green")";
+  w.write("pixels.json",
+          "{" + common + R"(, "cage": "rest.cage2", "deformed_cage": "bent.cage2"})");
+  w.write("placed.json", "{" + common +
+                             R"(, "cage": "rest-units.cage2", "deformed_cage": "bent-units.cage2",
+          "picture_placement": {"scale": 0.025, "offset": [-0.8, -0.4]}})");
+  w.write("unplaced.json",
+          "{" + common + R"(, "cage": "rest-units.cage2", "deformed_cage": "bent-units.cage2"})");
+  std::map<std::string, gc::Image> shots;
+  for (const std::string name : {"pixels", "placed", "unplaced"}) {
+    const Result r = w.run("render " + name + ".json --out " + name + ".png --size 200x150");
+    if (r.status == 3) {
+      WARN("skipped: no GL context: " << r.err);
+      return;
+    }
+    INFO(name << ": " << r.err);
+    REQUIRE(r.status == 0);
+    shots[name] = gc::readImageFile(w.path(name + ".png"));
+  }
+  const gc::test::ImageDifference same =
+      gc::test::compareImages(shots["pixels"], shots["placed"], gc::test::kGoldenTolerance);
+  INFO(same.differing << " pixels differ, worst " << same.worst);
+  CHECK(gc::test::sameByGoldenRule(same));
+  // Without the placement the cage misses the picture: another picture altogether.
+  CHECK(gc::test::compareImages(shots["pixels"], shots["unplaced"], gc::test::kGoldenTolerance)
+            .differingFraction() > 0.05);
+}
 
 TEST_CASE("outputs: write errors on standard output are exit 2 with a message", "[cli][outputs]") {
   Workspace w;
