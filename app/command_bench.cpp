@@ -17,6 +17,7 @@
 #include "core/deform/cage_deformer.h"
 #include "core/util/errors.h"
 #include "core/util/memory_budget.h"
+#include "core/util/page_buffer.h"
 #include "core/util/parallel_for.h"
 #include "core/geometry/procedural_shapes.h"
 #include "core/scene/scene_from_files.h"
@@ -66,15 +67,21 @@ void benchCase(const std::string& prefix, const Cage<D>& cage,
   BindOptions bind;
   bind.threads = opt.threads;
   bind.precision = Precision::Single;
+  // Each kind of bind first on fresh pages (as the first bind of a model in a process: every page
+  // of the new storage faults in), then, after one more to fill the page cache, `runs` times on
+  // reused pages (as every later bind of the same size): the medians of those are the figures.
   std::vector<double> bindTimes, gradientTimes;
-  for (int r = 0; r < opt.runs; ++r) {
+  double firstBind = 0, firstGradients = 0;
+  for (const bool gradients : {false, true}) {
+    bind.gradients = gradients;
+    dropPageCache();
+    const double first = timeSeconds([&] { deformer.bind(cage, points, bind); });
+    (gradients ? firstGradients : firstBind) = first;
     deformer.bind(cage, points, bind);
-    bindTimes.push_back(deformer.stats().seconds);
-  }
-  bind.gradients = true;
-  for (int r = 0; r < opt.runs; ++r) {
-    deformer.bind(cage, points, bind);
-    gradientTimes.push_back(deformer.stats().seconds);
+    for (int r = 0; r < opt.runs; ++r) {
+      deformer.bind(cage, points, bind);
+      (gradients ? gradientTimes : bindTimes).push_back(deformer.stats().seconds);
+    }
   }
   // A moderate edit, then one cage vertex moved for the partial update.
   Cage<D> edited = cage;
@@ -102,6 +109,8 @@ void benchCase(const std::string& prefix, const Cage<D>& cage,
   print(prefix, "bind_pairs_per_second", pairs / median(bindTimes));
   print(prefix, "bind_with_gradients_seconds", median(gradientTimes));
   print(prefix, "gradient_cost", median(gradientTimes) / median(bindTimes));
+  print(prefix, "first_bind_seconds", firstBind);
+  print(prefix, "first_bind_with_gradients_seconds", firstGradients);
   print(prefix, "deform_seconds", median(deformTimes));
   print(prefix, "partial_deform_seconds", median(partialTimes));
   print(prefix, "jacobian_seconds", median(jacobianTimes));
