@@ -106,7 +106,7 @@ void benchEditorBind(const std::string& prefix, Scene scene, glm::ivec2 size, in
   for (const bool gradients : {false, true}) {
     scene.display.distortion = gradients;
     scene.display.histogram = false;
-    std::vector<double> kernel, inEditor;
+    std::vector<double> kernel, inEditor, editorJob;
     for (int r = 0; r < runs; ++r) {
       BindOptions options;
       options.threads = 0;
@@ -138,10 +138,15 @@ void benchEditorBind(const std::string& prefix, Scene scene, glm::ivec2 size, in
         editor.frame(size.x, size.y);
       }
       inEditor.push_back(secondsSince(t0));
+      editorJob.push_back(editor.session().slot(method).bindSeconds);
     }
     const std::string suffix = gradients ? "_with_gradients" : "";
-    const double e = median(inEditor), k = median(kernel);
+    const double e = median(editorJob), open = median(inEditor), k = median(kernel);
+    // The editor's bind as its log reports it (the background job, start to finish, while the
+    // window draws), and from opening the scene until the bound model is posed (the first frame,
+    // shaders and uploads included).
     std::printf("%seditor_bind_seconds%s: %.6g\n", prefix.c_str(), suffix.c_str(), e);
+    std::printf("%seditor_open_to_posed_seconds%s: %.6g\n", prefix.c_str(), suffix.c_str(), open);
     std::printf("%skernel_bind_seconds%s: %.6g\n", prefix.c_str(), suffix.c_str(), k);
     std::printf("%seditor_bind_ratio%s: %.3g\n", prefix.c_str(), suffix.c_str(), e / k);
     std::fflush(stdout);

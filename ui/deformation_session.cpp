@@ -3,6 +3,7 @@
 #include "ui/deformation_session.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 
 #include "core/deform/deformation_method.h"
@@ -138,6 +139,16 @@ void DeformationSession::start(MethodSlot& s, const Scene& scene, const Document
                                     Precision::Single, wake);
   s.jobModel = v.model;
   s.jobRest = v.rest;
+}
+
+void DeformationSession::waitForShortBinds(const Scene& scene, double limit) {
+  if (!binding() || estimatedBindSeconds(scene, wantsDistortion(scene)) > limit) return;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit);
+  for (auto& s : slots_) {
+    if (!s.job) continue;
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0 || !s.job->waitFor(left)) return;
+  }
 }
 
 void DeformationSession::cancel() {

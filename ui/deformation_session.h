@@ -77,6 +77,8 @@ class DeformationSession {
   std::function<void()> wake;
   /// Binds estimated to take longer than this wait for the Bind button.
   static constexpr double kAutoBindSeconds = 1.5;
+  /// Binds estimated to take at most this long are waited for before a frame draws.
+  static constexpr double kShortBindWaitSeconds = 0.25;
 
   std::vector<MethodSlot>& slots() { return slots_; }
   const std::vector<MethodSlot>& slots() const { return slots_; }
@@ -105,6 +107,10 @@ class DeformationSession {
   /// Takes finished binds (logging each), then starts the binds the shown methods need: by
   /// themselves when `mayStart` and autoBind and the estimate is small, always with `force`.
   void update(const Scene& scene, const DocumentVersions& v, bool mayStart, bool force);
+  /// Waits up to `limit` seconds for the running binds when they are estimated to take no longer:
+  /// a short bind then has every core to itself instead of sharing them with a frame drawn beside
+  /// it, and that frame shows its result (the window waits at most `limit`).
+  void waitForShortBinds(const Scene& scene, double limit);
   /// Cancels the running binds (the previous bindings are kept).
   void cancel();
   /// Drops every binding and evaluation (a new document).

@@ -19,6 +19,12 @@ bool Editor::bindsMayStart() const {
 void Editor::updateBinds(bool force) {
   session_.update(doc_.scene(), versions(), bindsMayStart(), force || bindOnOpen_);
   bindOnOpen_ = false;
+  // A bind estimated to be short is waited for (the window pauses that long at most), so that
+  // the frame does not draw beside it on the same cores and shows the bound model at once.
+  if (session_.binding()) {
+    session_.waitForShortBinds(doc_.scene(), DeformationSession::kShortBindWaitSeconds);
+    session_.update(doc_.scene(), versions(), false, false);
+  }
 }
 
 void Editor::evaluate() {

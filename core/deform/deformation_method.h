@@ -14,11 +14,12 @@ namespace gc {
 /// A method's bind cost, for estimates before a bind starts: about points x faces x
 /// secondsPerPointFace on one thread, times gradientFactor when the gradients are bound too. The
 /// defaults: Green and MVC bind about 80 million point-face pairs per second and thread on the
-/// reference machine (README), taken at half that since the editor draws meanwhile; the
-/// separate gradient pass costs about six times the coordinates.
+/// reference machine (README), taken at half that since the editor draws meanwhile; gradients,
+/// in the same pass, cost 1.5 to 2 times the coordinates once the pages are there, and more in a
+/// process's first bind (their storage, three times the coordinates', faults in then).
 struct BindCost {
   double secondsPerPointFace = 25e-9;
-  double gradientFactor = 7.0;
+  double gradientFactor = 2.5;
 };
 
 /// Everything a layer needs to know about a method, from the registry (one entry per method).

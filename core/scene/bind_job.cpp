@@ -27,6 +27,12 @@ void BindJob::wait() {
   if (thread_.joinable()) thread_.join();
 }
 
+bool BindJob::waitFor(double seconds) {
+  std::unique_lock<std::mutex> lock(doneMutex_);
+  doneSignal_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return done_.load(); });
+  return done_.load();
+}
+
 std::unique_ptr<SceneDeformation> BindJob::take() {
   wait();
   return std::move(result_);
@@ -60,7 +66,11 @@ void BindJob::run(Scene scene, int threads, Precision precision) {
     exception_ = std::current_exception();
   }
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  done_.store(true);
+  {
+    std::lock_guard<std::mutex> lock(doneMutex_);
+    done_.store(true);
+  }
+  doneSignal_.notify_all();
   if (onDone_) onDone_();
 }
 

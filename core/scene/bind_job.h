@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <exception>
 #include <functional>
 #include <memory>
@@ -50,6 +51,8 @@ class BindJob {
   std::unique_ptr<SceneDeformation> take();
   /// Blocks until done().
   void wait();
+  /// Blocks until done() or `seconds` have passed; returns done().
+  bool waitFor(double seconds);
 
  private:
   void run(Scene scene, int threads, Precision precision);
@@ -60,6 +63,8 @@ class BindJob {
   std::atomic<double> progress_{0.0};
   std::atomic<bool> cancel_{false};
   std::atomic<bool> done_{false};
+  std::mutex doneMutex_;  ///< with doneSignal_: waitFor()
+  std::condition_variable doneSignal_;
   bool cancelled_ = false;
   std::string error_;
   std::exception_ptr exception_;

@@ -133,6 +133,38 @@ TEST_CASE("a changed rest cage needs a new bind; cancelled binds wait for a forc
   CHECK(session.usable(session.slot("green"), v));
 }
 
+TEST_CASE("a short bind is waited for; a long one is not", "[ui][session]") {
+  MessageLog log;
+  DeformationSession session(log);
+  session.deformOn = DeformOn::Cpu;
+  const Scene small = cpuScene("l-checkerboard", {"green"});
+  DocumentVersions v;
+  session.update(small, v, true, false);
+  REQUIRE(session.binding());
+  REQUIRE(session.estimatedBindSeconds(small, false) <= DeformationSession::kShortBindWaitSeconds);
+  session.waitForShortBinds(small, 30.0);  // returns once the bind is done
+  session.update(small, v, false, false);
+  CHECK_FALSE(session.binding());
+  CHECK(session.usable(session.slot("green"), v));
+
+  // 400K points in a 216-face cage with gradients: estimated past the limit, so no wait.
+  Scene large;
+  large.dim = 3;
+  large.view = {"green"};
+  large.restCage3 = large.deformedCage3 = makeUvSphereCage(9, 12, glm::dvec3(1.0));
+  large.model.positions = samplePointsInEllipsoid(400000, glm::dvec3(0.8), 7);
+  large.display.distortion = true;
+  REQUIRE(session.estimatedBindSeconds(large, true) > DeformationSession::kShortBindWaitSeconds);
+  v.model = 2;
+  session.update(large, v, true, true);
+  REQUIRE(session.binding());
+  const auto t0 = std::chrono::steady_clock::now();
+  session.waitForShortBinds(large, DeformationSession::kShortBindWaitSeconds);
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 0.1);
+  CHECK(session.binding());
+  session.cancel();
+}
+
 TEST_CASE("automatic binds follow the setting and the estimate", "[ui][session]") {
   MessageLog log;
   DeformationSession session(log);

@@ -2,6 +2,8 @@
 // one its message.
 #include <catch2/catch.hpp>
 
+#include <chrono>
+
 #include "core/geometry/procedural_shapes.h"
 #include "core/scene/bind_job.h"
 #include "core/scene/demo_scenes.h"
@@ -41,6 +43,26 @@ TEST_CASE("a cancelled background bind hands over nothing", "[scene][bind-job]")
   CHECK(job.cancelled());
   CHECK(job.error().empty());
   CHECK(job.take() == nullptr);
+}
+
+TEST_CASE("waiting for a bind a while returns when it is done, or when the while is over",
+          "[scene][bind-job]") {
+  gc::Scene scene;
+  scene.dim = 3;
+  scene.restCage3 = scene.deformedCage3 = gc::makeUvSphereCage(9, 12, glm::dvec3(1.0));
+  scene.model.positions = gc::samplePointsInEllipsoid(400000, glm::dvec3(0.8), 7);
+  {
+    gc::BindJob job(scene, "green", true, 1);  // seconds on one thread
+    const auto t0 = std::chrono::steady_clock::now();
+    CHECK_FALSE(job.waitFor(0.01));
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 0.5);
+    job.cancel();
+  }
+  const gc::Scene small = gc::makeDemoScene("bar-twist");
+  gc::BindJob job(small, "green", false, 1);
+  CHECK(job.waitFor(60.0));
+  CHECK(job.done());
+  CHECK(job.take() != nullptr);
 }
 
 TEST_CASE("a failed background bind says why", "[scene][bind-job]") {
