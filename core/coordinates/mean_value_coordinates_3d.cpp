@@ -528,14 +528,26 @@ template bool MeanValueCoordinates3D::evaluateWith<Dual<3>>(const Vec&, double*,
 void MeanValueCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs, double* grads,
                                           bool* onCage) const {
   if (count <= 0) return;
+  if (grads) {
+    // The coefficients as without gradients (the dual-number path rounds differently, and a bind
+    // with gradients must store the same coordinates), then the gradients point by point.
+    evaluateMany(etas, count, coeffs, nullptr, onCage);
+    const std::size_t nc = std::size_t(nv_), n = std::size_t(count);
+    std::vector<double> values(nc), row(3 * nc);
+    for (std::size_t i = 0; i < n; ++i) {
+      evaluate(etas[i], values.data(), row.data());
+      for (std::size_t j = 0; j < 3 * nc; ++j) grads[j * n + i] = row[j];
+    }
+    return;
+  }
 #if GC_MVC3D_AVX512
   static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
-  if (hasAvx512 && nv_ > 0 && !grads) {
+  if (hasAvx512 && nv_ > 0) {
     evaluateManyAvx512(etas, count, coeffs, onCage);
     return;
   }
 #endif
-  CoordinateKernel<3>::evaluateMany(etas, count, coeffs, grads, onCage);
+  CoordinateKernel<3>::evaluateMany(etas, count, coeffs, nullptr, onCage);
 }
 
 #if GC_MVC3D_AVX512
