@@ -107,6 +107,13 @@ void benchEditorBind(const std::string& prefix, Scene scene, glm::ivec2 size, in
     scene.display.distortion = gradients;
     scene.display.histogram = false;
     std::vector<double> kernel, inEditor, editorJob;
+    {
+      // One bind first, untimed, so that the direct and the editor's binds below both reuse its
+      // pages (the first bind of a process faults its storage in: bench's first_bind_seconds).
+      BindOptions options;
+      options.precision = Precision::Single;
+      SceneDeformation warmUp(scene, method, gradients, options);
+    }
     for (int r = 0; r < runs; ++r) {
       BindOptions options;
       options.threads = 0;

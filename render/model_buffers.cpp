@@ -30,6 +30,7 @@ void ModelBuffers::release() {
   positions_ = normals_ = colours_ = texcoords_ = distortion_ = 0;
   triangleIndices_ = edgeIndices_ = 0;
   numVertices_ = numTriangles_ = numEdges_ = 0;
+  edgesMade_ = false;
   hasColours_ = hasTexcoords_ = hasDistortion_ = false;
 }
 
@@ -53,22 +54,8 @@ void ModelBuffers::setModel(const SceneModel& model, bool withNormals) {
   numTriangles_ = int(model.triangles.size());
   vertexNormals_ = VertexNormals(model.triangles, n);
 
-  // Unique edges for the wireframe, each (min, max) once.
-  std::vector<std::pair<unsigned, unsigned>> edges;
-  edges.reserve(model.triangles.size() * 3);
-  for (const auto& t : model.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const unsigned a = unsigned(t[k]), b = unsigned(t[(k + 1) % 3]);
-      if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
-    }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  numEdges_ = int(edges.size());
-
   glGenVertexArrays(1, &triangleVao_);
-  glGenVertexArrays(1, &edgeVao_);
-  GLuint* buffers[] = {&positions_,  &normals_,         &colours_,    &texcoords_,
-                       &distortion_, &triangleIndices_, &edgeIndices_};
+  GLuint* buffers[] = {&positions_, &normals_, &colours_, &texcoords_, &distortion_, &triangleIndices_};
   for (GLuint* b : buffers) glGenBuffers(1, b);
 
   const GLsizeiptr vec3Bytes = GLsizeiptr(n * 3 * sizeof(float));
@@ -117,21 +104,42 @@ void ModelBuffers::setModel(const SceneModel& model, bool withNormals) {
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(unsigned)),
                indices.data(), GL_STATIC_DRAW);
 
-  glBindVertexArray(edgeVao_);
-  glBindBuffer(GL_ARRAY_BUFFER, positions_);
-  glEnableVertexAttribArray(kPositionAttribute);
-  glVertexAttribPointer(kPositionAttribute, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-  indices.clear();
+  glBindVertexArray(0);
+
+  uploadPositions(model.positions, withNormals);
+}
+
+void ModelBuffers::makeEdges() {
+  if (edgesMade_) return;
+  edgesMade_ = true;
+  // Unique edges for the wireframe, each (min, max) once.
+  const std::vector<std::array<int, 3>>& triangles = vertexNormals_.triangles();
+  std::vector<std::pair<unsigned, unsigned>> edges;
+  edges.reserve(triangles.size() * 3);
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const unsigned a = unsigned(t[k]), b = unsigned(t[(k + 1) % 3]);
+      if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  numEdges_ = int(edges.size());
+  std::vector<unsigned> indices;
+  indices.reserve(edges.size() * 2);
   for (const auto& e : edges) {
     indices.push_back(e.first);
     indices.push_back(e.second);
   }
+  glGenVertexArrays(1, &edgeVao_);
+  glGenBuffers(1, &edgeIndices_);
+  glBindVertexArray(edgeVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, positions_);
+  glEnableVertexAttribArray(kPositionAttribute);
+  glVertexAttribPointer(kPositionAttribute, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIndices_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(unsigned)),
                indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
-
-  uploadPositions(model.positions, withNormals);
 }
 
 void ModelBuffers::uploadPositions(const std::vector<glm::dvec3>& positions, bool withNormals) {

@@ -31,7 +31,7 @@ class ModelBuffers {
   ModelBuffers(const ModelBuffers&) = delete;
   ModelBuffers& operator=(const ModelBuffers&) = delete;
 
-  /// (Re)creates every buffer for `model`: triangles, unique edges (wireframe), colours, texcoords,
+  /// (Re)creates every buffer for `model`: triangles, colours, texcoords,
   /// and positions (plus normals when `withNormals`) from its rest positions. Throws InvalidInput
   /// when colours or texcoords are neither empty nor one per vertex, or a triangle index is out of
   /// range.
@@ -52,6 +52,10 @@ class ModelBuffers {
   unsigned positionBuffer() const { return positions_; }
   int numVertices() const { return numVertices_; }
   int numTriangles() const { return numTriangles_; }
+  /// Makes the wireframe's unique edges (sorting ~3 per triangle), once per model: only a
+  /// wireframe needs them, and a large model's first frame is drawn while it binds.
+  void makeEdges();
+  /// After makeEdges().
   int numEdges() const { return numEdges_; }
   bool hasColours() const { return hasColours_; }
   bool hasTexcoords() const { return hasTexcoords_; }
@@ -69,6 +73,7 @@ class ModelBuffers {
   unsigned positions_ = 0, normals_ = 0, colours_ = 0, texcoords_ = 0, distortion_ = 0;
   unsigned triangleIndices_ = 0, edgeIndices_ = 0;
   int numVertices_ = 0, numTriangles_ = 0, numEdges_ = 0;
+  bool edgesMade_ = false;
   bool hasColours_ = false, hasTexcoords_ = false, hasDistortion_ = false;
   VertexNormals vertexNormals_;  ///< the model's triangles, for the normals of each upload
   std::vector<float> scratch_;

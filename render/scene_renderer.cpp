@@ -484,7 +484,7 @@ void SceneRenderer::drawBackground(int width, int height) {
 
 void SceneRenderer::drawModel(const FrameInput& in, const ViewLayout& view) {
   const Scene& scene = *in.scene;
-  const ModelBuffers& buffers = modelBuffers(view.method);
+  ModelBuffers& buffers = modelBuffers(view.method);
   if (buffers.numTriangles() == 0) return;
   const bool is3d = scene.dim == 3;
   const bool textured = texture_ != 0 && buffers.hasTexcoords();
@@ -540,6 +540,7 @@ void SceneRenderer::drawModel(const FrameInput& in, const ViewLayout& view) {
   glDrawElements(GL_TRIANGLES, buffers.numTriangles() * 3, GL_UNSIGNED_INT, nullptr);
   glDisable(GL_POLYGON_OFFSET_FILL);
 
+  if (scene.display.wireframe) buffers.makeEdges();
   if (scene.display.wireframe && buffers.numEdges() > 0) {
     // Positions only (a constant colour attribute would slow llvmpipe's vertex fetch).
     plainProgram_.use();

@@ -19,6 +19,7 @@ class VertexNormals {
   /// Triangles referring to vertices 0..numVertices - 1 (checked by the caller).
   VertexNormals(const std::vector<std::array<int, 3>>& triangles, std::size_t numVertices);
 
+  const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
   /// Writes 3 floats per vertex of `points` (numVertices of them) to `out`.
   void compute(const std::vector<glm::dvec3>& points, float* out, int threads) const;
 
