@@ -1,5 +1,6 @@
-// 3D Mean Value Coordinates: scalar evaluation templated on double / Dual<3>, and AVX-512 batches.
-// (One file over 600 lines: the three paths share the private per-vertex and per-edge states.)
+// 3D Mean Value Coordinates: scalar evaluation templated on double / Dual<3>, and AVX-512 batches
+// (coefficients, and their gradients in closed form in the same pass). (One file over 600 lines:
+// the paths share the private per-vertex and per-edge states.)
 #include "core/coordinates/mean_value_coordinates_3d.h"
 
 #include <algorithm>
@@ -530,8 +531,11 @@ void MeanValueCoordinates3D::evaluateMany(const Vec* etas, int count, double* co
   if (count <= 0) return;
 #if GC_MVC3D_AVX512
   static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
-  if (hasAvx512 && nv_ > 0 && !grads) {
-    evaluateManyAvx512(etas, count, coeffs, onCage);
+  if (hasAvx512 && nv_ > 0) {
+    if (grads)
+      evaluateManyAvx512<true>(etas, count, coeffs, grads, onCage);
+    else
+      evaluateManyAvx512<false>(etas, count, coeffs, nullptr, onCage);
     return;
   }
 #endif
@@ -547,6 +551,10 @@ extern "C" __m512d _ZGVeN8vv_atan2(__m512d, __m512d);
 
 namespace {
 
+/// The vectorised gradients redo lanes whose edge normal |N| (normalised units) is below this with
+/// the scalar path: 1 / (|N|^2 (|N|^2 + (r_a . r_b)^2)) is then safe from underflow.
+constexpr double kTinyNormal = 1e-60;
+
 static_assert(sizeof(VertexState<double>) == 4 * sizeof(double),
               "VertexState<double> is r.x, r.y, r.z, d");
 static_assert(sizeof(EdgeState<double>) == 4 * sizeof(double),
@@ -559,6 +567,62 @@ __m512d* laneStorage(std::size_t lanes) {
   const std::uintptr_t raw = reinterpret_cast<std::uintptr_t>(storage.data());
   return reinterpret_cast<__m512d*>((raw + 63) & ~std::uintptr_t(63));
 }
+
+/// Writes 8-lane column vectors as rows: lane l of the j-th vector put() goes to out[l * stride +
+/// j] for the first `lanes` lanes, 8 columns at a time through an 8 x 8 transpose (contiguous
+/// stores instead of a scatter per column).
+class RowWriter {
+ public:
+  RowWriter(double* out, std::size_t stride, int lanes)
+      : out_(out), stride_(stride), lanes_(lanes) {}
+  void put(__m512d column) {
+    block_[filled_++] = column;
+    if (filled_ == 8) flush();
+  }
+  void finish() {
+    if (filled_ > 0) flush();
+  }
+
+ private:
+  void flush() {
+    for (int j = filled_; j < 8; ++j) block_[j] = _mm512_setzero_pd();  // (not stored)
+    // The maskz forms with a full mask: the plain ones start from _mm512_undefined_pd(), which
+    // GCC 12 reports as maybe-uninitialized once inlined.
+    __m512d t[8], u[8];
+    // t[j]: lanes 0, 2, 4, 6 of columns j and j + 1 (j even); t[j + 1]: lanes 1, 3, 5, 7.
+    for (int j = 0; j < 8; j += 2) {
+      t[j] = _mm512_maskz_unpacklo_pd(0xFF, block_[j], block_[j + 1]);
+      t[j + 1] = _mm512_maskz_unpackhi_pd(0xFF, block_[j], block_[j + 1]);
+    }
+    for (int j = 0; j < 8; j += 4)
+      for (int k = 0; k < 2; ++k) {
+        u[j + k] =
+            _mm512_maskz_shuffle_f64x2(0xFF, t[j + k], t[j + k + 2], _MM_SHUFFLE(2, 0, 2, 0));
+        u[j + k + 2] =
+            _mm512_maskz_shuffle_f64x2(0xFF, t[j + k], t[j + k + 2], _MM_SHUFFLE(3, 1, 3, 1));
+      }
+    // u[0]: lanes 0, 4 of columns 0-3; u[1]: lanes 1, 5; u[2]: lanes 2, 6; u[3]: lanes 3, 7
+    // (u[4..7] the same for columns 4-7).
+    const __mmask8 mask = __mmask8((1u << filled_) - 1u);
+    for (int k = 0; k < 4; ++k) {
+      if (k < lanes_)
+        _mm512_mask_storeu_pd(
+            out_ + std::size_t(k) * stride_ + column_, mask,
+            _mm512_maskz_shuffle_f64x2(0xFF, u[k], u[k + 4], _MM_SHUFFLE(2, 0, 2, 0)));
+      if (k + 4 < lanes_)
+        _mm512_mask_storeu_pd(
+            out_ + std::size_t(k + 4) * stride_ + column_, mask,
+            _mm512_maskz_shuffle_f64x2(0xFF, u[k], u[k + 4], _MM_SHUFFLE(3, 1, 3, 1)));
+    }
+    column_ += std::size_t(filled_);
+    filled_ = 0;
+  }
+
+  double* out_;
+  std::size_t stride_, column_ = 0;
+  int lanes_, filled_ = 0;
+  __m512d block_[8];
+};
 
 /// edgeState() for 8 edges at a time (one point): the same formula, libmvec's atan2.
 void edgeStatesAvx512(const VertexState<double>* vertex, const std::array<int, 2>* edges,
@@ -606,11 +670,16 @@ void edgeStatesAvx512(const VertexState<double>* vertex, const std::array<int, 2
 
 }  // namespace
 
+template <bool Gradients>
 void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs,
-                                                 bool* onCage) const {
+                                                double* grads, bool* onCage) const {
   const int nv = nv_, ne = int(edgeVerts_.size());
-  // Per vertex r (x, y, z), d and w; per edge N (x, y, z) and q; each 8 points wide.
-  __m512d* rx = laneStorage(std::size_t(5) * nv + std::size_t(4) * ne);
+  // Per vertex r (x, y, z), d and w; per edge N (x, y, z) and q; each 8 points wide. With
+  // gradients also grad w per vertex, grad q (x, y, z, in normalised units) and |N|^2 per edge, and
+  // 1 / h per face.
+  const int nf = int(faces_.size());
+  constexpr std::size_t vertexLanes = Gradients ? 8 : 5, edgeLanes = Gradients ? 8 : 4;
+  __m512d* rx = laneStorage(vertexLanes * nv + edgeLanes * ne + (Gradients ? std::size_t(nf) : 0));
   __m512d* ry = rx + nv;
   __m512d* rz = ry + nv;
   __m512d* dist = rz + nv;
@@ -619,9 +688,18 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
   __m512d* ny = nx + ne;
   __m512d* nz = ny + ne;
   __m512d* q = nz + ne;
+  __m512d* gwx = Gradients ? q + ne : nullptr;
+  __m512d* gwy = Gradients ? gwx + nv : nullptr;
+  __m512d* gwz = Gradients ? gwy + nv : nullptr;
+  __m512d* gqx = Gradients ? gwz + nv : nullptr;
+  __m512d* gqy = Gradients ? gqx + ne : nullptr;
+  __m512d* gqz = Gradients ? gqy + ne : nullptr;
+  __m512d* nn = Gradients ? gqz + ne : nullptr;
+  __m512d* invHeight = Gradients ? nn + ne : nullptr;  // per face 1 / h, 0 where near its plane
   const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
   const __m512d tol = _mm512_set1_pd(tol_), nearPlane = _mm512_set1_pd(kNearPlane);
-  const __m512d zeroSum = _mm512_set1_pd(kZeroSum);
+  const __m512d zeroSum = _mm512_set1_pd(kZeroSum), tinyNormal = _mm512_set1_pd(kTinyNormal);
+  const std::size_t gradRow = 3 * std::size_t(nv);
   thread_local std::vector<std::array<int, 2>> nearPairs;  // (lane, face) near the face's plane
 
   for (int first = 0; first < count; first += 8) {
@@ -647,6 +725,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
           0xFF, _mm512_fmadd_pd(ax, ax, _mm512_fmadd_pd(ay, ay, _mm512_mul_pd(az, az))));
       special |= _mm512_cmp_pd_mask(d, tol, _CMP_LE_OQ);
       rx[i] = ax, ry[i] = ay, rz[i] = az, dist[i] = d, w[i] = zero;
+      if constexpr (Gradients) gwx[i] = zero, gwy[i] = zero, gwz[i] = zero;
     }
 
     for (int e = 0; e < ne; ++e) {
@@ -656,20 +735,47 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
       const __m512d cx = _mm512_fmsub_pd(ry[a], ez, _mm512_mul_pd(rz[a], ey));
       const __m512d cy = _mm512_fmsub_pd(rz[a], ex, _mm512_mul_pd(rx[a], ez));
       const __m512d cz = _mm512_fmsub_pd(rx[a], ey, _mm512_mul_pd(ry[a], ex));
-      const __m512d sn = _mm512_maskz_sqrt_pd(
-          0xFF, _mm512_fmadd_pd(cx, cx, _mm512_fmadd_pd(cy, cy, _mm512_mul_pd(cz, cz))));
+      const __m512d s2 =
+          _mm512_fmadd_pd(cx, cx, _mm512_fmadd_pd(cy, cy, _mm512_mul_pd(cz, cz)));  // |N|^2
+      const __m512d sn = _mm512_maskz_sqrt_pd(0xFF, s2);
       const __m512d cs =
           _mm512_fmadd_pd(rx[a], rx[b], _mm512_fmadd_pd(ry[a], ry[b], _mm512_mul_pd(rz[a], rz[b])));
       const __mmask8 degenerate = _mm512_cmp_pd_mask(sn, zero, _CMP_LE_OQ);
       special |= degenerate;  // eta on the edge's line: the scalar path takes the limit
       const __m512d theta = _ZGVeN8vv_atan2(sn, cs);
       nx[e] = cx, ny[e] = cy, nz[e] = cz;
-      q[e] = _mm512_maskz_div_pd(__mmask8(~degenerate), theta,
-                                 _mm512_mask_blend_pd(degenerate, sn, one));
+      if constexpr (!Gradients) {
+        q[e] = _mm512_maskz_div_pd(__mmask8(~degenerate), theta,
+                                   _mm512_mask_blend_pd(degenerate, sn, one));
+      } else {
+        // One division gives 1/s^2 and atan2's 1/(s^2 + c^2): t = 1 / (s^2 (s^2 + c^2)). Lanes
+        // with s below kTinyNormal (s^4 could underflow) are redone by the scalar path.
+        //   grad s = (N x g) / s,  grad c = -(r_a + r_b),
+        //   grad theta = (c grad s + s (r_a + r_b)) / (s^2 + c^2),
+        //   grad q = (grad theta - q grad s) / s = (N x g) (c / (s^2 + c^2) - q) / s^2
+        //            + (r_a + r_b) / (s^2 + c^2).
+        const __mmask8 tiny = degenerate | _mm512_cmp_pd_mask(sn, tinyNormal, _CMP_LT_OQ);
+        special |= tiny;
+        const __m512d r2 = _mm512_fmadd_pd(cs, cs, s2);
+        nn[e] = s2;
+        const __m512d t = _mm512_maskz_div_pd(
+            __mmask8(~tiny), one, _mm512_mask_blend_pd(tiny, _mm512_mul_pd(s2, r2), one));
+        const __m512d invS2 = _mm512_mul_pd(r2, t), invR2 = _mm512_mul_pd(s2, t);
+        const __m512d qe = _mm512_mul_pd(theta, _mm512_mul_pd(sn, invS2));
+        q[e] = qe;
+        const __m512d alpha = _mm512_mul_pd(_mm512_fmsub_pd(cs, invR2, qe), invS2);
+        const __m512d kx = _mm512_fmsub_pd(cy, ez, _mm512_mul_pd(cz, ey));
+        const __m512d ky = _mm512_fmsub_pd(cz, ex, _mm512_mul_pd(cx, ez));
+        const __m512d kz = _mm512_fmsub_pd(cx, ey, _mm512_mul_pd(cy, ex));
+        gqx[e] = _mm512_fmadd_pd(alpha, kx, _mm512_mul_pd(invR2, _mm512_add_pd(rx[a], rx[b])));
+        gqy[e] = _mm512_fmadd_pd(alpha, ky, _mm512_mul_pd(invR2, _mm512_add_pd(ry[a], ry[b])));
+        gqz[e] = _mm512_fmadd_pd(alpha, kz, _mm512_mul_pd(invR2, _mm512_add_pd(rz[a], rz[b])));
+      }
     }
 
     nearPairs.clear();
-    for (std::size_t j = 0; j < faces_.size(); ++j) {
+    // The height h = n . (v_a - eta) of face j and the lanes near its plane (noted in nearPairs).
+    auto height = [&](int j, __mmask8& near) {
       const FaceData& f = faces_[j];
       const int a = f.corner[0], b = f.corner[1], c = f.corner[2];
       const __m512d h =
@@ -679,46 +785,159 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
       const __m512d absH = _mm512_abs_pd(h);
       const __m512d dMin =
           _mm512_maskz_min_pd(0xFF, dist[a], _mm512_maskz_min_pd(0xFF, dist[b], dist[c]));
-      const __mmask8 near = _mm512_cmp_pd_mask(absH, _mm512_mul_pd(nearPlane, dMin), _CMP_LT_OQ) |
-                            _mm512_cmp_pd_mask(absH, tol, _CMP_LE_OQ);
+      near = _mm512_cmp_pd_mask(absH, _mm512_mul_pd(nearPlane, dMin), _CMP_LT_OQ) |
+             _mm512_cmp_pd_mask(absH, tol, _CMP_LE_OQ);
       if (near)
         for (int l = 0; l < 8; ++l)
-          if (near & (1u << l)) nearPairs.push_back({l, int(j)});
-      const __m512d fac = _mm512_maskz_div_pd(__mmask8(~near), _mm512_set1_pd(f.inv4Area),
-                                              _mm512_mask_blend_pd(near, h, one));
+          if (near & (1u << l)) nearPairs.push_back({l, j});
+      return _mm512_mask_blend_pd(near, h, one);  // 1 where near (masked out below)
+    };
+    if constexpr (Gradients) {
+      // 1 / h of two faces from one division: 1 / (h_j h_{j+1}) (|h| lies between tol and 10).
+      for (int j = 0; j < nf; j += 2) {
+        __mmask8 near0 = 0, near1 = 0;
+        const __m512d h0 = height(j, near0), h1 = j + 1 < nf ? height(j + 1, near1) : one;
+        const __m512d inv = _mm512_div_pd(one, _mm512_mul_pd(h0, h1));
+        invHeight[j] = _mm512_maskz_mul_pd(__mmask8(~near0), h1, inv);
+        if (j + 1 < nf) invHeight[j + 1] = _mm512_maskz_mul_pd(__mmask8(~near1), h0, inv);
+      }
+    }
+    for (int j = 0; j < nf; ++j) {
+      const FaceData& f = faces_[j];
+      const int a = f.corner[0], b = f.corner[1], c = f.corner[2];
       const int e0 = f.edge[0], e1 = f.edge[1], e2 = f.edge[2];
-      const __m512d q0 = _mm512_mul_pd(_mm512_set1_pd(f.edgeSign[0]), q[e0]);
-      const __m512d q1 = _mm512_mul_pd(_mm512_set1_pd(f.edgeSign[1]), q[e1]);
-      const __m512d q2 = _mm512_mul_pd(_mm512_set1_pd(f.edgeSign[2]), q[e2]);
-      const __m512d mx =
-          _mm512_fmadd_pd(q0, nx[e0], _mm512_fmadd_pd(q1, nx[e1], _mm512_mul_pd(q2, nx[e2])));
-      const __m512d my =
-          _mm512_fmadd_pd(q0, ny[e0], _mm512_fmadd_pd(q1, ny[e1], _mm512_mul_pd(q2, ny[e2])));
-      const __m512d mz =
-          _mm512_fmadd_pd(q0, nz[e0], _mm512_fmadd_pd(q1, nz[e1], _mm512_mul_pd(q2, nz[e2])));
-      auto project = [&](int e, double sign) {
-        const __m512d dotNm =
-            _mm512_fmadd_pd(nx[e], mx, _mm512_fmadd_pd(ny[e], my, _mm512_mul_pd(nz[e], mz)));
-        return _mm512_mul_pd(dotNm, _mm512_mul_pd(_mm512_set1_pd(sign), fac));
-      };
-      w[c] = _mm512_add_pd(w[c], project(e0, f.edgeSign[0]));
-      w[a] = _mm512_add_pd(w[a], project(e1, f.edgeSign[1]));
-      w[b] = _mm512_add_pd(w[b], project(e2, f.edgeSign[2]));
+      if constexpr (!Gradients) {
+        __mmask8 near = 0;
+        const __m512d h = height(j, near);
+        const __m512d fac = _mm512_maskz_div_pd(__mmask8(~near), _mm512_set1_pd(f.inv4Area), h);
+        const __m512d q0 = _mm512_mul_pd(_mm512_set1_pd(f.edgeSign[0]), q[e0]);
+        const __m512d q1 = _mm512_mul_pd(_mm512_set1_pd(f.edgeSign[1]), q[e1]);
+        const __m512d q2 = _mm512_mul_pd(_mm512_set1_pd(f.edgeSign[2]), q[e2]);
+        const __m512d mx =
+            _mm512_fmadd_pd(q0, nx[e0], _mm512_fmadd_pd(q1, nx[e1], _mm512_mul_pd(q2, nx[e2])));
+        const __m512d my =
+            _mm512_fmadd_pd(q0, ny[e0], _mm512_fmadd_pd(q1, ny[e1], _mm512_mul_pd(q2, ny[e2])));
+        const __m512d mz =
+            _mm512_fmadd_pd(q0, nz[e0], _mm512_fmadd_pd(q1, nz[e1], _mm512_mul_pd(q2, nz[e2])));
+        auto project = [&](int e, double sign) {
+          const __m512d dotNm =
+              _mm512_fmadd_pd(nx[e], mx, _mm512_fmadd_pd(ny[e], my, _mm512_mul_pd(nz[e], mz)));
+          return _mm512_mul_pd(dotNm, _mm512_mul_pd(_mm512_set1_pd(sign), fac));
+        };
+        w[c] = _mm512_add_pd(w[c], project(e0, f.edgeSign[0]));
+        w[a] = _mm512_add_pd(w[a], project(e1, f.edgeSign[1]));
+        w[b] = _mm512_add_pd(w[b], project(e2, f.edgeSign[2]));
+      } else {
+        // With the face's own edge k (corner k to k + 1): N'_k = sign_k N_k = r_k x r_{k+1} and
+        // g_k = v_{k+1} - v_k, so dN'_k = g_k x d eta (d r = -d eta) and grad (u . N'_k) = u x g_k
+        // for a fixed u. With m = sum_j q_j N'_j, P_kj = N'_k . N'_j and fac = 1 / (4 A h):
+        //   w_{k+2} = (N'_k . m) fac = sum_j P_kj q_j fac,
+        //   grad w_{k+2} = (m x g_k + N'_k x G + sum_j P_kj grad q_j) fac + w_{k+2} n / h,
+        // G = sum_j q_j g_j (grad h = -n). (The sum of the first and last terms is also 2 W_t N'_k
+        // fac, W_t = sum_k w_k, but W_t cancels far from the face: that form loses digits.)
+        const __m512d invH = invHeight[j];
+        const __m512d fac = _mm512_mul_pd(_mm512_set1_pd(f.inv4Area), invH);
+        const __m512d hx = _mm512_mul_pd(_mm512_set1_pd(f.n.x), invH);
+        const __m512d hy = _mm512_mul_pd(_mm512_set1_pd(f.n.y), invH);
+        const __m512d hz = _mm512_mul_pd(_mm512_set1_pd(f.n.z), invH);
+        const int edge[3] = {e0, e1, e2};
+        __m512d Nx[3], Ny[3], Nz[3], qk[3];
+        glm::dvec3 g[3];
+        for (int k = 0; k < 3; ++k) {
+          const __m512d sign = _mm512_set1_pd(f.edgeSign[k]);
+          Nx[k] = _mm512_mul_pd(sign, nx[edge[k]]);
+          Ny[k] = _mm512_mul_pd(sign, ny[edge[k]]);
+          Nz[k] = _mm512_mul_pd(sign, nz[edge[k]]);
+          qk[k] = _mm512_mul_pd(fac, q[edge[k]]);  // q_j fac
+          g[k] = f.edgeSign[k] * edgeVec_[edge[k]];
+        }
+        auto combine = [&](const __m512d* s, const __m512d* v) {
+          return _mm512_fmadd_pd(s[0], v[0],
+                                 _mm512_fmadd_pd(s[1], v[1], _mm512_mul_pd(s[2], v[2])));
+        };
+        auto combineConstants = [&](const __m512d* s, double c0, double c1, double c2) {
+          return _mm512_fmadd_pd(
+              s[0], _mm512_set1_pd(c0),
+              _mm512_fmadd_pd(s[1], _mm512_set1_pd(c1), _mm512_mul_pd(s[2], _mm512_set1_pd(c2))));
+        };
+        // m fac and G fac.
+        const __m512d mx = combine(qk, Nx), my = combine(qk, Ny), mz = combine(qk, Nz);
+        const __m512d Gx = combineConstants(qk, g[0].x, g[1].x, g[2].x);
+        const __m512d Gy = combineConstants(qk, g[0].y, g[1].y, g[2].y);
+        const __m512d Gz = combineConstants(qk, g[0].z, g[1].z, g[2].z);
+        auto dotN = [&](int i, int k) {
+          return _mm512_fmadd_pd(Nx[i], Nx[k],
+                                 _mm512_fmadd_pd(Ny[i], Ny[k], _mm512_mul_pd(Nz[i], Nz[k])));
+        };
+        // P fac (|N'_k|^2 = |N_k|^2 from the edge).
+        const __m512d p01 = _mm512_mul_pd(fac, dotN(0, 1)), p02 = _mm512_mul_pd(fac, dotN(0, 2)),
+                      p12 = _mm512_mul_pd(fac, dotN(1, 2));
+        const __m512d gram[3][3] = {{_mm512_mul_pd(fac, nn[e0]), p01, p02},
+                                    {p01, _mm512_mul_pd(fac, nn[e1]), p12},
+                                    {p02, p12, _mm512_mul_pd(fac, nn[e2])}};
+        // (Loaded before the sums are stored: the compiler cannot tell the lanes apart.)
+        const __m512d gqxk[3] = {gqx[e0], gqx[e1], gqx[e2]};
+        const __m512d gqyk[3] = {gqy[e0], gqy[e1], gqy[e2]};
+        const __m512d gqzk[3] = {gqz[e0], gqz[e1], gqz[e2]};
+        const int opposite[3] = {c, a, b};  // corner k + 2
+        for (int k = 0; k < 3; ++k) {
+          const int v = opposite[k];
+          const __m512d* pk = gram[k];
+          const __m512d wk =
+              _mm512_fmadd_pd(Nx[k], mx, _mm512_fmadd_pd(Ny[k], my, _mm512_mul_pd(Nz[k], mz)));
+          w[v] = _mm512_add_pd(w[v], wk);
+          // One component of the gradient: (mb gc - mc gb) + (nb Gc - nc Gb) is that of the cross
+          // products, na that of n / h; two short chains added to the sum once (the sums of
+          // faces sharing a corner follow one another).
+          auto component = [&](const __m512d& sum, const __m512d* gq, const __m512d& na,
+                               const __m512d& mb, double gc, const __m512d& mc, double gb,
+                               const __m512d& nb, const __m512d& Gc, const __m512d& nc,
+                               const __m512d& Gb) {
+            __m512d r0 = _mm512_fmadd_pd(
+                pk[0], gq[0], _mm512_fmadd_pd(pk[1], gq[1], _mm512_mul_pd(pk[2], gq[2])));
+            r0 = _mm512_fmadd_pd(wk, na, r0);
+            __m512d r1 = _mm512_fmsub_pd(nb, Gc, _mm512_mul_pd(nc, Gb));
+            r1 = _mm512_fmadd_pd(mb, _mm512_set1_pd(gc), r1);
+            r1 = _mm512_fnmadd_pd(mc, _mm512_set1_pd(gb), r1);
+            return _mm512_add_pd(sum, _mm512_add_pd(r0, r1));
+          };
+          gwx[v] = component(gwx[v], gqxk, hx, my, g[k].z, mz, g[k].y, Ny[k], Gz, Nz[k], Gy);
+          gwy[v] = component(gwy[v], gqyk, hy, mz, g[k].x, mx, g[k].z, Nz[k], Gx, Nx[k], Gz);
+          gwz[v] = component(gwz[v], gqzk, hz, mx, g[k].y, my, g[k].x, Nx[k], Gy, Ny[k], Gx);
+        }
+      }
     }
 
     // Faces near their plane: the scalar contribution, lane by lane (the vector one was masked to
-    // 0).
+    // 0); with gradients the dual-number one, seeded in normalised units like the lanes.
     for (const auto& pair : nearPairs) {
       const int l = pair[0];
       if (special & (1u << l)) continue;
       const FaceData& f = faces_[pair[1]];
-      const double xl[3] = {px[l], py[l], pz[l]};
-      double out[3];
-      if (nearFace(f, xl, out)) {
-        special |= __mmask8(1u << l);
-        continue;
+      if constexpr (!Gradients) {
+        const double xl[3] = {px[l], py[l], pz[l]};
+        double out[3];
+        if (nearFace(f, xl, out)) {
+          special |= __mmask8(1u << l);
+          continue;
+        }
+        for (int k = 0; k < 3; ++k) reinterpret_cast<double*>(&w[f.corner[k]])[l] += out[k];
+      } else {
+        const Dual<3> xl[3] = {variable<Dual<3>>(px[l], 0, 1.0), variable<Dual<3>>(py[l], 1, 1.0),
+                               variable<Dual<3>>(pz[l], 2, 1.0)};
+        Dual<3> out[3];
+        if (nearFace(f, xl, out)) {
+          special |= __mmask8(1u << l);
+          continue;
+        }
+        for (int k = 0; k < 3; ++k) {
+          const int v = f.corner[k];
+          reinterpret_cast<double*>(&w[v])[l] += out[k].v;
+          reinterpret_cast<double*>(&gwx[v])[l] += out[k].d[0];
+          reinterpret_cast<double*>(&gwy[v])[l] += out[k].d[1];
+          reinterpret_cast<double*>(&gwz[v])[l] += out[k].d[2];
+        }
       }
-      for (int k = 0; k < 3; ++k) reinterpret_cast<double*>(&w[f.corner[k]])[l] += out[k];
     }
 
     __m512d sum = zero, sumAbs = zero;
@@ -729,29 +948,51 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
     special |= _mm512_cmp_pd_mask(_mm512_abs_pd(sum), _mm512_mul_pd(zeroSum, sumAbs), _CMP_LE_OQ);
     const __m512d inv =
         _mm512_maskz_div_pd(__mmask8(~special), one, _mm512_mask_blend_pd(special, sum, one));
-    const __mmask8 store = __mmask8((1u << lanes) - 1u);
-    alignas(64) long long rowStartLanes[8];
-    for (int l = 0; l < 8; ++l) rowStartLanes[l] = (long long)(first + l) * nv;
-    const __m512i rowStart = _mm512_load_si512(rowStartLanes);
-    for (int i = 0; i < nv; ++i)
-      _mm512_mask_i64scatter_pd(coeffs, store, _mm512_add_epi64(rowStart, _mm512_set1_epi64(i)),
-                                _mm512_mul_pd(w[i], inv), 8);
+    RowWriter coeffRows(coeffs + std::size_t(first) * nv, std::size_t(nv), lanes);
+    if constexpr (!Gradients) {
+      for (int i = 0; i < nv; ++i) coeffRows.put(_mm512_mul_pd(w[i], inv));
+    } else {
+      // grad lambda_i = (grad w_i - lambda_i grad W) / W, and d/d eta = (1 / scale) d/d x.
+      __m512d sx = zero, sy = zero, sz = zero;
+      for (int i = 0; i < nv; ++i) {
+        sx = _mm512_add_pd(sx, gwx[i]);
+        sy = _mm512_add_pd(sy, gwy[i]);
+        sz = _mm512_add_pd(sz, gwz[i]);
+      }
+      const __m512d invScaled = _mm512_mul_pd(inv, _mm512_set1_pd(1.0 / scale_));
+      RowWriter gradRows(grads + std::size_t(first) * gradRow, gradRow, lanes);
+      for (int i = 0; i < nv; ++i) {
+        const __m512d lambda = _mm512_mul_pd(w[i], inv);
+        coeffRows.put(lambda);
+        gradRows.put(_mm512_mul_pd(_mm512_fnmadd_pd(lambda, sx, gwx[i]), invScaled));
+        gradRows.put(_mm512_mul_pd(_mm512_fnmadd_pd(lambda, sy, gwy[i]), invScaled));
+        gradRows.put(_mm512_mul_pd(_mm512_fnmadd_pd(lambda, sz, gwz[i]), invScaled));
+      }
+      gradRows.finish();
+    }
+    coeffRows.finish();
     for (int l = 0; l < lanes; ++l) {
-      if (special & (1u << l))
-        onCage[first + l] =
-            evaluateWith<double>(etas[first + l], coeffs + std::size_t(first + l) * nv, nullptr);
-      else
-        onCage[first + l] = false;
+      const std::size_t row = std::size_t(first + l);
+      if (special & (1u << l)) {
+        if constexpr (Gradients)
+          onCage[row] = evaluateWith<Dual<3>>(etas[row], coeffs + row * nv, grads + row * gradRow);
+        else
+          onCage[row] = evaluateWith<double>(etas[row], coeffs + row * nv, nullptr);
+      } else {
+        onCage[row] = false;
+      }
     }
   }
 }
 
+// Instantiated here, under the target pragma: an implicit instantiation (from evaluateMany above)
+// would be compiled without AVX-512 where the build does not enable it globally.
+template void MeanValueCoordinates3D::evaluateManyAvx512<false>(const Vec*, int, double*, double*,
+                                                                bool*) const;
+template void MeanValueCoordinates3D::evaluateManyAvx512<true>(const Vec*, int, double*, double*,
+                                                               bool*) const;
+
 #pragma GCC pop_options
-#else
-void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs,
-                                                 bool* onCage) const {
-  CoordinateKernel<3>::evaluateMany(etas, count, coeffs, nullptr, onCage);
-}
 #endif
 
 }  // namespace gc

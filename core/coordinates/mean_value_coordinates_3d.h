@@ -57,11 +57,15 @@ class MeanValueCoordinates3D final : public CoordinateKernel<3> {
   /// boundary interpolant and the gradients its in-plane derivative (zero at a vertex).
   bool evaluate(const Vec& eta, double* coeffs, double* grads) const override;
 
-  /// Coefficients only, for count points: coeffs is count x nv row-major, onCage[i] as evaluate()
-  /// returns. Vectorised over 8 points at a time where the CPU has AVX-512: the same formula as
-  /// evaluate() (agreeing to about 1e-14 inside; outside, where the formula amplifies rounding, to
-  /// about 1e-11 at a diameter). Faces near their plane are patched in by the scalar code; points
-  /// on the cage, at a vertex, on an edge's line or beyond 4 diameters are redone by evaluate().
+  /// Coefficients (and, when grads is not null, gradients) of count points: coeffs is count x nv
+  /// row-major, grads count x 3 nv, each row as evaluate() writes it; onCage[i] as evaluate()
+  /// returns. Vectorised over 8 points at a time where the CPU has AVX-512, the gradients in the
+  /// same pass in closed form: the same formula as evaluate() (coefficients agreeing to about
+  /// 1e-14 inside; outside, where the formula amplifies rounding, to about 1e-11 at a diameter;
+  /// gradients, relative to max(1, |grad| diameter), to about 1e-13 inside and 1e-8 at a diameter
+  /// outside, each path as far from a long-double evaluation). Faces near their plane are patched
+  /// in by the scalar code (dual numbers for the gradients); points on the cage, at a vertex, on an
+  /// edge's line or beyond 4 diameters are redone by evaluate().
   void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const override;
 
  private:
@@ -86,7 +90,10 @@ class MeanValueCoordinates3D final : public CoordinateKernel<3> {
   /// |rho|^-4, rho = (y - x) / M, M = max |x_k| (so nothing overflows).
   template <typename Real>
   void farField(const Real* x, double* coeffs, double* grads) const;
-  void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, bool* onCage) const;
+  /// evaluateMany() on AVX-512; grads is written only when Gradients.
+  template <bool Gradients>
+  void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads,
+                          bool* onCage) const;
 
   int nv_ = 0;
   std::vector<glm::dvec3> verts_;              // normalised: (v - centre_) / scale_

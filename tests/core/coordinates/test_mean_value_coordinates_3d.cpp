@@ -1,7 +1,10 @@
 // Tests of 3D Mean Value Coordinates: properties, boundary cases, gradients, reference values.
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -176,6 +179,83 @@ std::vector<double> quadratureReference(const Cage3& c, const glm::dvec3& p, int
   for (double x : w) sum += x;
   for (double& x : w) x /= sum;
   return w;
+}
+
+/// Independent reference 3, for gradients: the formula of the kernel (w_{k+2} += (N_k . m) / (2 det
+/// R) per face, N_k = r_k x r_{k+1}, m = sum_k atan2(|N_k|, r_k . r_{k+1}) N_k / |N_k|, det R = r_0
+/// . (r_1 x r_2)) in long double with forward-mode derivatives, no special cases: valid away from
+/// the cage. Its rounding is about 2000 times smaller than double's, so it measures the error of
+/// either double path (the formula's conditioning).
+struct LongDual {
+  long double v, d[3];
+};
+LongDual ld(long double v) {
+  return {v, {0, 0, 0}};
+}
+LongDual operator+(const LongDual& a, const LongDual& b) {
+  return {a.v + b.v, {a.d[0] + b.d[0], a.d[1] + b.d[1], a.d[2] + b.d[2]}};
+}
+LongDual operator-(const LongDual& a, const LongDual& b) {
+  return {a.v - b.v, {a.d[0] - b.d[0], a.d[1] - b.d[1], a.d[2] - b.d[2]}};
+}
+LongDual operator*(const LongDual& a, const LongDual& b) {
+  LongDual r{a.v * b.v, {}};
+  for (int k = 0; k < 3; ++k) r.d[k] = a.d[k] * b.v + a.v * b.d[k];
+  return r;
+}
+LongDual operator/(const LongDual& a, const LongDual& b) {
+  LongDual r{a.v / b.v, {}};
+  for (int k = 0; k < 3; ++k) r.d[k] = (a.d[k] - r.v * b.d[k]) / b.v;
+  return r;
+}
+LongDual sqrtOf(const LongDual& a) {
+  LongDual r{std::sqrt(a.v), {}};
+  for (int k = 0; k < 3; ++k) r.d[k] = a.d[k] / (2 * r.v);
+  return r;
+}
+LongDual atan2Of(const LongDual& y, const LongDual& x) {
+  const long double r2 = x.v * x.v + y.v * y.v;
+  LongDual r{std::atan2(y.v, x.v), {}};
+  for (int k = 0; k < 3; ++k) r.d[k] = (x.v * y.d[k] - y.v * x.d[k]) / r2;
+  return r;
+}
+using LongVec = std::array<LongDual, 3>;
+LongVec crossOf(const LongVec& a, const LongVec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+LongDual dotOf(const LongVec& a, const LongVec& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/// Gradients (3 nv, as evaluate() writes them) of the long-double reference at p.
+std::vector<double> longDoubleGradients(const Cage3& c, const glm::dvec3& p) {
+  const LongVec x = {LongDual{p.x, {1, 0, 0}}, LongDual{p.y, {0, 1, 0}}, LongDual{p.z, {0, 0, 1}}};
+  std::vector<LongDual> w(c.numVertices(), ld(0));
+  for (const auto& f : c.faces) {
+    LongVec r[3], n[3];
+    LongDual q[3];
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3& v = c.vertices[f[k]];
+      r[k] = {ld(v.x) - x[0], ld(v.y) - x[1], ld(v.z) - x[2]};
+    }
+    for (int k = 0; k < 3; ++k) {
+      n[k] = crossOf(r[k], r[(k + 1) % 3]);
+      const LongDual s = sqrtOf(dotOf(n[k], n[k]));
+      q[k] = atan2Of(s, dotOf(r[k], r[(k + 1) % 3])) / s;
+    }
+    LongVec m;
+    for (int i = 0; i < 3; ++i) m[i] = q[0] * n[0][i] + q[1] * n[1][i] + q[2] * n[2][i];
+    const LongDual twoDet = ld(2) * dotOf(r[0], crossOf(r[1], r[2]));
+    for (int k = 0; k < 3; ++k) w[f[(k + 2) % 3]] = w[f[(k + 2) % 3]] + dotOf(n[k], m) / twoDet;
+  }
+  LongDual sum = ld(0);
+  for (const LongDual& x : w) sum = sum + x;
+  std::vector<double> g;
+  for (const LongDual& x : w) {
+    const LongDual lambda = x / sum;
+    for (int k = 0; k < 3; ++k) g.push_back(double(lambda.d[k]));
+  }
+  return g;
 }
 
 double maxAbsDiff(const std::vector<double>& a, const std::vector<double>& b) {
@@ -494,28 +574,37 @@ TEST_CASE("MVC 3D: gradients match central differences inside and outside", "[mv
   }
 }
 
+/// The points evaluateMany is checked at: random ones in twice the cage's box (inside and
+/// outside), then per draw a point on a face, one 1e-7 off it, one 1e-9 off a face's plane outside
+/// the face and a vertex.
+std::vector<glm::dvec3> manyTestPoints(const Cage3& c, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int nv = int(c.numVertices());
+  glm::dvec3 lo, hi;
+  bounds(c, lo, hi);
+  const glm::dvec3 centre = 0.5 * (lo + hi), span = hi - lo;
+  std::vector<glm::dvec3> points =
+      test::randomPointsInBox<3>(rng(), 61, centre - 2.0 * span, centre + 2.0 * span);
+  for (int t = 0; t < 40; ++t) {  // on faces, near faces, in face planes
+    const auto& f = c.faces[rng() % c.numFaces()];
+    const glm::dvec3 a = c.vertices[f[0]], b = c.vertices[f[1]], d = c.vertices[f[2]];
+    const glm::dvec3 n = glm::normalize(glm::cross(b - a, d - a));
+    const double s = 0.5 * u(rng), r = 0.5 * u(rng);
+    points.push_back(a + s * (b - a) + r * (d - a));
+    points.push_back(a + s * (b - a) + r * (d - a) + 1e-7 * n);
+    points.push_back(a + (3 * s - 1) * (b - a) + (3 * r + 1) * (d - a) + 1e-9 * n);
+    points.push_back(c.vertices[rng() % nv]);
+  }
+  return points;
+}
+
 TEST_CASE("MVC 3D: evaluateMany agrees with evaluate", "[mvc3d]") {
   std::mt19937 rng(18);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   for (const auto& [name, c] : family()) {
     INFO(name);
     const MeanValueCoordinates3D k(c);
     const int nv = int(c.numVertices());
-    glm::dvec3 lo, hi;
-    bounds(c, lo, hi);
-    const glm::dvec3 centre = 0.5 * (lo + hi), span = hi - lo;
-    std::vector<glm::dvec3> points =
-        test::randomPointsInBox<3>(rng(), 61, centre - 2.0 * span, centre + 2.0 * span);
-    for (int t = 0; t < 40; ++t) {  // on faces, near faces, in face planes
-      const auto& f = c.faces[rng() % c.numFaces()];
-      const glm::dvec3 a = c.vertices[f[0]], b = c.vertices[f[1]], d = c.vertices[f[2]];
-      const glm::dvec3 n = glm::normalize(glm::cross(b - a, d - a));
-      const double s = 0.5 * u(rng), r = 0.5 * u(rng);
-      points.push_back(a + s * (b - a) + r * (d - a));
-      points.push_back(a + s * (b - a) + r * (d - a) + 1e-7 * n);
-      points.push_back(a + (3 * s - 1) * (b - a) + (3 * r + 1) * (d - a) + 1e-9 * n);
-      points.push_back(c.vertices[rng() % nv]);
-    }
+    const std::vector<glm::dvec3> points = manyTestPoints(c, rng);
     std::vector<double> many(points.size() * nv);
     std::vector<char> onMany(points.size());
     k.evaluateMany(points.data(), int(points.size()), many.data(), nullptr,
@@ -529,6 +618,169 @@ TEST_CASE("MVC 3D: evaluateMany agrees with evaluate", "[mvc3d]") {
       // Rounding differs between the paths; outside, the formula's conditioning amplifies it.
       const double tol = windingNumber(c, points[i]) > 0.25 ? 1e-12 : 1e-9;
       CHECK(maxAbsDiff(l, row) < tol * std::max(1.0, maxAbs(l)));
+    }
+  }
+}
+
+/// evaluateMany over all points at once (coefficients and gradients), split into rows.
+struct ManyResult {
+  std::vector<std::vector<double>> coeffs, grads;
+  std::vector<bool> onCage;
+};
+
+ManyResult evaluateManyWithGradients(const MeanValueCoordinates3D& k,
+                                     const std::vector<glm::dvec3>& points) {
+  const std::size_t nc = std::size_t(k.numCoefficients()), n = points.size();
+  std::vector<double> coeffs(n * nc), grads(n * 3 * nc);
+  std::unique_ptr<bool[]> on(new bool[n]);
+  k.evaluateMany(points.data(), int(n), coeffs.data(), grads.data(), on.get());
+  ManyResult r;
+  for (std::size_t i = 0; i < n; ++i) {
+    r.coeffs.emplace_back(coeffs.begin() + i * nc, coeffs.begin() + (i + 1) * nc);
+    r.grads.emplace_back(grads.begin() + i * 3 * nc, grads.begin() + (i + 1) * 3 * nc);
+    r.onCage.push_back(on[i]);
+  }
+  return r;
+}
+
+TEST_CASE("MVC 3D: evaluateMany's gradients agree with evaluate's dual numbers", "[mvc3d]") {
+  std::mt19937 rng(20);
+  for (const auto& [name, c] : family()) {
+    INFO(name);
+    const MeanValueCoordinates3D k(c);
+    const double diameter = cageDiameter(c);
+    glm::dvec3 lo, hi;
+    bounds(c, lo, hi);
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    std::vector<glm::dvec3> points = manyTestPoints(c, rng);
+    if (name == "L-prism")  // at and near the planes of faces that cross the interior
+      for (const glm::dvec3& base :
+           {glm::dvec3(1, 0.4, 0.3), glm::dvec3(0.3, 1, 0.7), glm::dvec3(1, 0.8, 0.5)}) {
+        const glm::dvec3 dir = base.x == 1 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+        points.push_back(base);
+        for (double offset : {1e-3, 1e-4, 1e-6, 1e-8, 1e-10, 1e-13})
+          for (double side : {-1.0, 1.0}) points.push_back(base + side * offset * diameter * dir);
+      }
+    for (double radius : {5.0, 1e6})  // the far-field rule (scalar in both)
+      points.push_back(centre + radius * diameter * glm::normalize(glm::dvec3(0.3, -0.8, 0.5)));
+    const ManyResult many = evaluateManyWithGradients(k, points);
+    int compared = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      bool on = false;
+      std::vector<double> g;
+      const auto l = lambdas(k, points[i], &on, &g);
+      const bool inside = windingNumber(c, points[i]) > 0.25;
+      const double dist = cageDistance(c, points[i]) / diameter;
+      // Gradients in units of 1 / diameter.
+      const double gDiff = maxAbsDiff(g, many.grads[i]) * diameter, gMax = maxAbs(g) * diameter;
+      INFO("point " << i << " inside " << inside << " distance " << dist
+                    << " coefficient difference " << maxAbsDiff(l, many.coeffs[i])
+                    << " gradient difference " << gDiff << " max " << gMax);
+      CHECK(on == many.onCage[i]);
+      CHECK(allFinite(many.grads[i]));
+      CHECK(maxAbsDiff(l, many.coeffs[i]) < (inside ? 1e-12 : 1e-9) * std::max(1.0, maxAbs(l)));
+      const glm::dvec3 off = glm::abs(points[i] - centre) / diameter;
+      if (on || std::max({off.x, off.y, off.z}) > 4.0) {
+        // Redone by the scalar path: the same numbers.
+        CHECK(gDiff == 0.0);
+        continue;
+      }
+      ++compared;
+      // Rounding differs between the closed form and the dual numbers, and the formula amplifies
+      // it in two places:
+      //  - near the cage (relative distance dist) the nearest face's weights grow like 1 / dist
+      //    and their gradients like 1 / dist^2, and (grad w_i - lambda_i grad W) / W cancels
+      //    them down to O(1 / diameter): a relative error of about eps / dist (measured: at most
+      //    0.1 eps / dist, at points 1e-7 off a face and 1e-9 off a coplanar neighbour);
+      //  - outside, where sum w cancels (the winding number is 0): the coefficients agree to 1e-9
+      //    only (above), and each path's gradients are off by up to about 7e-8 from a long-double
+      //    evaluation of the same formula within 2 diameters of the centre (the next test; 2000
+      //    points per cage, torus worst, with and without FMA contraction).
+      const double tol = (inside ? 1e-10 : 2e-7) + 1e-15 / dist;
+      CHECK(gDiff < tol * std::max(1.0, gMax));
+    }
+    CHECK(compared > 120);
+  }
+}
+
+TEST_CASE("MVC 3D: gradients against a long-double evaluation of the formula", "[mvc3d]") {
+  // Inside, both paths keep about 1e-12 of max(1, |grad| diameter) (measured 8e-13 at worst over
+  // 2000 points per cage); outside (here up to 2 diameters from the centre) the formula loses more
+  // digits (up to about 7e-8 on the torus), the closed form and the dual numbers alike.
+  if (std::numeric_limits<long double>::digits < 64) {
+    WARN("long double is no wider than double here: no reference");
+    return;
+  }
+  std::mt19937 rng(22);
+  for (const auto& [name, c] : family()) {
+    INFO(name);
+    const MeanValueCoordinates3D k(c);
+    const double diameter = cageDiameter(c);
+    glm::dvec3 lo, hi;
+    bounds(c, lo, hi);
+    const glm::dvec3 centre = 0.5 * (lo + hi), span = hi - lo;
+    std::vector<glm::dvec3> points;
+    for (double extent : {0.5, 2.0})  // the cage's box (mostly inside), a box 4 times as wide
+      for (const glm::dvec3& p :
+           test::randomPointsInBox<3>(rng(), 100, centre - extent * span, centre + extent * span))
+        if (cageDistance(c, p) >= 1e-3 * diameter) points.push_back(p);
+    const ManyResult many = evaluateManyWithGradients(k, points);
+    int inside = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const std::vector<double> ref = longDoubleGradients(c, points[i]);
+      std::vector<double> g;
+      lambdas(k, points[i], nullptr, &g);
+      const bool in = windingNumber(c, points[i]) > 0.25;
+      inside += in ? 1 : 0;
+      const double scale = std::max(1.0, maxAbs(ref) * diameter);
+      INFO("point " << i << " inside " << in);
+      CHECK(maxAbsDiff(many.grads[i], ref) * diameter < (in ? 1e-11 : 2e-7) * scale);
+      CHECK(maxAbsDiff(g, ref) * diameter < (in ? 1e-11 : 2e-7) * scale);
+    }
+    CHECK(inside > 10);
+  }
+}
+
+TEST_CASE("MVC 3D: evaluateMany's gradients match central differences", "[mvc3d]") {
+  std::mt19937 rng(21);
+  for (const auto& [name, c] : family()) {
+    INFO(name);
+    const MeanValueCoordinates3D k(c);
+    glm::dvec3 lo, hi;
+    bounds(c, lo, hi);
+    const glm::dvec3 centre = 0.5 * (lo + hi), span = hi - lo;
+    const double diameter = cageDiameter(c), step = 1e-4 * diameter;
+    std::vector<glm::dvec3> points;
+    for (const glm::dvec3& p : test::randomPointsInBox<3>(rng(), 40, centre - span, centre + span))
+      if (cageDistance(c, p) >= 0.05 * diameter) points.push_back(p);
+    REQUIRE(points.size() > 10);
+    // Each point, then its 12 neighbours at +-1 and +-2 steps along each axis.
+    std::vector<glm::dvec3> all;
+    for (const glm::dvec3& p : points) {
+      all.push_back(p);
+      for (int axis = 0; axis < 3; ++axis)
+        for (double s : {1.0, -1.0, 2.0, -2.0}) {
+          glm::dvec3 q = p;
+          q[axis] += s * step;
+          all.push_back(q);
+        }
+    }
+    const ManyResult many = evaluateManyWithGradients(k, all);
+    for (std::size_t t = 0; t < points.size(); ++t) {
+      const std::size_t base = t * 13;
+      const std::vector<double>& g = many.grads[base];
+      double scale = 1.0 / diameter;
+      for (double x : g) scale = std::max(scale, std::abs(x));
+      for (int axis = 0; axis < 3; ++axis) {
+        const auto& p1 = many.coeffs[base + 1 + 4 * axis];
+        const auto& m1 = many.coeffs[base + 2 + 4 * axis];
+        const auto& p2 = many.coeffs[base + 3 + 4 * axis];
+        const auto& m2 = many.coeffs[base + 4 + 4 * axis];
+        for (std::size_t i = 0; i < p1.size(); ++i) {
+          const double fd = (8 * (p1[i] - m1[i]) - (p2[i] - m2[i])) / (12 * step);  // fourth order
+          CHECK(std::abs(fd - g[i * 3 + axis]) < 1e-6 * scale);
+        }
+      }
     }
   }
 }
