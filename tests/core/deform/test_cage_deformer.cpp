@@ -128,7 +128,11 @@ TEMPLATE_TEST_CASE_SIG("partial update equals full deformation", "[deformer]", (
 TEMPLATE_TEST_CASE_SIG("a bind with gradients stores the same coordinates as one without",
                        "[deformer]", ((int D), D), 2, 3) {
   // Distortion colours on or off must not move the model: the one pass that computes gradients
-  // gives the coefficients of the pass without, to the bit (inside, outside and near the cage).
+  // gives the coefficients of the pass without, to the bit (inside, outside and near the cage),
+  // except 3D MVC, whose vectorised pass with gradients sums the weights in another order (one
+  // division serves 1/s^2 and 1/(s^2 + c^2), the face factor multiplies q first): there they
+  // agree to rounding: 1e-12 of the largest coefficient inside, 1e-9 outside, where the formula
+  // amplifies it (the tolerances of the kernel's own tests).
   std::vector<Cage<D>> cages;
   if constexpr (D == 2) cages = cages2(); else cages = cages3();
   for (const auto& cage : cages) {
@@ -147,11 +151,18 @@ TEMPLATE_TEST_CASE_SIG("a bind with gradients stores the same coordinates as one
       withGradients.gradients = true;
       auto a = bound(method, cage, pts, values), b = bound(method, cage, pts, withGradients);
       std::vector<double> ra(a.numCoefficients()), rb(b.numCoefficients());
+      const bool toTheBit = method == "green" || D == 2;
       std::size_t differing = 0;
       for (std::size_t p = 0; p < pts.size(); ++p) {
         a.coordinateRow(p, ra.data());
         b.coordinateRow(p, rb.data());
-        differing += ra == rb ? 0 : 1;
+        double largest = 1.0, worst = 0.0;
+        for (std::size_t c = 0; c < ra.size(); ++c) {
+          largest = std::max(largest, std::abs(ra[c]));
+          worst = std::max(worst, std::abs(ra[c] - rb[c]));
+        }
+        const double tol = windingNumber(cage, pts[p]) > 0.25 ? 1e-12 : 1e-9;
+        differing += (toTheBit ? ra == rb : worst <= tol * largest) ? 0 : 1;
       }
       CHECK(differing == 0);
     }
