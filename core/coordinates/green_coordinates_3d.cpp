@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <limits>
 
+#include "core/coordinates/lane_buffer.h"
+
 #if defined(__x86_64__) && defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__)
 #if __GLIBC_PREREQ(2, 35)
 #define GC_GREEN3D_AVX512 1
@@ -388,9 +390,9 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
   // Also h and Omega per face. The library calls (log1p, atan2) run in loops with little else, so
   // that the loops doing most of the arithmetic keep their values in registers.
   const std::size_t perVertex = Gradients ? 9 : 5, perEdge = Gradients ? 8 : 2;
-  std::vector<double> storage(8 * (perVertex * nv_ + perEdge * ne_ + 2 * std::size_t(nf_) + 1));
-  const std::uintptr_t raw = reinterpret_cast<std::uintptr_t>(storage.data());
-  __m512d* ax = reinterpret_cast<__m512d*>((raw + 63) & ~std::uintptr_t(63));
+  // (Every lane array is written before it is read in each batch.)
+  __m512d* ax = reinterpret_cast<__m512d*>(
+      threadLaneBuffer(8 * (perVertex * nv_ + perEdge * ne_ + 2 * std::size_t(nf_))));
   __m512d* ay = ax + nv_;
   __m512d* az = ay + nv_;
   __m512d* al = az + nv_;

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "core/coordinates/dual_number.h"
+#include "core/coordinates/lane_buffer.h"
 #include "core/util/errors.h"
 
 #if defined(__x86_64__) && defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__)
@@ -573,12 +574,7 @@ static_assert(sizeof(EdgeState<double>) == 4 * sizeof(double),
               "EdgeState<double> is n.x, n.y, n.z, q");
 
 /// 64-byte aligned lanes of 8 doubles, reused by each thread.
-__m512d* laneStorage(std::size_t lanes) {
-  thread_local std::vector<double> storage;
-  if (storage.size() < 8 * (lanes + 1)) storage.resize(8 * (lanes + 1));
-  const std::uintptr_t raw = reinterpret_cast<std::uintptr_t>(storage.data());
-  return reinterpret_cast<__m512d*>((raw + 63) & ~std::uintptr_t(63));
-}
+__m512d* laneStorage(std::size_t lanes) { return reinterpret_cast<__m512d*>(threadLaneBuffer(8 * lanes)); }
 
 /// Writes 8-lane column vectors as rows: lane l of the j-th vector put() goes to out[l * stride +
 /// j] for the first `lanes` lanes, 8 columns at a time through an 8 x 8 transpose (contiguous
