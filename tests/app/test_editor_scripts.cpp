@@ -471,11 +471,14 @@ TEST_CASE("a generated box cage exported to a file holds every model vertex", "[
 
 namespace {
 
-/// One run on a model of about 200 000 vertices whose bind takes a while (about 1 s for the box
-/// cage on one thread, 7 times that with gradients): a box cage, a picture, distortion colours
-/// turned on (a new bind, with gradients; "Bind now" in case it is too big to start by itself),
-/// cancelled at once, a picture, then a vertex dragged and the deformed model exported. Shared by
-/// the tests below (run once per process).
+/// One run on a model of about 200 000 vertices in an 8x8x8 box cage (768 faces), whose bind
+/// takes a while on any machine (about 150 million point-face pairs: around a second on two
+/// threads, more with gradients), so the cancel, one frame after the bind starts, always finds it
+/// running (with a 2x2x2 cage a fast machine finished the gradient bind first and "Cancel bind"
+/// was no longer enabled): a box cage, a picture, distortion colours turned on (a new bind, with
+/// gradients; "Bind now" in case it is too big to start by itself), cancelled at once, a picture,
+/// then a vertex dragged and the deformed model exported. Shared by the tests below (run once per
+/// process).
 struct CancelledBind {
   Workspace w;
   Sphere model = makeSphere(500, 400);
@@ -483,7 +486,7 @@ struct CancelledBind {
   CancelledBind() {
     w.write("big.obj", model.obj);
     run = w.script("cancel.txt",
-                   "menu \"Cage/Generate box cage\" \"2x2x2 0.05\"\n"
+                   "menu \"Cage/Generate box cage\" \"8x8x8 0.05\"\n"
                    "menu \"Cage/Bind now\"\n"
                    "screenshot before.png\n"
                    "menu \"View/Distortion colours\"\n"
