@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "core/geometry/closed_surface.h"
 #include "core/util/errors.h"
 #include "render/gl.h"
 
@@ -53,6 +54,8 @@ void ModelBuffers::setModel(const SceneModel& model, bool withNormals) {
   numVertices_ = int(n);
   numTriangles_ = int(model.triangles.size());
   vertexNormals_ = VertexNormals(model.triangles, n);
+  closedSurface_ = withNormals && isClosedOrientedSurface(model.triangles, n);
+  outwardCcw_ = !closedSurface_ || signedVolume(model.positions, model.triangles) >= 0.0;
 
   glGenVertexArrays(1, &triangleVao_);
   GLuint* buffers[] = {&positions_, &normals_, &colours_, &texcoords_, &distortion_, &triangleIndices_};
@@ -153,6 +156,7 @@ void ModelBuffers::uploadPositions(const std::vector<glm::dvec3>& positions, boo
     for (int k = 0; k < 3; ++k) scratch_[3 * i + k] = float(positions[i][k]);
   glBindBuffer(GL_ARRAY_BUFFER, positions_);
   glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(scratch_.size() * sizeof(float)), scratch_.data());
+  if (closedSurface_) outwardCcw_ = signedVolume(positions, vertexNormals_.triangles()) >= 0.0;
   if (!withNormals) return;
   vertexNormals_.compute(positions, scratch_.data(), 0);
   glBindBuffer(GL_ARRAY_BUFFER, normals_);

@@ -32,7 +32,8 @@ class ModelBuffers {
   ModelBuffers& operator=(const ModelBuffers&) = delete;
 
   /// (Re)creates every buffer for `model`: triangles, colours, texcoords,
-  /// and positions (plus normals when `withNormals`) from its rest positions. Throws InvalidInput
+  /// and positions (plus normals when `withNormals`, for 3D) from its rest positions; for 3D also
+  /// whether it is a closed oriented surface. Throws InvalidInput
   /// when colours or texcoords are neither empty nor one per vertex, or a triangle index is out of
   /// range.
   void setModel(const SceneModel& model, bool withNormals);
@@ -57,6 +58,12 @@ class ModelBuffers {
   void makeEdges();
   /// After makeEdges().
   int numEdges() const { return numEdges_; }
+  /// A closed, consistently oriented 3D surface (isClosedOrientedSurface), found in setModel:
+  /// its back faces are hidden wherever it is seen from outside, so they may be culled.
+  bool closedSurface() const { return closedSurface_; }
+  /// For a closed surface: whether its triangles wind counter-clockwise seen from outside (a
+  /// positive enclosed volume), from the last positions uploaded from the CPU, else the rest ones.
+  bool outwardCounterClockwise() const { return outwardCcw_; }
   bool hasColours() const { return hasColours_; }
   bool hasTexcoords() const { return hasTexcoords_; }
   bool hasDistortion() const { return hasDistortion_; }
@@ -74,6 +81,7 @@ class ModelBuffers {
   unsigned triangleIndices_ = 0, edgeIndices_ = 0;
   int numVertices_ = 0, numTriangles_ = 0, numEdges_ = 0;
   bool edgesMade_ = false;
+  bool closedSurface_ = false, outwardCcw_ = true;
   bool hasColours_ = false, hasTexcoords_ = false, hasDistortion_ = false;
   VertexNormals vertexNormals_;  ///< the model's triangles, for the normals of each upload
   std::vector<float> scratch_;

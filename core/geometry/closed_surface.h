@@ -1,0 +1,25 @@
+// Whether a triangle mesh is a closed, consistently oriented surface, and which way it faces:
+// the renderer culls the back faces of such models (half a software rasteriser's work).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace gc {
+
+/// True when every directed edge (a, b) of the triangles occurs exactly once and its reverse
+/// (b, a) exactly once: a closed, edge-manifold surface whose triangles agree in orientation.
+/// False for open or non-manifold meshes, inconsistent windings, degenerate triangles (a repeated
+/// vertex) and an empty list. Indices must be valid for numVertices.
+bool isClosedOrientedSurface(const std::vector<std::array<int, 3>>& triangles,
+                             std::size_t numVertices);
+
+/// The signed volume enclosed by the triangles (positive when they wind counter-clockwise seen
+/// from outside, so their normals point out); meaningful for closed oriented surfaces.
+double signedVolume(const std::vector<glm::dvec3>& points,
+                    const std::vector<std::array<int, 3>>& triangles);
+
+}  // namespace gc
