@@ -96,6 +96,15 @@ void addMaxMemoryOption(CLI::App* cmd, std::string& value) {
                   "what the system reports available)");
 }
 
+void addMeshSizeOption(CLI::App* cmd, std::optional<double>& value) {
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "Target cell size of the interior mesh relative to the cage diameter, in [%g, %g] "
+                "(harmonic; default: the method's, graded finer toward the cage vertices)",
+                kMinMeshSize, kMaxMeshSize);
+  cmd->add_option("--mesh-size", value, text);
+}
+
 void addBlockPointsOption(CLI::App* cmd, std::size_t& value) {
   cmd->add_option("--block-points", value, "Points bound at a time")->group("");
 }

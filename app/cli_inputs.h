@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,9 @@ void checkStandardOutput();
 
 /// The `--max-memory SIZE` option (into `value`).
 void addMaxMemoryOption(CLI::App* cmd, std::string& value);
+
+/// The `--mesh-size R` option (into `value`): harmonic coordinates' interior mesh size.
+void addMeshSizeOption(CLI::App* cmd, std::optional<double>& value);
 
 /// The hidden `--block-points N` option (points bound at a time by streaming commands; tests use
 /// it to check that blocked results equal unblocked ones).

@@ -19,6 +19,7 @@ namespace {
 
 struct CoordsOptions {
   std::string cage, points, method, exitFaces, out = "-", maxMemory;
+  std::optional<double> meshSize;
   int threads = 0;
   std::size_t blockPoints = 0;  ///< 0: autoBlockPoints()
 };
@@ -28,6 +29,7 @@ void writeCoords(const Cage<D>& cage, const std::vector<typename Cage<D>::Vec>& 
                  const CoordsOptions& opt) {
   MethodOptions mopt;
   mopt.exitFaces = parseExitFaces(opt.exitFaces);
+  mopt.meshSize = opt.meshSize;
   CageDeformer<D> deformer(makeDeformationMethod<D>(opt.method, mopt));
   const std::size_t columns = coefficientCount(deformer.method(), cage);
   const std::size_t block = std::min(
@@ -88,6 +90,7 @@ Command addCoordsCommand(CLI::App& app) {
   cmd->add_option("--exit-faces", opt->exitFaces,
                   "Comma-separated zero-based exit faces (green): exterior points take the "
                   "extension through the nearest");
+  addMeshSizeOption(cmd, opt->meshSize);
   cmd->add_option("--threads", opt->threads, "Threads (0: all)")->capture_default_str();
   cmd->add_option("--out", opt->out, "Output CSV (default and '-': standard output)");
   addMaxMemoryOption(cmd, opt->maxMemory);

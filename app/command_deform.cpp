@@ -22,7 +22,7 @@ namespace {
 
 struct DeformOptions {
   std::string cage, deformedCage, points, mesh, method, exitFaces, distortionOut, out, maxMemory;
-  std::optional<double> scaleBlend;
+  std::optional<double> scaleBlend, meshSize;
   int threads = 0;
   std::size_t blockPoints = 0;  ///< 0: autoBlockPoints()
 };
@@ -38,6 +38,7 @@ void deformAndWrite(const Cage<D>& rest, const Cage<D>& deformed,
   MethodOptions mopt;
   mopt.scaleBlend = opt.scaleBlend;
   mopt.exitFaces = parseExitFaces(opt.exitFaces);
+  mopt.meshSize = opt.meshSize;
   CageDeformer<D> deformer(makeDeformationMethod<D>(opt.method, mopt));
   BindOptions bind;
   bind.threads = opt.threads;
@@ -155,6 +156,7 @@ Command addDeformCommand(CLI::App& app) {
       "--scale-blend", opt->scaleBlend,
       "Blend t of the stretch factors, s = t s_j + (1 - t), in [0, 1] (green; default 1)");
   cmd->add_option("--exit-faces", opt->exitFaces, "Comma-separated zero-based exit faces (green)");
+  addMeshSizeOption(cmd, opt->meshSize);
   cmd->add_option("--distortion-out", opt->distortionOut,
                   "Per point: sigma_max/sigma_min of the Jacobian (2D: then the conformality "
                   "residual; '-': standard output)");

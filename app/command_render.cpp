@@ -1,6 +1,7 @@
 // `greencage render`: a scene drawn headless (OSMesa or EGL) into a PNG.
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct RenderOptions {
   std::vector<std::string> scene;  ///< a scene file or demo:NAME, or a model and its cage
   std::string out, size = "960x720", view, deformOn = "auto", glBackend = "auto", maxMemory;
   bool distortion = false, histogram = false;
+  std::optional<double> meshSize;
 };
 
 /// The coefficients per model point of `method` for the scene's rest cage.
@@ -65,6 +67,7 @@ int runRender(const RenderOptions& opt) {
     scene.view = parseView(opt.view);
     checkView(scene.view, scene.dim);
   }
+  if (opt.meshSize) scene.meshSize = opt.meshSize;
   if (opt.distortion) scene.display.distortion = true;
   if (opt.histogram) scene.display.histogram = true;
   checkRenderMemory(scene, size, opt.maxMemory);
@@ -108,6 +111,7 @@ Command addRenderCommand(CLI::App& app) {
                       "), side-by-side, or 2-4 methods separated by commas (default: the scene's)");
   cmd->add_flag("--distortion", opt->distortion, "Colour the model by sigma_max/sigma_min");
   cmd->add_flag("--histogram", opt->histogram, "Draw the distortion histogram");
+  addMeshSizeOption(cmd, opt->meshSize);
   cmd->add_option("--deform-on", opt->deformOn, "auto (the faster path for this GL), cpu or gpu")
       ->capture_default_str();
   cmd->add_option("--gl-backend", opt->glBackend, "auto, osmesa or egl")->capture_default_str();

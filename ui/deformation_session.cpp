@@ -134,6 +134,7 @@ void DeformationSession::start(MethodSlot& s, const Scene& scene, const Document
   copy.restCage2 = scene.restCage2;
   copy.restCage3 = scene.restCage3;
   copy.exitFaces = scene.exitFaces;
+  copy.meshSize = scene.meshSize;
   copy.scaleBlend = scene.scaleBlend;
   s.job = std::make_unique<BindJob>(copy, s.method, wantsDistortion(scene), bindThreads,
                                     Precision::Single, wake);

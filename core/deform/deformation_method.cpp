@@ -1,6 +1,7 @@
 // The method registry: one line per deformation method.
 #include "core/deform/deformation_method.h"
 
+#include <cstdio>
 #include <functional>
 
 #include "core/util/errors.h"
@@ -28,6 +29,16 @@ const std::vector<Entry>& registry() {
       entry<MeanValueMethod>(),
   };
   return entries;
+}
+
+}  // namespace
+
+namespace {
+
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
 }
 
 }  // namespace
@@ -66,6 +77,14 @@ std::unique_ptr<DeformationMethod<D>> makeDeformationMethod(const std::string& n
       throw InvalidInput("--scale-blend is not an option of method '" + name + "' (green only)");
     if (!options.exitFaces.empty() && !e.info.supportsExitFaces)
       throw InvalidInput("--exit-faces is not an option of method '" + name + "' (green only)");
+    if (options.meshSize) {
+      if (!e.info.supportsMeshSize)
+        throw InvalidInput("--mesh-size is not an option of method '" + name + "' (harmonic only)");
+      if (!(*options.meshSize >= kMinMeshSize && *options.meshSize <= kMaxMeshSize))
+        throw InvalidInput("--mesh-size must be in [" + shortNumber(kMinMeshSize) + ", " +
+                           shortNumber(kMaxMeshSize) + "] (relative to the cage diameter), not " +
+                           shortNumber(*options.meshSize));
+    }
     if constexpr (D == 2)
       return e.make2(options);
     else

@@ -44,6 +44,7 @@ struct MethodInfo {
   std::string outsideNote = "they are left at their rest position";
   bool supportsScaleBlend = false;  ///< accepts the s_j blend t (paper figure 7)
   bool supportsExitFaces = false;   ///< accepts exit faces (paper section 4)
+  bool supportsMeshSize = false;    ///< accepts the interior mesh size (harmonic coordinates)
   BindCost cost;
 };
 
@@ -51,7 +52,14 @@ struct MethodInfo {
 struct MethodOptions {
   std::optional<double> scaleBlend;  ///< t in [0, 1], default 1
   std::vector<int> exitFaces;        ///< zero-based face indices
+  /// The interior mesh's target cell size relative to the cage diameter, in [kMinMeshSize,
+  /// kMaxMeshSize]; unset: the method's default.
+  std::optional<double> meshSize;
 };
+
+/// The range of MethodOptions::meshSize.
+constexpr double kMinMeshSize = 0.001;
+constexpr double kMaxMeshSize = 0.5;
 
 /// A space deformation f(eta) = sum_c coeff_c(eta) C_c, linear in cage-dependent vectors C_c.
 template <int D>

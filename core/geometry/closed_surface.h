@@ -13,7 +13,7 @@ namespace gc {
 /// True when every directed edge (a, b) of the triangles occurs exactly once and its reverse
 /// (b, a) exactly once: a closed, edge-manifold surface whose triangles agree in orientation.
 /// False for open or non-manifold meshes, inconsistent windings, degenerate triangles (a repeated
-/// vertex) and an empty list. Indices must be valid for numVertices.
+/// vertex) and an empty list. Indices must be valid for numVertices. Runs on every hardware thread.
 bool isClosedOrientedSurface(const std::vector<std::array<int, 3>>& triangles,
                              std::size_t numVertices);
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,8 @@ struct Scene {
   std::string method = "green";    ///< the method of single views (a registered name)
   double scaleBlend = 1.0;         ///< Green's s_j blend t
   std::vector<int> exitFaces;      ///< Green exit faces (partial cages)
+  /// Harmonic coordinates' interior mesh size relative to the cage diameter (unset: the default).
+  std::optional<double> meshSize;
   /// 2D pictures: the model is the picture clipped to the rest cage (false: the whole picture,
   /// for partial cages whose exit faces carry the outside along).
   bool clipPicture = true;

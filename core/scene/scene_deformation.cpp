@@ -14,6 +14,7 @@ MethodOptions methodOptionsFor(const Scene& scene, const std::string& method) {
     if (info.name != method) continue;
     if (info.supportsScaleBlend && scene.scaleBlend != 1.0) options.scaleBlend = scene.scaleBlend;
     if (info.supportsExitFaces) options.exitFaces = scene.exitFaces;
+    if (info.supportsMeshSize) options.meshSize = scene.meshSize;
   }
   return options;
 }

@@ -14,6 +14,7 @@
 #include <set>
 #include <utility>
 
+#include "core/deform/deformation_method.h"
 #include "core/geometry/cage_validation.h"
 #include "core/io/atomic_file.h"
 #include "core/io/bounded_read.h"
@@ -230,6 +231,15 @@ Scene parseSceneText(std::string_view text, const std::string& path, const std::
   inField(path, "method", [&] { checkView({scene.method}, scene.dim); });
   scene.scaleBlend = f.number("scale_blend", scene.scaleBlend);
   if (scene.scaleBlend < 0 || scene.scaleBlend > 1) f.fail("scale_blend", "must be in [0, 1]");
+  if (f.find("mesh_size")) {
+    scene.meshSize = f.number("mesh_size", 0.0);
+    if (!(*scene.meshSize >= kMinMeshSize && *scene.meshSize <= kMaxMeshSize)) {
+      char range[96];
+      std::snprintf(range, sizeof range, "must be in [%g, %g] (relative to the cage diameter)",
+                    kMinMeshSize, kMaxMeshSize);
+      f.fail("mesh_size", range);
+    }
+  }
   if (const Json* exits = f.find("exit_faces")) {
     f.expect("exit_faces", *exits, exits->is_array(), "an array of face indices");
     for (const Json& e : *exits) {
@@ -293,7 +303,7 @@ Scene parseSceneText(std::string_view text, const std::string& path, const std::
   }
   static const std::set<std::string> known = {
       "version", "dim", "model", "texture", "cage", "deformed_cage", "poses", "method",
-      "scale_blend", "exit_faces", "view", "distortion", "histogram", "show_cage",
+      "scale_blend", "exit_faces", "mesh_size", "view", "distortion", "histogram", "show_cage",
       "show_rest_cage", "wireframe", "distortion_max", "clip_picture", "picture_placement",
       "camera"};
   for (const auto& item : root.items())
@@ -602,6 +612,7 @@ SavedSceneParts saveScene(const Scene& scene, const std::string& path) {
   root["method"] = scene.method;
   root["scale_blend"] = scene.scaleBlend;
   root["exit_faces"] = scene.exitFaces;
+  if (scene.meshSize) root["mesh_size"] = *scene.meshSize;
   if (scene.view.size() == 1 || scene.view == sideBySideMethods())
     root["view"] = viewName(scene.view);
   else

@@ -770,3 +770,41 @@ TEST_CASE("bad sizes and indices are rejected", "[render][scene]") {
   CHECK_NOTHROW(renderer.render(in, fb));
   CHECK_NOTHROW(renderer.render(in, fb.handle(), 1, 1));
 }
+
+TEST_CASE("closed models drawn with their back faces culled look as when drawn whole",
+          "[render][scene][cull]") {
+  // A small triangle hidden inside the cube makes the mesh open, so it is drawn without culling;
+  // the closed cube (culled) must give the same pixels, whichever way it winds. Culling the wrong
+  // side would show the far faces of the inward-wound cube.
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(kW, kH);
+  for (const bool inward : {false, true}) {
+    Scene closed = cubeScene();
+    if (inward)
+      for (auto& t : closed.model.triangles) std::swap(t[1], t[2]);
+    Scene open = closed;
+    const int base = int(open.model.positions.size());
+    open.model.positions.push_back({-0.1, -0.1, 0.0});
+    open.model.positions.push_back({0.1, -0.1, 0.0});
+    open.model.positions.push_back({0.0, 0.1, 0.0});
+    open.model.triangles.push_back({base, base + 1, base + 2});
+    for (Scene* s : {&closed, &open}) {
+      s->camera.autoFrame = false;
+      s->camera.target = glm::dvec3(0.0);
+      s->camera.distance = 4.0;
+    }
+    FrameInput in;
+    in.scene = &closed;
+    renderer.render(in, fb);
+    const Image culled = fb.read();
+    in.scene = &open;
+    renderer.render(in, fb);
+    const Image whole = fb.read();
+    keep(culled, inward ? "cube_inward_culled" : "cube_culled");
+    INFO((inward ? "wound inward" : "wound outward"));
+    CHECK_FALSE(isBackground(culled, kW / 2, kH / 2));
+    CHECK(countDifferent(culled, whole, 0, 0, kW, kH) == 0);
+  }
+}
