@@ -382,6 +382,9 @@ TEST_CASE("the registry lists methods and rejects bad options", "[deformer][regi
   MethodOptions exits;
   exits.exitFaces = {1};
   CHECK_THROWS_WITH(makeDeformationMethod<2>("mvc", exits), Catch::Contains("green only"));
+  MethodOptions meshSize;
+  meshSize.meshSize = 0.05;
+  CHECK_THROWS_WITH(makeDeformationMethod<3>("green", meshSize), Catch::Contains("harmonic only"));
   MethodOptions bad;
   bad.scaleBlend = 1.5;
   CHECK_THROWS_AS(makeDeformationMethod<3>("green", bad), InvalidInput);

@@ -59,7 +59,7 @@ struct ThreeDFiles {
     scene = dir.write("scenes/s.json", R"({
       "version": 1, "dim": 3, "model": "../data/model.obj", "cage": "../data/cage.obj",
       "deformed_cage": "../data/moved.obj", "method": "mvc", "scale_blend": 0.5,
-      "exit_faces": [1, 3], "view": "side-by-side", "distortion": true, "histogram": true,
+      "mesh_size": 0.03, "exit_faces": [1, 3], "view": "side-by-side", "distortion": true, "histogram": true,
       "show_cage": false, "show_rest_cage": true, "wireframe": true, "distortion_max": 20,
       "camera": {"auto_frame": false, "target": [1, 2, 3], "distance": 7, "yaw": 0.1, "pitch": -0.2,
                  "fov_y": 50, "center": [4, 5], "view_height": 6}})");
@@ -98,6 +98,7 @@ void checkSameScene(const Scene& a, const Scene& b) {
   CHECK(a.method == b.method);
   CHECK(a.scaleBlend == b.scaleBlend);
   CHECK(a.exitFaces == b.exitFaces);
+  CHECK(a.meshSize == b.meshSize);
   CHECK(a.view == b.view);
   CHECK(a.display.showCage == b.display.showCage);
   CHECK(a.display.showRestCage == b.display.showRestCage);
@@ -137,6 +138,7 @@ TEST_CASE("a 3D scene file gives its model, cages and every option", "[scene]") 
   CHECK(s.deformedCage3.faces == s.restCage3.faces);
   CHECK(s.method == "mvc");
   CHECK(s.scaleBlend == 0.5);
+  CHECK(s.meshSize == 0.03);
   CHECK(s.exitFaces == std::vector<int>{1, 3});
   CHECK(s.view == sideBySideMethods());
   CHECK(s.display.distortion);
@@ -383,6 +385,9 @@ TEST_CASE("bad scene files give one clear line naming the file and the field", "
       {base + R"(, "method": "harmonic")", {"method: unknown method 'harmonic'"}},
       {base + R"(, "scale_blend": 1.5)", {"scale_blend: must be in [0, 1]"}},
       {base + R"(, "scale_blend": "1")", {"scale_blend: must be a number"}},
+      {base + R"(, "mesh_size": 0.9)", {"mesh_size: must be in [0.001, 0.5]"}},
+      {base + R"(, "mesh_size": 0)", {"mesh_size: must be in [0.001, 0.5]"}},
+      {base + R"(, "mesh_size": "fine")", {"mesh_size: must be a number"}},
       {base + R"(, "exit_faces": [12])", {"exit_faces: face 12 out of range", "12 faces"}},
       {base + R"(, "exit_faces": "1,2")", {"exit_faces: must be an array"}},
       {base + R"(, "exit_faces": [1.5])", {"exit_faces: must be an integer"}},
