@@ -6,6 +6,8 @@
 #include <map>
 #include <random>
 
+#include "core/geometry/winding_number.h"
+
 namespace gc {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -81,6 +83,34 @@ std::vector<glm::dvec3> samplePointsInEllipsoid(std::size_t count, const glm::dv
   while (pts.size() < count) {
     const glm::dvec3 p(u(rng), u(rng), u(rng));
     if (glm::dot(p, p) <= 1.0) pts.push_back(p * radii);
+  }
+  return pts;
+}
+
+Cage2 makeStarCage(int spikes, double inner, double outer) {
+  Cage2 c;
+  const int n = 2 * spikes;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * kPi * i / n, r = i % 2 == 0 ? outer : inner;
+    c.vertices.push_back({r * std::cos(a), r * std::sin(a)});
+    c.faces.push_back({i, (i + 1) % n});
+  }
+  return c;
+}
+
+std::vector<glm::dvec2> samplePointsInCage(const Cage2& cage, std::size_t count, std::uint32_t seed) {
+  glm::dvec2 lo = cage.vertices.front(), hi = lo;
+  for (const auto& v : cage.vertices) {
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(lo.x, hi.x), uy(lo.y, hi.y);
+  std::vector<glm::dvec2> pts;
+  pts.reserve(count);
+  while (pts.size() < count) {
+    const glm::dvec2 p(ux(rng), uy(rng));
+    if (windingNumber(cage, p) > 0.5) pts.push_back(p);
   }
   return pts;
 }

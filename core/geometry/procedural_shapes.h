@@ -23,6 +23,13 @@ Cage3 makeBoxCage(const glm::dvec3& lo, const glm::dvec3& hi, const std::array<i
 std::vector<glm::dvec3> samplePointsInEllipsoid(std::size_t count, const glm::dvec3& radii,
                                                 std::uint32_t seed);
 
+/// A star polygon about the origin: 2 * spikes vertices, alternately at radius `outer` and
+/// `inner`, counter-clockwise (concave for inner < outer cos(pi / spikes)).
+Cage2 makeStarCage(int spikes, double inner, double outer);
+
+/// `count` points uniformly distributed inside the 2D cage (winding number 1; seeded).
+std::vector<glm::dvec2> samplePointsInCage(const Cage2& cage, std::size_t count, std::uint32_t seed);
+
 /// Twists points about the x axis: a point at x is turned by angle(x) = turns * 2 pi *
 /// (x - x0) / (x1 - x0), clamped to [x0, x1].
 void twistAboutX(std::vector<glm::dvec3>& points, double x0, double x1, double turns);

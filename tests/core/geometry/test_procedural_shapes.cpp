@@ -44,3 +44,19 @@ TEST_CASE("twist turns the far end by the full angle", "[procedural]") {
   CHECK(p[1].y == Approx(0.0).margin(1e-15));
   CHECK(p[2].y == Approx(std::sqrt(0.5)));
 }
+
+TEST_CASE("a star cage is a valid concave polygon and its samples lie inside it", "[procedural]") {
+  Cage2 star = makeStarCage(10, 0.55, 1.0);
+  std::vector<std::string> warnings;
+  CHECK(validateCage(star, "star", warnings).empty());
+  CHECK(warnings.empty());
+  CHECK(star.numVertices() == 20);
+  CHECK(star.numFaces() == 20);
+  CHECK(glm::length(star.vertices[0]) == Approx(1.0));
+  CHECK(glm::length(star.vertices[1]) == Approx(0.55));
+  // Concave: the middle of the segment between two spike tips lies outside.
+  CHECK(windingNumber(star, 0.5 * (star.vertices[0] + star.vertices[2])) == Approx(0.0).margin(1e-12));
+  const auto a = samplePointsInCage(star, 2000, 3), b = samplePointsInCage(star, 2000, 3);
+  CHECK(a == b);
+  for (const auto& p : a) CHECK(windingNumber(star, p) == Approx(1.0));
+}
