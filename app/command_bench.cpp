@@ -194,6 +194,9 @@ int runBench(const BenchOptions& opt) {
   benchCase<3>("armadillo173k.", armadillo, samplePointsInEllipsoid(173000, radii * 0.8, 1), opt);
   const Cage3 raptor = makeUvSphereCage(2, 7, radii);
   benchCase<3>("raptor1m.", raptor, samplePointsInEllipsoid(1000000, radii * 0.6, 2), opt);
+  // 2D: 100K points inside a concave 20-vertex star.
+  const Cage2 star = makeStarCage(10, 0.55, 1.0);
+  benchCase<2>("star2d.", star, samplePointsInCage(star, 100000, 3), opt);
   if (opt.render) {
     // Frame times need triangle meshes: ellipsoid surfaces of 173K and 1M vertices in the cages.
     printRendererLine();
@@ -217,7 +220,7 @@ Command addBenchCommand(CLI::App& app) {
       "bench",
       "Measure binding, deformation, partial update and Jacobian times (medians). Without files: "
       "generated cases of the paper's Table 1 sizes (173K points in a 110/216 cage, 1M points in "
-      "a 16/28 cage). Prints one 'name: value' line per figure.");
+      "a 16/28 cage) and a 2D one (100K points in a 20-vertex star). Prints one 'name: value' line per figure.");
   cmd->add_option("--cage", opt->cage, "Rest cage (OBJ, .cage2)");
   cmd->add_option("--mesh", opt->mesh, "Model whose vertices are bound (OBJ, glTF) or points file");
   cmd->add_option("--method", opt->method, knownMethodNames())->capture_default_str();
