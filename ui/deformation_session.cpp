@@ -66,13 +66,24 @@ double DeformationSession::estimatedBindSeconds(const Scene& scene, bool gradien
   return seconds;
 }
 
+namespace {
+
+/// Whether a binding made with the interior mesh size `meshSize` fits the scene's (always for
+/// methods without one).
+bool meshSizeFits(const MethodSlot& s, const std::optional<double>& meshSize, const Scene& scene) {
+  return !methodInfo(s.method).supportsMeshSize || meshSize == scene.meshSize;
+}
+
+}  // namespace
+
 bool DeformationSession::usable(const MethodSlot& s, const DocumentVersions& v) const {
   return s.deformation && s.boundModel == v.model && s.boundRest == v.rest;
 }
 
 bool DeformationSession::current(const MethodSlot& s, const Scene& scene,
                                  const DocumentVersions& v) const {
-  return usable(s, v) && (s.boundGradients || !wantsDistortion(scene));
+  return usable(s, v) && (s.boundGradients || !wantsDistortion(scene)) &&
+         meshSizeFits(s, s.boundMeshSize, scene);
 }
 
 bool DeformationSession::binding() const {
@@ -96,8 +107,9 @@ std::string bindEstimateText(double seconds) {
 
 namespace {
 
-bool failedForThisCage(const MethodSlot& s, const DocumentVersions& v) {
-  return !s.failure.empty() && s.boundModel == v.model && s.boundRest == v.rest;
+bool failedForThisCage(const MethodSlot& s, const Scene& scene, const DocumentVersions& v) {
+  return !s.failure.empty() && s.boundModel == v.model && s.boundRest == v.rest &&
+         meshSizeFits(s, s.boundMeshSize, scene);
 }
 
 bool cancelledForThisCage(const MethodSlot& s, const DocumentVersions& v) {
@@ -108,14 +120,14 @@ bool cancelledForThisCage(const MethodSlot& s, const DocumentVersions& v) {
 
 bool DeformationSession::startsAutomatically(const MethodSlot& s, const Scene& scene,
                                              const DocumentVersions& v) const {
-  return autoBind && !failedForThisCage(s, v) && !cancelledForThisCage(s, v) &&
+  return autoBind && !failedForThisCage(s, scene, v) && !cancelledForThisCage(s, v) &&
          estimatedBindSeconds(scene, wantsDistortion(scene)) <= kAutoBindSeconds;
 }
 
 BindStatus DeformationSession::status(const MethodSlot& s, const Scene& scene,
                                       const DocumentVersions& v, bool mayStart) const {
   if (s.job) return BindStatus::Binding;
-  if (failedForThisCage(s, v)) return BindStatus::Failed;
+  if (failedForThisCage(s, scene, v)) return BindStatus::Failed;
   if (!sceneHasCage(scene)) return BindStatus::NoCage;
   if (current(s, scene, v)) return BindStatus::Current;
   if (!shown(scene, s.method)) return BindStatus::NotShown;  // update() binds shown methods only
@@ -135,6 +147,7 @@ void DeformationSession::start(MethodSlot& s, const Scene& scene, const Document
   copy.restCage3 = scene.restCage3;
   copy.exitFaces = scene.exitFaces;
   copy.meshSize = scene.meshSize;
+  s.jobMeshSize = scene.meshSize;
   copy.scaleBlend = scene.scaleBlend;
   s.job = std::make_unique<BindJob>(copy, s.method, wantsDistortion(scene), bindThreads,
                                     Precision::Single, wake);
@@ -189,12 +202,15 @@ void DeformationSession::take(MethodSlot& s, const Scene& scene, const DocumentV
     log_.error("binding " + s.method + " failed: " + job->error());
     s.boundModel = s.jobModel;  // do not retry the same cage in a loop
     s.boundRest = s.jobRest;
+    s.boundMeshSize = s.jobMeshSize;
     s.deformation.reset();
     return;
   }
-  if (s.jobModel != v.model || s.jobRest != v.rest) return;  // a newer cage waits for its bind
+  if (s.jobModel != v.model || s.jobRest != v.rest || !meshSizeFits(s, s.jobMeshSize, scene))
+    return;  // a newer cage or mesh size waits for its bind
   s.boundModel = s.jobModel;
   s.boundRest = s.jobRest;
+  s.boundMeshSize = s.jobMeshSize;
   s.boundGradients = job->withDistortion();
   s.bindSeconds = job->seconds();
   {
@@ -229,7 +245,7 @@ void DeformationSession::update(const Scene& scene, const DocumentVersions& v, b
   for (auto& s : slots_) {
     if (!shown(scene, s.method) || current(s, scene, v)) continue;
     if (s.job && s.jobModel == v.model && s.jobRest == v.rest &&
-        (s.job->withDistortion() || !gradients))
+        meshSizeFits(s, s.jobMeshSize, scene) && (s.job->withDistortion() || !gradients))
       continue;  // the right bind is running
     if (force || startsAutomatically(s, scene, v)) start(s, scene, v);
   }

@@ -7,6 +7,7 @@
 #include <map>
 #include <utility>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct MethodSlot {
   std::uint64_t evaluatedDeform = ~0ull;  ///< the deformed-cage version evaluated
   std::unique_ptr<BindJob> job;
   std::uint64_t jobModel = 0, jobRest = 0;
+  /// The interior mesh size the binding / the running bind was made with (methods with
+  /// supportsMeshSize: a new size needs a new bind, as a new rest cage does).
+  std::optional<double> boundMeshSize, jobMeshSize;
   double bindSeconds = 0;
   std::size_t outside = 0;  ///< model points outside the cage that the method misplaces
   std::string failure;      ///< the last bind's error, for the panel
