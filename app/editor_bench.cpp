@@ -32,7 +32,7 @@ void benchEditorDrag(const std::string& prefix, Scene scene, int frames, glm::iv
       editor, [size] { return size; }, nullptr);
   // Lay out and bind (a screenshot-less wait: frames until no bind runs).
   runner.run({}, "bench");
-  while (editor.binding()) editor.frame(size.x, size.y);
+  while (editor.binding() || editor.bindPending()) editor.frame(size.x, size.y);
   editor.frame(size.x, size.y);
   // The first cage vertex that can be clicked.
   int vertex = -1;
@@ -137,7 +137,7 @@ void benchEditorBind(const std::string& prefix, Scene scene, glm::ivec2 size, in
       t0 = std::chrono::steady_clock::now();
       editor.openScene(scene);
       editor.frame(size.x, size.y);
-      while (editor.binding()) {
+      while (editor.binding() || editor.bindPending()) {
         std::unique_lock<std::mutex> lock(mutex);
         woken.wait_for(lock, std::chrono::milliseconds(500), [&] { return wake; });
         wake = false;

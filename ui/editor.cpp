@@ -162,6 +162,7 @@ void Editor::setScene(Scene scene, const std::string& path) {
   scene.warnings.clear();
   const std::string autosaveProblem = doc_.replace(std::move(scene), path);
   bindOnOpen_ = true;
+  firstFrameOfDocument_ = true;
   if (!autosaveProblem.empty()) log_.error(autosaveProblem);
   renderer_->invalidateModel();
   selection_.clear();

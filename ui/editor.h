@@ -116,6 +116,10 @@ class Editor {
   std::optional<glm::dvec2> cageVertexPixel(int vertex, std::string* why) const;
   /// Whether a bind is running.
   bool binding() const;
+  /// Whether binds wait for the next frame to start: a newly opened document's first frame
+  /// (shaders, uploads) is drawn before its long binds start, so that they have the cores to
+  /// themselves. Draw the next frame at once (do not wait for input) while this holds.
+  bool bindPending() const { return bindsDeferred_; }
   /// Writes the last frame as a PNG (atomically). File > Save screenshot instead writes the next
   /// frame drawn without a menu, prompt or dialog (the browser that asked for the file included).
   void saveScreenshot(const std::string& path) const;
@@ -308,6 +312,8 @@ class Editor {
   /// A document just opened: its binds start whatever their estimate (its saved pose shows as
   /// soon as they are done).
   bool bindOnOpen_ = false;
+  bool firstFrameOfDocument_ = false;  ///< set by setScene, cleared by the next frame's binds
+  bool bindsDeferred_ = false;         ///< see bindPending()
 
   EditMode mode_ = EditMode::Deform;
   Tool tool_ = Tool::Select;

@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "core/deform/deformation_method.h"
+#include "core/scene/scene_from_files.h"
 #include "core/scene/scene_view.h"
 #include "ui/editor.h"
 
@@ -17,6 +18,18 @@ bool Editor::bindsMayStart() const {
 }
 
 void Editor::updateBinds(bool force) {
+  // A new document's first frame is drawn before a bind too long to wait for starts: then the
+  // bind does not share the cores with that frame's shader compiles and uploads.
+  const bool firstFrame = firstFrameOfDocument_ && !force;
+  firstFrameOfDocument_ = false;
+  bindsDeferred_ = false;
+  if (firstFrame && sceneHasCage(doc_.scene()) &&
+      session_.estimatedBindSeconds(doc_.scene(), wantsDistortion()) >
+          DeformationSession::kShortBindWaitSeconds) {
+    session_.update(doc_.scene(), versions(), false, false);
+    bindsDeferred_ = bindsMayStart();
+    return;
+  }
   session_.update(doc_.scene(), versions(), bindsMayStart(), force || bindOnOpen_);
   bindOnOpen_ = false;
   // A bind estimated to be short is waited for (the window pauses that long at most), so that

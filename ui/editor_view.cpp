@@ -459,9 +459,9 @@ void Editor::drawViewOverlays() {
       if (session_.usable(s, versions())) continue;
       const std::string label = methodInfo(s.method).shortLabel;
       char line[160];
-      if (s.job)
+      if (s.job || bindsDeferred_)
         std::snprintf(line, sizeof line, "binding %s (%.0f%%): the model is shown at rest until then",
-                      label.c_str(), 100.0 * s.job->progress());
+                      label.c_str(), s.job ? 100.0 * s.job->progress() : 0.0);
       else if (!s.failure.empty())
         std::snprintf(line, sizeof line, "%s could not bind (see the log)", label.c_str());
       else

@@ -96,7 +96,7 @@ void ScriptRunner::pressKey(Key key, unsigned modifiers) {
 
 void ScriptRunner::waitUntilIdle() {
   const auto start = std::chrono::steady_clock::now();
-  while (editor_.binding()) {
+  while (editor_.binding() || editor_.bindPending()) {
     frame();
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
         kIdleTimeoutSeconds)

@@ -81,7 +81,12 @@ class DeformerPanel final : public Panel {
           bindEstimateText(e.session().estimatedBindSeconds(scene, e.wantsDistortion()));
       ImGui::PushID(s.method.c_str());
       char label[96];
-      switch (e.session().status(s, scene, e.versions(), e.bindsMayStart())) {
+      BindStatus status = e.session().status(s, scene, e.versions(), e.bindsMayStart());
+      // A new document's long binds start after its first frame (Editor::bindPending()).
+      if (e.bindPending() && DeformationSession::shown(scene, s.method) &&
+          status != BindStatus::Current && status != BindStatus::NoCage)
+        status = BindStatus::Starting;
+      switch (status) {
         case BindStatus::Binding:
           std::snprintf(label, sizeof label, "%s: binding %.0f%%", name, 100.0 * s.job->progress());
           ImGui::ProgressBar(float(s.job->progress()), ImVec2(barWidth, 0.0f), label);
