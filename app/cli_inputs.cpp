@@ -80,7 +80,7 @@ void reportBindWarnings(const BindWarningCounts& counts) {
 
 template <int D>
 std::size_t coefficientCount(const DeformationMethod<D>& method, const Cage<D>& rest) {
-  return static_cast<std::size_t>(method.makeKernel(rest)->numCoefficients());
+  return method.numCoefficients(rest);
 }
 
 void checkStandardOutput() {

@@ -17,3 +17,6 @@ target_link_libraries(greencage_core PRIVATE PkgConfig::SPNG PkgConfig::TURBOJPE
 # Meshing (pictures clipped to their cages): CGAL's constrained Delaunay triangulation.
 find_package(CGAL REQUIRED)
 target_link_libraries(greencage_core PRIVATE CGAL::CGAL)
+# Harmonic coordinates' sparse Laplacian: Eigen's simplicial LDL^T.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(greencage_core PRIVATE Eigen3::Eigen)

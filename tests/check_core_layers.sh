@@ -6,8 +6,9 @@ cd "$(dirname "$0")/.."
 declare -A allowed=(
   [util]=""
   [geometry]="util"
-  [coordinates]="util geometry"
-  [deform]="util geometry coordinates"
+  [harmonic]="util geometry"
+  [coordinates]="util geometry harmonic"
+  [deform]="util geometry coordinates harmonic"
   [io]="util geometry"
   [scene]="util geometry coordinates deform io"
 )

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/cage.h"
@@ -21,6 +23,10 @@ class CoordinateKernel {
   /// Number of coefficients per point: Green nv + nf (phi_0..phi_{nv-1}, psi_0..psi_{nf-1});
   /// Mean Value nv (lambda_0..lambda_{nv-1}).
   virtual int numCoefficients() const = 0;
+
+  /// Figures of the kernel's setup for statistics panels, e.g. {"mesh nodes", n},
+  /// {"factorisation seconds", t}, {"bytes", b}; none for closed-form kernels.
+  virtual std::vector<std::pair<std::string, double>> setupFigures() const { return {}; }
 
   /// Writes numCoefficients() values to coeffs. When grads is not null, also writes
   /// D * numCoefficients() values, coefficient-major: grads[c * D + k] = d coeff_c / d eta_k.

@@ -100,17 +100,43 @@ template <int D>
 void CageDeformer<D>::bind(const Cage<D>& rest, const std::vector<Vec>& points,
                            const BindOptions& options) {
   if (points.empty()) throw InvalidInput("there are no points to bind");
-  const std::unique_ptr<CoordinateKernel<D>> kernel = method_->makeKernel(rest);
+  const bool reuse = kernel_ && kernelRest_.vertices == rest.vertices && kernelRest_.faces == rest.faces;
+  // A kernel with a setup (Harmonic's mesh and solves) takes the first half of the bar.
+  const double setupShare = !reuse && method_->info().cost.setupSeconds > 0.0 ? 0.5 : 0.0;
+  double setupSeconds = 0.0;
+  if (!reuse) {
+    KernelSetup setup;
+    setup.cancel = options.cancel;
+    std::string lastPhase;
+    setup.progress = [&](const std::string& phase, double fraction) {
+      if (options.phase && phase != lastPhase) options.phase(phase);
+      lastPhase = phase;
+      if (options.progress) options.progress(setupShare * std::clamp(fraction, 0.0, 1.0));
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    std::unique_ptr<CoordinateKernel<D>> fresh = method_->makeKernel(rest, setup);
+    setupSeconds = secondsSince(t0);
+    kernelFigures_ = fresh->setupFigures();
+    kernel_ = std::move(fresh);
+    kernelRest_ = rest;
+  }
+  const CoordinateKernel<D>* kernel = kernel_.get();
+  if (options.phase) options.phase("evaluation");
+  BindOptions pass = options;
+  if (options.progress && setupShare > 0.0)
+    pass.progress = [&](double f) { options.progress(setupShare + (1.0 - setupShare) * f); };
   BindStats stats;
   stats.points = points.size();
+  stats.setupSeconds = setupSeconds;
+  stats.setupFigures = kernelFigures_;
   if (options.precision == Precision::Double) {
     Storage<double> fresh;
-    bindInto(fresh, *kernel, points, options, stats, rest);
+    bindInto(fresh, *kernel, points, pass, stats, rest);
     double_ = std::move(fresh);
     single_ = Storage<float>();
   } else {
     Storage<float> fresh;
-    bindInto(fresh, *kernel, points, options, stats, rest);
+    bindInto(fresh, *kernel, points, pass, stats, rest);
     single_ = std::move(fresh);
     double_ = Storage<double>();
   }

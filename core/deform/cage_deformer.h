@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/coordinates/coordinate_matrix.h"
@@ -24,6 +26,9 @@ struct BindOptions {
   bool gradients = false;                   ///< also store coordinate gradients (for Jacobians)
   Precision precision = Precision::Double;
   std::function<void(double)> progress;     ///< fraction done, serialised calls from any thread
+  /// The name of each phase as it starts: the kernel's setup phases (Harmonic: "meshing",
+  /// "factorisation", "solves"), then "evaluation" (the pass over the points).
+  std::function<void(const std::string&)> phase;
   const std::atomic<bool>* cancel = nullptr;///< set to stop; bind() then throws Cancelled
   /// Points on the cage take the coordinates of the limit from inside the cage
   /// (DeformationMethod::toInteriorLimit), so that they move with the interior; otherwise the
@@ -40,6 +45,10 @@ struct BindStats {
   std::size_t pointsOutside = 0;
   /// The bind's one pass over the points: coordinates, and their gradients when asked for.
   double seconds = 0.0;
+  /// The kernel's setup before that pass (0 when the kernel of the previous bind was reused).
+  double setupSeconds = 0.0;
+  /// The kernel's CoordinateKernel::setupFigures() (mesh size, factorisation time, ...).
+  std::vector<std::pair<std::string, double>> setupFigures;
 };
 
 template <int D>
@@ -58,7 +67,9 @@ class CageDeformer {
   void setMethod(std::unique_ptr<DeformationMethod<D>> method);
 
   /// Computes and stores the coordinates (and optionally gradients) of `points` for the validated
-  /// rest cage. On Cancelled or any exception the previous binding is kept unchanged.
+  /// rest cage. On Cancelled or any exception the previous binding is kept unchanged. The kernel
+  /// of the previous bind is reused when the rest cage is the same (binding in blocks sets up
+  /// a Harmonic kernel once); the setup takes the first part of options.progress.
   void bind(const Cage<D>& rest, const std::vector<Vec>& points, const BindOptions& options);
 
   bool bound() const { return numPoints_ > 0; }
@@ -103,6 +114,9 @@ class CageDeformer {
 
   std::unique_ptr<DeformationMethod<D>> method_;
   Cage<D> rest_;
+  std::unique_ptr<CoordinateKernel<D>> kernel_;  ///< the last bind's kernel, for kernelRest_
+  Cage<D> kernelRest_;
+  std::vector<std::pair<std::string, double>> kernelFigures_;
   Precision precision_ = Precision::Double;
   Storage<double> double_;
   Storage<float> single_;

@@ -5,6 +5,7 @@
 
 #include "core/util/errors.h"
 #include "core/deform/green_method.h"
+#include "core/deform/harmonic_method.h"
 #include "core/deform/mean_value_method.h"
 
 namespace gc {
@@ -26,6 +27,7 @@ const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
       entry<GreenMethod>(),
       entry<MeanValueMethod>(),
+      entry<HarmonicMethod>(),
   };
   return entries;
 }
@@ -66,6 +68,8 @@ std::unique_ptr<DeformationMethod<D>> makeDeformationMethod(const std::string& n
       throw InvalidInput("--scale-blend is not an option of method '" + name + "' (green only)");
     if (!options.exitFaces.empty() && !e.info.supportsExitFaces)
       throw InvalidInput("--exit-faces is not an option of method '" + name + "' (green only)");
+    if (options.meshSize && !e.info.supportsMeshSize)
+      throw InvalidInput("--mesh-size is not an option of method '" + name + "' (harmonic only)");
     if constexpr (D == 2)
       return e.make2(options);
     else

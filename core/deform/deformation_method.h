@@ -2,6 +2,8 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +22,9 @@ namespace gc {
 struct BindCost {
   double secondsPerPointFace = 25e-9;
   double gradientFactor = 2.5;
+  /// A fixed cost of the kernel's setup before any point (Harmonic: meshing, factorisation and
+  /// solves; about this many seconds for a cage of the default mesh size), 0 for closed forms.
+  double setupSeconds = 0.0;
 };
 
 /// Everything a layer needs to know about a method, from the registry (one entry per method).
@@ -44,6 +49,7 @@ struct MethodInfo {
   std::string outsideNote = "they are left at their rest position";
   bool supportsScaleBlend = false;  ///< accepts the s_j blend t (paper figure 7)
   bool supportsExitFaces = false;   ///< accepts exit faces (paper section 4)
+  bool supportsMeshSize = false;    ///< accepts an interior mesh size (Harmonic)
   BindCost cost;
 };
 
@@ -51,6 +57,16 @@ struct MethodInfo {
 struct MethodOptions {
   std::optional<double> scaleBlend;  ///< t in [0, 1], default 1
   std::vector<int> exitFaces;        ///< zero-based face indices
+  /// Target element size of an interior mesh relative to the cage diameter, in (0.001, 0.5]
+  /// (Harmonic; default 0.02).
+  std::optional<double> meshSize;
+};
+
+/// What a kernel's setup may use: a cancel flag (set to stop; the setup then throws Cancelled)
+/// and a progress report of its phases (fraction of the setup done, in [0, 1]).
+struct KernelSetup {
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(const std::string& phase, double fraction)> progress;
 };
 
 /// A space deformation f(eta) = sum_c coeff_c(eta) C_c, linear in cage-dependent vectors C_c.
@@ -60,8 +76,12 @@ class DeformationMethod {
   using Vec = typename Cage<D>::Vec;
   virtual ~DeformationMethod() = default;
   virtual const MethodInfo& info() const = 0;
-  /// The per-point coordinate kernel for a validated rest cage.
-  virtual std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest) const = 0;
+  /// The per-point coordinate kernel for a validated rest cage. A kernel with a costly setup
+  /// (Harmonic: meshing and solves) checks setup.cancel and reports setup.progress.
+  virtual std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest,
+                                                          const KernelSetup& setup) const = 0;
+  /// The kernel's numCoefficients() for `rest`, without making the kernel.
+  virtual std::size_t numCoefficients(const Cage<D>& rest) const = 0;
   /// The vectors C_c (numCoefficients of them) for the deformed cage: MVC the vertices; Green the
   /// vertices then s_j n(t'_j) per face (eq. 11 / 12; a collapsed face contributes 0).
   virtual void cageCoefficients(const Cage<D>& rest, const Cage<D>& deformed,

@@ -43,7 +43,8 @@ GreenMethod<D>::GreenMethod(const MethodOptions& options)
 }
 
 template <int D>
-std::unique_ptr<CoordinateKernel<D>> GreenMethod<D>::makeKernel(const Cage<D>& rest) const {
+std::unique_ptr<CoordinateKernel<D>> GreenMethod<D>::makeKernel(const Cage<D>& rest,
+                                                                 const KernelSetup&) const {
   std::unique_ptr<CoordinateKernel<D>> base;
   if constexpr (D == 2)
     base = std::make_unique<GreenCoordinates2D>(rest);

@@ -13,7 +13,11 @@ class GreenMethod final : public DeformationMethod<D> {
   static const MethodInfo& staticInfo();
   explicit GreenMethod(const MethodOptions& options);
   const MethodInfo& info() const override { return staticInfo(); }
-  std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest) const override;
+  std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest,
+                                                  const KernelSetup& setup) const override;
+  std::size_t numCoefficients(const Cage<D>& rest) const override {
+    return rest.numVertices() + rest.numFaces();
+  }
   void cageCoefficients(const Cage<D>& rest, const Cage<D>& deformed,
                         std::vector<Vec>& C) const override;
   /// The double layer (phi) jumps by (1 - w) times the vertex hats at eta, w = sum phi the

@@ -24,7 +24,8 @@ const MethodInfo& MeanValueMethod<D>::staticInfo() {
 }
 
 template <int D>
-std::unique_ptr<CoordinateKernel<D>> MeanValueMethod<D>::makeKernel(const Cage<D>& rest) const {
+std::unique_ptr<CoordinateKernel<D>> MeanValueMethod<D>::makeKernel(const Cage<D>& rest,
+                                                                 const KernelSetup&) const {
   if constexpr (D == 2)
     return std::make_unique<MeanValueCoordinates2D>(rest);
   else

@@ -14,7 +14,11 @@ class MeanValueMethod final : public DeformationMethod<D> {
   /// MVC has no parameters; the registry rejects options it does not support before this.
   explicit MeanValueMethod(const MethodOptions&) {}
   const MethodInfo& info() const override { return staticInfo(); }
-  std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest) const override;
+  std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest,
+                                                  const KernelSetup& setup) const override;
+  std::size_t numCoefficients(const Cage<D>& rest) const override {
+    return rest.numVertices();
+  }
   void cageCoefficients(const Cage<D>& rest, const Cage<D>& deformed,
                         std::vector<Vec>& C) const override;
 };

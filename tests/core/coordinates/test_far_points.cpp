@@ -53,7 +53,7 @@ Cage3 farTestCage<3>() {
 template <int D>
 void checkFar(const std::string& method, const MethodOptions& options) {
   const Cage<D> cage = farTestCage<D>();
-  const auto kernel = makeDeformationMethod<D>(method, options)->makeKernel(cage);
+  const auto kernel = makeDeformationMethod<D>(method, options)->makeKernel(cage, {});
   const int nc = kernel->numCoefficients();
   const int nv = static_cast<int>(cage.numVertices());
   const auto points = farPoints<D>();
@@ -119,7 +119,7 @@ TEMPLATE_TEST_CASE_SIG("far points: the nearest exit face is found however far t
   // x = 1 / a bottom triangle reaching x = 1) elsewhere: a point far along +x is nearest to the
   // x = 2 face at every distance, with no overflow of the distances.
   const int side = D == 2 ? 1 : 10;
-  ExitFaceExtension<D> extension(makeDeformationMethod<D>("green", {})->makeKernel(cage), cage,
+  ExitFaceExtension<D> extension(makeDeformationMethod<D>("green", {})->makeKernel(cage, {}), cage,
                                  {3, side});
   for (double e : {1.0, 10.0, 100.0, 153.0, 155.0, 200.0, 300.0, 308.0}) {
     typename Cage<D>::Vec p(0.5);
@@ -136,7 +136,7 @@ TEST_CASE("far points: MVC 3D gradients of the far-field rule match central diff
           "[far][gradient]") {
   const Cage3 cage =
       test::lPrismCage();  // diameter 3: the far-field rule starts at 12 from its centre
-  const auto kernel = makeDeformationMethod<3>("mvc", {})->makeKernel(cage);
+  const auto kernel = makeDeformationMethod<3>("mvc", {})->makeKernel(cage, {});
   const int nv = kernel->numCoefficients();
   for (double r : {13.0, 40.0, 1e3, 1e6}) {
     const glm::dvec3 eta =

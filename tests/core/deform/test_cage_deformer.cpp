@@ -389,5 +389,5 @@ TEST_CASE("the registry lists methods and rejects bad options", "[deformer][regi
   MethodOptions outOfRange;
   outOfRange.exitFaces = {99};
   auto m = makeDeformationMethod<3>("green", outOfRange);
-  CHECK_THROWS_WITH(m->makeKernel(test::cubeCage()), Catch::Contains("exit face 99"));
+  CHECK_THROWS_WITH(m->makeKernel(test::cubeCage(), {}), Catch::Contains("exit face 99"));
 }

@@ -1,0 +1,67 @@
+// Harmonic Coordinates deformation method.
+#include "core/deform/harmonic_method.h"
+
+#include "core/coordinates/harmonic_coordinates.h"
+#include "core/util/errors.h"
+
+namespace gc {
+
+template <int D>
+const MethodInfo& HarmonicMethod<D>::staticInfo() {
+  static const MethodInfo info = [] {
+    MethodInfo i;
+    i.name = "harmonic";
+    i.label = "Harmonic Coordinates";
+    i.shortLabel = "HC";
+    i.description =
+        "Harmonic interpolation of the cage (finite elements on a mesh of its interior): smooth "
+        "and positive inside, undefined outside.";
+    i.colour = {0.85f, 0.45f, 0.10f};
+    i.coordinateColumns =
+        "phi_0..phi_{nv-1} then eta_x, eta_y(, eta_z): the point's own coordinates where it lies "
+        "outside the cage, 0 inside";
+    i.definedOutside = false;
+    i.outsideNote =
+        "harmonic coordinates are not defined outside the cage; they stay at their rest position";
+    i.supportsMeshSize = true;
+    // MEASURED_COST
+    i.cost.secondsPerPointFace = 10e-9;
+    i.cost.gradientFactor = 2.0;
+    i.cost.setupSeconds = D == 2 ? 0.1 : 5.0;
+    return i;
+  }();
+  return info;
+}
+
+template <int D>
+HarmonicMethod<D>::HarmonicMethod(const MethodOptions& options)
+    : meshSize_(options.meshSize.value_or(kDefaultMeshSize)) {
+  if (!(meshSize_ > 0.001 && meshSize_ <= 0.5))
+    throw InvalidInput("--mesh-size must lie in (0.001, 0.5] (relative to the cage diameter)");
+}
+
+template <int D>
+std::unique_ptr<CoordinateKernel<D>> HarmonicMethod<D>::makeKernel(const Cage<D>& rest,
+                                                                   const KernelSetup& setup) const {
+  HarmonicCoordinatesOptions options;
+  options.meshSize = meshSize_;
+  options.cancel = setup.cancel;
+  options.progress = setup.progress;
+  return std::make_unique<HarmonicCoordinates<D>>(rest, options);
+}
+
+template <int D>
+void HarmonicMethod<D>::cageCoefficients(const Cage<D>&, const Cage<D>& deformed,
+                                         std::vector<Vec>& C) const {
+  C = deformed.vertices;
+  for (int k = 0; k < D; ++k) {
+    Vec e(0.0);
+    e[k] = 1.0;
+    C.push_back(e);
+  }
+}
+
+template class HarmonicMethod<2>;
+template class HarmonicMethod<3>;
+
+}  // namespace gc

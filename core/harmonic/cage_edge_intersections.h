@@ -1,0 +1,14 @@
+// The 2D mesher's input check: cage edges that cross, overlap or touch.
+#pragma once
+
+#include "core/geometry/cage.h"
+
+namespace gc {
+
+/// Throws InvalidInput naming two edges of the cage (and about where they meet) when two edges
+/// that are not neighbours in a loop intersect, or two neighbours overlap beyond their shared
+/// vertex. Exact predicates; a sweep over the edges sorted by x, so about n log n for cages
+/// without many edges over the same x.
+void checkCageEdgesDisjoint(const Cage2& cage);
+
+}  // namespace gc
