@@ -8,6 +8,10 @@ target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(core_tests PRIVATE
   GREENCAGE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(core_tests PRIVATE greencage_core Catch2::Catch2WithMain)
+# CGAL's Harmonic_coordinates_2 (with Eigen) as the reference of tests/core/harmonic.
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(core_tests PRIVATE CGAL::CGAL Eigen3::Eigen)
 catch_discover_tests(core_tests)
 
 # The command line, run as a user runs it (exit statuses, files, messages).

@@ -42,7 +42,7 @@ void checkCageEdgesDisjoint(const Cage2& cage) {
   }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t(0));
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xlo[a] < xlo[b]; });
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xlo[a] < xlo[b] || (xlo[a] == xlo[b] && a < b); });
   std::vector<std::size_t> active;
   for (const std::size_t j : order) {
     // Drop the edges that end left of this one.

@@ -385,7 +385,7 @@ TEST_CASE("the registry lists methods and rejects bad options", "[deformer][regi
   MethodOptions bad;
   bad.scaleBlend = 1.5;
   CHECK_THROWS_AS(makeDeformationMethod<3>("green", bad), InvalidInput);
-  CHECK_THROWS_WITH(makeDeformationMethod<3>("harmonic", {}), Catch::Contains("unknown method"));
+  CHECK_THROWS_WITH(makeDeformationMethod<3>("harmonic-misspelt", {}), Catch::Contains("unknown method"));
   MethodOptions outOfRange;
   outOfRange.exitFaces = {99};
   auto m = makeDeformationMethod<3>("green", outOfRange);
