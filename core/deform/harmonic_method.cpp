@@ -24,10 +24,15 @@ const MethodInfo& HarmonicMethod<D>::staticInfo() {
     i.outsideNote =
         "harmonic coordinates are not defined outside the cage; they stay at their rest position";
     i.supportsMeshSize = true;
-    // MEASURED_COST
-    i.cost.secondsPerPointFace = 10e-9;
-    i.cost.gradientFactor = 2.0;
-    i.cost.setupSeconds = D == 2 ? 0.1 : 5.0;
+    // Measured on the reference machine (2 cores; `bench --cage l20.cage2 --mesh` of 100K points,
+    // 2026-12-22): the pass over the points binds about 57 million point-faces per second and
+    // thread for a 20-vertex cage (doubled here, as for the others, for the editor drawing
+    // meanwhile), gradients cost 2.2 times that; the 2D setup (mesh, factorisation, solves) of a
+    // 20-vertex cage at the default mesh size takes about 0.08 s. 3D is not measured yet (its
+    // mesher is not merged): 5 s stands for the target of under 10 s at 200K tetrahedra.
+    i.cost.secondsPerPointFace = 35e-9;
+    i.cost.gradientFactor = 2.5;
+    i.cost.setupSeconds = D == 2 ? 0.08 : 5.0;
     return i;
   }();
   return info;
