@@ -10,6 +10,8 @@ MeshSizeField2::MeshSizeField2(const Cage2& cage, double relativeSize)
     : vertices_(cage.vertices), hMin_(cage.numVertices(), 0.0) {
   const double diameter = cageDiameter(cage);
   hMax_ = relativeSize * diameter;
+  grading_ = std::clamp(kDefaultGrading * std::sqrt(relativeSize / kDefaultSize), kLeastGrading,
+                        kMostGrading);
   // The interior angle at each vertex: the caged domain lies left of every edge (outer loops
   // counter-clockwise, holes clockwise), so a right turn from the incoming to the outgoing edge
   // is a reentrant corner.
@@ -40,7 +42,7 @@ MeshSizeField2::MeshSizeField2(const Cage2& cage, double relativeSize)
     hi = glm::max(hi, v);
   }
   // Beyond this distance no vertex brings h under hMax.
-  const double reach = std::max(hMax_ / kSizeGrading, 1e-300);
+  const double reach = std::max(hMax_ / grading_, 1e-300);
   const glm::dvec2 extent = hi - lo_;
   cell_ = std::max({reach, extent.x / 256.0, extent.y / 256.0});
   reach_ = int(std::ceil(reach / cell_));
@@ -67,7 +69,7 @@ double MeshSizeField2::size(const glm::dvec2& x) const {
       const std::size_t c = std::size_t(y) * std::size_t(nx_) + std::size_t(gx);
       for (int k = start_[c]; k < start_[c + 1]; ++k) {
         const std::size_t i = std::size_t(items_[std::size_t(k)]);
-        h = std::min(h, hMin_[i] + kSizeGrading * glm::length(x - vertices_[i]));
+        h = std::min(h, hMin_[i] + grading_ * glm::length(x - vertices_[i]));
       }
     }
   return h;

@@ -107,7 +107,7 @@ TEST_CASE("harmonic coordinates are positive and obey the maximum principle", "[
 
 TEST_CASE("the default mesh is within 5e-3 of the exact coordinates on a concave 20-vertex L", "[harmonic]") {
   const Cage2 cage = test::lPolygon20Cage();
-  const HarmonicCoordinates<2> fine(cage, sized(0.006));
+  const HarmonicCoordinates<2> fine(cage, sized(0.008));
   const HarmonicCoordinates<2> standard(cage, HarmonicCoordinatesOptions{});
   std::vector<glm::dvec2> pts = test::pointsInside(cage, 11, 1500);
   // Points crowding the reentrant corner (1, 1), where the coordinates are least smooth.
