@@ -59,7 +59,8 @@ template <int D>
 HarmonicCoordinates<D>::~HarmonicCoordinates() = default;
 
 template <int D>
-void HarmonicCoordinates<D>::setUp(const HarmonicCoordinatesOptions& options, double meshingSeconds) {
+void HarmonicCoordinates<D>::setUp(const HarmonicCoordinatesOptions& options,
+                                   double meshingSeconds) {
   nv_ = cage_.numVertices();
   const double diameter = cageDiameter(cage_);
   onCageTolerance_ = kOnCageRelativeTolerance * diameter;

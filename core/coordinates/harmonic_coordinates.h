@@ -46,7 +46,8 @@ class HarmonicCoordinates final : public CoordinateKernel<D> {
   /// Cancelled when options.cancel is set.
   HarmonicCoordinates(const Cage<D>& cage, const HarmonicCoordinatesOptions& options);
   /// The same on a given mesh that conforms to the cage.
-  HarmonicCoordinates(const Cage<D>& cage, SimplexMesh<D> mesh, const HarmonicCoordinatesOptions& options);
+  HarmonicCoordinates(const Cage<D>& cage, SimplexMesh<D> mesh,
+                      const HarmonicCoordinatesOptions& options);
   ~HarmonicCoordinates() override;
   HarmonicCoordinates(const HarmonicCoordinates&) = delete;
   HarmonicCoordinates& operator=(const HarmonicCoordinates&) = delete;

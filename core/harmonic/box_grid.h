@@ -2,10 +2,9 @@
 // whose box may hold a point, without a scan over every box.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <utility>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace gc {
 

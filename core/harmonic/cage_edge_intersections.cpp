@@ -18,8 +18,7 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_2;
 using Segment = Kernel::Segment_2;
 
-[[noreturn]] void fail(std::size_t a, std::size_t b, const glm::dvec2& at,
-                       const char* how) {
+[[noreturn]] void fail(std::size_t a, std::size_t b, const glm::dvec2& at, const char* how) {
   char where[96];
   std::snprintf(where, sizeof where, "(%.6g, %.6g)", at.x, at.y);
   throw InvalidInput("the cage's edges " + std::to_string(a) + " and " + std::to_string(b) + " " +
@@ -42,7 +41,9 @@ void checkCageEdgesDisjoint(const Cage2& cage) {
   }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t(0));
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xlo[a] < xlo[b] || (xlo[a] == xlo[b] && a < b); });
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return xlo[a] < xlo[b] || (xlo[a] == xlo[b] && a < b);
+  });
   std::vector<std::size_t> active;
   for (const std::size_t j : order) {
     // Drop the edges that end left of this one.
@@ -53,14 +54,15 @@ void checkCageEdgesDisjoint(const Cage2& cage) {
     for (const std::size_t k : active) {
       const auto& fk = cage.faces[k];
       const int shared = fj[0] == fk[1] ? fj[0] : fj[1] == fk[0] ? fj[1] : -1;
-      const glm::dvec2 mid = 0.5 * (cage.vertices[std::size_t(fj[0])] + cage.vertices[std::size_t(fj[1])]);
+      const glm::dvec2 mid =
+          0.5 * (cage.vertices[std::size_t(fj[0])] + cage.vertices[std::size_t(fj[1])]);
       if (shared >= 0 && !(fj[0] == fk[1] && fj[1] == fk[0])) {
-        // Neighbours meet at their shared vertex; they overlap only when collinear and folding back.
+        // Neighbours meet at their shared vertex; they overlap only when collinear and folding
+        // back.
         const Point& s = shared == fj[0] ? seg[j].source() : seg[j].target();
         const Point& p = shared == fj[0] ? seg[j].target() : seg[j].source();
         const Point& q = shared == fk[0] ? seg[k].target() : seg[k].source();
-        if (CGAL::orientation(p, s, q) == CGAL::COLLINEAR &&
-            CGAL::angle(p, s, q) == CGAL::ACUTE)
+        if (CGAL::orientation(p, s, q) == CGAL::COLLINEAR && CGAL::angle(p, s, q) == CGAL::ACUTE)
           fail(std::min(j, k), std::max(j, k), cage.vertices[std::size_t(shared)], "overlap");
         continue;
       }

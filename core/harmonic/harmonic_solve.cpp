@@ -4,15 +4,14 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
-
 #include <algorithm>
 #include <chrono>
 #include <limits>
 
+#include "core/geometry/point_face_distance.h"
 #include "core/harmonic/box_grid.h"
 #include "core/harmonic/cage_face_hat.h"
 #include "core/harmonic/simplex_geometry.h"
-#include "core/geometry/point_face_distance.h"
 #include "core/util/errors.h"
 #include "core/util/parallel_for.h"
 
@@ -117,7 +116,8 @@ std::vector<double> nodalGradients(const SimplexMesh<D>& mesh, const std::vector
     for (int a = 0; a <= D; ++a) {
       const double* u = values.data() + std::size_t(cell[std::size_t(a)]) * columns;
       for (std::size_t col = 0; col < columns; ++col)
-        for (int k = 0; k < D; ++k) cellGrad[col * D + std::size_t(k)] += u[col] * g[std::size_t(a)][k];
+        for (int k = 0; k < D; ++k)
+          cellGrad[col * D + std::size_t(k)] += u[col] * g[std::size_t(a)][k];
     }
     for (int a = 0; a <= D; ++a) {
       const std::size_t node = std::size_t(cell[std::size_t(a)]);
@@ -136,20 +136,23 @@ template <int D>
 struct HarmonicSolver<D>::Impl {
   using SpMat = Eigen::SparseMatrix<double>;
   Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
-  SpMat kib;                   ///< interior rows, boundary columns
-  std::vector<int> unknown;    ///< node -> interior index, -1 for fixed or unused nodes
-  std::vector<int> interior;   ///< interior index -> node
+  SpMat kib;                  ///< interior rows, boundary columns
+  std::vector<int> unknown;   ///< node -> interior index, -1 for fixed or unused nodes
+  std::vector<int> interior;  ///< interior index -> node
 };
 
 template <int D>
 HarmonicSolver<D>::HarmonicSolver(const SimplexMesh<D>& mesh)
-    : impl_(std::make_unique<Impl>()), numNodes_(mesh.numNodes()), boundary_(meshBoundaryNodes(mesh)) {
+    : impl_(std::make_unique<Impl>()),
+      numNodes_(mesh.numNodes()),
+      boundary_(meshBoundaryNodes(mesh)) {
   using Vec = typename SimplexMesh<D>::Vec;
   if (mesh.cells.empty()) throw InvalidInput("the interior mesh has no cells");
   const auto t0 = std::chrono::steady_clock::now();
   // Unknowns: nodes of some cell that are not on the boundary.
   std::vector<int> boundaryIndex(numNodes_, -1);
-  for (std::size_t b = 0; b < boundary_.size(); ++b) boundaryIndex[std::size_t(boundary_[b])] = int(b);
+  for (std::size_t b = 0; b < boundary_.size(); ++b)
+    boundaryIndex[std::size_t(boundary_[b])] = int(b);
   std::vector<char> used(numNodes_, 0);
   for (const auto& cell : mesh.cells)
     for (int v : cell) used[std::size_t(v)] = 1;
@@ -228,7 +231,8 @@ std::vector<double> HarmonicSolver<D>::solve(const std::vector<double>& boundary
       out[std::size_t(boundary_[b]) * columns + c] = boundaryValues[b * columns + c];
   if (ni == 0 || columns == 0) return out;
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const Eigen::Map<const RowMajor> ub(boundaryValues.data(), Eigen::Index(nb), Eigen::Index(columns));
+  const Eigen::Map<const RowMajor> ub(boundaryValues.data(), Eigen::Index(nb),
+                                      Eigen::Index(columns));
   const Eigen::MatrixXd rhs = -(impl_->kib * ub);
   // Columns in parallel: the factor is only read.
   parallelFor(

@@ -134,7 +134,8 @@ void checkCancel(const std::atomic<bool>* cancel) {
 }  // namespace
 
 SimplexMesh<2> meshCageInterior(const Cage2& cage, const InteriorMeshOptions& options) {
-  if (cage.numFaces() < 3) throw InvalidInput("the cage is not closed: harmonic coordinates need a cage interior");
+  if (cage.numFaces() < 3)
+    throw InvalidInput("the cage is not closed: harmonic coordinates need a cage interior");
   if (!(options.relativeSize > 0.0 && options.relativeSize <= 1.0))
     throw InvalidInput("the interior mesh size must lie in (0, 1] of the cage diameter");
   checkCageEdgesDisjoint(cage);

@@ -31,8 +31,8 @@ MeshSizeField2::MeshSizeField2(const Cage2& cage, double relativeSize)
       alpha = kPi - std::atan2(a.x * b.y - a.y * b.x, glm::dot(a, b));
     }
     const double lambda = std::min(1.0, kPi / std::max(alpha, 1e-3));
-    hMin_[i] = std::min(hMax_, diameter * std::max(std::pow(relativeSize, 2.0 / lambda),
-                                                   kSmallestRelativeSize));
+    hMin_[i] = std::min(
+        hMax_, diameter * std::max(std::pow(relativeSize, 2.0 / lambda), kSmallestRelativeSize));
   }
 
   glm::dvec2 hi(0.0);
@@ -58,12 +58,14 @@ MeshSizeField2::MeshSizeField2(const Cage2& cage, double relativeSize)
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   items_.resize(vertices_.size());
   std::vector<int> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < vertices_.size(); ++i) items_[std::size_t(fill[cellOf(vertices_[i])]++)] = int(i);
+  for (std::size_t i = 0; i < vertices_.size(); ++i)
+    items_[std::size_t(fill[cellOf(vertices_[i])]++)] = int(i);
 }
 
 double MeshSizeField2::size(const glm::dvec2& x) const {
   double h = hMax_;
-  const int cx = int(std::floor((x.x - lo_.x) / cell_)), cy = int(std::floor((x.y - lo_.y) / cell_));
+  const int cx = int(std::floor((x.x - lo_.x) / cell_)),
+            cy = int(std::floor((x.y - lo_.y) / cell_));
   for (int y = std::max(cy - reach_, 0); y <= std::min(cy + reach_, ny_ - 1); ++y)
     for (int gx = std::max(cx - reach_, 0); gx <= std::min(cx + reach_, nx_ - 1); ++gx) {
       const std::size_t c = std::size_t(y) * std::size_t(nx_) + std::size_t(gx);

@@ -13,10 +13,10 @@ namespace gc {
 /// [kLeastGrading, kMostGrading]. (Where the graded zone meets hMax, at about hMax / g from a
 /// vertex, P1 errs by about g^2 whatever hMax is: g falling with s lets the error keep falling,
 /// with the graded cells growing like 1 / s rather than the 1 / s^2 of the rest.) Near vertex i,
-/// of interior angle alpha_i, the coordinates behave like r^lambda_i with lambda_i = min(1, pi / alpha_i) (the hat data's kink
-/// gives 1, a reentrant corner pi / alpha_i < 1), so P1 interpolation errs by about
-/// (hMin_i / L)^lambda_i in the element at the vertex; hMin_i = L s^(2 / lambda_i) makes that
-/// the s^2 of the elements away from the vertices (never under kSmallestRelativeSize L).
+/// of interior angle alpha_i, the coordinates behave like r^lambda_i with lambda_i = min(1, pi /
+/// alpha_i) (the hat data's kink gives 1, a reentrant corner pi / alpha_i < 1), so P1 interpolation
+/// errs by about (hMin_i / L)^lambda_i in the element at the vertex; hMin_i = L s^(2 / lambda_i)
+/// makes that the s^2 of the elements away from the vertices (never under kSmallestRelativeSize L).
 class MeshSizeField2 {
  public:
   static constexpr double kDefaultSize = 0.02, kDefaultGrading = 0.2;
@@ -39,7 +39,8 @@ class MeshSizeField2 {
   glm::dvec2 lo_{0.0};
   double cell_ = 1.0;
   int nx_ = 1, ny_ = 1, reach_ = 1;
-  std::vector<int> start_, items_;  ///< CSR: the vertices of grid cell c are items_[start_[c]..start_[c+1])
+  std::vector<int> start_,
+      items_;  ///< CSR: the vertices of grid cell c are items_[start_[c]..start_[c+1])
 };
 
 }  // namespace gc

@@ -55,7 +55,8 @@ int SimplexLocator<D>::locate(const Vec& p, Bary& bary) const {
     for (double& x : b) sum += (x = std::max(x, 0.0));
     Vec q(0.0);
     for (int k = 0; k <= D; ++k)
-      q += (b[std::size_t(k)] /= sum) * mesh_.nodes[std::size_t(mesh_.cells[std::size_t(*it)][std::size_t(k)])];
+      q += (b[std::size_t(k)] /= sum) *
+           mesh_.nodes[std::size_t(mesh_.cells[std::size_t(*it)][std::size_t(k)])];
     const double d = glm::length(q - p);
     if (d <= bestDistance) {
       bestDistance = d;

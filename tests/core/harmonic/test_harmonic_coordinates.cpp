@@ -1,12 +1,11 @@
 // The Harmonic Coordinates kernel: linear reproduction, boundary interpolation, positivity,
 // accuracy of the default mesh, CGAL's Harmonic_coordinates_2 as a reference, outside points.
-#include <catch2/catch.hpp>
-
 #include <CGAL/Barycentric_coordinates_2/Delaunay_domain_2.h>
 #include <CGAL/Barycentric_coordinates_2/Harmonic_coordinates_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "core/coordinates/harmonic_coordinates.h"
@@ -23,7 +22,8 @@ HarmonicCoordinatesOptions sized(double s) {
   return o;
 }
 
-std::vector<double> evaluated(const CoordinateKernel<2>& k, const glm::dvec2& p, bool* onCage = nullptr) {
+std::vector<double> evaluated(const CoordinateKernel<2>& k, const glm::dvec2& p,
+                              bool* onCage = nullptr) {
   std::vector<double> c(std::size_t(k.numCoefficients()));
   const bool on = k.evaluate(p, c.data(), nullptr);
   if (onCage) *onCage = on;
@@ -33,9 +33,9 @@ std::vector<double> evaluated(const CoordinateKernel<2>& k, const glm::dvec2& p,
 }  // namespace
 
 TEST_CASE("harmonic coordinates reproduce linear functions inside 2D cages", "[harmonic]") {
-  for (const Cage2& cage : {test::regularPolygonCage(6), test::lPolygon20Cage(),
-                            test::squareWithHoleCage(), test::twoSquaresCage(),
-                            test::starPolygonCage(5, 14)}) {
+  for (const Cage2& cage :
+       {test::regularPolygonCage(6), test::lPolygon20Cage(), test::squareWithHoleCage(),
+        test::twoSquaresCage(), test::starPolygonCage(5, 14)}) {
     const HarmonicCoordinates<2> hc(cage, sized(0.05));
     const std::size_t nv = cage.numVertices();
     REQUIRE(hc.numCoefficients() == int(nv) + 2);
@@ -63,7 +63,8 @@ TEST_CASE("harmonic coordinates are the hat functions on the cage", "[harmonic]"
   for (std::size_t j = 0; j < cage.numFaces(); ++j)
     for (double t : {0.0, 0.125, 0.5, 0.9}) {
       const auto& f = cage.faces[j];
-      const glm::dvec2 p = (1 - t) * cage.vertices[std::size_t(f[0])] + t * cage.vertices[std::size_t(f[1])];
+      const glm::dvec2 p =
+          (1 - t) * cage.vertices[std::size_t(f[0])] + t * cage.vertices[std::size_t(f[1])];
       bool on = false;
       const auto c = evaluated(hc, p, &on);
       CHECK(on);
@@ -83,7 +84,8 @@ TEST_CASE("harmonic coordinates are the hat functions on the cage", "[harmonic]"
 }
 
 TEST_CASE("harmonic coordinates are positive and obey the maximum principle", "[harmonic]") {
-  for (const Cage2& cage : {test::lPolygon20Cage(), test::starPolygonCage(9, 16), test::squareWithHoleCage()}) {
+  for (const Cage2& cage :
+       {test::lPolygon20Cage(), test::starPolygonCage(9, 16), test::squareWithHoleCage()}) {
     const HarmonicCoordinates<2> hc(cage, sized(0.03));
     const std::size_t nv = cage.numVertices();
     // Nodal values (the discrete maximum principle holds for the non-obtuse-ish Delaunay mesh up
@@ -105,7 +107,8 @@ TEST_CASE("harmonic coordinates are positive and obey the maximum principle", "[
   }
 }
 
-TEST_CASE("the default mesh is within 5e-3 of the exact coordinates on a concave 20-vertex L", "[harmonic]") {
+TEST_CASE("the default mesh is within 5e-3 of the exact coordinates on a concave 20-vertex L",
+          "[harmonic]") {
   const Cage2 cage = test::lPolygon20Cage();
   const HarmonicCoordinates<2> fine(cage, sized(0.008));
   const HarmonicCoordinates<2> standard(cage, HarmonicCoordinatesOptions{});
@@ -129,7 +132,8 @@ TEST_CASE("harmonic coordinates agree with CGAL's Harmonic_coordinates_2", "[har
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Point = K::Point_2;
   using Domain = CGAL::Barycentric_coordinates::Delaunay_domain_2<std::vector<Point>, K>;
-  using Reference = CGAL::Barycentric_coordinates::Harmonic_coordinates_2<std::vector<Point>, Domain, K>;
+  using Reference =
+      CGAL::Barycentric_coordinates::Harmonic_coordinates_2<std::vector<Point>, Domain, K>;
   const Cage2 cage = test::starPolygonCage(4, 12);
   std::vector<Point> polygon;
   for (const auto& v : cage.vertices) polygon.emplace_back(v.x, v.y);
@@ -155,7 +159,8 @@ TEST_CASE("points outside the cage get their own coordinates in the extra column
   const Cage2 cage = test::squareWithHoleCage();
   const HarmonicCoordinates<2> hc(cage, sized(0.1));
   const std::size_t nv = cage.numVertices();
-  for (const glm::dvec2 p : {glm::dvec2(2, 2), glm::dvec2(-1, 0.5), glm::dvec2(7, 9), glm::dvec2(1.5, 2.9)}) {
+  for (const glm::dvec2 p :
+       {glm::dvec2(2, 2), glm::dvec2(-1, 0.5), glm::dvec2(7, 9), glm::dvec2(1.5, 2.9)}) {
     std::vector<double> c(nv + 2), g(2 * (nv + 2));
     CHECK_FALSE(hc.evaluate(p, c.data(), g.data()));
     for (std::size_t i = 0; i < nv; ++i) CHECK(c[i] == 0.0);
@@ -172,13 +177,15 @@ TEST_CASE("points outside the cage get their own coordinates in the extra column
   CHECK(c[0] + c[1] == Approx(1.0));
 }
 
-TEST_CASE("harmonic coordinates on a given tetrahedral mesh reproduce linear functions", "[harmonic]") {
+TEST_CASE("harmonic coordinates on a given tetrahedral mesh reproduce linear functions",
+          "[harmonic]") {
   const Cage3 cage = test::cubeCage();
   const HarmonicCoordinates<3> hc(cage, test::cubeTetMesh(6), sized(0.1));
   const std::size_t nv = cage.numVertices();
   REQUIRE(hc.numCoefficients() == int(nv) + 3);
   std::vector<double> c(nv + 3), g(3 * (nv + 3));
-  for (const glm::dvec3 p : {glm::dvec3(0.3, 0.4, 0.5), glm::dvec3(0.01, 0.9, 0.77), glm::dvec3(0.5, 0.5, 0.5)}) {
+  for (const glm::dvec3 p :
+       {glm::dvec3(0.3, 0.4, 0.5), glm::dvec3(0.01, 0.9, 0.77), glm::dvec3(0.5, 0.5, 0.5)}) {
     CHECK_FALSE(hc.evaluate(p, c.data(), g.data()));
     glm::dvec3 x(0.0);
     glm::dmat3 jacobian(0.0);

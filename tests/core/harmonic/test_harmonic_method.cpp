@@ -1,8 +1,7 @@
 // Harmonic Coordinates through the registry and CageDeformer: options, binds with gradients,
 // Jacobians, outside points at rest, phases, setup figures, cancel and a failed mesh.
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 
 #include "core/deform/cage_deformer.h"
 #include "core/util/errors.h"
@@ -29,9 +28,12 @@ TEST_CASE("harmonic is registered with its mesh-size option", "[harmonic][regist
   CHECK(warnsOutsideCage(info, false));
   CHECK(info.cost.setupSeconds > 0.0);
   CHECK_FALSE(methodInfo("green").supportsMeshSize);
-  CHECK_THROWS_WITH(makeDeformationMethod<2>("mvc", meshSize(0.05)), Catch::Contains("--mesh-size") && Catch::Contains("harmonic only"));
-  CHECK_THROWS_WITH(makeDeformationMethod<3>("green", meshSize(0.05)), Catch::Contains("harmonic only"));
-  CHECK_THROWS_WITH(makeDeformationMethod<2>("harmonic", meshSize(0.0)), Catch::Contains("(0.001, 0.5]"));
+  CHECK_THROWS_WITH(makeDeformationMethod<2>("mvc", meshSize(0.05)),
+                    Catch::Contains("--mesh-size") && Catch::Contains("harmonic only"));
+  CHECK_THROWS_WITH(makeDeformationMethod<3>("green", meshSize(0.05)),
+                    Catch::Contains("harmonic only"));
+  CHECK_THROWS_WITH(makeDeformationMethod<2>("harmonic", meshSize(0.0)),
+                    Catch::Contains("(0.001, 0.5]"));
   CHECK_THROWS_AS(makeDeformationMethod<2>("harmonic", meshSize(0.6)), InvalidInput);
   MethodOptions blend;
   blend.scaleBlend = 0.5;
@@ -42,7 +44,8 @@ TEST_CASE("harmonic is registered with its mesh-size option", "[harmonic][regist
   CHECK(makeDeformationMethod<2>("green", {})->numCoefficients(test::lPolygonCage()) == 12);
 }
 
-TEST_CASE("a harmonic bind with gradients: identity at rest, the affine map for a moved cage", "[harmonic]") {
+TEST_CASE("a harmonic bind with gradients: identity at rest, the affine map for a moved cage",
+          "[harmonic]") {
   const Cage2 cage = test::lPolygon20Cage();
   std::vector<glm::dvec2> pts = test::pointsInside(cage, 2, 400);
   pts.push_back({3, 3});     // outside
@@ -62,7 +65,8 @@ TEST_CASE("a harmonic bind with gradients: identity at rest, the affine map for 
   d.bind(cage, pts, opt);
   CHECK(monotone);
   CHECK(last == Approx(1.0));
-  CHECK(phases == std::vector<std::string>{"meshing", "factorisation", "solves", "gradients", "evaluation"});
+  CHECK(phases ==
+        std::vector<std::string>{"meshing", "factorisation", "solves", "gradients", "evaluation"});
   CHECK(d.numCoefficients() == cage.numVertices() + 2);
   CHECK(d.stats().pointsOnCage == 1);
   CHECK(d.stats().setupSeconds > 0.0);
@@ -109,7 +113,8 @@ TEST_CASE("a harmonic bind with gradients: identity at rest, the affine map for 
   CHECK(!d.stats().setupFigures.empty());
 }
 
-TEST_CASE("a harmonic bind cancels during the setup and fails on a self-intersecting cage", "[harmonic]") {
+TEST_CASE("a harmonic bind cancels during the setup and fails on a self-intersecting cage",
+          "[harmonic]") {
   const Cage2 cage = test::lPolygon20Cage();
   const std::vector<glm::dvec2> pts = test::pointsInside(cage, 4, 50);
   CageDeformer<2> d(makeDeformationMethod<2>("harmonic", meshSize(0.05)));

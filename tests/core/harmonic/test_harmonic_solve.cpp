@@ -1,8 +1,7 @@
 // The P1 Dirichlet solver in 2D and 3D: exact for linear data, convergent for smooth harmonic
 // data (Re z^3, x^2 - y^2), nodal gradients, cancel.
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "core/harmonic/harmonic_solve.h"
@@ -15,7 +14,8 @@ using namespace gc;
 namespace {
 
 template <int D, typename F>
-std::vector<double> boundaryData(const SimplexMesh<D>& mesh, const std::vector<int>& boundary, F f) {
+std::vector<double> boundaryData(const SimplexMesh<D>& mesh, const std::vector<int>& boundary,
+                                 F f) {
   std::vector<double> v;
   for (int b : boundary) v.push_back(f(mesh.nodes[std::size_t(b)]));
   return v;
@@ -24,11 +24,14 @@ std::vector<double> boundaryData(const SimplexMesh<D>& mesh, const std::vector<i
 template <int D, typename F>
 double maxNodeError(const SimplexMesh<D>& mesh, const std::vector<double>& u, F f) {
   double e = 0;
-  for (std::size_t v = 0; v < mesh.numNodes(); ++v) e = std::max(e, std::abs(u[v] - f(mesh.nodes[v])));
+  for (std::size_t v = 0; v < mesh.numNodes(); ++v)
+    e = std::max(e, std::abs(u[v] - f(mesh.nodes[v])));
   return e;
 }
 
-double reZ3(const glm::dvec2& p) { return p.x * p.x * p.x - 3 * p.x * p.y * p.y; }
+double reZ3(const glm::dvec2& p) {
+  return p.x * p.x * p.x - 3 * p.x * p.y * p.y;
+}
 
 }  // namespace
 
@@ -52,7 +55,8 @@ TEST_CASE("P1 harmonic solves converge to Re(z^3) on graded 2D meshes", "[harmon
   CHECK(errors.back() < 1e-3);
 }
 
-TEST_CASE("P1 harmonic solves on tetrahedra: linear data exact, e^x cos y at second order", "[harmonic]") {
+TEST_CASE("P1 harmonic solves on tetrahedra: linear data exact, e^x cos y at second order",
+          "[harmonic]") {
   // (x^2 - y^2 is solved exactly at the nodes of this structured mesh: no test of convergence.)
   auto quadratic = [](const glm::dvec3& p) { return std::exp(p.x) * std::cos(p.y); };
   auto linear = [](const glm::dvec3& p) { return 0.3 + p.x - 2 * p.y + 0.5 * p.z; };
@@ -105,7 +109,8 @@ TEST_CASE("nodal gradients are continuous averages that converge for smooth data
     double e = 0;
     for (std::size_t v = 0; v < mesh.numNodes(); ++v) {
       const glm::dvec2 p = mesh.nodes[v];
-      if (glm::length(p) > 0.8) continue;  // interior nodes (averages are one-sided at the boundary)
+      if (glm::length(p) > 0.8)
+        continue;  // interior nodes (averages are one-sided at the boundary)
       e = std::max(e, glm::length(glm::dvec2(g[2 * v], g[2 * v + 1]) -
                                   glm::dvec2(3 * (p.x * p.x - p.y * p.y), -6 * p.x * p.y)));
     }

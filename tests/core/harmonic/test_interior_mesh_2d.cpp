@@ -1,8 +1,7 @@
 // The 2D interior mesher: conforming to the cage, graded toward corners, input checks, cancel.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <map>
 #include <set>
 
@@ -25,7 +24,8 @@ InteriorMeshOptions sized(double relativeSize) {
 
 double area(const SimplexMesh<2>& m, std::size_t c) {
   const auto& t = m.cells[c];
-  const glm::dvec2 a = m.nodes[std::size_t(t[0])], b = m.nodes[std::size_t(t[1])], d = m.nodes[std::size_t(t[2])];
+  const glm::dvec2 a = m.nodes[std::size_t(t[0])], b = m.nodes[std::size_t(t[1])],
+                   d = m.nodes[std::size_t(t[2])];
   return 0.5 * std::abs((b - a).x * (d - a).y - (b - a).y * (d - a).x);
 }
 
@@ -51,7 +51,8 @@ void checkConforms(const Cage2& cage, const SimplexMesh<2>& mesh) {
   std::vector<double> covered(cage.numFaces(), 0.0);
   for (const auto& [edge, n] : uses) {
     if (n != 1) continue;
-    const glm::dvec2 a = mesh.nodes[std::size_t(edge.first)], b = mesh.nodes[std::size_t(edge.second)];
+    const glm::dvec2 a = mesh.nodes[std::size_t(edge.first)],
+                     b = mesh.nodes[std::size_t(edge.second)];
     bool onCage = false;
     for (std::size_t j = 0; j < cage.numFaces() && !onCage; ++j)
       if (pointFaceDistance(cage, j, a) <= tol && pointFaceDistance(cage, j, b) <= tol) {
@@ -60,12 +61,14 @@ void checkConforms(const Cage2& cage, const SimplexMesh<2>& mesh) {
       }
     CHECK(onCage);
   }
-  for (std::size_t j = 0; j < cage.numFaces(); ++j) CHECK(covered[j] == Approx(faceMeasure(cage, j)).epsilon(1e-12));
+  for (std::size_t j = 0; j < cage.numFaces(); ++j)
+    CHECK(covered[j] == Approx(faceMeasure(cage, j)).epsilon(1e-12));
 }
 
 }  // namespace
 
-TEST_CASE("the 2D interior mesh conforms to convex, concave, holed and two-part cages", "[harmonic]") {
+TEST_CASE("the 2D interior mesh conforms to convex, concave, holed and two-part cages",
+          "[harmonic]") {
   for (const Cage2& cage : {test::regularPolygonCage(7), test::lPolygon20Cage(),
                             test::squareWithHoleCage(), test::twoSquaresCage()}) {
     const SimplexMesh<2> mesh = meshCageInterior(cage, sized(0.05));
@@ -78,13 +81,16 @@ TEST_CASE("the 2D interior mesh conforms to convex, concave, holed and two-part 
     CHECK(total == Approx(polygonArea(cage)).epsilon(1e-12));
     // Every cell lies inside the cage (its centroid has winding number 1).
     for (const auto& t : mesh.cells) {
-      const glm::dvec2 g = (mesh.nodes[std::size_t(t[0])] + mesh.nodes[std::size_t(t[1])] + mesh.nodes[std::size_t(t[2])]) / 3.0;
+      const glm::dvec2 g = (mesh.nodes[std::size_t(t[0])] + mesh.nodes[std::size_t(t[1])] +
+                            mesh.nodes[std::size_t(t[2])]) /
+                           3.0;
       CHECK(windingNumber(cage, g) == Approx(1.0).margin(1e-9));
     }
   }
 }
 
-TEST_CASE("the 2D mesh is graded: finest at the reentrant corner, near the bound far away", "[harmonic]") {
+TEST_CASE("the 2D mesh is graded: finest at the reentrant corner, near the bound far away",
+          "[harmonic]") {
   const Cage2 cage = test::lPolygon20Cage();
   const double size = 0.04, hMax = size * cageDiameter(cage);
   const SimplexMesh<2> mesh = meshCageInterior(cage, sized(size));
@@ -94,7 +100,8 @@ TEST_CASE("the 2D mesh is graded: finest at the reentrant corner, near the bound
     double l = 0;
     bool atCorner = false, atConvex = false;
     for (int k = 0; k < 3; ++k) {
-      l = std::max(l, glm::length(mesh.nodes[std::size_t(t[std::size_t(k)])] - mesh.nodes[std::size_t(t[std::size_t(k + 1) % 3])]));
+      l = std::max(l, glm::length(mesh.nodes[std::size_t(t[std::size_t(k)])] -
+                                  mesh.nodes[std::size_t(t[std::size_t(k + 1) % 3])]));
       atCorner = atCorner || t[std::size_t(k)] == 10;  // (1, 1)
       atConvex = atConvex || t[std::size_t(k)] == 0;   // (0, 0)
     }
@@ -121,7 +128,8 @@ TEST_CASE("the 2D mesher names crossing or touching cage edges", "[harmonic]") {
   touching.vertices = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {1, 1}, {2, 1}, {2, 2}, {1, 2}};
   test::closeLoops(touching, {4, 4});
   CHECK_THROWS_AS(meshCageInterior(touching, sized(0.1)), InvalidInput);
-  CHECK_THROWS_WITH(meshCageInterior(touching, sized(0.1)), Catch::Contains("do not cross or touch"));
+  CHECK_THROWS_WITH(meshCageInterior(touching, sized(0.1)),
+                    Catch::Contains("do not cross or touch"));
   // A hole poking through its outer loop.
   Cage2 poking = test::squareWithHoleCage();
   poking.vertices[6] = {5, 3};
@@ -141,7 +149,8 @@ TEST_CASE("a set cancel flag stops the 2D mesher", "[harmonic]") {
   CHECK_THROWS_AS(meshCageInterior(test::lPolygon20Cage(), o), Cancelled);
 }
 
-TEST_CASE("boundary nodes are the nodes of facets in one cell, and carry the hat data", "[harmonic]") {
+TEST_CASE("boundary nodes are the nodes of facets in one cell, and carry the hat data",
+          "[harmonic]") {
   const Cage2 cage = test::squareWithHoleCage();
   const SimplexMesh<2> mesh = meshCageInterior(cage, sized(0.1));
   const std::vector<int> boundary = meshBoundaryNodes(mesh);
@@ -149,7 +158,8 @@ TEST_CASE("boundary nodes are the nodes of facets in one cell, and carry the hat
   std::set<int> set(boundary.begin(), boundary.end());
   for (std::size_t v = 0; v < mesh.numNodes(); ++v) {
     double d = 1e300;
-    for (std::size_t j = 0; j < cage.numFaces(); ++j) d = std::min(d, pointFaceDistance(cage, j, mesh.nodes[v]));
+    for (std::size_t j = 0; j < cage.numFaces(); ++j)
+      d = std::min(d, pointFaceDistance(cage, j, mesh.nodes[v]));
     CHECK((d <= tol) == (set.count(int(v)) == 1));
   }
   const std::vector<double> hats = cageHatValues(mesh, boundary, cage);
