@@ -6,6 +6,7 @@
 
 #include "core/util/errors.h"
 #include "core/deform/green_method.h"
+#include "core/deform/harmonic_method.h"
 #include "core/deform/mean_value_method.h"
 
 namespace gc {
@@ -27,6 +28,7 @@ const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
       entry<GreenMethod>(),
       entry<MeanValueMethod>(),
+      entry<HarmonicMethod>(),
   };
   return entries;
 }
