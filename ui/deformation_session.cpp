@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "core/deform/deformation_method.h"
 #include "core/scene/scene_from_files.h"
 #include "core/util/errors.h"
+#include "ui/number_text.h"
 
 namespace gc {
 
@@ -47,21 +49,36 @@ bool DeformationSession::wantsDistortion(const Scene& scene) {
   return scene.display.distortion || scene.display.histogram;
 }
 
+namespace {
+
+/// How much more a kernel setup at the scene's mesh size costs than at the default: about
+/// (default / size)^D (the cell count), 1 for methods without a mesh.
+double meshSizeFactor(const MethodInfo& info, const Scene& scene) {
+  if (!info.supportsMeshSize || !scene.meshSize) return 1.0;
+  return std::pow(info.defaultMeshSize(scene.dim) / *scene.meshSize, double(scene.dim));
+}
+
+}  // namespace
+
 double DeformationSession::estimatedBindSeconds(const Scene& scene, bool gradients) const {
   const double faces =
       double(scene.dim == 2 ? scene.restCage2.numFaces() : scene.restCage3.numFaces());
   const double pairs = faces * double(scene.model.positions.size());
-  // The costliest of the methods shown (the registry's costs are per thread).
+  // The costliest of the methods shown (the registry's costs are per thread): the kernel's setup
+  // (harmonic: meshing and solves), then the pass over the points.
   double seconds = 0.0;
   for (const std::string& method : scene.view) {
+    const MethodInfo& info = methodInfo(method);
+    const auto learnedSetup = measuredSetup_.find({method, scene.dim});
+    const double setup = (learnedSetup != measuredSetup_.end() ? learnedSetup->second
+                                                               : info.cost.setupSeconds(scene.dim)) *
+                         meshSizeFactor(info, scene);
     const auto learned = measured_.find({method, gradients});
-    if (learned != measured_.end()) {
-      seconds = std::max(seconds, pairs * learned->second / bindThreads);
-      continue;
-    }
-    const BindCost& cost = methodInfo(method).cost;
-    seconds = std::max(seconds, pairs * cost.secondsPerPointFace / bindThreads *
-                                    (gradients ? cost.gradientFactor : 1.0));
+    const double pass = learned != measured_.end()
+                            ? pairs * learned->second / bindThreads
+                            : pairs * info.cost.secondsPerPointFace / bindThreads *
+                                  (gradients ? info.cost.gradientFactor : 1.0);
+    seconds = std::max(seconds, setup + pass);
   }
   return seconds;
 }
@@ -218,7 +235,11 @@ void DeformationSession::take(MethodSlot& s, const Scene& scene, const DocumentV
         double(scene.dim == 2 ? scene.restCage2.numFaces() : scene.restCage3.numFaces());
     const double pairs = faces * double(scene.model.positions.size());
     // Binds of fewer than a million pairs are mostly set-up: they teach nothing about big ones.
-    if (pairs >= 1e6) measured_[{s.method, s.boundGradients}] = s.bindSeconds * bindThreads / pairs;
+    const BindStats& stats = job->bindStats();
+    const double pass = std::max(0.0, s.bindSeconds - stats.setupSeconds);
+    if (pairs >= 1e6) measured_[{s.method, s.boundGradients}] = pass * bindThreads / pairs;
+    if (stats.setupSeconds > 0.0)
+      measuredSetup_[{s.method, scene.dim}] = stats.setupSeconds / meshSizeFactor(info, scene);
   }
   s.outside = job->outsidePoints();
   if (s.outside > 0)
@@ -229,11 +250,23 @@ void DeformationSession::take(MethodSlot& s, const Scene& scene, const DocumentV
   std::string note;
   s.deformation = std::make_unique<MethodDeformation>(job->take(), scene, tryGpu, &note);
   if (!note.empty()) log_.warning(note);
-  char line[160];
+  char line[256];
   std::snprintf(line, sizeof line, "bound %s in %.2f s (%zu points%s)", info.shortLabel.c_str(),
                 s.bindSeconds, scene.model.positions.size(),
                 s.boundGradients ? ", with gradients" : "");
-  log_.info(line);
+  std::string text = line;
+  // A kernel with a setup says what it made (harmonic: its interior mesh).
+  const BindStats& stats = job->bindStats();
+  if (!stats.setupFigures.empty()) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.2f s", stats.setupSeconds);
+    text += std::string("; set up in ") + seconds + ":";
+    for (const auto& [name, value] : stats.setupFigures)
+      if (name.find("seconds") == std::string::npos && name != "bytes")
+        text += " " + formatFigure(value) + " " + name + ",";
+    text.pop_back();
+  }
+  log_.info(text);
 }
 
 void DeformationSession::update(const Scene& scene, const DocumentVersions& v, bool mayStart,

@@ -138,6 +138,8 @@ class DeformationSession {
   std::vector<MethodSlot> slots_;
   /// Measured seconds per point-face pair and thread, by method and gradients.
   std::map<std::pair<std::string, bool>, double> measured_;
+  /// Learned kernel setups (seconds at the default mesh size), by method and dimension.
+  std::map<std::pair<std::string, int>, double> measuredSetup_;
 };
 
 }  // namespace gc

@@ -13,17 +13,12 @@
 #include "core/deform/distortion_scale.h"
 #include "core/scene/scene_from_files.h"
 #include "ui/editor.h"
+#include "ui/number_text.h"
 #include "ui/panels/panel.h"
 
 namespace gc {
 
 namespace {
-
-std::string formatCount(std::size_t n) {
-  std::string s = std::to_string(n);
-  for (int i = int(s.size()) - 3; i > 0; i -= 3) s.insert(std::size_t(i), ",");
-  return s;
-}
 
 /// A key press for the current window, ignored on the frame it appears (the key that opened it,
 /// e.g. the Enter that confirmed a file, must not also answer it).

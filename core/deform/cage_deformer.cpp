@@ -103,7 +103,7 @@ void CageDeformer<D>::bind(const Cage<D>& rest, const std::vector<Vec>& points,
   const bool reuse =
       kernel_ && kernelRest_.vertices == rest.vertices && kernelRest_.faces == rest.faces;
   // A kernel with a setup (Harmonic's mesh and solves) takes the first half of the bar.
-  const double setupShare = !reuse && method_->info().cost.setupSeconds > 0.0 ? 0.5 : 0.0;
+  const double setupShare = !reuse && method_->info().cost.setupSeconds(D) > 0.0 ? 0.5 : 0.0;
   double setupSeconds = 0.0;
   if (!reuse) {
     KernelSetup setup;

@@ -22,9 +22,11 @@ namespace gc {
 struct BindCost {
   double secondsPerPointFace = 25e-9;
   double gradientFactor = 2.5;
-  /// A fixed cost of the kernel's setup before any point (Harmonic: meshing, factorisation and
-  /// solves; about this many seconds for a cage of the default mesh size), 0 for closed forms.
-  double setupSeconds = 0.0;
+  /// A fixed cost of the kernel's setup before any point, 2D and 3D (harmonic: meshing,
+  /// factorisation and solves, for a cage at the default mesh size; a finer mesh costs about
+  /// (default / size)^D times more), 0 for closed forms.
+  double setupSeconds2d = 0.0, setupSeconds3d = 0.0;
+  double setupSeconds(int dim) const { return dim == 2 ? setupSeconds2d : setupSeconds3d; }
 };
 
 /// Everything a layer needs to know about a method, from the registry (one entry per method).
@@ -50,6 +52,9 @@ struct MethodInfo {
   bool supportsScaleBlend = false;  ///< accepts the s_j blend t (paper figure 7)
   bool supportsExitFaces = false;   ///< accepts exit faces (paper section 4)
   bool supportsMeshSize = false;    ///< accepts the interior mesh size (harmonic coordinates)
+  /// With supportsMeshSize: the mesh size when none is given, 2D and 3D.
+  double defaultMeshSize2d = 0.0, defaultMeshSize3d = 0.0;
+  double defaultMeshSize(int dim) const { return dim == 2 ? defaultMeshSize2d : defaultMeshSize3d; }
   BindCost cost;
 };
 

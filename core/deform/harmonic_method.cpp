@@ -32,7 +32,10 @@ const MethodInfo& HarmonicMethod<D>::staticInfo() {
     // mesher is not merged): 5 s stands for the target of under 10 s at 200K tetrahedra.
     i.cost.secondsPerPointFace = 35e-9;
     i.cost.gradientFactor = 2.5;
-    i.cost.setupSeconds = D == 2 ? 0.08 : 5.0;
+    i.cost.setupSeconds2d = 0.08;
+    i.cost.setupSeconds3d = 5.0;
+    i.defaultMeshSize2d = 0.02;
+    i.defaultMeshSize3d = 0.05;
     return i;
   }();
   return info;
@@ -40,7 +43,7 @@ const MethodInfo& HarmonicMethod<D>::staticInfo() {
 
 template <int D>
 HarmonicMethod<D>::HarmonicMethod(const MethodOptions& options)
-    : meshSize_(options.meshSize.value_or(kDefaultMeshSize)) {
+    : meshSize_(options.meshSize.value_or(staticInfo().defaultMeshSize(D))) {
   if (!(meshSize_ >= kMinMeshSize && meshSize_ <= kMaxMeshSize))
     throw InvalidInput("--mesh-size must be in [0.001, 0.5] (relative to the cage diameter)");
 }

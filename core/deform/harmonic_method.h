@@ -11,7 +11,6 @@ template <int D>
 class HarmonicMethod final : public DeformationMethod<D> {
  public:
   using Vec = typename DeformationMethod<D>::Vec;
-  static constexpr double kDefaultMeshSize = 0.02;
   static const MethodInfo& staticInfo();
   /// Throws InvalidInput when options.meshSize lies outside [kMinMeshSize, kMaxMeshSize].
   explicit HarmonicMethod(const MethodOptions& options);

@@ -33,6 +33,11 @@ bool BindJob::waitFor(double seconds) {
   return done_.load();
 }
 
+std::string BindJob::phase() const {
+  std::lock_guard<std::mutex> lock(phaseMutex_);
+  return phase_;
+}
+
 std::unique_ptr<SceneDeformation> BindJob::take() {
   wait();
   return std::move(result_);
@@ -45,10 +50,15 @@ void BindJob::run(Scene scene, int threads, Precision precision) {
   options.precision = precision;
   options.cancel = &cancel_;
   options.progress = [this](double f) { progress_.store(f); };
+  options.phase = [this](const std::string& p) {
+    std::lock_guard<std::mutex> lock(phaseMutex_);
+    phase_ = p;
+  };
   try {
     result_ = std::make_unique<SceneDeformation>(scene, method_, withDistortion_, options);
     result_->deformer2() ? result_->deformer2()->setThreads(0)
                          : result_->deformer3()->setThreads(0);
+    stats_ = result_->bindStats();
     if (warnsOutsideCage(scene, method_)) {
       // Counted by the bind when the method knows the winding number from its coordinates.
       const BindStats& stats = result_->bindStats();

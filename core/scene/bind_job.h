@@ -32,6 +32,9 @@ class BindJob {
   bool withDistortion() const { return withDistortion_; }
   /// Fraction done in [0, 1].
   double progress() const { return progress_.load(); }
+  /// The phase running: "" before the first, then the kernel's setup phases (harmonic:
+  /// "meshing", "factorisation", "solves"), then "evaluation" (BindOptions::phase).
+  std::string phase() const;
   /// Asks the bind to stop; done() turns true soon after, with cancelled() set.
   void cancel() { cancel_.store(true); }
   bool done() const { return done_.load(); }
@@ -43,6 +46,9 @@ class BindJob {
   void rethrowError() const;
   /// Wall seconds the bind took (after done()).
   double seconds() const { return seconds_; }
+  /// The bind's statistics (kernel setup and its figures, the pass over the points), after a
+  /// successful done().
+  const BindStats& bindStats() const { return stats_; }
   /// The model points outside the rest cage when the method misplaces them (warnsOutsideCage:
   /// Green without exit faces, a method not defined outside), for a warning; 0 otherwise. After
   /// done().
@@ -61,6 +67,8 @@ class BindJob {
   bool withDistortion_;
   std::function<void()> onDone_;  ///< called on the bind's thread when it is done (wakes a UI)
   std::atomic<double> progress_{0.0};
+  mutable std::mutex phaseMutex_;
+  std::string phase_;
   std::atomic<bool> cancel_{false};
   std::atomic<bool> done_{false};
   std::mutex doneMutex_;  ///< with doneSignal_: waitFor()
@@ -69,6 +77,7 @@ class BindJob {
   std::string error_;
   std::exception_ptr exception_;
   double seconds_ = 0.0;
+  BindStats stats_;
   std::size_t outside_ = 0;
   std::unique_ptr<SceneDeformation> result_;
   std::thread thread_;

@@ -1,5 +1,6 @@
-// The Deformer panel: the shown method or compared set, the methods' options (the s_j blend, exit
-// faces), and each shown method's bind (progress, cancel, Bind now, outside-the-cage warnings).
+// The Deformer panel: the shown method or compared set, the methods' options (the s_j blend, the
+// interior mesh size, exit faces), and each shown method's bind (progress, phase, cancel, Bind
+// now, outside-the-cage warnings).
 #include <imgui.h>
 
 #include <algorithm>
@@ -61,6 +62,7 @@ class DeformerPanel final : public Panel {
       ImGui::SetTooltip(
           "Green's stretch factors s_j blended with 1 (paper fig. 7):\n"
           "t = 1 the conformal map with stretch, t = 0 no stretch");
+    drawMeshSize(e);
     ImGui::Text("Exit faces: %zu", e.document().scene().exitFaces.size());
     ImGui::SameLine();
     if (ImGui::SmallButton(e.tool() == Tool::ExitFaces ? "Done marking" : "Mark (E)"))
@@ -87,12 +89,19 @@ class DeformerPanel final : public Panel {
           status != BindStatus::Current && status != BindStatus::NoCage)
         status = BindStatus::Starting;
       switch (status) {
-        case BindStatus::Binding:
-          std::snprintf(label, sizeof label, "%s: binding %.0f%%", name, 100.0 * s.job->progress());
+        case BindStatus::Binding: {
+          // The setup phases of a kernel that has them (harmonic: meshing, factorisation, solves).
+          const std::string phase = s.job->phase();
+          if (phase.empty() || phase == "evaluation")
+            std::snprintf(label, sizeof label, "%s: binding %.0f%%", name, 100.0 * s.job->progress());
+          else
+            std::snprintf(label, sizeof label, "%s: %s %.0f%%", name, phase.c_str(),
+                          100.0 * s.job->progress());
           ImGui::ProgressBar(float(s.job->progress()), ImVec2(barWidth, 0.0f), label);
           ImGui::SameLine();
           if (ImGui::Button("Cancel")) s.job->cancel();
           break;
+        }
         case BindStatus::Starting:
           // Automatic binding starts it with the next frame: the bar it will fill.
           std::snprintf(label, sizeof label, "%s: binding...", name);
@@ -145,6 +154,40 @@ class DeformerPanel final : public Panel {
     }
     if (needsButton && !e.binding() && ImGui::Button("Bind now")) e.bindNow();
   }
+
+ private:
+  /// The interior mesh size of a shown method that has one (harmonic), applied when the slider
+  /// is let go (each new size is a new bind).
+  void drawMeshSize(Editor& e) {
+    Scene& scene = e.document().scene();
+    const MethodInfo* meshed = nullptr;
+    for (const std::string& m : scene.view)
+      if (methodInfo(m).supportsMeshSize) {
+        meshed = &methodInfo(m);
+        break;
+      }
+    if (!meshed) return;
+    if (!editingMeshSize_)
+      pendingMeshSize_ = float(scene.meshSize.value_or(meshed->defaultMeshSize(scene.dim)));
+    const std::string label = meshed->shortLabel + " mesh size";
+    ImGui::SetNextItemWidth(-90.0f * e.options().uiScale);
+    ImGui::SliderFloat(label.c_str(), &pendingMeshSize_, 0.005f, 0.2f, "%.3f",
+                       ImGuiSliderFlags_Logarithmic);
+    editingMeshSize_ = ImGui::IsItemActive();
+    if (ImGui::IsItemDeactivatedAfterEdit()) {
+      scene.meshSize = std::clamp(double(pendingMeshSize_), kMinMeshSize, kMaxMeshSize);
+      e.document().markDirty();
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "%s: the interior mesh's cell size relative to the cage diameter\n"
+          "(finer toward the cage vertices). Smaller is more exact and binds longer;\n"
+          "a new size binds again when the slider is let go.",
+          meshed->label.c_str());
+  }
+
+  float pendingMeshSize_ = 0.0f;
+  bool editingMeshSize_ = false;
 };
 
 }  // namespace

@@ -26,7 +26,10 @@ TEST_CASE("harmonic is registered with its mesh-size option", "[harmonic][regist
   CHECK_FALSE(info.definedOutside);
   CHECK(info.supportsMeshSize);
   CHECK(warnsOutsideCage(info, false));
-  CHECK(info.cost.setupSeconds > 0.0);
+  CHECK(info.cost.setupSeconds(2) > 0.0);
+  CHECK(info.cost.setupSeconds(3) > 0.0);
+  CHECK(info.defaultMeshSize(2) > 0.0);
+  CHECK(info.defaultMeshSize(3) >= info.defaultMeshSize(2));
   CHECK_FALSE(methodInfo("green").supportsMeshSize);
   CHECK_THROWS_WITH(makeDeformationMethod<2>("mvc", meshSize(0.05)),
                     Catch::Contains("--mesh-size") && Catch::Contains("harmonic only"));

@@ -67,11 +67,11 @@ TEST_CASE("waiting for a bind a while returns when it is done, or when the while
 
 TEST_CASE("a failed background bind says why", "[scene][bind-job]") {
   const gc::Scene scene = gc::makeDemoScene("bar-twist");
-  gc::BindJob job(scene, "harmonic", false, 1);  // no such method in the registry
+  gc::BindJob job(scene, "bogus", false, 1);  // no such method in the registry
   job.wait();
   CHECK(job.done());
   CHECK_FALSE(job.cancelled());
-  CHECK_THAT(job.error(), Catch::Matchers::Contains("harmonic"));
+  CHECK_THAT(job.error(), Catch::Matchers::Contains("bogus"));
   CHECK(job.take() == nullptr);
 }
 

@@ -382,7 +382,7 @@ TEST_CASE("bad scene files give one clear line naming the file and the field", "
       {R"("version": 1, "dim": 3, "model": 5, "cage": "cage.obj")", {"model: must be a string"}},
       {R"("version": 1, "dim": 3, "model": "model.obj")", {"cage: missing"}},
       {R"("version": 1, "dim": 3, "model": "model.txt", "cage": "cage.obj")", {"model: ", "unsupported model format"}},
-      {base + R"(, "method": "harmonic")", {"method: unknown method 'harmonic'"}},
+      {base + R"(, "method": "bogus")", {"method: unknown method 'bogus'"}},
       {base + R"(, "scale_blend": 1.5)", {"scale_blend: must be in [0, 1]"}},
       {base + R"(, "scale_blend": "1")", {"scale_blend: must be a number"}},
       {base + R"(, "mesh_size": 0.9)", {"mesh_size: must be in [0.001, 0.5]"}},
