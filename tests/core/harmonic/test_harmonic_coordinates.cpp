@@ -152,7 +152,9 @@ TEST_CASE("harmonic coordinates agree with CGAL's Harmonic_coordinates_2", "[har
     for (std::size_t i = 0; i < r.size(); ++i) error = std::max(error, std::abs(r[i] - c[i]));
   }
   INFO("max difference to CGAL " << error);
-  CHECK(error < 1e-2);
+  // CGAL's mesh is uniform (edges of 0.02): its own error dominates (measured 3.5e-3, falling to
+  // 1.4e-3 with edges of 0.01, while ours at mesh size 0.005 differs from ours at 0.02 by less).
+  CHECK(error < 7e-3);
 }
 
 TEST_CASE("points outside the cage get their own coordinates in the extra columns", "[harmonic]") {
