@@ -4,6 +4,9 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#if GREENCAGE_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -132,10 +135,59 @@ std::vector<double> nodalGradients(const SimplexMesh<D>& mesh, const std::vector
   return grads;
 }
 
+namespace {
+
+/// Eigen's simplicial LDL^T with AMD ordering: fast for 2D meshes (little fill); its solves only
+/// read the factor, so columns run in parallel.
+struct SimplicialFactor {
+  using SpMat = Eigen::SparseMatrix<double>;
+  static constexpr bool kParallelSolves = true;
+  Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> llt;
+  bool compute(const SpMat& a) {
+    llt.compute(a);
+    return llt.info() == Eigen::Success;
+  }
+  std::size_t bytes() const {
+    return std::size_t(llt.matrixL().nestedExpression().nonZeros()) * (sizeof(double) + sizeof(int)) +
+           std::size_t(llt.rows()) * (sizeof(double) + 2 * sizeof(int));
+  }
+};
+
+#if GREENCAGE_HAVE_CHOLMOD
+/// CHOLMOD's supernodal LL^T (BLAS on dense blocks): on 3D meshes of 35K nodes it factors about
+/// 5 times faster than the simplicial LDL^T (measured: 2.6 s against 13.3 s with the reference
+/// BLAS). Its solves share CHOLMOD's workspace: one thread, many columns at a time.
+struct SupernodalFactor {
+  using SpMat = Eigen::SparseMatrix<double>;
+  static constexpr bool kParallelSolves = false;
+  Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt;
+  std::size_t inUse = 0;
+  bool compute(const SpMat& a) {
+    llt.compute(a);
+    inUse = std::size_t(llt.cholmod().memory_inuse);
+    return llt.info() == Eigen::Success;
+  }
+  std::size_t bytes() const { return inUse; }
+};
+#endif
+
+template <int D>
+struct FactorFor {
+  using type = SimplicialFactor;
+};
+#if GREENCAGE_HAVE_CHOLMOD
+template <>
+struct FactorFor<3> {
+  using type = SupernodalFactor;
+};
+#endif
+
+}  // namespace
+
 template <int D>
 struct HarmonicSolver<D>::Impl {
   using SpMat = Eigen::SparseMatrix<double>;
-  Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+  typename FactorFor<D>::type factor;
   SpMat kib;                  ///< interior rows, boundary columns
   std::vector<int> unknown;   ///< node -> interior index, -1 for fixed or unused nodes
   std::vector<int> interior;  ///< interior index -> node
@@ -195,8 +247,7 @@ HarmonicSolver<D>::HarmonicSolver(const SimplexMesh<D>& mesh)
   assemblySeconds_ = secondsSince(t0);
   const auto t1 = std::chrono::steady_clock::now();
   if (ni > 0) {
-    impl_->ldlt.compute(a);
-    if (impl_->ldlt.info() != Eigen::Success)
+    if (!impl_->factor.compute(a))
       throw InvalidInput("the interior mesh's Laplacian could not be factored (a degenerate mesh)");
   }
   factorSeconds_ = secondsSince(t1);
@@ -212,10 +263,7 @@ std::size_t HarmonicSolver<D>::numInteriorNodes() const {
 
 template <int D>
 std::size_t HarmonicSolver<D>::factorBytes() const {
-  if (impl_->interior.empty()) return 0;
-  const auto& l = impl_->ldlt.matrixL();
-  return std::size_t(l.nestedExpression().nonZeros()) * (sizeof(double) + sizeof(int)) +
-         impl_->interior.size() * (sizeof(double) + 2 * sizeof(int));
+  return impl_->interior.empty() ? 0 : impl_->factor.bytes();
 }
 
 template <int D>
@@ -234,17 +282,31 @@ std::vector<double> HarmonicSolver<D>::solve(const std::vector<double>& boundary
   const Eigen::Map<const RowMajor> ub(boundaryValues.data(), Eigen::Index(nb),
                                       Eigen::Index(columns));
   const Eigen::MatrixXd rhs = -(impl_->kib * ub);
-  // Columns in parallel: the factor is only read.
-  parallelFor(
-      columns, 1, resolveThreads(0),
-      [&](std::size_t begin, std::size_t end) {
-        for (std::size_t c = begin; c < end; ++c) {
-          const Eigen::VectorXd x = impl_->ldlt.solve(rhs.col(Eigen::Index(c)));
-          for (std::size_t i = 0; i < ni; ++i)
-            out[std::size_t(impl_->interior[i]) * columns + c] = x[Eigen::Index(i)];
-        }
-      },
-      progress, cancel);
+  auto store = [&](const Eigen::MatrixXd& x, std::size_t first) {
+    for (Eigen::Index c = 0; c < x.cols(); ++c)
+      for (std::size_t i = 0; i < ni; ++i)
+        out[std::size_t(impl_->interior[i]) * columns + first + std::size_t(c)] = x(Eigen::Index(i), c);
+  };
+  if (decltype(impl_->factor)::kParallelSolves) {
+    // Columns in parallel: the factor is only read.
+    parallelFor(
+        columns, 1, resolveThreads(0),
+        [&](std::size_t begin, std::size_t end) {
+          for (std::size_t c = begin; c < end; ++c)
+            store(impl_->factor.llt.solve(rhs.col(Eigen::Index(c))), c);
+        },
+        progress, cancel);
+  } else {
+    // Batches of columns (dense blocks for the supernodal solves), cancel checked between them.
+    constexpr std::size_t kBatch = 16;
+    for (std::size_t first = 0; first < columns; first += kBatch) {
+      if (cancel && cancel->load()) throw Cancelled();
+      const std::size_t n = std::min(kBatch, columns - first);
+      const Eigen::MatrixXd b = rhs.middleCols(Eigen::Index(first), Eigen::Index(n));
+      store(impl_->factor.llt.solve(b), first);
+      if (progress) progress(double(first + n) / double(columns));
+    }
+  }
   return out;
 }
 

@@ -33,8 +33,10 @@ template <int D>
 std::vector<double> nodalGradients(const SimplexMesh<D>& mesh, const std::vector<double>& values,
                                    std::size_t columns);
 
-/// The P1 Laplacian of a mesh with its boundary nodes fixed: assembled and factored once (sparse
-/// LDL^T, AMD ordering), then solved for any number of Dirichlet data.
+/// The P1 Laplacian of a mesh with its boundary nodes fixed: assembled and factored once, then
+/// solved for any number of Dirichlet data. 2D: Eigen's simplicial LDL^T (AMD ordering), columns
+/// solved in parallel; 3D: CHOLMOD's supernodal LL^T when built with it (libsuitesparse-dev),
+/// columns in batches, else the simplicial LDL^T.
 template <int D>
 class HarmonicSolver {
  public:
