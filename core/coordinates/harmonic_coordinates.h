@@ -26,7 +26,7 @@ struct HarmonicCoordinatesOptions {
   /// Set to stop; the setup then throws Cancelled at its next check.
   const std::atomic<bool>* cancel = nullptr;
   /// Each setup phase ("meshing", "factorisation", "solves", "gradients") with the fraction of
-  /// the whole setup done.
+  /// the whole setup done (non-decreasing; serialised calls, from any thread).
   std::function<void(const std::string& phase, double fraction)> progress;
 };
 

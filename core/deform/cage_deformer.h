@@ -27,7 +27,8 @@ struct BindOptions {
   Precision precision = Precision::Double;
   std::function<void(double)> progress;     ///< fraction done, serialised calls from any thread
   /// The name of each phase as it starts: the kernel's setup phases (Harmonic: "meshing",
-  /// "factorisation", "solves"), then "evaluation" (the pass over the points).
+  /// "factorisation", "solves", "gradients"), then "evaluation" (the pass over the points);
+  /// serialised calls, from any thread.
   std::function<void(const std::string&)> phase;
   const std::atomic<bool>* cancel = nullptr;///< set to stop; bind() then throws Cancelled
   /// Points on the cage take the coordinates of the limit from inside the cage

@@ -63,7 +63,8 @@ struct MethodOptions {
 };
 
 /// What a kernel's setup may use: a cancel flag (set to stop; the setup then throws Cancelled)
-/// and a progress report of its phases (fraction of the setup done, in [0, 1]).
+/// and a progress report of its phases (fraction of the setup done, in [0, 1]; serialised calls,
+/// from any thread).
 struct KernelSetup {
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const std::string& phase, double fraction)> progress;
