@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ namespace {
 
 struct BenchOptions {
   std::string cage, mesh, method = deformationMethods().front().name, maxMemory;
+  std::optional<double> meshSize;
   int runs = 3;
   int threads = 0;
   bool render = false;
@@ -51,7 +53,9 @@ template <int D>
 void benchCase(const std::string& prefix, const Cage<D>& cage,
                const std::vector<typename Cage<D>::Vec>& points, const BenchOptions& opt) {
   using Vec = typename Cage<D>::Vec;
-  CageDeformer<D> deformer(makeDeformationMethod<D>(opt.method, {}));
+  MethodOptions methodOptions;
+  methodOptions.meshSize = opt.meshSize;
+  CageDeformer<D> deformer(makeDeformationMethod<D>(opt.method, methodOptions));
   // Every point is bound at once, float coordinates and gradients (half the bytes of boundBytes'
   // doubles; it counts the old binding alive while the next run's is made), then deformed.
   const std::size_t nc = coefficientCount(deformer.method(), cage);
@@ -70,13 +74,17 @@ void benchCase(const std::string& prefix, const Cage<D>& cage,
   // Each kind of bind first on fresh pages (as the first bind of a model in a process: every page
   // of the new storage faults in), then, after one more to fill the page cache, `runs` times on
   // reused pages (as every later bind of the same size): the medians of those are the figures.
+  // A kernel with a setup (harmonic: meshing, factorisation, solves) makes it in the first bind
+  // only: later binds of the same rest cage reuse it.
   std::vector<double> bindTimes, gradientTimes;
   double firstBind = 0, firstGradients = 0;
+  BindStats setupStats;
   for (const bool gradients : {false, true}) {
     bind.gradients = gradients;
     dropPageCache();
     const double first = timeSeconds([&] { deformer.bind(cage, points, bind); });
     (gradients ? firstGradients : firstBind) = first;
+    if (!gradients) setupStats = deformer.stats();
     deformer.bind(cage, points, bind);
     for (int r = 0; r < opt.runs; ++r) {
       deformer.bind(cage, points, bind);
@@ -111,6 +119,15 @@ void benchCase(const std::string& prefix, const Cage<D>& cage,
   print(prefix, "gradient_cost", median(gradientTimes) / median(bindTimes));
   print(prefix, "first_bind_seconds", firstBind);
   print(prefix, "first_bind_with_gradients_seconds", firstGradients);
+  if (!setupStats.setupFigures.empty()) {
+    // The first bind's setup, included in first_bind_seconds.
+    print(prefix, "setup_seconds", setupStats.setupSeconds);
+    for (const auto& [name, value] : setupStats.setupFigures) {
+      std::string key = "setup_" + name;
+      std::replace(key.begin(), key.end(), ' ', '_');
+      print(prefix, key.c_str(), value);
+    }
+  }
   print(prefix, "deform_seconds", median(deformTimes));
   print(prefix, "partial_deform_seconds", median(partialTimes));
   print(prefix, "jacobian_seconds", median(jacobianTimes));
@@ -129,6 +146,7 @@ void forEachEditorBenchScene(const BenchOptions& opt, int generatedCases,
   if (!opt.cage.empty()) {
     Scene scene = sceneFromFiles({opt.mesh, opt.cage});
     scene.view = {opt.method};
+    scene.meshSize = opt.meshSize;
     bench("", std::move(scene));
     return;
   }
@@ -141,6 +159,7 @@ void forEachEditorBenchScene(const BenchOptions& opt, int generatedCases,
     scene.model.triangles = mesh.faces;
     scene.restCage3 = scene.deformedCage3 = cage;
     scene.view = {opt.method};
+    scene.meshSize = opt.meshSize;
     bench(name + ".", std::move(scene));
   };
   generated("armadillo173k", makeUvSphereCage(9, 12, radii),
@@ -225,6 +244,7 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--mesh", opt->mesh, "Model whose vertices are bound (OBJ, glTF) or points file");
   cmd->add_option("--method", opt->method, knownMethodNames())->capture_default_str();
   cmd->add_option("--runs", opt->runs, "Runs per figure (medians)")->capture_default_str();
+  addMeshSizeOption(cmd, opt->meshSize);
   cmd->add_option("--threads", opt->threads, "Threads (0: all)")->capture_default_str();
   cmd->add_flag("--editor", opt->editor,
                 "Time the editor's frames (1280x800 headless window, UI included) while a cage "

@@ -36,7 +36,7 @@ TEST_CASE("harmonic is registered with its mesh-size option", "[harmonic][regist
   CHECK_THROWS_WITH(makeDeformationMethod<3>("green", meshSize(0.05)),
                     Catch::Contains("harmonic only"));
   CHECK_THROWS_WITH(makeDeformationMethod<2>("harmonic", meshSize(0.0)),
-                    Catch::Contains("(0.001, 0.5]"));
+                    Catch::Contains("[0.001, 0.5]"));
   CHECK_THROWS_AS(makeDeformationMethod<2>("harmonic", meshSize(0.6)), InvalidInput);
   MethodOptions blend;
   blend.scaleBlend = 0.5;
