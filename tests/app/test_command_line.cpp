@@ -157,6 +157,76 @@ TEST_CASE("coords: MVC on a .cage2 polygon with a hole", "[cli]") {
   }
 }
 
+TEST_CASE("coords and deform: harmonic on a polygon with a hole and on the cube", "[cli][harmonic]") {
+  Workspace w;
+  // 2D: a square with a square hole; rows are phi_0..phi_7 then x y (0 inside).
+  w.write("h.cage2", "0 0\n4 0\n4 4\n0 4\n\n1 1\n1 3\n3 3\n3 1\n");
+  w.write("p.txt", "0.5 0.5\n3.5 2\n2 0.5\n6 6\n");
+  const double v2[8][2] = {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {1, 3}, {3, 3}, {3, 1}};
+  const double p2[4][2] = {{0.5, 0.5}, {3.5, 2}, {2, 0.5}, {6, 6}};
+  const Result r = w.run("coords --cage h.cage2 --points p.txt --method harmonic --mesh-size 0.05");
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Catch::Contains("1 point(s) lie outside the cage"));
+  const auto rows = parseRows(r.out, ',');
+  REQUIRE(rows.size() == 4);
+  for (std::size_t i = 0; i < 3; ++i) {
+    REQUIRE(rows[i].size() == 10);
+    double sum = 0, x = 0, y = 0;
+    for (int a = 0; a < 8; ++a) {
+      CHECK(rows[i][a] >= -1e-12);  // positive inside
+      sum += rows[i][a];
+      x += rows[i][a] * v2[a][0];
+      y += rows[i][a] * v2[a][1];
+    }
+    CHECK(sum == Approx(1.0).margin(1e-9));
+    CHECK(x == Approx(p2[i][0]).margin(1e-9));
+    CHECK(y == Approx(p2[i][1]).margin(1e-9));
+    CHECK(rows[i][8] == 0.0);
+    CHECK(rows[i][9] == 0.0);
+  }
+  // Outside: no weights, the point itself in the last columns.
+  for (int a = 0; a < 8; ++a) CHECK(rows[3][a] == 0.0);
+  CHECK(rows[3][8] == 6.0);
+  CHECK(rows[3][9] == 6.0);
+
+  // Deformed by a translation of the cage: inside points move with it, the outside one stays.
+  w.write("moved.cage2", "1 0\n5 0\n5 4\n1 4\n\n2 1\n2 3\n4 3\n4 1\n");
+  const Result d = w.run("deform --cage h.cage2 --deformed-cage moved.cage2 --points p.txt "
+                         "--method harmonic --mesh-size 0.05 --out -");
+  REQUIRE(d.status == 0);
+  const auto moved = parseRows(d.out, ' ');
+  REQUIRE(moved.size() == 4);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(moved[i][0] == Approx(p2[i][0] + 1.0).margin(1e-9));
+    CHECK(moved[i][1] == Approx(p2[i][1]).margin(1e-9));
+  }
+  CHECK(moved[3][0] == 6.0);
+  CHECK(moved[3][1] == 6.0);
+
+  // 3D: the unit cube, a coarse mesh; rows are phi_0..phi_7 then x y z.
+  w.write("cube.obj", kCube);
+  w.write("c.txt", "0.5 0.5 0.5\n0.3 0.2 0.7\n");
+  const Result c = w.run("coords --cage cube.obj --points c.txt --method harmonic --mesh-size 0.2");
+  REQUIRE(c.status == 0);
+  const auto cube = parseRows(c.out, ',');
+  REQUIRE(cube.size() == 2);
+  const double v3[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
+                           {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+  const double p3[2][3] = {{0.5, 0.5, 0.5}, {0.3, 0.2, 0.7}};
+  for (std::size_t i = 0; i < 2; ++i) {
+    REQUIRE(cube[i].size() == 11);
+    for (int k = 0; k < 3; ++k) {
+      double x = 0;
+      for (int a = 0; a < 8; ++a) x += cube[i][a] * v3[a][k];
+      CHECK(x == Approx(p3[i][k]).margin(1e-9));
+    }
+  }
+  // A mesh size out of range is bad input.
+  const Result bad = w.run("coords --cage cube.obj --points c.txt --method harmonic --mesh-size 0.9");
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.err, Catch::Contains("--mesh-size must be in [0.001, 0.5]"));
+}
+
 TEST_CASE("deform: points, meshes and distortion", "[cli]") {
   Workspace w;
   w.write("cube.obj", kCube);
