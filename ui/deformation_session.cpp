@@ -257,14 +257,16 @@ void DeformationSession::take(MethodSlot& s, const Scene& scene, const DocumentV
   std::string text = line;
   // A kernel with a setup says what it made (harmonic: its interior mesh).
   const BindStats& stats = job->bindStats();
-  if (!stats.setupFigures.empty()) {
+  if (!stats.setupFigures.empty() && stats.setupSeconds > 0.0) {
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%.2f s", stats.setupSeconds);
     text += std::string("; set up in ") + seconds + ":";
     for (const auto& [name, value] : stats.setupFigures)
-      if (name.find("seconds") == std::string::npos && name != "bytes")
+      if (name.find("seconds") == std::string::npos && name.find("bytes") == std::string::npos)
         text += " " + formatFigure(value) + " " + name + ",";
     text.pop_back();
+  } else if (!stats.setupFigures.empty()) {
+    text += "; the set-up of the last bind of this cage reused";
   }
   log_.info(text);
 }

@@ -86,6 +86,25 @@ void Editor::drawStatsPanel() {
               formatCount(doc_.scene().model.triangles.size()).c_str());
   ImGui::Text("Cage: %d vertices, %zu %s", editedVertexCount(), faces,
               doc_.scene().dim == 2 ? "edges" : "triangles");
+  // What a shown method's kernel set up (harmonic: its interior mesh, factorisation, solves).
+  for (const MethodSlot& s : session_.slots()) {
+    if (!s.deformation || !DeformationSession::shown(doc_.scene(), s.method)) continue;
+    const BindStats& stats = s.deformation->binding().bindStats();
+    if (stats.setupFigures.empty()) continue;
+    std::string line = methodInfo(s.method).shortLabel + ":";
+    for (const auto& [name, value] : stats.setupFigures) {
+      if (name.find("bytes") != std::string::npos)
+        line += " " + formatFigure(std::round(value / 1048576.0)) + " MiB " +
+                (name == "bytes" ? "in all" : name.substr(0, name.find(" bytes"))) + ",";
+      else if (name.find("seconds") != std::string::npos)
+        line += " " + name.substr(0, name.find(" seconds")) + " " +
+                formatFigure(std::round(value * 1000.0) / 1000.0) + " s,";
+      else
+        line += " " + formatFigure(value) + " " + name + ",";
+    }
+    line.pop_back();
+    ImGui::TextWrapped("%s", line.c_str());
+  }
   const auto now = std::chrono::steady_clock::now();
   if (now - shown_.at > std::chrono::milliseconds(500) || shown_.frame.total == 0.0) {
     std::vector<double> sorted = frameHistory_;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <mutex>
 
 #include "core/util/errors.h"
 #include "core/coordinates/linear_combination.h"
@@ -96,14 +97,50 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
   stats.pointsOutside = outside.load();
 }
 
+namespace {
+
+/// The last kernel with a setup (harmonic's mesh and solves) made in the process, for its key
+/// (DeformationMethod::kernelKey) and rest cage.
+template <int D>
+struct SharedKernel {
+  std::mutex mutex;
+  std::string key;
+  Cage<D> rest;
+  std::shared_ptr<const CoordinateKernel<D>> kernel;
+  std::vector<std::pair<std::string, double>> figures;
+};
+
+template <int D>
+SharedKernel<D>& sharedKernel() {
+  static SharedKernel<D> shared;
+  return shared;
+}
+
+template <int D>
+bool sameCage(const Cage<D>& a, const Cage<D>& b) {
+  return a.vertices == b.vertices && a.faces == b.faces;
+}
+
+}  // namespace
+
 template <int D>
 void CageDeformer<D>::bind(const Cage<D>& rest, const std::vector<Vec>& points,
                            const BindOptions& options) {
   if (points.empty()) throw InvalidInput("there are no points to bind");
-  const bool reuse =
-      kernel_ && kernelRest_.vertices == rest.vertices && kernelRest_.faces == rest.faces;
+  const bool costly = method_->info().cost.setupSeconds(D) > 0.0;
+  bool reuse = kernel_ && sameCage(kernelRest_, rest);
+  if (!reuse && costly) {
+    SharedKernel<D>& shared = sharedKernel<D>();
+    std::lock_guard<std::mutex> lock(shared.mutex);
+    if (shared.kernel && shared.key == method_->kernelKey() && sameCage(shared.rest, rest)) {
+      kernel_ = shared.kernel;
+      kernelRest_ = rest;
+      kernelFigures_ = shared.figures;
+      reuse = true;
+    }
+  }
   // A kernel with a setup (Harmonic's mesh and solves) takes the first half of the bar.
-  const double setupShare = !reuse && method_->info().cost.setupSeconds(D) > 0.0 ? 0.5 : 0.0;
+  const double setupShare = !reuse && costly ? 0.5 : 0.0;
   double setupSeconds = 0.0;
   if (!reuse) {
     KernelSetup setup;
@@ -115,11 +152,19 @@ void CageDeformer<D>::bind(const Cage<D>& rest, const std::vector<Vec>& points,
       if (options.progress) options.progress(setupShare * std::clamp(fraction, 0.0, 1.0));
     };
     const auto t0 = std::chrono::steady_clock::now();
-    std::unique_ptr<CoordinateKernel<D>> fresh = method_->makeKernel(rest, setup);
+    std::shared_ptr<const CoordinateKernel<D>> fresh = method_->makeKernel(rest, setup);
     setupSeconds = secondsSince(t0);
     kernelFigures_ = fresh->setupFigures();
     kernel_ = std::move(fresh);
     kernelRest_ = rest;
+    if (costly) {
+      SharedKernel<D>& shared = sharedKernel<D>();
+      std::lock_guard<std::mutex> lock(shared.mutex);
+      shared.key = method_->kernelKey();
+      shared.rest = rest;
+      shared.kernel = kernel_;
+      shared.figures = kernelFigures_;
+    }
   }
   const CoordinateKernel<D>* kernel = kernel_.get();
   if (options.phase) options.phase("evaluation");

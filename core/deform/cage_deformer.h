@@ -70,7 +70,10 @@ class CageDeformer {
   /// Computes and stores the coordinates (and optionally gradients) of `points` for the validated
   /// rest cage. On Cancelled or any exception the previous binding is kept unchanged. The kernel
   /// of the previous bind is reused when the rest cage is the same (binding in blocks sets up
-  /// a Harmonic kernel once); the setup takes the first part of options.progress.
+  /// a Harmonic kernel once); the setup takes the first part of options.progress. A kernel with
+  /// a setup is also kept for the process (the last one made), so that another deformer binding
+  /// the same method, options and rest cage (the editor's bind with gradients after one without)
+  /// reuses it.
   void bind(const Cage<D>& rest, const std::vector<Vec>& points, const BindOptions& options);
 
   bool bound() const { return numPoints_ > 0; }
@@ -115,7 +118,7 @@ class CageDeformer {
 
   std::unique_ptr<DeformationMethod<D>> method_;
   Cage<D> rest_;
-  std::unique_ptr<CoordinateKernel<D>> kernel_;  ///< the last bind's kernel, for kernelRest_
+  std::shared_ptr<const CoordinateKernel<D>> kernel_;  ///< the last bind's kernel, for kernelRest_
   Cage<D> kernelRest_;
   std::vector<std::pair<std::string, double>> kernelFigures_;
   Precision precision_ = Precision::Double;

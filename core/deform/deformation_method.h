@@ -90,6 +90,9 @@ class DeformationMethod {
   /// (Harmonic: meshing and solves) checks setup.cancel and reports setup.progress.
   virtual std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest,
                                                           const KernelSetup& setup) const = 0;
+  /// What besides the rest cage decides the kernel (its method and the options it depends on),
+  /// so that a costly kernel is set up once for them (CageDeformer).
+  virtual std::string kernelKey() const { return info().name; }
   /// The kernel's numCoefficients() for `rest`, without making the kernel.
   virtual std::size_t numCoefficients(const Cage<D>& rest) const = 0;
   /// The vectors C_c (numCoefficients of them) for the deformed cage: MVC the vertices; Green the

@@ -1,6 +1,8 @@
 // Harmonic Coordinates deformation method.
 #include "core/deform/harmonic_method.h"
 
+#include <cstdio>
+
 #include "core/coordinates/harmonic_coordinates.h"
 #include "core/util/errors.h"
 
@@ -56,6 +58,13 @@ std::unique_ptr<CoordinateKernel<D>> HarmonicMethod<D>::makeKernel(const Cage<D>
   options.cancel = setup.cancel;
   options.progress = setup.progress;
   return std::make_unique<HarmonicCoordinates<D>>(rest, options);
+}
+
+template <int D>
+std::string HarmonicMethod<D>::kernelKey() const {
+  char text[64];
+  std::snprintf(text, sizeof text, "harmonic %.17g", meshSize_);
+  return text;
 }
 
 template <int D>

@@ -24,6 +24,8 @@ class HarmonicMethod final : public DeformationMethod<D> {
                         std::vector<Vec>& C) const override;
 
   double meshSize() const { return meshSize_; }
+  /// "harmonic" and the mesh size (to the last digit).
+  std::string kernelKey() const override;
 
  private:
   double meshSize_;

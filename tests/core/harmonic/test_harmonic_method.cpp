@@ -140,3 +140,32 @@ TEST_CASE("a harmonic bind cancels during the setup and fails on a self-intersec
   CHECK_THROWS_WITH(d.bind(crossing, pts, {}), Catch::Contains("cross or touch"));
   CHECK(d.numPoints() == 50);
 }
+
+TEST_CASE("a harmonic kernel is set up once for a cage and mesh size, whichever deformer binds",
+          "[harmonic][deformer]") {
+  const Cage2 cage = test::lPolygon20Cage();
+  const std::vector<glm::dvec2> points = {{0.2, 0.2}, {0.3, 0.1}};
+  CageDeformer<2> first(makeDeformationMethod<2>("harmonic", meshSize(0.07)));
+  first.bind(cage, points, {});
+  REQUIRE(first.stats().setupSeconds > 0.0);
+  // Another deformer (the editor's bind with gradients after one without): the same kernel.
+  CageDeformer<2> second(makeDeformationMethod<2>("harmonic", meshSize(0.07)));
+  BindOptions withGradients;
+  withGradients.gradients = true;
+  second.bind(cage, points, withGradients);
+  CHECK(second.stats().setupSeconds == 0.0);
+  CHECK(second.stats().setupFigures == first.stats().setupFigures);
+  std::vector<double> a(second.numCoefficients()), b(first.numCoefficients());
+  second.coordinateRow(1, a.data());
+  first.coordinateRow(1, b.data());
+  CHECK(a == b);
+  // Another mesh size, or another cage, sets up a kernel of its own.
+  CageDeformer<2> finer(makeDeformationMethod<2>("harmonic", meshSize(0.06)));
+  finer.bind(cage, points, {});
+  CHECK(finer.stats().setupSeconds > 0.0);
+  Cage2 moved = cage;
+  moved.vertices[0] += glm::dvec2(-0.01, 0.0);
+  CageDeformer<2> other(makeDeformationMethod<2>("harmonic", meshSize(0.06)));
+  other.bind(moved, points, {});
+  CHECK(other.stats().setupSeconds > 0.0);
+}
