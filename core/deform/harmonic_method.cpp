@@ -30,14 +30,15 @@ const MethodInfo& HarmonicMethod<D>::staticInfo() {
     // 2026-12-22): the pass over the points binds about 57 million point-faces per second and
     // thread for a 20-vertex cage (doubled here, as for the others, for the editor drawing
     // meanwhile), gradients cost 2.2 times that; the 2D setup (mesh, factorisation, solves) of a
-    // 20-vertex cage at the default mesh size takes about 0.08 s. 3D is not measured yet (its
-    // mesher is not merged): 5 s stands for the target of under 10 s at 200K tetrahedra.
+    // 20-vertex cage at the default mesh size takes about 0.08 s. The 3D setup at the default
+    // size (mostly Mesh_3's meshing): 3.8 s for the 110 / 216 ellipsoid cage of `bench` (108K
+    // tetrahedra), 1.9 s for an L-shaped prism, about 3 s for demo:planes-circles' cage.
     i.cost.secondsPerPointFace = 35e-9;
     i.cost.gradientFactor = 2.5;
     i.cost.setupSeconds2d = 0.08;
-    i.cost.setupSeconds3d = 5.0;
+    i.cost.setupSeconds3d = 3.0;
     i.defaultMeshSize2d = 0.02;
-    i.defaultMeshSize3d = 0.05;
+    i.defaultMeshSize3d = 0.03;
     return i;
   }();
   return info;
