@@ -16,8 +16,9 @@ namespace {
 
 template <int D>
 double gpuVersusCpu(const std::string& method, const Cage<D>& cage,
-                    const std::vector<typename Cage<D>::Vec>& points, const Cage<D>& deformed) {
-  CageDeformer<D> cpu(makeDeformationMethod<D>(method, {}));
+                    const std::vector<typename Cage<D>::Vec>& points, const Cage<D>& deformed,
+                    const MethodOptions& options = {}) {
+  CageDeformer<D> cpu(makeDeformationMethod<D>(method, options));
   cpu.bind(cage, points, {});
   std::vector<typename Cage<D>::Vec> expect(points.size());
   cpu.deform(deformed, expect.data());
@@ -53,6 +54,13 @@ TEST_CASE("GPU-deformed positions match the CPU within 1e-5 of the cage size", "
     INFO(method);
     CHECK(gpuVersusCpu<3>(method, cage, pts, deformed) < 1e-5);
   }
+  // Harmonic's nv + 3 coefficients (the last three the unit vectors, for points outside), on a
+  // coarse mesh, with points outside the cage too.
+  MethodOptions coarse;
+  coarse.meshSize = 0.15;
+  std::vector<glm::dvec3> withOutside = pts;
+  withOutside.push_back(glm::dvec3(3.0, 0.0, 0.0));
+  CHECK(gpuVersusCpu<3>("harmonic", cage, withOutside, deformed, coarse) < 1e-5);
   Cage2 square;
   square.vertices = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
   square.faces = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
@@ -63,6 +71,8 @@ TEST_CASE("GPU-deformed positions match the CPU within 1e-5 of the cage size", "
   std::vector<glm::dvec2> pts2(500);
   for (auto& p : pts2) p = {u(rng), u(rng)};
   CHECK(gpuVersusCpu<2>("green", square, pts2, bent) < 1e-5);
+  pts2.push_back({3.0, 3.0});
+  CHECK(gpuVersusCpu<2>("harmonic", square, pts2, bent) < 1e-5);
   std::string why;
   CHECK_FALSE(GpuDeformer::fits(std::size_t(1) << 40, 100, &why));
   CHECK_THAT(why, Catch::Contains("limit"));
