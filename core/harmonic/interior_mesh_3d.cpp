@@ -55,9 +55,9 @@ constexpr double kGrowth = 0.4;
 // h sqrt(6) / 4); measured, the mean edge length in the uniform region is then about H.
 constexpr double kFacetRadiusPerEdge = 0.58;
 constexpr double kCellRadiusPerEdge = 0.61;
-// Refinement stops (and the mesh is refused) past this many vertices: a guard against a size too
-// small for memory and against a refinement that does not end.
-constexpr std::size_t kMaxVertices = 20'000'000;
+// Refinement stops (and the mesh is refused) past this many vertices (about 30 million cells,
+// several GB): a guard against a size too small for memory and a refinement that does not end.
+constexpr std::size_t kMaxVertices = 5'000'000;
 // Exudation targets the cells with a dihedral angle below this (degrees).
 constexpr double kSliverBound = 8.0;
 // Mesh_3 runs at most this many times (see meshCageInterior).
@@ -270,15 +270,16 @@ SimplexMesh<3> refine(const Cage3& cage, const Domain& domain, const SizingField
       params::mesh_3_options(params::pointer_to_stop_atomic_boolean = stop,
                              params::maximal_number_of_vertices = kMaxVertices,
                              params::pointer_to_error_code = &error));
-  // Exudation of the slivers only (cells with a dihedral angle under kSliverBound), without a
-  // time limit: it removes the flat cells Mesh_3 leaves on planar faces at about 2% of the
-  // refinement's time (exuding every cell, sliver_bound 0, took three times the refinement).
-  CGAL::exude_mesh_3(c3t3, params::time_limit = 0.0, params::sliver_bound = kSliverBound);
   checkCancel(options);
   if (error == CGAL::CGAL_MESH_3_MAXIMAL_NUMBER_OF_VERTICES_REACHED)
     throw InvalidInput("the interior mesh would have more than " + std::to_string(kMaxVertices) +
                        " vertices: the mesh size " + std::to_string(options.relativeSize) +
                        " is too small for this cage");
+  // Exudation of the slivers only (cells with a dihedral angle under kSliverBound), without a
+  // time limit: it removes the flat cells Mesh_3 leaves on planar faces at about 2% of the
+  // refinement's time (exuding every cell, sliver_bound 0, took three times the refinement).
+  CGAL::exude_mesh_3(c3t3, params::time_limit = 0.0, params::sliver_bound = kSliverBound);
+  checkCancel(options);
 
   // Surface patch -> cage face (each face is a patch of its own: see detect_features(0) above).
   const SurfaceMesh& stored = domain.polyhedra().front();

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -323,11 +324,20 @@ TEST_CASE("interior mesh of the 110/216 ellipsoid cage: time and size", "[.mesh3
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Conformity r = conformity(cage, m);
+    // A digest of the mesh, to compare runs in separate processes (FNV-1a over the bytes).
+    std::uint64_t digest = 1469598103934665603ull;
+    auto mix = [&](const void* data, std::size_t n) {
+      for (std::size_t i = 0; i < n; ++i)
+        digest = (digest ^ static_cast<const unsigned char*>(data)[i]) * 1099511628211ull;
+    };
+    mix(m.nodes.data(), m.nodes.size() * sizeof(m.nodes[0]));
+    mix(m.cells.data(), m.cells.size() * sizeof(m.cells[0]));
     std::printf("relativeSize %.4f: %zu cells, %zu nodes, %.3f s; facet distance %.2e, face area "
-                "%.2e, area %.2e, volume %.2e, smallest volume %.2e, missing %zu, off %zu\n",
+                "%.2e, area %.2e, volume %.2e, smallest volume %.2e, missing %zu, off %zu, "
+                "digest %016llx\n",
                 rel, m.numCells(), m.numNodes(), seconds, r.worstFacetDistance,
                 r.worstFaceAreaError, r.areaError, r.volumeError, r.minVolume, r.missingVertices,
-                r.facetsOffTheCage);
+                r.facetsOffTheCage, static_cast<unsigned long long>(digest));
     std::fflush(stdout);
   }
 }
