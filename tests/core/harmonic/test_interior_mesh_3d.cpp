@@ -205,7 +205,7 @@ TEST_CASE("the interior mesh of a cage with a hole through it (genus 1) conforms
           "[harmonic][mesh3d]") {
   const Cage3 frame = frameCage();
   REQUIRE(signedMeasure(frame) == Approx(8.0));
-  checkConforms(frame, mesh(frame, 0.08));
+  checkConforms(frame, mesh(frame, 0.11));
 }
 
 TEST_CASE("the interior mesh of two separate cubes conforms to both", "[harmonic][mesh3d]") {
@@ -215,13 +215,13 @@ TEST_CASE("the interior mesh of two separate cubes conforms to both", "[harmonic
 
 TEST_CASE("the interior mesh of a curved cage (torus) conforms to it", "[harmonic][mesh3d]") {
   const Cage3 torus = test::torusCage(8, 6);
-  checkConforms(torus, mesh(torus, 0.08));
+  checkConforms(torus, mesh(torus, 0.1));
 }
 
 TEST_CASE("the interior mesh is graded: cells at the cage vertices are smaller than far ones",
           "[harmonic][mesh3d]") {
   const Cage3 cube = test::cubeCage();
-  const double rel = 0.06;
+  const double rel = 0.08;
   const SimplexMesh<3> m = mesh(cube, rel);
   const double h = rel * cageDiameter(cube);
   double nearSum = 0, farSum = 0;
@@ -259,7 +259,7 @@ TEST_CASE("the interior mesh is graded: cells at the cage vertices are smaller t
 
 TEST_CASE("the interior mesh is the same on every run", "[harmonic][mesh3d]") {
   const Cage3 l = test::lPrismCage();
-  const SimplexMesh<3> a = mesh(l, 0.1), b = mesh(l, 0.1);
+  const SimplexMesh<3> a = mesh(l, 0.15), b = mesh(l, 0.15);
   REQUIRE(a.numNodes() == b.numNodes());
   REQUIRE(a.numCells() == b.numCells());
   CHECK(a.nodes == b.nodes);
