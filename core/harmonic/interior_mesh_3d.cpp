@@ -52,7 +52,8 @@ constexpr double kReflexEdgeSize = 0.3;
 constexpr double kGrowth = 0.4;
 // Mesh_3's bounds are radii: the Delaunay ball of a facet (an equilateral triangle of edge h has
 // circumradius h / sqrt(3)) and the circumsphere of a cell (a regular tetrahedron of edge h:
-// h sqrt(6) / 4); measured, the mean edge length in the uniform region is then about H.
+// h sqrt(6) / 4). The grading test checks that cells far from the cage then have longest edges
+// between 0.7 H and 2 H.
 constexpr double kFacetRadiusPerEdge = 0.58;
 constexpr double kCellRadiusPerEdge = 0.61;
 // Refinement stops (and the mesh is refused) past this many vertices (about 30 million cells,
@@ -282,6 +283,7 @@ SimplexMesh<3> refine(const Cage3& cage, const Domain& domain, const SizingField
   checkCancel(options);
 
   // Surface patch -> cage face (each face is a patch of its own: see detect_features(0) above).
+  // polyhedra() is the domain's copy of the surface (undocumented but public in CGAL 5.5).
   const SurfaceMesh& stored = domain.polyhedra().front();
   const auto patchOf = get(CGAL::face_patch_id_t<int>(), stored);
   std::unordered_map<int, int> patchFace;
@@ -362,7 +364,8 @@ SimplexMesh<3> meshCageInterior(const Cage3& cage, const InteriorMeshOptions& op
 
   const SizingField field(cage, options.relativeSize * diameter);
   // CGAL 5.5's Mesh_3 can stop on an inconsistency of its inexact constructions ("a facet is not
-  // in conflict with its refinement point", fixed upstream in 2025) or, rarely, leave a flat cell;
+  // in conflict with its refinement point"; seen on the 110-vertex ellipsoid cage at size 0.04; a
+  // related crash was fixed upstream in CGAL pull request 9005) or leave a flat cell;
   // then it is run again with slightly smaller sizes and another seed (each attempt deterministic).
   std::string failure;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
