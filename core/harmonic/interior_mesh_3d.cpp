@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
 #include <CGAL/Random.h>
+#include <CGAL/Real_timer.h>
 #include <CGAL/exceptions.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/make_mesh_3.h>
@@ -61,6 +62,8 @@ constexpr double kCellRadiusPerEdge = 0.61;
 constexpr std::size_t kMaxVertices = 5'000'000;
 // Exudation targets the cells with a dihedral angle below this (degrees).
 constexpr double kSliverBound = 8.0;
+// Exudation stops after max(this, the refinement's time) seconds.
+constexpr double kExudeMinSeconds = 2.0;
 // Mesh_3 runs at most this many times (see meshCageInterior).
 constexpr int kAttempts = 4;
 
@@ -263,8 +266,10 @@ SimplexMesh<3> refine(const Cage3& cage, const Domain& domain, const SizingField
   CGAL::Mesh_error_code error = CGAL::CGAL_MESH_3_NO_ERROR;
   // Mesh_3 only reads the flag (its refinement loops test it between steps).
   auto* stop = const_cast<std::atomic<bool>*>(options.cancel);
-  // No perturbation, and exudation below (with no time limit): in make_mesh_3 both default to a
+  // No perturbation, and exudation below (on the slivers only): in make_mesh_3 both work until a
   // limit of the refinement's own duration, which would make the mesh depend on the machine.
+  CGAL::Real_timer timer;
+  timer.start();
   C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(
       domain, criteria, params::features(domain), params::no_perturb(),
       params::no_exude(),
@@ -276,10 +281,14 @@ SimplexMesh<3> refine(const Cage3& cage, const Domain& domain, const SizingField
     throw InvalidInput("the interior mesh would have more than " + std::to_string(kMaxVertices) +
                        " vertices: the mesh size " + std::to_string(options.relativeSize) +
                        " is too small for this cage");
-  // Exudation of the slivers only (cells with a dihedral angle under kSliverBound), without a
-  // time limit: it removes the flat cells Mesh_3 leaves on planar faces at about 2% of the
-  // refinement's time (exuding every cell, sliver_bound 0, took three times the refinement).
-  CGAL::exude_mesh_3(c3t3, params::time_limit = 0.0, params::sliver_bound = kSliverBound);
+  // Exudation of the slivers only (cells with a dihedral angle under kSliverBound): it removes the
+  // flat cells Mesh_3 leaves on planar faces at about 2% of the refinement's time (exuding every
+  // cell, sliver_bound 0, took three times the refinement). Its time limit is only a guard: on
+  // the 33 x 3.65 x 3.65 box of the shared data it ran in exact arithmetic for minutes; where it
+  // stops early the mesh can depend on the machine's speed (flat cells left are caught below).
+  const double refineSeconds = timer.time();
+  CGAL::exude_mesh_3(c3t3, params::time_limit = std::max(kExudeMinSeconds, refineSeconds),
+                     params::sliver_bound = kSliverBound);
   checkCancel(options);
 
   // Surface patch -> cage face (each face is a patch of its own: see detect_features(0) above).

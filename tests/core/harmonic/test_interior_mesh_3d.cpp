@@ -19,6 +19,7 @@
 #include "core/geometry/procedural_shapes.h"
 #include "core/geometry/winding_number.h"
 #include "core/harmonic/interior_mesh.h"
+#include "core/io/cage_loading.h"
 #include "core/util/errors.h"
 #include "support/cage_family.h"
 #include "support/error_message.h"
@@ -338,6 +339,34 @@ TEST_CASE("interior mesh of the 110/216 ellipsoid cage: time and size", "[.mesh3
                 rel, m.numCells(), m.numNodes(), seconds, r.worstFacetDistance,
                 r.worstFaceAreaError, r.areaError, r.volumeError, r.minVolume, r.missingVertices,
                 r.facetsOffTheCage, static_cast<unsigned long long>(digest));
+    std::fflush(stdout);
+  }
+}
+
+// Not run by default (the shared data is outside the repository): `core_tests "[.mesh3d-shared]"`
+// meshes real cages of ../shared/data/cages and prints their size, time and conformity, or the
+// error a cage gets (the bunny's cage intersects itself).
+TEST_CASE("interior meshes of the shared real cages", "[.mesh3d-shared]") {
+  const std::string root = std::string(GREENCAGE_SHARED_DATA) + "/cages/";
+  for (const char* name : {"cylinder_pgc_cage.obj", "armadillo_junyu_cage77.obj",
+                           "horse_pgc_cage.obj", "hand_pgc_cage.obj", "bunny_junyu_cage.obj"}) {
+    std::vector<std::string> warnings;
+    Cage3 cage;
+    try {
+      cage = loadCage(root + name, warnings).cage3;
+      const auto t0 = std::chrono::steady_clock::now();
+      const SimplexMesh<3> m = mesh(cage, 0.04);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const Conformity r = conformity(cage, m);
+      std::printf("%s (%zu/%zu): %zu cells, %.3f s; facet distance %.2e, face area %.2e, volume "
+                  "%.2e, smallest volume %.2e, missing %zu, off %zu\n",
+                  name, cage.numVertices(), cage.numFaces(), m.numCells(), seconds,
+                  r.worstFacetDistance, r.worstFaceAreaError, r.volumeError, r.minVolume,
+                  r.missingVertices, r.facetsOffTheCage);
+    } catch (const Error& e) {
+      std::printf("%s (%zu/%zu): %s\n", name, cage.numVertices(), cage.numFaces(), e.what());
+    }
     std::fflush(stdout);
   }
 }
