@@ -291,6 +291,17 @@ SimplexMesh<3> refine(const Cage3& cage, const Domain& domain, const SizingField
                      params::sliver_bound = kSliverBound);
   checkCancel(options);
 
+  // The cells' boundary must be the restricted surface (facets on one patch each): near some
+  // corners of real cages Mesh_3 leaves a cell facet that cuts across the corner instead.
+  std::size_t offSurface = 0;
+  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
+    for (int i = 0; i < 4; ++i)
+      if (!c3t3.is_in_complex(c->neighbor(i)) && !c3t3.is_in_complex(c, i)) ++offSurface;
+  if (offSurface > 0)
+    throw CGAL::Failure_exception("GreenCage", "", __FILE__, __LINE__,
+                                  std::to_string(offSurface) +
+                                      " boundary facets of the cells are off the cage's faces");
+
   // Surface patch -> cage face (each face is a patch of its own: see detect_features(0) above).
   // polyhedra() is the domain's copy of the surface (undocumented but public in CGAL 5.5).
   const SurfaceMesh& stored = domain.polyhedra().front();
