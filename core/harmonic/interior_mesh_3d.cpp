@@ -245,6 +245,22 @@ SurfaceMesh toSurfaceMesh(const Cage3& cage, double diameter) {
   return mesh;
 }
 
+/// The distance from p to the triangle abc (not degenerate).
+double distanceToTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
+                          const glm::dvec3& c) {
+  const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+  const double height = glm::dot(p - a, n);
+  const glm::dvec3 q = p - height * n;
+  if (glm::dot(glm::cross(b - a, q - a), n) >= 0 && glm::dot(glm::cross(c - b, q - b), n) >= 0 &&
+      glm::dot(glm::cross(a - c, q - c), n) >= 0)
+    return std::abs(height);
+  auto toSegment = [&](const glm::dvec3& u, const glm::dvec3& v) {
+    const double t = std::clamp(glm::dot(p - u, v - u) / glm::dot(v - u, v - u), 0.0, 1.0);
+    return glm::length(p - (u + t * (v - u)));
+  };
+  return std::min({toSegment(a, b), toSegment(b, c), toSegment(c, a)});
+}
+
 /// One run of Mesh_3 (protection of the edges, refinement, exudation) with the sizes scaled by
 /// `scale` and the generators seeded with `seed`; the cells of the complex and the vertices they
 /// use, numbered in the order met.
@@ -340,6 +356,33 @@ SimplexMesh<3> refine(const Cage3& cage, const Domain& domain, const SizingField
   }
   if (out.cells.empty())
     throw InvalidInput("the interior mesh of the cage is empty (is the cage inside out?)");
+
+  // Every boundary facet must lie on the cage face of its patch: near some corners of real cages
+  // Mesh_3 keeps a surface facet whose vertices are on different faces (cutting the corner).
+  const double tolerance = 1e-9 * cageDiameter(cage);
+  std::size_t offFace = 0;
+  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
+    for (int i = 0; i < 4; ++i) {
+      if (c3t3.is_in_complex(c->neighbor(i))) continue;
+      const auto it = patchFace.find(c3t3.surface_patch_index(c, i));
+      if (it == patchFace.end()) {
+        ++offFace;
+        continue;
+      }
+      const auto& f = cage.faces[std::size_t(it->second)];
+      for (int k = 1; k < 4; ++k) {
+        const glm::dvec3& p = out.nodes[std::size_t(node.at(c->vertex((i + k) & 3)))];
+        if (distanceToTriangle(p, cage.vertices[std::size_t(f[0])], cage.vertices[std::size_t(f[1])],
+                               cage.vertices[std::size_t(f[2])]) > tolerance) {
+          ++offFace;
+          break;
+        }
+      }
+    }
+  if (offFace > 0)
+    throw CGAL::Failure_exception("GreenCage", "", __FILE__, __LINE__,
+                                  std::to_string(offFace) +
+                                      " boundary facets are not on their cage face");
   return out;
 }
 
