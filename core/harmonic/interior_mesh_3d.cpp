@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
 #include <CGAL/Random.h>
+#include <CGAL/Real_timer.h>
 #include <CGAL/exceptions.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/make_mesh_3.h>
@@ -52,14 +53,17 @@ constexpr double kReflexEdgeSize = 0.3;
 constexpr double kGrowth = 0.4;
 // Mesh_3's bounds are radii: the Delaunay ball of a facet (an equilateral triangle of edge h has
 // circumradius h / sqrt(3)) and the circumsphere of a cell (a regular tetrahedron of edge h:
-// h sqrt(6) / 4); measured, the mean edge length in the uniform region is then about H.
+// h sqrt(6) / 4). The grading test checks that cells far from the cage then have longest edges
+// between 0.7 H and 2 H.
 constexpr double kFacetRadiusPerEdge = 0.58;
 constexpr double kCellRadiusPerEdge = 0.61;
-// Refinement stops (and the mesh is refused) past this many vertices: a guard against a size too
-// small for memory and against a refinement that does not end.
-constexpr std::size_t kMaxVertices = 20'000'000;
+// Refinement stops (and the mesh is refused) past this many vertices (about 30 million cells,
+// several GB): a guard against a size too small for memory and a refinement that does not end.
+constexpr std::size_t kMaxVertices = 5'000'000;
 // Exudation targets the cells with a dihedral angle below this (degrees).
 constexpr double kSliverBound = 8.0;
+// Exudation stops after max(this, the refinement's time) seconds.
+constexpr double kExudeMinSeconds = 2.0;
 // Mesh_3 runs at most this many times (see meshCageInterior).
 constexpr int kAttempts = 4;
 
@@ -241,6 +245,22 @@ SurfaceMesh toSurfaceMesh(const Cage3& cage, double diameter) {
   return mesh;
 }
 
+/// The distance from p to the triangle abc (not degenerate).
+double distanceToTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
+                          const glm::dvec3& c) {
+  const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+  const double height = glm::dot(p - a, n);
+  const glm::dvec3 q = p - height * n;
+  if (glm::dot(glm::cross(b - a, q - a), n) >= 0 && glm::dot(glm::cross(c - b, q - b), n) >= 0 &&
+      glm::dot(glm::cross(a - c, q - c), n) >= 0)
+    return std::abs(height);
+  auto toSegment = [&](const glm::dvec3& u, const glm::dvec3& v) {
+    const double t = std::clamp(glm::dot(p - u, v - u) / glm::dot(v - u, v - u), 0.0, 1.0);
+    return glm::length(p - (u + t * (v - u)));
+  };
+  return std::min({toSegment(a, b), toSegment(b, c), toSegment(c, a)});
+}
+
 /// One run of Mesh_3 (protection of the edges, refinement, exudation) with the sizes scaled by
 /// `scale` and the generators seeded with `seed`; the cells of the complex and the vertices they
 /// use, numbered in the order met.
@@ -262,25 +282,44 @@ SimplexMesh<3> refine(const Cage3& cage, const Domain& domain, const SizingField
   CGAL::Mesh_error_code error = CGAL::CGAL_MESH_3_NO_ERROR;
   // Mesh_3 only reads the flag (its refinement loops test it between steps).
   auto* stop = const_cast<std::atomic<bool>*>(options.cancel);
-  // No perturbation, and exudation below (with no time limit): in make_mesh_3 both default to a
+  // No perturbation, and exudation below (on the slivers only): in make_mesh_3 both work until a
   // limit of the refinement's own duration, which would make the mesh depend on the machine.
+  CGAL::Real_timer timer;
+  timer.start();
   C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(
       domain, criteria, params::features(domain), params::no_perturb(),
       params::no_exude(),
       params::mesh_3_options(params::pointer_to_stop_atomic_boolean = stop,
                              params::maximal_number_of_vertices = kMaxVertices,
                              params::pointer_to_error_code = &error));
-  // Exudation of the slivers only (cells with a dihedral angle under kSliverBound), without a
-  // time limit: it removes the flat cells Mesh_3 leaves on planar faces at about 2% of the
-  // refinement's time (exuding every cell, sliver_bound 0, took three times the refinement).
-  CGAL::exude_mesh_3(c3t3, params::time_limit = 0.0, params::sliver_bound = kSliverBound);
   checkCancel(options);
   if (error == CGAL::CGAL_MESH_3_MAXIMAL_NUMBER_OF_VERTICES_REACHED)
     throw InvalidInput("the interior mesh would have more than " + std::to_string(kMaxVertices) +
                        " vertices: the mesh size " + std::to_string(options.relativeSize) +
                        " is too small for this cage");
+  // Exudation of the slivers only (cells with a dihedral angle under kSliverBound): it removes the
+  // flat cells Mesh_3 leaves on planar faces at about 2% of the refinement's time (exuding every
+  // cell, sliver_bound 0, took three times the refinement). Its time limit is only a guard: on
+  // the 33 x 3.65 x 3.65 box of the shared data it ran in exact arithmetic for minutes; where it
+  // stops early the mesh can depend on the machine's speed (flat cells left are caught below).
+  const double refineSeconds = timer.time();
+  CGAL::exude_mesh_3(c3t3, params::time_limit = std::max(kExudeMinSeconds, refineSeconds),
+                     params::sliver_bound = kSliverBound);
+  checkCancel(options);
+
+  // The cells' boundary must be the restricted surface (facets on one patch each): near some
+  // corners of real cages Mesh_3 leaves a cell facet that cuts across the corner instead.
+  std::size_t offSurface = 0;
+  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
+    for (int i = 0; i < 4; ++i)
+      if (!c3t3.is_in_complex(c->neighbor(i)) && !c3t3.is_in_complex(c, i)) ++offSurface;
+  if (offSurface > 0)
+    throw CGAL::Failure_exception("GreenCage", "", __FILE__, __LINE__,
+                                  std::to_string(offSurface) +
+                                      " boundary facets of the cells are off the cage's faces");
 
   // Surface patch -> cage face (each face is a patch of its own: see detect_features(0) above).
+  // polyhedra() is the domain's copy of the surface (undocumented but public in CGAL 5.5).
   const SurfaceMesh& stored = domain.polyhedra().front();
   const auto patchOf = get(CGAL::face_patch_id_t<int>(), stored);
   std::unordered_map<int, int> patchFace;
@@ -317,6 +356,33 @@ SimplexMesh<3> refine(const Cage3& cage, const Domain& domain, const SizingField
   }
   if (out.cells.empty())
     throw InvalidInput("the interior mesh of the cage is empty (is the cage inside out?)");
+
+  // Every boundary facet must lie on the cage face of its patch: near some corners of real cages
+  // Mesh_3 keeps a surface facet whose vertices are on different faces (cutting the corner).
+  const double tolerance = 1e-9 * cageDiameter(cage);
+  std::size_t offFace = 0;
+  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
+    for (int i = 0; i < 4; ++i) {
+      if (c3t3.is_in_complex(c->neighbor(i))) continue;
+      const auto it = patchFace.find(c3t3.surface_patch_index(c, i));
+      if (it == patchFace.end()) {
+        ++offFace;
+        continue;
+      }
+      const auto& f = cage.faces[std::size_t(it->second)];
+      for (int k = 1; k < 4; ++k) {
+        const glm::dvec3& p = out.nodes[std::size_t(node.at(c->vertex((i + k) & 3)))];
+        if (distanceToTriangle(p, cage.vertices[std::size_t(f[0])], cage.vertices[std::size_t(f[1])],
+                               cage.vertices[std::size_t(f[2])]) > tolerance) {
+          ++offFace;
+          break;
+        }
+      }
+    }
+  if (offFace > 0)
+    throw CGAL::Failure_exception("GreenCage", "", __FILE__, __LINE__,
+                                  std::to_string(offFace) +
+                                      " boundary facets are not on their cage face");
   return out;
 }
 
@@ -361,7 +427,8 @@ SimplexMesh<3> meshCageInterior(const Cage3& cage, const InteriorMeshOptions& op
 
   const SizingField field(cage, options.relativeSize * diameter);
   // CGAL 5.5's Mesh_3 can stop on an inconsistency of its inexact constructions ("a facet is not
-  // in conflict with its refinement point", fixed upstream in 2025) or, rarely, leave a flat cell;
+  // in conflict with its refinement point"; seen on the 110-vertex ellipsoid cage at size 0.04; a
+  // related crash was fixed upstream in CGAL pull request 9005) or leave a flat cell;
   // then it is run again with slightly smaller sizes and another seed (each attempt deterministic).
   std::string failure;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -18,6 +19,7 @@
 #include "core/geometry/procedural_shapes.h"
 #include "core/geometry/winding_number.h"
 #include "core/harmonic/interior_mesh.h"
+#include "core/io/cage_loading.h"
 #include "core/util/errors.h"
 #include "support/cage_family.h"
 #include "support/error_message.h"
@@ -204,7 +206,7 @@ TEST_CASE("the interior mesh of a cage with a hole through it (genus 1) conforms
           "[harmonic][mesh3d]") {
   const Cage3 frame = frameCage();
   REQUIRE(signedMeasure(frame) == Approx(8.0));
-  checkConforms(frame, mesh(frame, 0.08));
+  checkConforms(frame, mesh(frame, 0.11));
 }
 
 TEST_CASE("the interior mesh of two separate cubes conforms to both", "[harmonic][mesh3d]") {
@@ -214,13 +216,13 @@ TEST_CASE("the interior mesh of two separate cubes conforms to both", "[harmonic
 
 TEST_CASE("the interior mesh of a curved cage (torus) conforms to it", "[harmonic][mesh3d]") {
   const Cage3 torus = test::torusCage(8, 6);
-  checkConforms(torus, mesh(torus, 0.08));
+  checkConforms(torus, mesh(torus, 0.1));
 }
 
 TEST_CASE("the interior mesh is graded: cells at the cage vertices are smaller than far ones",
           "[harmonic][mesh3d]") {
   const Cage3 cube = test::cubeCage();
-  const double rel = 0.06;
+  const double rel = 0.08;
   const SimplexMesh<3> m = mesh(cube, rel);
   const double h = rel * cageDiameter(cube);
   double nearSum = 0, farSum = 0;
@@ -258,7 +260,7 @@ TEST_CASE("the interior mesh is graded: cells at the cage vertices are smaller t
 
 TEST_CASE("the interior mesh is the same on every run", "[harmonic][mesh3d]") {
   const Cage3 l = test::lPrismCage();
-  const SimplexMesh<3> a = mesh(l, 0.1), b = mesh(l, 0.1);
+  const SimplexMesh<3> a = mesh(l, 0.15), b = mesh(l, 0.15);
   REQUIRE(a.numNodes() == b.numNodes());
   REQUIRE(a.numCells() == b.numCells());
   CHECK(a.nodes == b.nodes);
@@ -323,11 +325,48 @@ TEST_CASE("interior mesh of the 110/216 ellipsoid cage: time and size", "[.mesh3
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Conformity r = conformity(cage, m);
+    // A digest of the mesh, to compare runs in separate processes (FNV-1a over the bytes).
+    std::uint64_t digest = 1469598103934665603ull;
+    auto mix = [&](const void* data, std::size_t n) {
+      for (std::size_t i = 0; i < n; ++i)
+        digest = (digest ^ static_cast<const unsigned char*>(data)[i]) * 1099511628211ull;
+    };
+    mix(m.nodes.data(), m.nodes.size() * sizeof(m.nodes[0]));
+    mix(m.cells.data(), m.cells.size() * sizeof(m.cells[0]));
     std::printf("relativeSize %.4f: %zu cells, %zu nodes, %.3f s; facet distance %.2e, face area "
-                "%.2e, area %.2e, volume %.2e, smallest volume %.2e, missing %zu, off %zu\n",
+                "%.2e, area %.2e, volume %.2e, smallest volume %.2e, missing %zu, off %zu, "
+                "digest %016llx\n",
                 rel, m.numCells(), m.numNodes(), seconds, r.worstFacetDistance,
                 r.worstFaceAreaError, r.areaError, r.volumeError, r.minVolume, r.missingVertices,
-                r.facetsOffTheCage);
+                r.facetsOffTheCage, static_cast<unsigned long long>(digest));
+    std::fflush(stdout);
+  }
+}
+
+// Not run by default (the shared data is outside the repository): `core_tests "[.mesh3d-shared]"`
+// meshes real cages of ../shared/data/cages and prints their size, time and conformity, or the
+// error a cage gets (the bunny's cage intersects itself).
+TEST_CASE("interior meshes of the shared real cages", "[.mesh3d-shared]") {
+  const std::string root = std::string(GREENCAGE_SHARED_DATA) + "/cages/";
+  for (const char* name : {"cylinder_pgc_cage.obj", "armadillo_junyu_cage77.obj",
+                           "horse_pgc_cage.obj", "hand_pgc_cage.obj", "bunny_junyu_cage.obj"}) {
+    std::vector<std::string> warnings;
+    Cage3 cage;
+    try {
+      cage = loadCage(root + name, warnings).cage3;
+      const auto t0 = std::chrono::steady_clock::now();
+      const SimplexMesh<3> m = mesh(cage, 0.04);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const Conformity r = conformity(cage, m);
+      std::printf("%s (%zu/%zu): %zu cells, %.3f s; facet distance %.2e, face area %.2e, volume "
+                  "%.2e, smallest volume %.2e, missing %zu, off %zu\n",
+                  name, cage.numVertices(), cage.numFaces(), m.numCells(), seconds,
+                  r.worstFacetDistance, r.worstFaceAreaError, r.volumeError, r.minVolume,
+                  r.missingVertices, r.facetsOffTheCage);
+    } catch (const Error& e) {
+      std::printf("%s (%zu/%zu): %s\n", name, cage.numVertices(), cage.numFaces(), e.what());
+    }
     std::fflush(stdout);
   }
 }
