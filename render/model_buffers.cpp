@@ -54,7 +54,7 @@ void ModelBuffers::setModel(const SceneModel& model, bool withNormals) {
   numVertices_ = int(n);
   numTriangles_ = int(model.triangles.size());
   vertexNormals_ = VertexNormals(model.triangles, n);
-  closedSurface_ = withNormals && isClosedOrientedSurface(model.triangles, n);
+  closedSurface_ = withNormals && isClosedOrientedSurface(model.triangles, vertexNormals_.incidence());
   outwardCcw_ = !closedSurface_ || signedVolume(model.positions, model.triangles) >= 0.0;
 
   glGenVertexArrays(1, &triangleVao_);

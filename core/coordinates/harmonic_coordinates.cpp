@@ -81,17 +81,7 @@ void HarmonicCoordinates<D>::setUp(const HarmonicCoordinatesOptions& options,
   const auto t2 = std::chrono::steady_clock::now();
   grads_ = nodalGradients(mesh_, values_, nv_);
   locator_ = std::make_unique<SimplexLocator<D>>(mesh_, 1e-9 * diameter);
-  std::vector<Vec> lo(cage_.numFaces()), hi(cage_.numFaces());
-  for (std::size_t j = 0; j < cage_.numFaces(); ++j) {
-    lo[j] = hi[j] = cage_.vertices[std::size_t(cage_.faces[j][0])];
-    for (int k = 1; k < D; ++k) {
-      lo[j] = glm::min(lo[j], cage_.vertices[std::size_t(cage_.faces[j][std::size_t(k)])]);
-      hi[j] = glm::max(hi[j], cage_.vertices[std::size_t(cage_.faces[j][std::size_t(k)])]);
-    }
-    lo[j] -= Vec(onCageTolerance_);
-    hi[j] += Vec(onCageTolerance_);
-  }
-  faceGrid_ = std::make_unique<BoxGrid<D>>(lo, hi, 4.0);
+  faceGrid_ = std::make_unique<BoxGrid<D>>(cageFaceGrid(cage_, onCageTolerance_));
   const double gradientSeconds = secondsSince(t2);
   if (options.progress) options.progress("gradients", 1.0);
   const double bytes = double((values_.size() + grads_.size()) * sizeof(double)) +

@@ -33,10 +33,6 @@ const std::vector<Entry>& registry() {
   return entries;
 }
 
-}  // namespace
-
-namespace {
-
 std::string shortNumber(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", v);

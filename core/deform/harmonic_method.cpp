@@ -4,7 +4,6 @@
 #include <cstdio>
 
 #include "core/coordinates/harmonic_coordinates.h"
-#include "core/util/errors.h"
 
 namespace gc {
 
@@ -46,10 +45,7 @@ const MethodInfo& HarmonicMethod<D>::staticInfo() {
 
 template <int D>
 HarmonicMethod<D>::HarmonicMethod(const MethodOptions& options)
-    : meshSize_(options.meshSize.value_or(staticInfo().defaultMeshSize(D))) {
-  if (!(meshSize_ >= kMinMeshSize && meshSize_ <= kMaxMeshSize))
-    throw InvalidInput("--mesh-size must be in [0.001, 0.5] (relative to the cage diameter)");
-}
+    : meshSize_(options.meshSize.value_or(staticInfo().defaultMeshSize(D))) {}
 
 template <int D>
 std::unique_ptr<CoordinateKernel<D>> HarmonicMethod<D>::makeKernel(const Cage<D>& rest,

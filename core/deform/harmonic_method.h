@@ -12,7 +12,7 @@ class HarmonicMethod final : public DeformationMethod<D> {
  public:
   using Vec = typename DeformationMethod<D>::Vec;
   static const MethodInfo& staticInfo();
-  /// Throws InvalidInput when options.meshSize lies outside [kMinMeshSize, kMaxMeshSize].
+  /// options.meshSize in [kMinMeshSize, kMaxMeshSize] (makeDeformationMethod checks it).
   explicit HarmonicMethod(const MethodOptions& options);
   const MethodInfo& info() const override { return staticInfo(); }
   std::unique_ptr<CoordinateKernel<D>> makeKernel(const Cage<D>& rest,

@@ -1,6 +1,6 @@
 // Closed oriented surfaces: each directed edge looked up among the triangles around its first
-// vertex (a vertex-to-triangle incidence built by counting), in parallel: linear in the triangles,
-// a few milliseconds for a million, where sorting the edges took a tenth of a second.
+// vertex (the vertex-to-triangle incidence), in parallel: linear in the triangles (about 15 ms
+// for 346K triangles on the 2-core reference machine).
 #include "core/geometry/closed_surface.h"
 
 #include <atomic>
@@ -11,20 +11,16 @@ namespace gc {
 
 bool isClosedOrientedSurface(const std::vector<std::array<int, 3>>& triangles,
                              std::size_t numVertices) {
+  return isClosedOrientedSurface(triangles, VertexTriangles(triangles, numVertices));
+}
+
+bool isClosedOrientedSurface(const std::vector<std::array<int, 3>>& triangles,
+                             const VertexTriangles& incidence) {
   if (triangles.empty()) return false;
   for (const auto& t : triangles)
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) return false;
-  // incident[first[v] .. first[v + 1]): the triangles with vertex v.
-  std::vector<std::size_t> first(numVertices + 1, 0);
-  for (const auto& t : triangles)
-    for (int v : t) ++first[std::size_t(v) + 1];
-  for (std::size_t v = 0; v < numVertices; ++v) first[v + 1] += first[v];
-  std::vector<int> incident(first[numVertices]);
-  {
-    std::vector<std::size_t> next(first.begin(), first.end() - 1);
-    for (std::size_t t = 0; t < triangles.size(); ++t)
-      for (int v : triangles[t]) incident[next[std::size_t(v)]++] = int(t);
-  }
+  const std::vector<std::size_t>& first = incidence.first;
+  const std::vector<int>& incident = incidence.faces;
   // Whether triangle t holds the directed edge a -> b.
   const auto holds = [&](int t, int a, int b) {
     const auto& f = triangles[std::size_t(t)];

@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include "core/geometry/vertex_triangles.h"
+
 namespace gc {
 
 /// True when every directed edge (a, b) of the triangles occurs exactly once and its reverse
@@ -16,6 +18,9 @@ namespace gc {
 /// vertex) and an empty list. Indices must be valid for numVertices. Runs on every hardware thread.
 bool isClosedOrientedSurface(const std::vector<std::array<int, 3>>& triangles,
                              std::size_t numVertices);
+/// The same with the triangles' vertex incidence already built (VertexNormals has one).
+bool isClosedOrientedSurface(const std::vector<std::array<int, 3>>& triangles,
+                             const VertexTriangles& incidence);
 
 /// The signed volume enclosed by the triangles (positive when they wind counter-clockwise seen
 /// from outside, so their normals point out); meaningful for closed oriented surfaces.

@@ -7,6 +7,8 @@
 
 #include <glm/glm.hpp>
 
+#include "core/geometry/vertex_triangles.h"
+
 namespace gc {
 
 /// The sum of the (area-weighted) normals of a vertex's triangles, normalised (zero where it
@@ -20,13 +22,14 @@ class VertexNormals {
   VertexNormals(const std::vector<std::array<int, 3>>& triangles, std::size_t numVertices);
 
   const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
+  /// The vertex-triangle incidence built once (also for isClosedOrientedSurface).
+  const VertexTriangles& incidence() const { return incidence_; }
   /// Writes 3 floats per vertex of `points` (numVertices of them) to `out`.
   void compute(const std::vector<glm::dvec3>& points, float* out, int threads) const;
 
  private:
   std::vector<std::array<int, 3>> triangles_;
-  std::vector<std::size_t> first_;  ///< CSR: vertex v's triangles are faces_[first_[v]..first_[v+1])
-  std::vector<int> faces_;
+  VertexTriangles incidence_;
   mutable std::vector<glm::dvec3> faceNormals_;
 };
 

@@ -1,12 +1,34 @@
-// The hat functions of a cage face at a point: its barycentric coordinates on the face, clamped.
+// The hat functions of a cage face at a point: its barycentric coordinates on the face, clamped;
+// and the grid that finds the faces near a point.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
+#include <vector>
 
 #include "core/geometry/cage.h"
+#include "core/harmonic/box_grid.h"
 
 namespace gc {
+
+/// A bucket grid over the cage faces' bounding boxes, each padded by `pad`, so that a point
+/// within `pad` of face j finds j among its candidates.
+template <int D>
+BoxGrid<D> cageFaceGrid(const Cage<D>& cage, double pad) {
+  using Vec = typename Cage<D>::Vec;
+  const std::size_t nf = cage.numFaces();
+  std::vector<Vec> lo(nf), hi(nf);
+  for (std::size_t j = 0; j < nf; ++j) {
+    lo[j] = hi[j] = cage.vertices[std::size_t(cage.faces[j][0])];
+    for (int k = 1; k < D; ++k) {
+      lo[j] = glm::min(lo[j], cage.vertices[std::size_t(cage.faces[j][std::size_t(k)])]);
+      hi[j] = glm::max(hi[j], cage.vertices[std::size_t(cage.faces[j][std::size_t(k)])]);
+    }
+    lo[j] -= Vec(pad);
+    hi[j] += Vec(pad);
+  }
+  return BoxGrid<D>(lo, hi, 4.0);
+}
 
 /// Writes the D barycentric coordinates of p's projection onto face j (a 2D edge's (1 - t, t),
 /// a 3D triangle's three), clamped to the face and summing to 1: the hat functions of the face's

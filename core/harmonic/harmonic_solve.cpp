@@ -63,17 +63,7 @@ std::vector<double> cageHatValues(const SimplexMesh<D>& mesh, const std::vector<
   const std::size_t nv = cage.numVertices(), nf = cage.numFaces();
   // The faces' boxes, padded so that a node on a face finds it among its bucket's candidates.
   const double pad = 1e-9 * std::max(cageDiameter(cage), 1e-300);
-  std::vector<Vec> lo(nf), hi(nf);
-  for (std::size_t j = 0; j < nf; ++j) {
-    lo[j] = hi[j] = cage.vertices[std::size_t(cage.faces[j][0])];
-    for (int k = 1; k < D; ++k) {
-      lo[j] = glm::min(lo[j], cage.vertices[std::size_t(cage.faces[j][std::size_t(k)])]);
-      hi[j] = glm::max(hi[j], cage.vertices[std::size_t(cage.faces[j][std::size_t(k)])]);
-    }
-    lo[j] -= Vec(pad);
-    hi[j] += Vec(pad);
-  }
-  const BoxGrid<D> grid(lo, hi, 4.0);
+  const BoxGrid<D> grid = cageFaceGrid(cage, pad);
   std::vector<double> values(boundaryNodes.size() * nv, 0.0);
   for (std::size_t b = 0; b < boundaryNodes.size(); ++b) {
     const Vec& p = mesh.nodes[std::size_t(boundaryNodes[b])];
