@@ -10,7 +10,8 @@ declare -A allowed=(
   [coordinates]="util geometry harmonic"
   [deform]="util geometry coordinates harmonic"
   [io]="util geometry"
-  [scene]="util geometry coordinates deform io"
+  [cagegen]="util geometry io"
+  [scene]="util geometry coordinates deform io cagegen"
 )
 status=0
 for file in $(find core -name '*.cpp' -o -name '*.h'); do
