@@ -17,6 +17,8 @@ Command addDeformCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addExampleCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
+/// `cage`: a cage generated around a model (--picture: a 2D cage round a picture's shape).
+Command addCageCommand(CLI::App& app);
 /// The editor: options and positional files on the top-level command itself.
 Command addEditorOptions(CLI::App& app);
 

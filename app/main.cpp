@@ -1,4 +1,4 @@
-// greencage: the editor and the command line (coords, deform, render, bench, example); exit
+// greencage: the editor and the command line (coords, deform, render, bench, example, cage); exit
 // status 0 success, 1 internal error, 2 bad input or usage, 3 no OpenGL context (README).
 #include <cerrno>
 #include <cstdio>
@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
       "Exit status: 0 success, 1 internal error, 2 bad input or usage, 3 no OpenGL context.");
   const std::vector<gc::Command> commands = {gc::addCoordsCommand(app), gc::addDeformCommand(app),
                                              gc::addRenderCommand(app), gc::addBenchCommand(app),
-                                             gc::addExampleCommand(app)};
+                                             gc::addExampleCommand(app),
+                                             gc::addCageCommand(app)};
   const gc::Command editor = gc::addEditorOptions(app);
   try {
     app.parse(argc, argv);
