@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/io/cage_io.h"
 #include "core/io/image.h"
 #include "core/io/obj_io.h"
 #include "core/io/points_io.h"
@@ -98,7 +99,7 @@ TEST_CASE("version and help flags on every command", "[cli]") {
   const Result v = w.run("--version");
   CHECK(v.status == 0);
   CHECK_THAT(v.out, Contains("greencage"));
-  for (const std::string cmd : {"", "coords ", "deform ", "bench ", "example "}) {
+  for (const std::string cmd : {"", "coords ", "deform ", "bench ", "example ", "cage "}) {
     const Result h = w.run(cmd + "--help");
     INFO(cmd);
     CHECK(h.status == 0);
@@ -921,5 +922,88 @@ TEST_CASE("blocks: results in blocks are byte-identical to one block", "[cli][me
       fs::remove(w.path("whole" + ext));
       fs::remove(w.path("blocks" + ext));
     }
+  }
+}
+
+TEST_CASE("cage --picture: a .cage2 round the shape, its figures, bad input refused", "[cli][cage]") {
+  Workspace w;
+  // A disc of radius 14 and a 2-pixel speck on a transparent 64 x 40 picture.
+  gc::Image picture(64, 40);
+  int pixels = 0;
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const double dx = x + 0.5 - 20, dy = y + 0.5 - 20;
+      const bool in = dx * dx + dy * dy <= 14.0 * 14.0 || (y == 30 && (x == 55 || x == 56));
+      std::uint8_t* p = picture.pixel(x, y);
+      p[0] = 200;
+      p[1] = 80;
+      p[2] = 20;
+      p[3] = in ? 255 : 0;
+      pixels += in ? 1 : 0;
+    }
+  gc::writePngFile(w.path("shape.png"), picture);
+
+  const Result r = w.run("cage --picture shape.png --out c.cage2 --vertices 16 --offset 3");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Contains("shape: " + std::to_string(pixels) +
+                             " pixels (from alpha), 2 components, 0 holes"));
+  CHECK_THAT(r.err, Contains("2 outer loops, 0 hole loops"));
+  CHECK_THAT(r.err, Contains("distance from the cage to the shape: min"));
+  CHECK_THAT(r.err, Contains("time:"));
+  const gc::CageFile cage = gc::readCageFile(w.path("c.cage2"));
+  CHECK(cage.dim == 2);
+  REQUIRE(cage.loops.size() == 2);
+  CHECK(cage.vertices.size() <= 16);
+  // The disc's loop lies round (20, 40 - 20) in world units (y up), within the offset and a pixel.
+  double minX = 1e9, maxX = -1e9;
+  for (int v : cage.loops[0]) {
+    minX = std::min(minX, cage.vertices[std::size_t(v)].x);
+    maxX = std::max(maxX, cage.vertices[std::size_t(v)].x);
+  }
+  CHECK(minX >= 6 - 3 - 1);
+  CHECK(minX <= 6 - 2);
+  CHECK(maxX >= 34 + 2);
+  CHECK(maxX <= 34 + 3 + 1);
+
+  // OBJ polylines, and .cage2 text on standard output.
+  REQUIRE(w.run("cage --picture shape.png --out c.obj").status == 0);
+  CHECK(gc::readCageFile(w.path("c.obj")).loops.size() == 2);
+  const Result out = w.run("cage --picture shape.png --out - --vertices 10");
+  REQUIRE(out.status == 0);
+  CHECK(gc::parseCage2(out.out, "stdout").loops.size() == 2);
+
+  // Too few vertices for two loops: still a cage, with a warning.
+  const Result few = w.run("cage --picture shape.png --out few.cage2 --vertices 4");
+  CHECK(few.status == 0);
+  CHECK_THAT(few.err, Contains("warning: the shape needs more than 4 vertices"));
+
+  gc::Image empty(20, 10);
+  gc::writePngFile(w.path("empty.png"), empty);
+  w.write("notes.txt", "not a picture\n");
+  const std::size_t before = w.fileCount();
+  struct Case {
+    std::string args, mention;
+  };
+  const std::vector<Case> cases = {
+      {"cage --picture empty.png --out o.cage2", "empty.png: picture cage: the picture has no shape"},
+      {"cage --picture missing.png --out o.cage2", "missing.png"},
+      {"cage --picture notes.txt --out o.cage2", "notes.txt"},
+      {"cage --picture shape.png --out o.txt", "o.txt: a 2D cage is written as .cage2 or .obj"},
+      {"cage --picture shape.png --out o.cage2 --vertices 2", "the vertex count must be 3..100000"},
+      {"cage --picture shape.png --out o.cage2 --offset 0", "the margin must be 1..1000 pixels"},
+      {"cage --picture shape.png --out o.cage2 --alpha-threshold 300", "alpha threshold"},
+      {"cage --picture shape.png --out o.cage2 --shape-from paint", "--shape-from"},
+      {"cage --picture shape.png", "--out"},
+      {"cage --out o.cage2", "--picture"},
+  };
+  for (const auto& c : cases) {
+    const Result bad = w.run(c.args);
+    INFO(c.args << "\nstderr: " << bad.err);
+    CHECK(bad.status == 2);
+    CHECK(countLines(bad.err) == 1);
+    CHECK_THAT(bad.err, Contains(c.mention));
+    CHECK(w.fileCount() == before);
   }
 }
