@@ -49,6 +49,10 @@ double addedCost(const glm::dvec2& b0, const glm::dvec2& apex, const glm::dvec2&
   return std::max(area, height * height);
 }
 
+/// No step may add more than this times the area its (outer) loop has: a speck's loop does not
+/// become a long triangle reaching across the picture for a budget the shape cannot meet.
+constexpr double kMaxGrowth = 1.0;
+
 enum StepKind { kRemoveVertex = 0, kCollapseEdge = 1, kDropHole = 2 };
 
 struct Step {
@@ -101,6 +105,7 @@ class Simplifier {
       loopSize_.push_back(n);
       loopStart_.push_back(first);
       loopHole_.push_back(twiceArea < 0.0);
+      loopTwiceArea_.push_back(twiceArea);
       count_ += std::size_t(n);
     }
   }
@@ -321,6 +326,13 @@ class Simplifier {
 
   // ---- steps -------------------------------------------------------------------------------------
 
+  /// Whether adding `area` to the region keeps within kMaxGrowth of the loop's area (holes only
+  /// shrink: any step on them is within it).
+  bool growthAllowed(int loop, double area) const {
+    return loopHole_[std::size_t(loop)] ||
+           area <= kMaxGrowth * 0.5 * loopTwiceArea_[std::size_t(loop)];
+  }
+
   bool removable(int v, double& cost) const {
     if (loopSize_[std::size_t(loop_[std::size_t(v)])] <= 3) return false;
     const int u = prev_[std::size_t(v)], w = next_[std::size_t(v)];
@@ -336,6 +348,7 @@ class Simplifier {
       if (!keepFree(U, V, W)) return false;
       cost = -triangleArea(U, V, W);
     } else {
+      if (!growthAllowed(loop_[std::size_t(v)], triangleArea(U, V, W))) return false;
       cost = addedCost(U, V, W);
     }
     return true;
@@ -379,6 +392,8 @@ class Simplifier {
       }
     }
     if (!found) return false;
+    const double added = triangleArea(A, p, B) + triangleArea(PA, A, p) + triangleArea(p, B, NB);
+    if (!growthAllowed(loop_[std::size_t(a)], added)) return false;
     // The result pa -> p -> nb must not fold back on itself.
     const CGAL::Orientation turn = orient(PA, p, NB);
     if (turn == CGAL::COLLINEAR && !strictlyBetween(PA, p, NB)) return false;
@@ -474,6 +489,9 @@ class Simplifier {
     if (s.kind == kRemoveVertex) {
       if (!removable(s.a, cost)) return false;
       const int u = prev_[std::size_t(s.a)], w = next_[std::size_t(s.a)];
+      loopTwiceArea_[std::size_t(loop_[std::size_t(s.a)])] -=
+          cross(pos_[std::size_t(s.a)] - pos_[std::size_t(u)],
+                pos_[std::size_t(w)] - pos_[std::size_t(u)]);
       kill(s.a);
       link(u, w);
       evaluateAround(u, w);
@@ -484,6 +502,10 @@ class Simplifier {
       if (!collapsible(s.a, p, cost)) return false;
       const int pa = prev_[std::size_t(s.a)], nb = next_[std::size_t(s.b)];
       const int l = loop_[std::size_t(s.a)];
+      const glm::dvec2 PA = pos_[std::size_t(pa)], A = pos_[std::size_t(s.a)];
+      const glm::dvec2 B = pos_[std::size_t(s.b)], NB = pos_[std::size_t(nb)];
+      loopTwiceArea_[std::size_t(l)] +=
+          cross(PA, p) + cross(p, NB) - cross(PA, A) - cross(A, B) - cross(B, NB);
       kill(s.a);
       kill(s.b);
       const int q = addVertex(p, l);
@@ -520,6 +542,7 @@ class Simplifier {
   unsigned query_ = 0;
   std::vector<int> loopSize_, loopStart_;
   std::vector<char> loopHole_;
+  std::vector<double> loopTwiceArea_;  ///< signed, kept up to date step by step
   std::size_t count_ = 0;
 
   std::priority_queue<Step, std::vector<Step>, std::greater<Step>> heap_;

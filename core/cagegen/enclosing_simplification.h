@@ -28,7 +28,8 @@ struct EnclosingSimplification {
 /// - replacing an edge and its two ends by the point where the neighbouring edges' lines meet
 ///   outside (the triangle between joins the region);
 /// - dropping a hole loop of 3 vertices (it joins the region),
-/// where a step's cost is the area it adds (or minus the area it removes), until at most
+/// where a step's cost is the area it adds (or minus the area it removes; a spike's squared
+/// reach when larger) and no step adds more than the area its outer loop has, until at most
 /// `targetVertices` are left and the cheapest step costs more than `freeArea` (steps up to that
 /// area, e.g. half a pixel of staircase, are taken even under the budget), or no step is left.
 /// A step is taken only when, decided with exact predicates, no cell of `keep` meets the interior

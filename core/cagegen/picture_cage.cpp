@@ -12,7 +12,7 @@
 
 #include "core/cagegen/enclosing_simplification.h"
 #include "core/cagegen/pixel_region.h"
-#include "core/geometry/cage_validation.h"
+#include "core/geometry/cage_validation.h"  // cageFromLoops
 #include "core/util/errors.h"
 
 namespace gc {
@@ -148,12 +148,12 @@ Cage2 generatePictureCage(const Image& picture, const PictureCageOptions& option
     (simple.isHole[l] ? r.holeLoops : r.outerLoops) += 1;
     loops.push_back(std::move(loop));
   }
+  // Loops come out oriented and nested as they went in (simplifyEnclosing keeps them apart);
+  // the signs are checked here, the nesting by the tests (validateCage's is quadratic in loops).
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if ((areas[order[k]] > 0.0) == bool(simple.isHole[order[k]]))
+      throw std::logic_error("picture cage: a generated loop has the wrong orientation");
   Cage2 cage = cageFromLoops(vertices, loops);
-  std::vector<std::string> warnings;
-  validateCage(cage, "picture cage", warnings);
-  if (!warnings.empty())
-    throw std::logic_error("picture cage: a generated loop has the wrong orientation: " +
-                           warnings.front());
 
   if (report != nullptr) {
     r.shapeFromAlpha = shape.fromAlpha;
