@@ -117,10 +117,20 @@ Cage2 generatePictureCage(const Image& picture, const PictureCageOptions& option
   if (shape.pixelCount == shape.mask.size())
     throw InvalidInput(emptyShapeMessage(shape, options.shape, true));
 
-  PixelRegion region = grownShape(shape, options.margin);
+  // Large pictures are traced in blocks; the cage is scaled back exactly (an integer factor).
+  int f = 1;
+  while (std::size_t((shape.width + f - 1) / f) * std::size_t((shape.height + f - 1) / f) >
+         std::max<std::size_t>(1, options.maxTracedPixels))
+    ++f;
+  PictureShape blocks;
+  if (f > 1) blocks = coarsenedShape(shape, f);
+  const PictureShape& traced = f > 1 ? blocks : shape;
+  const double margin = std::max(1.0, options.margin / f);
+
+  PixelRegion region = grownShape(traced, margin);
   resolveCornerContacts(region);
   const std::size_t minHole =
-      std::max<std::size_t>(4, std::size_t(std::ceil(options.margin * options.margin)));
+      std::max<std::size_t>(4, std::size_t(std::ceil(margin * margin)));
   fillSmallHoles(region, minHole);
   const EnclosingSimplification simple =
       simplifyEnclosing(regionBoundaryLoops(region), region, std::size_t(options.vertices));
@@ -134,7 +144,10 @@ Cage2 generatePictureCage(const Image& picture, const PictureCageOptions& option
     if (simple.isHole[a] != simple.isHole[b]) return !simple.isHole[a];
     return std::abs(areas[a]) > std::abs(areas[b]);
   });
+  // Grid to picture world: blocks' world frame, then the blocks scaled by f with their top row
+  // at the picture's top.
   const glm::dvec2 shift(region.pad, region.pad);
+  const glm::dvec2 offset(0.0, double(shape.height) - double(f) * traced.height);
   std::vector<glm::dvec2> vertices;
   std::vector<std::vector<int>> loops;
   PictureCageReport r;
@@ -142,7 +155,7 @@ Cage2 generatePictureCage(const Image& picture, const PictureCageOptions& option
     std::vector<int> loop;
     for (const glm::dvec2& p : simple.loops[l]) {
       loop.push_back(int(vertices.size()));
-      vertices.push_back(p - shift);
+      vertices.push_back(double(f) * (p - shift) + offset);
     }
     r.loopVertices.push_back(int(loop.size()));
     (simple.isHole[l] ? r.holeLoops : r.outerLoops) += 1;
@@ -159,20 +172,22 @@ Cage2 generatePictureCage(const Image& picture, const PictureCageOptions& option
     r.shapeFromAlpha = shape.fromAlpha;
     r.borderColour = shape.borderColour;
     r.shapePixels = shape.pixelCount;
-    const ShapeTopology topology = shapeTopology(shape);
+    r.blockSize = f;
+    const ShapeTopology topology = shapeTopology(traced);
     r.shapeComponents = topology.components;
     r.shapeHoles = topology.holes;
     r.vertices = cage.vertices.size();
     r.requestedVertices = options.vertices;
     r.budgetMet = r.vertices <= std::size_t(options.vertices);
-    const ShapeDistance distance(shape);
+    const ShapeDistance distance(traced);
     double sum = 0.0, lo = std::numeric_limits<double>::infinity(), hi = 0.0;
     std::size_t samples = 0;
     for (const auto& face : cage.faces) {
       const glm::dvec2 a = cage.vertices[std::size_t(face[0])], b = cage.vertices[std::size_t(face[1])];
-      const int n = std::max(1, int(std::ceil(glm::length(b - a) / 0.5)));
+      const int n = std::max(1, int(std::ceil(glm::length(b - a) / (0.5 * f))));
       for (int k = 0; k < n; ++k) {
-        const double d = distance(a + (b - a) * (double(k) / n));
+        const glm::dvec2 q = a + (b - a) * (double(k) / n);
+        const double d = f * distance((q - offset) / double(f));
         sum += d;
         lo = std::min(lo, d);
         hi = std::max(hi, d);
@@ -203,6 +218,13 @@ std::string describePictureCageReport(const PictureCageReport& r) {
                   r.shapeComponents, r.shapeComponents == 1 ? "" : "s", r.shapeHoles,
                   r.shapeHoles == 1 ? "" : "s");
   text += line;
+  if (r.blockSize > 1) {
+    std::snprintf(line, sizeof line,
+                  "traced in blocks of %d x %d pixels (components, holes and distances of the "
+                  "blocks)\n",
+                  r.blockSize, r.blockSize);
+    text += line;
+  }
   std::string perLoop;
   for (std::size_t l = 0; l < r.loopVertices.size(); ++l)
     perLoop += (l ? " " : "") + std::to_string(r.loopVertices[l]);

@@ -18,6 +18,9 @@ struct PictureCageOptions {
   int vertices = 24;          ///< about this many vertices over all loops, 3..100000
   double margin = 4.0;        ///< pixels, 1..1000: how far the cage keeps from the shape
   PictureShapeOptions shape;  ///< what the shape is (alpha threshold, colour tolerance)
+  /// A picture of more pixels is traced in blocks of f x f pixels, f the least that brings it
+  /// under this (a block is shape when any of its pixels is), the margin then in blocks too.
+  std::size_t maxTracedPixels = std::size_t{1} << 24;
 };
 
 /// The figures of a generated cage.
@@ -41,6 +44,9 @@ struct PictureCageReport {
   double maxDistance = 0.0;
   double meanDistance = 0.0;
   double seconds = 0.0;  ///< time taken, the report's own measurements included
+  /// 1, or the f of f x f blocks a large picture was traced in (PictureCageOptions::
+  /// maxTracedPixels); components, holes and distances are then those of the blocks.
+  int blockSize = 1;
 };
 
 /// A cage around the shape of `picture` (pictureShape(picture, options.shape)), in the world
@@ -48,7 +54,8 @@ struct PictureCageReport {
 /// the top), so that it can be a 2D scene's cage as it is. Outer loops counter-clockwise, holes
 /// clockwise, every loop simple, no two loops touching.
 /// - Every shape pixel (its whole unit square) is strictly inside (winding number 1), and the
-///   cage keeps about `margin` pixels from it (never less than margin - 1).
+///   cage keeps about `margin` pixels from it (never less than margin - 1; for a picture traced
+///   in blocks, margin - blockSize).
 /// - Separate shapes get separate outer loops unless they lie closer than twice the margin (one
 ///   loop then goes round them); a hole of the shape gets a hole loop when it is wider than
 ///   about twice the margin; no shape pixel is left out, a one-pixel speck included.

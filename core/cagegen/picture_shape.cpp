@@ -42,6 +42,20 @@ std::array<int, 3> medianBorderColour(const Image& picture) {
 
 }  // namespace
 
+PictureShape coarsenedShape(const PictureShape& shape, int factor) {
+  PictureShape c;
+  c.fromAlpha = shape.fromAlpha;
+  c.borderColour = shape.borderColour;
+  c.width = (shape.width + factor - 1) / factor;
+  c.height = (shape.height + factor - 1) / factor;
+  c.mask.assign(std::size_t(c.width) * std::size_t(c.height), 0);
+  for (int y = 0; y < shape.height; ++y)
+    for (int x = 0; x < shape.width; ++x)
+      if (shape.at(x, y)) c.mask[std::size_t(y / factor) * c.width + x / factor] = 1;
+  c.pixelCount = std::size_t(std::count(c.mask.begin(), c.mask.end(), 1));
+  return c;
+}
+
 PictureShape pictureShape(const Image& picture, const PictureShapeOptions& options) {
   if (picture.width <= 0 || picture.height <= 0)
     throw InvalidInput("picture cage: the picture has no pixels (" +

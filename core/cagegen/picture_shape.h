@@ -40,6 +40,11 @@ struct PictureShape {
   bool at(int x, int y) const { return mask[std::size_t(y) * width + x] != 0; }
 };
 
+/// The shape in blocks of factor x factor pixels (factor >= 1; the last row and column of blocks
+/// may be cut by the picture's edge): a block is shape when any of its pixels is. The border
+/// colour and source are kept; pixelCount counts blocks.
+PictureShape coarsenedShape(const PictureShape& shape, int factor);
+
 /// The shape of `picture` as `options` tell it. InvalidInput for an empty or inconsistent
 /// picture or options out of range; an empty or all-covering shape is not an error here.
 PictureShape pictureShape(const Image& picture, const PictureShapeOptions& options);

@@ -1,5 +1,5 @@
-// Pixel regions: the shape on a padded grid, grown by an exact distance transform (Felzenszwalb
-// and Huttenlocher's lower envelope of parabolas), corner contacts, holes and boundary tracing.
+// Pixel regions: the shape on a padded grid, grown by exact Euclidean distances (separable: columns,
+// then intervals along rows), corner contacts, holes (pieces found by runs) and boundary tracing.
 #include "core/cagegen/pixel_region.h"
 
 #include <algorithm>
@@ -12,106 +12,127 @@ namespace gc {
 
 namespace {
 
-/// The connected pieces of the cells equal to `value`.
+/// The connected pieces of the cells equal to `value`, found by runs: each row's maximal runs of
+/// such cells, joined to the overlapping runs of the row below (with 8-connectivity also to those
+/// touching diagonally) by union-find.
 struct Pieces {
-  std::vector<int> label;             ///< per cell: its piece, -1 for cells of the other value
-  std::vector<std::size_t> size;      ///< per piece: cells
-  std::vector<char> reachesEdge;      ///< per piece: holds a cell of the grid's outermost ring
+  struct Run {
+    int row, x0, x1;  ///< cells x0 .. x1 - 1 of the row
+  };
+  std::vector<Run> runs;
+  std::vector<int> piece;                ///< per run: its piece
+  std::vector<std::size_t> size;         ///< per piece: cells
+  std::vector<char> reachesEdge;         ///< per piece: holds a cell of the grid's outermost ring
 };
 
 Pieces labelPieces(const std::vector<std::uint8_t>& cells, int w, int h, std::uint8_t value,
                    bool eightConnected) {
   Pieces pieces;
-  pieces.label.assign(cells.size(), -1);
-  std::vector<int> stack;
-  for (std::size_t start = 0; start < cells.size(); ++start) {
-    if (cells[start] != value || pieces.label[start] >= 0) continue;
-    const int id = int(pieces.size.size());
-    std::size_t size = 0;
-    bool edge = false;
-    pieces.label[start] = id;
-    stack.push_back(int(start));
-    while (!stack.empty()) {
-      const int c = stack.back();
-      stack.pop_back();
-      ++size;
-      const int x = c % w, y = c / w;
-      if (x == 0 || y == 0 || x == w - 1 || y == h - 1) edge = true;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          if ((dx == 0 && dy == 0) || (!eightConnected && dx != 0 && dy != 0)) continue;
-          const int nx = x + dx, ny = y + dy;
-          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-          const std::size_t n = std::size_t(ny) * w + nx;
-          if (cells[n] != value || pieces.label[n] >= 0) continue;
-          pieces.label[n] = id;
-          stack.push_back(int(n));
-        }
+  std::vector<std::size_t> rowStart(std::size_t(h) + 1, 0);
+  for (int r = 0; r < h; ++r) {
+    rowStart[std::size_t(r)] = pieces.runs.size();
+    const std::uint8_t* row = &cells[std::size_t(r) * w];
+    for (int x = 0; x < w;) {
+      if (row[x] != value) {
+        ++x;
+        continue;
+      }
+      const int x0 = x;
+      while (x < w && row[x] == value) ++x;
+      pieces.runs.push_back({r, x0, x});
     }
-    pieces.size.push_back(size);
-    pieces.reachesEdge.push_back(edge);
+  }
+  rowStart[std::size_t(h)] = pieces.runs.size();
+  std::vector<int> parent(pieces.runs.size());
+  for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = int(k);
+  const auto find = [&](int k) {
+    while (parent[std::size_t(k)] != k) k = parent[std::size_t(k)] = parent[std::size_t(parent[std::size_t(k)])];
+    return k;
+  };
+  const int reach = eightConnected ? 1 : 0;
+  for (int r = 1; r < h; ++r) {
+    std::size_t a = rowStart[std::size_t(r) - 1], b = rowStart[std::size_t(r)];
+    const std::size_t aEnd = rowStart[std::size_t(r)], bEnd = rowStart[std::size_t(r) + 1];
+    while (a < aEnd && b < bEnd) {
+      const Pieces::Run &ra = pieces.runs[a], &rb = pieces.runs[b];
+      if (ra.x0 < rb.x1 + reach && rb.x0 < ra.x1 + reach) {
+        const int pa = find(int(a)), pb = find(int(b));
+        if (pa != pb) parent[std::size_t(std::max(pa, pb))] = std::min(pa, pb);
+      }
+      if (ra.x1 < rb.x1) ++a; else ++b;
+    }
+  }
+  pieces.piece.resize(pieces.runs.size());
+  std::vector<int> id(pieces.runs.size(), -1);
+  for (std::size_t k = 0; k < pieces.runs.size(); ++k) {
+    const int root = find(int(k));
+    if (id[std::size_t(root)] < 0) {
+      id[std::size_t(root)] = int(pieces.size.size());
+      pieces.size.push_back(0);
+      pieces.reachesEdge.push_back(0);
+    }
+    const int p = id[std::size_t(root)];
+    pieces.piece[k] = p;
+    const Pieces::Run& run = pieces.runs[k];
+    pieces.size[std::size_t(p)] += std::size_t(run.x1 - run.x0);
+    if (run.row == 0 || run.row == h - 1 || run.x0 == 0 || run.x1 == w)
+      pieces.reachesEdge[std::size_t(p)] = 1;
   }
   return pieces;
 }
 
-constexpr double kFar = 1e300;
-
-/// Squared Euclidean distance from each cell's centre to the nearest inside cell's centre (kFar
-/// when there is none): exact, two separable passes.
-std::vector<double> squaredDistanceTransform(const PixelRegion& region) {
+/// Sets exactly the cells whose centre lies within sqrt(reach2) of an inside cell's centre: per
+/// column the distance d to the nearest inside cell (clamped to `cap`, cap^2 > reach2: farther
+/// ones cannot reach), then per row the union of the intervals [i - t, i + t] that each column
+/// i reaches, t the largest integer with t^2 + d^2 <= reach2 (Euclidean distances exactly).
+void growByDistance(PixelRegion& region, double reach2, int cap) {
   const int w = region.width, h = region.height;
-  std::vector<double> g(region.cells.size(), kFar);
-  // Columns: distance to the nearest inside cell in the same column.
-  for (int i = 0; i < w; ++i) {
-    int last = -1;
-    for (int r = 0; r < h; ++r) {
-      if (region.at(i, r)) last = r;
-      if (last >= 0) g[std::size_t(r) * w + i] = double(r - last);
-    }
-    last = -1;
-    for (int r = h - 1; r >= 0; --r) {
-      if (region.at(i, r)) last = r;
-      double& d = g[std::size_t(r) * w + i];
-      if (last >= 0) d = std::min(d, double(last - r));
-      if (d < kFar) d *= d;
-    }
-  }
-  // Rows: the lower envelope of the parabolas (x - q)^2 + g(q) over the row's finite sites.
-  std::vector<double> out(g.size(), kFar);
-  std::vector<int> v(std::size_t(w) + 1);
-  std::vector<double> z(std::size_t(w) + 2);
+  std::vector<std::int32_t> d(region.cells.size());
+  std::vector<std::int32_t> last(std::size_t(w), -(cap + 1));
   for (int r = 0; r < h; ++r) {
-    const double* f = &g[std::size_t(r) * w];
-    int k = -1;
-    for (int q = 0; q < w; ++q) {
-      if (f[q] >= kFar) continue;
-      if (k < 0) {
-        k = 0;
-        v[0] = q;
-        z[0] = -kFar;
-        z[1] = kFar;
-        continue;
-      }
-      // z[0] is below every intersection, so the loop stops at k = 0 at the latest.
-      const auto meet = [&](int p) {
-        return ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * (q - p));
-      };
-      double s = meet(v[std::size_t(k)]);
-      while (s <= z[std::size_t(k)]) s = meet(v[std::size_t(--k)]);
-      ++k;
-      v[std::size_t(k)] = q;
-      z[std::size_t(k)] = s;
-      z[std::size_t(k) + 1] = kFar;
-    }
-    if (k < 0) continue;
-    int j = 0;
-    for (int q = 0; q < w; ++q) {
-      while (z[std::size_t(j) + 1] < q) ++j;
-      const int p = v[std::size_t(j)];
-      out[std::size_t(r) * w + q] = double(q - p) * (q - p) + f[p];
+    const std::uint8_t* row = &region.cells[std::size_t(r) * w];
+    std::int32_t* out = &d[std::size_t(r) * w];
+    for (int i = 0; i < w; ++i) {
+      if (row[i]) last[std::size_t(i)] = r;
+      out[i] = std::min(cap, r - last[std::size_t(i)]);
     }
   }
-  return out;
+  std::fill(last.begin(), last.end(), h + cap + 1);
+  for (int r = h - 1; r >= 0; --r) {
+    const std::uint8_t* row = &region.cells[std::size_t(r) * w];
+    std::int32_t* out = &d[std::size_t(r) * w];
+    for (int i = 0; i < w; ++i) {
+      if (row[i]) last[std::size_t(i)] = r;
+      out[i] = std::min(out[i], std::min(cap, last[std::size_t(i)] - r));
+    }
+  }
+  // halfWidth[k]: the largest t with t^2 + k^2 <= reach2, -1 when k^2 > reach2.
+  std::vector<int> halfWidth(std::size_t(cap) + 1, -1);
+  for (int k = 0; k <= cap; ++k) {
+    const double room = reach2 - double(k) * k;
+    if (room < 0.0) continue;
+    int t = int(std::sqrt(room));
+    while (double(t + 1) * (t + 1) <= room) ++t;
+    while (t > 0 && double(t) * t > room) --t;
+    halfWidth[std::size_t(k)] = t;
+  }
+  std::vector<int> change(std::size_t(w) + 1);
+  for (int r = 0; r < h; ++r) {
+    const std::int32_t* dist = &d[std::size_t(r) * w];
+    std::fill(change.begin(), change.end(), 0);
+    for (int i = 0; i < w; ++i) {
+      const int t = halfWidth[std::size_t(dist[i])];
+      if (t < 0) continue;
+      ++change[std::size_t(std::max(0, i - t))];
+      --change[std::size_t(std::min(w, i + t + 1))];
+    }
+    std::uint8_t* row = &region.cells[std::size_t(r) * w];
+    int covering = 0;
+    for (int i = 0; i < w; ++i) {
+      covering += change[std::size_t(i)];
+      row[i] = covering > 0 ? 1 : 0;
+    }
+  }
 }
 
 bool cornerContact(const PixelRegion& region, int i, int r, int& fillI, int& fillR) {
@@ -153,30 +174,38 @@ PixelRegion shapeRegion(const PictureShape& shape, int pad) {
 PixelRegion grownShape(const PictureShape& shape, double margin) {
   const int pad = int(std::floor(margin + 0.5)) + 2;
   PixelRegion region = shapeRegion(shape, pad);
-  const std::vector<double> d2 = squaredDistanceTransform(region);
-  const double reach = (margin + 0.5) * (margin + 0.5);
-  for (std::size_t c = 0; c < d2.size(); ++c) region.cells[c] = d2[c] <= reach ? 1 : 0;
+  growByDistance(region, (margin + 0.5) * (margin + 0.5), int(std::ceil(margin + 0.5)) + 1);
   return region;
 }
 
 std::size_t resolveCornerContacts(PixelRegion& region) {
-  std::vector<int> work;  // lower-left cells of 2x2 blocks to look at
-  for (int r = 0; r + 1 < region.height; ++r)
-    for (int i = 0; i + 1 < region.width; ++i) work.push_back(r * region.width + i);
   std::size_t added = 0;
-  while (!work.empty()) {
-    const int c = work.back();
-    work.pop_back();
+  std::vector<int> work;  // lower-left cells of 2x2 blocks to look at again
+  const auto fix = [&](int i, int r) {
     int fi = 0, fr = 0;
-    if (!cornerContact(region, c % region.width, c / region.width, fi, fr)) continue;
+    if (!cornerContact(region, i, r, fi, fr)) return;
     region.cells[std::size_t(fr) * region.width + fi] = 1;
     ++added;
     for (int dr = -1; dr <= 0; ++dr)
       for (int di = -1; di <= 0; ++di) {
-        const int i = fi + di, r = fr + dr;
-        if (i >= 0 && r >= 0 && i + 1 < region.width && r + 1 < region.height)
-          work.push_back(r * region.width + i);
+        const int bi = fi + di, br = fr + dr;
+        if (bi >= 0 && br >= 0 && bi + 1 < region.width && br + 1 < region.height)
+          work.push_back(br * region.width + bi);
       }
+  };
+  for (int r = 0; r + 1 < region.height; ++r) {
+    const std::uint8_t* lo = &region.cells[std::size_t(r) * region.width];
+    const std::uint8_t* hi = lo + region.width;
+    for (int i = 0; i + 1 < region.width; ++i) {
+      // Only blocks with exactly two cells inside, on a diagonal, need a look.
+      if ((lo[i] ^ hi[i + 1]) | (lo[i + 1] ^ hi[i]) || lo[i] == lo[i + 1]) continue;
+      fix(i, r);
+      while (!work.empty()) {
+        const int c = work.back();
+        work.pop_back();
+        fix(c % region.width, c / region.width);
+      }
+    }
   }
   return added;
 }
@@ -190,9 +219,12 @@ int fillSmallHoles(PixelRegion& region, std::size_t minPixels) {
       fill[p] = 1;
       ++filled;
     }
-  if (filled == 0) return 0;
-  for (std::size_t c = 0; c < region.cells.size(); ++c)
-    if (outside.label[c] >= 0 && fill[std::size_t(outside.label[c])]) region.cells[c] = 1;
+  for (std::size_t k = 0; k < outside.runs.size(); ++k)
+    if (fill[std::size_t(outside.piece[k])]) {
+      const Pieces::Run& run = outside.runs[k];
+      std::fill_n(&region.cells[std::size_t(run.row) * region.width + run.x0], run.x1 - run.x0,
+                  std::uint8_t{1});
+    }
   return filled;
 }
 

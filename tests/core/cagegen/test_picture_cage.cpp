@@ -148,7 +148,7 @@ Generated generateAndCheck(const Image& picture, const PictureCageOptions& optio
   CHECK(sum == g.cage.vertices.size());
   CHECK(g.report.loopVertices.size() == std::size_t(g.report.outerLoops + g.report.holeLoops));
   CHECK(g.report.shapePixels == g.shape.pixelCount);
-  CHECK(g.report.minDistance >= options.margin - 1.0);
+  CHECK(g.report.minDistance >= options.margin - g.report.blockSize);
   CHECK(g.report.maxDistance >= g.report.meanDistance);
   CHECK(g.report.meanDistance >= g.report.minDistance);
   return g;
@@ -392,6 +392,28 @@ TEST_CASE("picture cage: seeded random blobs, rings and specks", "[core][picture
         INFO("trial " << trial << ", vertices " << n << ", margin " << margin);
         generateAndCheck(picture, withVertices(n, margin));
       }
+  }
+}
+
+TEST_CASE("picture cage: large pictures are traced in blocks, the guarantees kept",
+          "[core][picture-cage]") {
+  // 91 x 79 pixels over a limit of 600 are traced in blocks of 4 (23 x 20 blocks); the shape
+  // touches the right and bottom edges, where the blocks are cut by the picture's edge.
+  const auto shape = [](double x, double y) {
+    return disc(40, 35, 20)(x, y) || (x > 80 && y > 60) || (int(x) == 5 && int(y) == 5);
+  };
+  PictureCageOptions o;
+  o.maxTracedPixels = 600;
+  o.vertices = 40;
+  const Generated g = generateAndCheck(pictureOf(91, 79, shape), o);
+  CHECK(g.report.blockSize == 4);
+  CHECK(g.report.outerLoops == 3);
+  CHECK(g.report.shapePixels == g.shape.pixelCount);
+  CHECK_THAT(describePictureCageReport(g.report), Contains("traced in blocks of 4 x 4 pixels"));
+  // Blocks of 4 are exact: vertices land on a grid of 4/64 pixel.
+  for (const auto& v : g.cage.vertices) {
+    CHECK(std::fmod(v.x * 16.0, 1.0) == 0.0);
+    CHECK(std::fmod((v.y - (79 - 4 * 20)) * 16.0, 1.0) == 0.0);
   }
 }
 
