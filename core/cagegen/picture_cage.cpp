@@ -131,7 +131,8 @@ Cage2 generatePictureCage(const Image& picture, const PictureCageOptions& option
   resolveCornerContacts(region);
   const std::size_t minHole =
       std::max<std::size_t>(4, std::size_t(std::ceil(margin * margin)));
-  fillSmallHoles(region, minHole);
+  const PixelRegion shapeHoles = shapeHoleCells(traced, region.pad);
+  fillHoles(region, minHole, &shapeHoles);
   const EnclosingSimplification simple =
       simplifyEnclosing(regionBoundaryLoops(region), region, std::size_t(options.vertices));
 

@@ -210,12 +210,33 @@ std::size_t resolveCornerContacts(PixelRegion& region) {
   return added;
 }
 
-int fillSmallHoles(PixelRegion& region, std::size_t minPixels) {
+PixelRegion shapeHoleCells(const PictureShape& shape, int pad) {
+  PixelRegion holes = shapeRegion(shape, pad);
+  const Pieces background = labelPieces(holes.cells, holes.width, holes.height, 0, false);
+  std::fill(holes.cells.begin(), holes.cells.end(), std::uint8_t{0});
+  for (std::size_t k = 0; k < background.runs.size(); ++k)
+    if (!background.reachesEdge[std::size_t(background.piece[k])]) {
+      const Pieces::Run& run = background.runs[k];
+      std::fill_n(&holes.cells[std::size_t(run.row) * holes.width + run.x0], run.x1 - run.x0,
+                  std::uint8_t{1});
+    }
+  return holes;
+}
+
+int fillHoles(PixelRegion& region, std::size_t minPixels, const PixelRegion* holesOnly) {
   const Pieces outside = labelPieces(region.cells, region.width, region.height, 0, false);
+  std::vector<char> meetsHole(outside.size.size(), holesOnly == nullptr ? 1 : 0);
+  if (holesOnly != nullptr)
+    for (std::size_t k = 0; k < outside.runs.size(); ++k) {
+      const Pieces::Run& run = outside.runs[k];
+      const std::uint8_t* row = &holesOnly->cells[std::size_t(run.row) * region.width];
+      if (std::find(row + run.x0, row + run.x1, std::uint8_t{1}) != row + run.x1)
+        meetsHole[std::size_t(outside.piece[k])] = 1;
+    }
   int filled = 0;
   std::vector<char> fill(outside.size.size(), 0);
   for (std::size_t p = 0; p < outside.size.size(); ++p)
-    if (!outside.reachesEdge[p] && outside.size[p] < minPixels) {
+    if (!outside.reachesEdge[p] && (outside.size[p] < minPixels || !meetsHole[p])) {
       fill[p] = 1;
       ++filled;
     }

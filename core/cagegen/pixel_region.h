@@ -41,10 +41,15 @@ PixelRegion grownShape(const PictureShape& shape, double margin);
 /// until no such block is left. The region only grows. Returns the cells added.
 std::size_t resolveCornerContacts(PixelRegion& region);
 
+/// The cells of the shape's holes (4-connected pieces of other pixels that do not reach the
+/// picture's edge) on a grid padded by `pad`.
+PixelRegion shapeHoleCells(const PictureShape& shape, int pad);
+
 /// Fills the holes of the region (4-connected pieces of outside cells that do not reach the
-/// grid's edge) of fewer than `minPixels` cells. Keeps a region well-composed. Returns the holes
-/// filled.
-int fillSmallHoles(PixelRegion& region, std::size_t minPixels);
+/// grid's edge) of fewer than `minPixels` cells and, when `holesOnly` is given (a region on the
+/// same grid), those with no cell of it: a concavity the growth closed is not a hole. Keeps a
+/// region well-composed. Returns the holes filled.
+int fillHoles(PixelRegion& region, std::size_t minPixels, const PixelRegion* holesOnly = nullptr);
 
 /// The boundary of a well-composed region (resolveCornerContacts) as closed loops of grid
 /// corners, each with the region on its left (outer boundaries counter-clockwise, holes

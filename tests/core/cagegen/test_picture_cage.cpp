@@ -238,6 +238,15 @@ TEST_CASE("picture cage: a ring gets a hole loop; a hole narrower than the margi
     CHECK(windingNumber(g.cage, {50, 50}) == 1);
   }
   {
+    // A C whose opening (4 pixels) is narrower than twice the margin: the growth closes it, but
+    // the shape has no hole there, so the cage has none either.
+    const auto cee = [&](double x, double y) { return ring(20)(x, y) && !(x > 70 && std::abs(y - 50) < 2); };
+    const Generated g = generateAndCheck(pictureOf(100, 100, cee), withVertices(60));
+    CHECK(g.report.shapeHoles == 0);
+    CHECK(g.report.holeLoops == 0);
+    CHECK(windingNumber(g.cage, {50, 50}) == 1);
+  }
+  {
     // Four vertices cannot hold a hole loop as well: the hole is given up, the ring enclosed.
     const Generated g = generateAndCheck(pictureOf(100, 100, ring(20)), withVertices(4));
     CHECK(g.report.budgetMet);

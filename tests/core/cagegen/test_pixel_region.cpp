@@ -93,22 +93,34 @@ TEST_CASE("pixel region: corner contacts are resolved, loops are oriented", "[co
   CHECK(loops2[0].size() == 4);
   CHECK(loops2[1].size() == 4);
   // The hole of one pixel is filled below 2 pixels, kept otherwise.
-  CHECK(fillSmallHoles(r2, 1) == 0);
-  CHECK(fillSmallHoles(r2, 2) == 1);
+  CHECK(fillHoles(r2, 1) == 0);
+  CHECK(fillHoles(r2, 2) == 1);
   CHECK(regionBoundaryLoops(r2).size() == 1);
 }
 
-TEST_CASE("pixel region: shape topology counts components and holes", "[core][picture-cage]") {
-  // Two diagonal pixels are one 8-connected component; a ring has one hole; an open C none.
-  const PictureShape diagonal = shapeOf(3, 3, {{0, 0}, {1, 1}});
-  CHECK(shapeTopology(diagonal).components == 1);
-  std::vector<glm::ivec2> ring, cee;
-  for (int y = 0; y < 3; ++y)
-    for (int x = 0; x < 3; ++x) {
-      if (x != 1 || y != 1) ring.push_back({x, y});
-      if ((x != 1 || y != 1) && (x != 2 || y != 1)) cee.push_back({x, y});
+TEST_CASE("pixel region: a concavity closed by the growth is filled, a hole is not",
+          "[core][picture-cage]") {
+  // A C (a 7 x 7 ring of width 1 open by one pixel on the right) and an O beside it, grown by 1:
+  // the C's opening closes, but only the O has a hole of the shape.
+  std::vector<glm::ivec2> pixels;
+  for (int y = 0; y < 7; ++y)
+    for (int x = 0; x < 7; ++x) {
+      const bool ring = x == 0 || y == 0 || x == 6 || y == 6;
+      if (ring && !(x == 6 && y == 3)) pixels.push_back({x, y});
+      if (ring) pixels.push_back({x + 12, y});
     }
-  CHECK(shapeTopology(shapeOf(5, 5, ring)).holes == 1);
-  CHECK(shapeTopology(shapeOf(5, 5, cee)).holes == 0);
-  CHECK(shapeTopology(shapeOf(5, 5, cee)).components == 1);
+  const PictureShape shape = shapeOf(19, 7, pixels);
+  PixelRegion grown = grownShape(shape, 1.0);
+  resolveCornerContacts(grown);
+  const PixelRegion holes = shapeHoleCells(shape, grown.pad);
+  CHECK(holes.count() == 25);  // the O's inside; the C's is open through its gap
+  PixelRegion both = grown;
+  CHECK(fillHoles(both, 1) == 0);
+  CHECK(regionBoundaryLoops(both).size() == 4);  // two outer loops, two holes of 3 x 3
+  CHECK(fillHoles(grown, 1, &holes) == 1);
+  const auto loops = regionBoundaryLoops(grown);
+  REQUIRE(loops.size() == 3);
+  int holeLoops = 0;
+  for (const auto& loop : loops) holeLoops += twiceSignedArea(loop) < 0 ? 1 : 0;
+  CHECK(holeLoops == 1);
 }
