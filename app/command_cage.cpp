@@ -38,7 +38,8 @@ bool asCage2(const std::string& path) {
   };
   if (path == "-" || endsWith(".cage2")) return true;
   if (endsWith(".obj")) return false;
-  throw InvalidInput(path + ": a 2D cage is written as .cage2 or .obj (or '-' for standard output)");
+  throw InvalidInput(path +
+                     ": a 2D cage is written as .cage2 or .obj (or '-' for standard output)");
 }
 
 PictureShapeSource parseShapeFrom(const std::string& name) {

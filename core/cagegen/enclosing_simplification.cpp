@@ -22,7 +22,9 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_2;
 using Segment = Kernel::Segment_2;
 
-Point toPoint(const glm::dvec2& p) { return Point(p.x, p.y); }
+Point toPoint(const glm::dvec2& p) {
+  return Point(p.x, p.y);
+}
 
 CGAL::Orientation orient(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
   return CGAL::orientation(toPoint(a), toPoint(b), toPoint(c));
@@ -33,7 +35,9 @@ bool strictlyBetween(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2&
   return CGAL::collinear_are_strictly_ordered_along_line(toPoint(a), toPoint(b), toPoint(c));
 }
 
-double cross(const glm::dvec2& a, const glm::dvec2& b) { return a.x * b.y - a.y * b.x; }
+double cross(const glm::dvec2& a, const glm::dvec2& b) {
+  return a.x * b.y - a.y * b.x;
+}
 
 double triangleArea(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
   return 0.5 * std::abs(cross(b - a, c - a));
@@ -210,7 +214,8 @@ class Simplifier {
     });
   }
 
-  // ---- exact checks ------------------------------------------------------------------------------
+  // ---- exact checks
+  // ------------------------------------------------------------------------------
 
   /// No live vertex other than the `exclude` ones lies in the closed triangle (a, b, c) of
   /// orientation o (not collinear).
@@ -324,7 +329,8 @@ class Simplifier {
     return free;
   }
 
-  // ---- steps -------------------------------------------------------------------------------------
+  // ---- steps
+  // -------------------------------------------------------------------------------------
 
   /// Whether adding `area` to the region keeps within kMaxGrowth of the loop's area (holes only
   /// shrink: any step on them is within it).
@@ -336,7 +342,8 @@ class Simplifier {
   bool removable(int v, double& cost) const {
     if (loopSize_[std::size_t(loop_[std::size_t(v)])] <= 3) return false;
     const int u = prev_[std::size_t(v)], w = next_[std::size_t(v)];
-    const glm::dvec2 &U = pos_[std::size_t(u)], &V = pos_[std::size_t(v)], &W = pos_[std::size_t(w)];
+    const glm::dvec2 &U = pos_[std::size_t(u)], &V = pos_[std::size_t(v)],
+                     &W = pos_[std::size_t(w)];
     const CGAL::Orientation o = orient(U, V, W);
     if (o == CGAL::COLLINEAR) {
       cost = 0.0;
@@ -410,8 +417,10 @@ class Simplifier {
 
   bool holeDroppable(int loop, double& cost) const {
     if (!loopHole_[std::size_t(loop)] || loopSize_[std::size_t(loop)] != 3) return false;
-    const int a = loopStart_[std::size_t(loop)], b = next_[std::size_t(a)], c = next_[std::size_t(b)];
-    const glm::dvec2 &A = pos_[std::size_t(a)], &B = pos_[std::size_t(b)], &C = pos_[std::size_t(c)];
+    const int a = loopStart_[std::size_t(loop)], b = next_[std::size_t(a)],
+              c = next_[std::size_t(b)];
+    const glm::dvec2 &A = pos_[std::size_t(a)], &B = pos_[std::size_t(b)],
+                     &C = pos_[std::size_t(c)];
     const CGAL::Orientation o = orient(A, B, C);
     if (o == CGAL::COLLINEAR || !triangleIsEmpty(A, B, C, o, {a, b, c})) return false;
     cost = triangleArea(A, B, C);
@@ -433,8 +442,7 @@ class Simplifier {
   }
   void evaluateDrop(int loop) {
     double cost = 0.0;
-    if (holeDroppable(loop, cost))
-      heap_.push({cost, kDropHole, loop, -1, 0u, 0u});
+    if (holeDroppable(loop, cost)) heap_.push({cost, kDropHole, loop, -1, 0u, 0u});
   }
 
   void evaluateAll() {

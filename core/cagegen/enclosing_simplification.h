@@ -3,9 +3,8 @@
 #pragma once
 
 #include <cstddef>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "core/cagegen/pixel_region.h"
 
@@ -16,9 +15,9 @@ struct EnclosingSimplification {
   /// The loops, each with the region on its left as given (holes whose loop was dropped are gone;
   /// a loop keeps at least 3 vertices). Coordinates in the grid of `keep`.
   std::vector<std::vector<glm::dvec2>> loops;
-  std::vector<char> isHole;     ///< per loop: a hole (clockwise)
-  std::size_t vertices = 0;     ///< over all loops
-  int holesDropped = 0;         ///< hole loops given up (their area joined the region)
+  std::vector<char> isHole;  ///< per loop: a hole (clockwise)
+  std::size_t vertices = 0;  ///< over all loops
+  int holesDropped = 0;      ///< hole loops given up (their area joined the region)
 };
 
 /// Simplifies `loops` (simple, pairwise disjoint closed loops of grid points, each with the

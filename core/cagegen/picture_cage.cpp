@@ -78,8 +78,9 @@ class ShapeDistance {
 
 double signedArea(const std::vector<glm::dvec2>& loop) {
   double twice = 0.0;
-  for (std::size_t k = 0; k < loop.size(); ++k) twice += (loop[k].x * loop[(k + 1) % loop.size()].y -
-                                                          loop[(k + 1) % loop.size()].x * loop[k].y);
+  for (std::size_t k = 0; k < loop.size(); ++k)
+    twice +=
+        (loop[k].x * loop[(k + 1) % loop.size()].y - loop[(k + 1) % loop.size()].x * loop[k].y);
   return 0.5 * twice;
 }
 
@@ -129,8 +130,7 @@ Cage2 generatePictureCage(const Image& picture, const PictureCageOptions& option
 
   PixelRegion region = grownShape(traced, margin);
   resolveCornerContacts(region);
-  const std::size_t minHole =
-      std::max<std::size_t>(4, std::size_t(std::ceil(margin * margin)));
+  const std::size_t minHole = std::max<std::size_t>(4, std::size_t(std::ceil(margin * margin)));
   const PixelRegion shapeHoles = shapeHoleCells(traced, region.pad);
   fillHoles(region, minHole, &shapeHoles);
   const EnclosingSimplification simple =
@@ -184,7 +184,8 @@ Cage2 generatePictureCage(const Image& picture, const PictureCageOptions& option
     double sum = 0.0, lo = std::numeric_limits<double>::infinity(), hi = 0.0;
     std::size_t samples = 0;
     for (const auto& face : cage.faces) {
-      const glm::dvec2 a = cage.vertices[std::size_t(face[0])], b = cage.vertices[std::size_t(face[1])];
+      const glm::dvec2 a = cage.vertices[std::size_t(face[0])],
+                       b = cage.vertices[std::size_t(face[1])];
       const int n = std::max(1, int(std::ceil(glm::length(b - a) / (0.5 * f))));
       for (int k = 0; k < n; ++k) {
         const glm::dvec2 q = a + (b - a) * (double(k) / n);
@@ -209,8 +210,8 @@ std::string describePictureCageReport(const PictureCageReport& r) {
   std::string text;
   if (r.shapeFromAlpha)
     std::snprintf(line, sizeof line, "shape: %zu pixels (from alpha), %d component%s, %d hole%s\n",
-                  r.shapePixels, r.shapeComponents, r.shapeComponents == 1 ? "" : "s",
-                  r.shapeHoles, r.shapeHoles == 1 ? "" : "s");
+                  r.shapePixels, r.shapeComponents, r.shapeComponents == 1 ? "" : "s", r.shapeHoles,
+                  r.shapeHoles == 1 ? "" : "s");
   else
     std::snprintf(line, sizeof line,
                   "shape: %zu pixels (colour away from the border's (%d, %d, %d)), %d component%s, "

@@ -25,16 +25,16 @@ struct PictureCageOptions {
 
 /// The figures of a generated cage.
 struct PictureCageReport {
-  bool shapeFromAlpha = false;             ///< the shape came from alpha (else from colour)
+  bool shapeFromAlpha = false;                 ///< the shape came from alpha (else from colour)
   std::array<int, 3> borderColour{{0, 0, 0}};  ///< the background colour (colour shapes only)
-  std::size_t shapePixels = 0;             ///< pixels in the shape
-  int shapeComponents = 0;                 ///< 8-connected pieces of the shape
-  int shapeHoles = 0;                      ///< holes in the shape (of any size)
-  int outerLoops = 0;                      ///< counter-clockwise loops of the cage
-  int holeLoops = 0;                       ///< clockwise loops (holes wider than twice the margin)
-  std::vector<int> loopVertices;           ///< vertices of each loop, in the cage's loop order
-  std::size_t vertices = 0;                ///< over all loops
-  int requestedVertices = 0;               ///< PictureCageOptions::vertices
+  std::size_t shapePixels = 0;                 ///< pixels in the shape
+  int shapeComponents = 0;                     ///< 8-connected pieces of the shape
+  int shapeHoles = 0;                          ///< holes in the shape (of any size)
+  int outerLoops = 0;                          ///< counter-clockwise loops of the cage
+  int holeLoops = 0;              ///< clockwise loops (holes wider than twice the margin)
+  std::vector<int> loopVertices;  ///< vertices of each loop, in the cage's loop order
+  std::size_t vertices = 0;       ///< over all loops
+  int requestedVertices = 0;      ///< PictureCageOptions::vertices
   /// Whether vertices <= requestedVertices; false when the shape needs more (3 per loop at least,
   /// or more where a loop cannot cut closer without touching the margin around the shape).
   bool budgetMet = true;

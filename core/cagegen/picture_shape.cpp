@@ -58,9 +58,8 @@ PictureShape coarsenedShape(const PictureShape& shape, int factor) {
 
 PictureShape pictureShape(const Image& picture, const PictureShapeOptions& options) {
   if (picture.width <= 0 || picture.height <= 0)
-    throw InvalidInput("picture cage: the picture has no pixels (" +
-                       std::to_string(picture.width) + " x " + std::to_string(picture.height) +
-                       ")");
+    throw InvalidInput("picture cage: the picture has no pixels (" + std::to_string(picture.width) +
+                       " x " + std::to_string(picture.height) + ")");
   if (picture.rgba.size() != std::size_t(picture.width) * std::size_t(picture.height) * 4)
     throw InvalidInput("picture cage: the picture's pixel data does not match its size");
   if (options.alphaThreshold < 1 || options.alphaThreshold > 255)

@@ -1,5 +1,6 @@
-// Pixel regions: the shape on a padded grid, grown by exact Euclidean distances (separable: columns,
-// then intervals along rows), corner contacts, holes (pieces found by runs) and boundary tracing.
+// Pixel regions: the shape on a padded grid, grown by exact Euclidean distances (separable:
+// columns, then intervals along rows), corner contacts, holes (pieces found by runs) and boundary
+// tracing.
 #include "core/cagegen/pixel_region.h"
 
 #include <algorithm>
@@ -20,9 +21,9 @@ struct Pieces {
     int row, x0, x1;  ///< cells x0 .. x1 - 1 of the row
   };
   std::vector<Run> runs;
-  std::vector<int> piece;                ///< per run: its piece
-  std::vector<std::size_t> size;         ///< per piece: cells
-  std::vector<char> reachesEdge;         ///< per piece: holds a cell of the grid's outermost ring
+  std::vector<int> piece;         ///< per run: its piece
+  std::vector<std::size_t> size;  ///< per piece: cells
+  std::vector<char> reachesEdge;  ///< per piece: holds a cell of the grid's outermost ring
 };
 
 Pieces labelPieces(const std::vector<std::uint8_t>& cells, int w, int h, std::uint8_t value,
@@ -46,7 +47,8 @@ Pieces labelPieces(const std::vector<std::uint8_t>& cells, int w, int h, std::ui
   std::vector<int> parent(pieces.runs.size());
   for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = int(k);
   const auto find = [&](int k) {
-    while (parent[std::size_t(k)] != k) k = parent[std::size_t(k)] = parent[std::size_t(parent[std::size_t(k)])];
+    while (parent[std::size_t(k)] != k)
+      k = parent[std::size_t(k)] = parent[std::size_t(parent[std::size_t(k)])];
     return k;
   };
   const int reach = eightConnected ? 1 : 0;
@@ -59,7 +61,10 @@ Pieces labelPieces(const std::vector<std::uint8_t>& cells, int w, int h, std::ui
         const int pa = find(int(a)), pb = find(int(b));
         if (pa != pb) parent[std::size_t(std::max(pa, pb))] = std::min(pa, pb);
       }
-      if (ra.x1 < rb.x1) ++a; else ++b;
+      if (ra.x1 < rb.x1)
+        ++a;
+      else
+        ++b;
     }
   }
   pieces.piece.resize(pieces.runs.size());
@@ -302,8 +307,7 @@ std::vector<std::vector<glm::ivec2>> regionBoundaryLoops(const PixelRegion& regi
 
 ShapeTopology shapeTopology(const PictureShape& shape) {
   ShapeTopology t;
-  t.components =
-      int(labelPieces(shape.mask, shape.width, shape.height, 1, true).size.size());
+  t.components = int(labelPieces(shape.mask, shape.width, shape.height, 1, true).size.size());
   const Pieces background = labelPieces(shape.mask, shape.width, shape.height, 0, false);
   for (char edge : background.reachesEdge) t.holes += edge ? 0 : 1;
   return t;

@@ -925,7 +925,8 @@ TEST_CASE("blocks: results in blocks are byte-identical to one block", "[cli][me
   }
 }
 
-TEST_CASE("cage --picture: a .cage2 round the shape, its figures, bad input refused", "[cli][cage]") {
+TEST_CASE("cage --picture: a .cage2 round the shape, its figures, bad input refused",
+          "[cli][cage]") {
   Workspace w;
   // A disc of radius 14 and a 2-pixel speck on a transparent 64 x 40 picture.
   gc::Image picture(64, 40);
@@ -987,7 +988,8 @@ TEST_CASE("cage --picture: a .cage2 round the shape, its figures, bad input refu
     std::string args, mention;
   };
   const std::vector<Case> cases = {
-      {"cage --picture empty.png --out o.cage2", "empty.png: picture cage: the picture has no shape"},
+      {"cage --picture empty.png --out o.cage2",
+       "empty.png: picture cage: the picture has no shape"},
       {"cage --picture missing.png --out o.cage2", "missing.png"},
       {"cage --picture notes.txt --out o.cage2", "notes.txt"},
       {"cage --picture shape.png --out o.txt", "o.txt: a 2D cage is written as .cage2 or .obj"},

@@ -27,7 +27,9 @@ using Point = Kernel::Point_2;
 using Segment = Kernel::Segment_2;
 using Box = Kernel::Iso_rectangle_2;
 
-Point toPoint(const glm::dvec2& p) { return Point(p.x, p.y); }
+Point toPoint(const glm::dvec2& p) {
+  return Point(p.x, p.y);
+}
 
 /// A w x h picture, opaque green where `inside(x, y)` holds at the pixel's centre (x right, y
 /// down, in pixels), transparent elsewhere.
@@ -193,9 +195,8 @@ TEST_CASE("picture cage: vertex budgets from 4 to 2000 hold", "[core][picture-ca
 
 TEST_CASE("picture cage: the cage is in the picture's world frame, y up", "[core][picture-cage]") {
   // A square near the top-left corner of the picture: rows 5..14 from the top, columns 10..24.
-  const Image picture = pictureOf(60, 50, [](double x, double y) {
-    return x > 10 && x < 25 && y > 5 && y < 15;
-  });
+  const Image picture =
+      pictureOf(60, 50, [](double x, double y) { return x > 10 && x < 25 && y > 5 && y < 15; });
   const Generated g = generateAndCheck(picture, withVertices(8, 3.0));
   glm::dvec2 lo(1e9), hi(-1e9);
   for (const auto& v : g.cage.vertices) {
@@ -240,7 +241,9 @@ TEST_CASE("picture cage: a ring gets a hole loop; a hole narrower than the margi
   {
     // A C whose opening (4 pixels) is narrower than twice the margin: the growth closes it, but
     // the shape has no hole there, so the cage has none either.
-    const auto cee = [&](double x, double y) { return ring(20)(x, y) && !(x > 70 && std::abs(y - 50) < 2); };
+    const auto cee = [&](double x, double y) {
+      return ring(20)(x, y) && !(x > 70 && std::abs(y - 50) < 2);
+    };
     const Generated g = generateAndCheck(pictureOf(100, 100, cee), withVertices(60));
     CHECK(g.report.shapeHoles == 0);
     CHECK(g.report.holeLoops == 0);
@@ -258,7 +261,9 @@ TEST_CASE("picture cage: a ring gets a hole loop; a hole narrower than the margi
 TEST_CASE("picture cage: separate shapes get separate loops unless closer than the margin",
           "[core][picture-cage]") {
   {
-    const auto two = [](double x, double y) { return disc(25, 30, 15)(x, y) || disc(85, 30, 12)(x, y); };
+    const auto two = [](double x, double y) {
+      return disc(25, 30, 15)(x, y) || disc(85, 30, 12)(x, y);
+    };
     const Generated g = generateAndCheck(pictureOf(110, 60, two), PictureCageOptions{});
     CHECK(g.report.shapeComponents == 2);
     CHECK(g.report.outerLoops == 2);
@@ -277,7 +282,9 @@ TEST_CASE("picture cage: separate shapes get separate loops unless closer than t
   }
   {
     // Both as one loop at a budget too small for two: the report says so.
-    const auto two = [](double x, double y) { return disc(25, 30, 15)(x, y) || disc(85, 30, 12)(x, y); };
+    const auto two = [](double x, double y) {
+      return disc(25, 30, 15)(x, y) || disc(85, 30, 12)(x, y);
+    };
     const Generated g = generateAndCheck(pictureOf(110, 60, two), withVertices(4));
     CHECK(g.report.outerLoops == 2);
     CHECK_FALSE(g.report.budgetMet);
@@ -349,10 +356,9 @@ TEST_CASE("picture cage: an opaque picture's shape is where colour differs from 
 TEST_CASE("picture cage: one-pixel specks are enclosed, alone or inside a hole",
           "[core][picture-cage]") {
   {
-    const Generated g = generateAndCheck(pictureOf(20, 20, [](double x, double y) {
-                                           return int(x) == 7 && int(y) == 12;
-                                         }),
-                                         PictureCageOptions{});
+    const Generated g = generateAndCheck(
+        pictureOf(20, 20, [](double x, double y) { return int(x) == 7 && int(y) == 12; }),
+        PictureCageOptions{});
     CHECK(g.report.shapePixels == 1);
     CHECK(g.report.outerLoops == 1);
   }
@@ -487,7 +493,8 @@ TEST_CASE("picture cage: the built-in gecko and text pictures get usable cages",
   }
   {
     // More vertices follow the letters closer.
-    const Generated g = generateAndCheck(readImageFile(demos + "text-image.png"), withVertices(120));
+    const Generated g =
+        generateAndCheck(readImageFile(demos + "text-image.png"), withVertices(120));
     CHECK(g.cage.vertices.size() <= 120);
     CHECK(g.cage.vertices.size() >= 100);
     CHECK(g.report.maxDistance < 15.0);

@@ -69,7 +69,8 @@ TEST_CASE("pixel region: one pixel grown by 2 is the disc of 21 cells", "[core][
   CHECK(one.count() == 9);  // the pixel and its 8 neighbours
 }
 
-TEST_CASE("pixel region: corner contacts are resolved, loops are oriented", "[core][picture-cage]") {
+TEST_CASE("pixel region: corner contacts are resolved, loops are oriented",
+          "[core][picture-cage]") {
   // Two pixels touching at a corner, on a grid padded by 1.
   PixelRegion region = shapeRegion(shapeOf(2, 2, {{0, 0}, {1, 1}}), 1);
   CHECK_THROWS_AS(regionBoundaryLoops(region), std::logic_error);
