@@ -195,10 +195,13 @@ class Simplifier {
         yl = std::min(a.y, b.y);
         yh = std::max(a.y, b.y);
       } else {
+        // The line's y over the column, with room for rounding (which grows with the slope),
+        // kept within the segment's own extent.
         const double slope = (b.y - a.y) / (b.x - a.x);
         const double y0 = a.y + (xl - a.x) * slope, y1 = a.y + (xh - a.x) * slope;
-        yl = std::min(y0, y1) - 1e-3;
-        yh = std::max(y0, y1) + 1e-3;
+        const double room = 1e-3 + 1e-9 * std::abs(slope) * (1.0 + std::abs(a.x) + std::abs(b.x));
+        yl = std::max(std::min(y0, y1) - room, std::min(a.y, b.y));
+        yh = std::min(std::max(y0, y1) + room, std::max(a.y, b.y));
       }
       for (int cy = bucketY(yl), cy1 = bucketY(yh); cy <= cy1; ++cy)
         if (f(std::size_t(cy) * bw_ + cx)) return;
@@ -267,8 +270,9 @@ class Simplifier {
     const int r0 = int(std::max(0.0, std::floor(yMin)));
     const int r1 = int(std::min(double(keep_.height - 1), std::ceil(yMax) - 1.0));
     const glm::dvec2* t[3] = {&a, &b, &c};
+    const double xMin = std::min({a.x, b.x, c.x}), xMax = std::max({a.x, b.x, c.x});
     for (int r = r0; r <= r1; ++r) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo, room = 0.0;
       for (int k = 0; k < 3; ++k) {
         const glm::dvec2& p = *t[k];
         const glm::dvec2& q = *t[(k + 1) % 3];
@@ -277,14 +281,19 @@ class Simplifier {
           hi = std::max(hi, p.x);
         }
         if (p.y == q.y) continue;
+        const double slope = (q.x - p.x) / (q.y - p.y);
+        room = std::max(room, 1e-9 * std::abs(slope) * (1.0 + std::abs(p.y) + std::abs(q.y) + r));
         for (int line = r; line <= r + 1; ++line)
           if ((line - p.y) * (line - q.y) <= 0.0) {
-            const double x = p.x + (line - p.y) * (q.x - p.x) / (q.y - p.y);
+            const double x = p.x + (line - p.y) * slope;
             lo = std::min(lo, x);
             hi = std::max(hi, x);
           }
       }
       if (!(lo <= hi)) continue;
+      // One cell to spare (more where rounding could be larger), within the triangle's extent.
+      lo = std::max(lo - room, xMin);
+      hi = std::min(hi + room, xMax);
       const int i0 = int(std::max(0.0, std::floor(lo) - 1.0));
       const int i1 = int(std::min(double(w - 1), std::floor(hi) + 1.0));
       const int* row = &nextKeep_[std::size_t(r) * (w + 1)];
