@@ -181,7 +181,7 @@ void Editor::setScene(Scene scene, const std::string& path) {
           "click to place the cage's vertices around the picture; click the first vertex "
           "(or press Enter) to close the loop");
     } else {
-      log_.info("the model has no cage yet: Cage > Generate box cage, or File > Open cage");
+      log_.info("the model has no cage yet: Cage > Generate cage, Generate box cage, or File > Open cage");
     }
   }
 }
@@ -461,7 +461,8 @@ void Editor::frame(int width, int height) {
     imguiRenderer_->forget();
   }
 
-  // Finished binds, new binds, autosave.
+  // A finished generated cage, finished binds, new binds, autosave.
+  pollCageGeneration();
   updateBinds(false);
   autosaveIfDue();
 

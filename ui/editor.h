@@ -19,6 +19,7 @@
 #include "render/method_deformation.h"
 #include "render/scene_renderer.h"
 #include "ui/cage_edits.h"
+#include "ui/cage_generation_job.h"
 #include "ui/deformation_session.h"
 #include "ui/document.h"
 #include "ui/edit_history.h"
@@ -175,6 +176,17 @@ class Editor {
   void closeLoop();
   void resetCage();
   void openBoxCageDialog() { boxCageDialog_ = true; }
+  /// Cage > Generate cage...: the dialog (vertex budget and offset), then a background job.
+  void openCageGenerationDialog() { cageDialog_ = true; }
+  /// Starts generating a cage around the model (3D) or the picture's shape (2D) with about
+  /// `vertices` vertices, `offset` from it (3D: a fraction of the model's diagonal; 2D: pixels;
+  /// 0: automatic). The result replaces the cage as one undoable edit when it is done. Throws
+  /// InvalidInput for a budget out of range, a negative offset, no model, or a generation running.
+  void startCageGeneration(int vertices, double offset);
+  /// Whether a generated cage is on its way, and that job (null when none).
+  bool generatingCage() const { return cageJob_ != nullptr; }
+  const CageGenerationJob* cageGenerationJob() const { return cageJob_.get(); }
+  void cancelCageGeneration();
   bool transforming() const { return transform_.has_value(); }
   std::vector<glm::dvec3> editedCageVertices() const;  ///< the cage being edited, as 3D points
   void setEditedVertices(const std::vector<int>& indices, const std::vector<glm::dvec3>& pos);
@@ -204,6 +216,10 @@ class Editor {
   void exportModel(const std::string& path);
   void exportCage(const std::string& path);
   void generateBoxCage(const std::array<int, 3>& n, double margin);
+  // generated cages (editor_cage_generation.cpp)
+  /// Takes a finished generation's cage into the document (each frame).
+  void pollCageGeneration();
+  void drawCageGenerationDialog();
   void autosaveIfDue();
   /// Removes the autosave (an earlier session's or this one's); false, logged, when it cannot be
   /// removed (it is then still offered).
@@ -346,6 +362,12 @@ class Editor {
   bool boxCageDialog_ = false;
   std::array<int, 3> boxCells_{2, 2, 2};
   float boxMargin_ = 0.05f;
+  bool cageDialog_ = false;
+  int cageVertices_ = 150;     ///< the dialog's vertex budget (3D; 2D starts at 24)
+  float cageOffset_ = 0.0f;    ///< the dialog's offset (0: automatic)
+  std::unique_ptr<CageGenerationJob> cageJob_;
+  std::uint64_t cageJobModel_ = 0;  ///< the model version the running generation is for
+  int cageJobDim_ = 3;
   bool checkerDialog_ = false;
   std::array<int, 2> checkerSquares_{8, 8};
 

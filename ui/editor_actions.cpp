@@ -152,6 +152,21 @@ void Editor::buildActions() {
          if (n < 3) throw InvalidInput("Generate box cage takes \"NXxNYxNZ [MARGIN]\", e.g. \"2x2x2 0.05\"");
          generateBoxCage({a, b, c}, margin);
        }});
+  add({"Cage/Generate cage", "", false, {}, {}, false,
+       [this] { return !generatingCage() && !doc_.scene().model.positions.empty(); }, nullptr,
+       [this](const std::string& p) {
+         if (p.empty()) {
+           cageDialog_ = true;
+           return;
+         }
+         int vertices = 0;
+         double offset = 0.0;
+         if (std::sscanf(p.c_str(), "%d %lf", &vertices, &offset) < 1)
+           throw InvalidInput("Generate cage takes \"VERTICES [OFFSET]\", e.g. \"150\" or \"150 0.02\"");
+         startCageGeneration(vertices, offset);
+       }});
+  add({"Cage/Cancel cage generation", "", false, {}, {}, false, [this] { return generatingCage(); }, nullptr,
+       [this](const std::string&) { cancelCageGeneration(); }});
   add({"Cage/Flip cage vertically", "", false, {}, {}, false, has2dCage, nullptr,
        [this](const std::string&) { flipCageVertically(); }});
   const auto pictureWithCage = [this] {

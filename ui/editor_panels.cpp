@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/cagegen/mesh_cage.h"
 #include "core/deform/deformation_method.h"
 #include "core/deform/distortion_scale.h"
 #include "core/scene/scene_from_files.h"
@@ -305,6 +306,40 @@ void Editor::drawStartupErrorBanner(float above) {
   if (!open) dismissStartupError();
 }
 
+void Editor::drawCageGenerationDialog() {
+  if (!cageDialog_) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool in3d = doc_.scene().dim == 3;
+  if (!ImGui::IsPopupOpen("Generate cage")) ImGui::OpenPopup("Generate cage");
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always,
+                          ImVec2(0.5f, 0.5f));
+  if (ImGui::BeginPopupModal("Generate cage", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted(in3d ? "A closed cage around the model, following its shape\n"
+                                  "(limbs get their own parts), made in the background."
+                                : "A polygon cage around the picture's shape (where it is opaque,\n"
+                                  "or differs from the border's colour), with holes where it has them.");
+    ImGui::SliderInt("vertices", &cageVertices_, in3d ? kMinCageVertices : 4, in3d ? 2000 : 500);
+    if (in3d)
+      ImGui::SliderFloat("offset", &cageOffset_, 0.0f, 0.1f,
+                         cageOffset_ == 0.0f ? "automatic" : "%.3f of the diagonal");
+    else
+      ImGui::SliderFloat("margin", &cageOffset_, 0.0f, 32.0f, cageOffset_ == 0.0f ? "automatic" : "%.0f pixels");
+    const bool ok = ImGui::Button("Generate") || keyPressed(Key::Enter);
+    ImGui::SameLine();
+    const bool cancel = ImGui::Button("Cancel") || keyPressed(Key::Escape);
+    if (ok || cancel) {
+      ImGui::CloseCurrentPopup();
+      cageDialog_ = false;
+      if (ok) try {
+          startCageGeneration(cageVertices_, double(cageOffset_));
+        } catch (const std::exception& e) {
+          reportError("could not generate a cage", e);
+        }
+    }
+    ImGui::EndPopup();
+  }
+}
+
 void Editor::drawDialogs() {
   const ImGuiIO& io = ImGui::GetIO();
   const ImVec2 centre(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f);
@@ -327,6 +362,7 @@ void Editor::drawDialogs() {
       ImGui::EndPopup();
     }
   }
+  drawCageGenerationDialog();
   if (checkerDialog_) {
     if (!ImGui::IsPopupOpen("New checkerboard")) ImGui::OpenPopup("New checkerboard");
     ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));

@@ -312,7 +312,9 @@ bool Editor::viewportKey(const InputEvent& e, bool modalOnly) {
       beginTransform(TransformMode::Scale, mouse_);
       return true;
     case Key::Escape:
-      if (binding()) {
+      if (generatingCage()) {
+        cancelCageGeneration();
+      } else if (binding()) {
         cancelBinds();
         log_.info("binding cancelled; the previous binding is kept (Cage > Bind now binds again)");
       } else if (tool_ != Tool::Select && sceneHasCage(doc_.scene()))
@@ -474,6 +476,20 @@ void Editor::drawViewOverlays() {
                           IM_COL32(255, 255, 255, 220), 3.0f * scale);
       draw->AddText(at, colour(palette::kText, 1.0f), line);
     }
+  // A cage being generated says so on the first view.
+  if (cageJob_ && !views_.empty()) {
+    char line[160];
+    const std::string phase = cageJob_->phase();
+    std::snprintf(line, sizeof line, "generating a cage: %s %.0f%% (Escape cancels)",
+                  phase.empty() ? "starting" : phase.c_str(), 100.0 * cageJob_->progress());
+    const Viewport& v = views_.front().viewport;
+    const ImVec2 at(float(v.x) + 10.0f * scale, float(v.y) + 10.0f * scale);
+    const ImVec2 size = ImGui::CalcTextSize(line);
+    draw->AddRectFilled(ImVec2(at.x - 4.0f * scale, at.y - 3.0f * scale),
+                        ImVec2(at.x + size.x + 4.0f * scale, at.y + size.y + 3.0f * scale),
+                        IM_COL32(255, 255, 255, 220), 3.0f * scale);
+    draw->AddText(at, colour(palette::kText, 1.0f), line);
+  }
   // What a click would take: the cage vertex under the mouse (Select; found when the mouse
   // moves), or where a vertex would be inserted (Insert vertex).
   const PickView* hover =

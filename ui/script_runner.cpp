@@ -96,11 +96,11 @@ void ScriptRunner::pressKey(Key key, unsigned modifiers) {
 
 void ScriptRunner::waitUntilIdle() {
   const auto start = std::chrono::steady_clock::now();
-  while (editor_.binding() || editor_.bindPending()) {
+  while (editor_.binding() || editor_.bindPending() || editor_.generatingCage()) {
     frame();
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
         kIdleTimeoutSeconds)
-      throw InvalidInput("a bind is still running after " +
+      throw InvalidInput("a bind or cage generation is still running after " +
                          std::to_string(int(kIdleTimeoutSeconds)) + " s");
   }
 }

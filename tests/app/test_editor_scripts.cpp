@@ -469,6 +469,51 @@ TEST_CASE("a generated box cage exported to a file holds every model vertex", "[
   CHECK(std::abs(gc::windingNumber(cage, glm::dvec3(1.2, 0.5, 0.5))) < 1e-6);
 }
 
+TEST_CASE("a generated cage encloses the model, is undoable, and can be cancelled", "[ui][editor]") {
+  Workspace w;
+  const Sphere sphere = makeSphere(24, 12);
+  w.write("sphere.obj", sphere.obj);
+  SECTION("generated, exported, undone") {
+    const Run r = w.script("generate.txt",
+                           "menu \"Cage/Generate cage\" \"40\"\n"
+                           "screenshot generated.png\n"
+                           "menu \"File/Export cage\" cage.obj\n"
+                           "menu \"Edit/Undo\"\n",
+                           "sphere.obj");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("generating a cage of about 40 vertices"));
+    CHECK_THAT(r.err, Contains("generated a cage: "));
+    CHECK_THAT(r.err, Contains("encloses the model"));
+    CHECK_THAT(r.err, Contains("undone: generated a cage"));
+    const gc::CageFile file = gc::readCageFile(w.path("cage.obj"));
+    REQUIRE(file.dim == 3);
+    CHECK(file.vertices.size() <= 52);
+    CHECK(file.vertices.size() >= 30);
+    gc::Cage3 cage;
+    cage.vertices = file.vertices;
+    cage.faces = file.triangles;
+    for (const auto& p : sphere.positions) CHECK(gc::windingNumber(cage, p) == Approx(1.0).margin(1e-9));
+  }
+  SECTION("cancelled at once: no cage") {
+    const Run r = w.script("cancel.txt",
+                           "menu \"Cage/Generate cage\" \"2000\"\n"
+                           "menu \"Cage/Cancel cage generation\"\n"
+                           "screenshot cancelled.png\n",
+                           "sphere.obj");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("cage generation cancelled"));
+    CHECK_THAT(r.err, !Contains("generated a cage"));
+  }
+  SECTION("a bad budget is refused with a message") {
+    const Run r = w.script("bad.txt", "menu \"Cage/Generate cage\" \"3\"\n", "sphere.obj");
+    CHECK(r.status == 0);  // a menu item's error is logged, as in the editor
+    CHECK_THAT(r.err, Contains("a generated cage has 8 to 5000 vertices, not 3"));
+    CHECK_THAT(r.err, !Contains("generating a cage"));
+  }
+}
+
 namespace {
 
 /// One run on a model of about 200 000 vertices in an 8x8x8 box cage (768 faces), whose bind

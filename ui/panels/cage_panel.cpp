@@ -47,6 +47,8 @@ class CagePanel final : public Panel {
       }
     } else {
       ImGui::SameLine();
+      if (ImGui::Button("Generate cage...") && !e.generatingCage()) e.openCageGenerationDialog();
+      ImGui::SameLine();
       if (ImGui::Button("Box cage...")) e.openBoxCageDialog();
       ImGui::SameLine();
       if (ImGui::Button("Open cage...")) e.runMenuItem("File/Open cage", "");
@@ -54,6 +56,16 @@ class CagePanel final : public Panel {
     if (sceneHasCage(e.document().scene())) {
       ImGui::SameLine();
       if (ImGui::Button("Reset")) e.resetCage();
+    }
+    // A cage being generated: its phase, progress and cancel.
+    if (const CageGenerationJob* job = e.cageGenerationJob()) {
+      char label[96];
+      const std::string phase = job->phase();
+      std::snprintf(label, sizeof label, "%s %.0f%%", phase.empty() ? "starting" : phase.c_str(),
+                    100.0 * job->progress());
+      ImGui::ProgressBar(float(job->progress()), ImVec2(-70.0f * e.options().uiScale, 0.0f), label);
+      ImGui::SameLine();
+      if (ImGui::Button("Cancel")) e.cancelCageGeneration();
     }
     // Selection and numeric entry.
     const int count = e.editedVertexCount();

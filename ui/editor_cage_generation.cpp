@@ -1,0 +1,99 @@
+// The editor's generated cages: Cage > Generate cage starts a background job (3D: around the
+// model; 2D: around the picture's shape), each frame takes a finished one into the document as
+// one undoable edit.
+#include <cstdio>
+
+#include "core/cagegen/mesh_cage.h"
+#include "core/util/errors.h"
+#include "ui/editor.h"
+
+namespace gc {
+
+void Editor::startCageGeneration(int vertices, double offset) {
+  {
+    const Scene& scene = doc_.scene();
+    if (generatingCage()) throw InvalidInput("a cage is already being generated (Escape cancels it)");
+    if (scene.model.positions.empty()) throw InvalidInput("there is no model to make a cage around");
+    if (!(offset >= 0.0)) throw InvalidInput("the cage offset must be >= 0");
+    CageGenerationJob::Work work;
+    if (scene.dim == 3) {
+      if (vertices < kMinCageVertices || vertices > kMaxCageVertices)
+        throw InvalidInput("a generated cage has " + std::to_string(kMinCageVertices) + " to " +
+                           std::to_string(kMaxCageVertices) + " vertices, not " + std::to_string(vertices));
+      // The generator works on copies: the document may change while it runs.
+      std::vector<glm::dvec3> points = scene.model.positions;
+      std::vector<std::array<int, 3>> triangles = scene.model.triangles;
+      double diagonal = 0.0;
+      if (!points.empty()) {
+        glm::dvec3 lo = points.front(), hi = points.front();
+        for (const glm::dvec3& p : points) {
+          lo = glm::min(lo, p);
+          hi = glm::max(hi, p);
+        }
+        diagonal = glm::length(hi - lo);
+      }
+      const double absoluteOffset = offset * diagonal;
+      work = [points = std::move(points), triangles = std::move(triangles), vertices, absoluteOffset](
+                 const std::atomic<bool>& cancel,
+                 const std::function<void(const std::string&, double)>& progress) {
+        MeshCageOptions options;
+        options.vertices = vertices;
+        options.offset = absoluteOffset;
+        options.cancel = &cancel;
+        options.progress = progress;
+        MeshCageReport report;
+        GeneratedCage out;
+        out.dim = 3;
+        out.cage3 = generateMeshCage(points, triangles, options, &report);
+        out.summary = describeMeshCageReport(report);
+        return out;
+      };
+    } else {
+      throw InvalidInput("cages are generated for 3D models");
+    }
+    cageJobModel_ = versions().model;
+    cageJobDim_ = scene.dim;
+    cageJob_ = std::make_unique<CageGenerationJob>(std::move(work), options_.wake);
+    log_.info("generating a cage of about " + std::to_string(vertices) + " vertices (Escape cancels)");
+  }
+}
+
+void Editor::cancelCageGeneration() {
+  if (!cageJob_) return;
+  cageJob_.reset();  // cancels and waits
+  log_.info("cage generation cancelled; the cage is unchanged");
+}
+
+void Editor::pollCageGeneration() {
+  if (!cageJob_ || !cageJob_->done()) return;
+  std::unique_ptr<CageGenerationJob> job = std::move(cageJob_);
+  GeneratedCage cage;
+  try {
+    cage = job->take();
+  } catch (const Cancelled&) {
+    log_.info("cage generation cancelled; the cage is unchanged");
+    return;
+  } catch (const std::exception& e) {
+    reportError("could not generate a cage", e);
+    return;
+  }
+  if (versions().model != cageJobModel_ || doc_.scene().dim != cageJobDim_) {
+    log_.info("the generated cage was dropped: the model changed while it was made");
+    return;
+  }
+  cancelTransform();
+  Scene& scene = doc_.scene();
+  if (cage.dim == 3) {
+    scene.restCage3 = scene.deformedCage3 = cage.cage3;
+  } else {
+    scene.restCage2 = scene.deformedCage2 = cage.cage2;
+  }
+  scene.exitFaces.clear();
+  scene.poses.clear();
+  scene.cagePath.clear();
+  scene.deformedCagePath.clear();
+  selection_.clear();
+  commitEdit("generated a cage: " + cage.summary);
+}
+
+}  // namespace gc
