@@ -14,7 +14,10 @@
 #include "app/machine_info.h"
 #include "app/median.h"
 #include "app/render_bench.h"
+#include "core/cagegen/cage_benchmark_models.h"
+#include "core/cagegen/mesh_cage.h"
 #include "core/deform/block_binding.h"
+#include "core/io/mesh.h"
 #include "core/deform/cage_deformer.h"
 #include "core/util/errors.h"
 #include "core/util/memory_budget.h"
@@ -35,6 +38,8 @@ struct BenchOptions {
   bool editor = false;
   bool editorBind = false;
   int editorFrames = 60;
+  bool cages = false;
+  int cageVertices = kDefaultCageVertices;
 };
 
 template <typename F>
@@ -186,16 +191,64 @@ int runEditorBindBench(const BenchOptions& opt) {
   return 0;
 }
 
+/// Generated cages for the benchmark models (and --mesh): time (median), size and every check.
+int runCageBench(const BenchOptions& opt) {
+  std::vector<BenchmarkModel> models = cageBenchmarkModels();
+  // The speed anchor: about 100K vertices (9 capsules of 2 + 64 x 180 vertices: 103,698).
+  BenchmarkModel large = makeCapsuleAnimal(64, 180);
+  large.name = "animal100k";
+  models.push_back(std::move(large));
+  if (!opt.mesh.empty()) {
+    const Mesh mesh = readMesh(opt.mesh);
+    BenchmarkModel m;
+    m.name = "mesh";
+    m.points = mesh.points();
+    m.triangles = mesh.triangles();
+    models.push_back(std::move(m));
+  }
+  for (const BenchmarkModel& m : models) {
+    const std::string prefix = m.name + ".";
+    MeshCageOptions options;
+    options.vertices = opt.cageVertices;
+    MeshCageReport report;
+    std::vector<double> seconds;
+    for (int run = 0; run < opt.runs; ++run) {
+      generateMeshCage(m.points, m.triangles, options, &report);
+      seconds.push_back(report.seconds);
+    }
+    print(prefix, "model_vertices", double(m.points.size()));
+    print(prefix, "cage_seconds", median(seconds));
+    print(prefix, "wrap_seconds", report.wrapSeconds);
+    print(prefix, "simplify_seconds", report.simplifySeconds);
+    print(prefix, "check_seconds", report.checkSeconds);
+    print(prefix, "wrap_attempts", report.attempts);
+    print(prefix, "cage_vertices", double(report.vertices));
+    print(prefix, "cage_faces", double(report.faces));
+    print(prefix, "cage_components", report.components);
+    print(prefix, "cage_genus", report.genus);
+    print(prefix, "min_winding", report.fit.minWinding);
+    print(prefix, "vertices_outside", double(report.fit.verticesOutside));
+    print(prefix, "edge_crossings", double(report.fit.edgeCrossings));
+    print(prefix, "max_distance", report.fit.maxDistance);
+    print(prefix, "mean_distance", report.fit.meanDistance);
+    print(prefix, "self_intersections", double(report.selfIntersections));
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 int runBench(const BenchOptions& opt) {
   if (opt.runs < 1) throw InvalidInput("--runs must be at least 1");
-  if (opt.cage.empty() != opt.mesh.empty())
-    throw InvalidInput("bench needs both --cage and --mesh, or neither");
+  if (opt.cage.empty() != opt.mesh.empty() && !(opt.cages && opt.cage.empty()))
+    throw InvalidInput(opt.cages ? "bench --cages takes --mesh (a model to make a cage for), not --cage"
+                                 : "bench needs both --cage and --mesh, or neither");
   std::printf("cpu_model: %s\n", cpuModel().c_str());
   std::printf("cores: %d\n", hardwareThreads());
   std::printf("threads: %d\n", resolveThreads(opt.threads));
   std::printf("runs: %d\n", opt.runs);
   if (opt.editor) return runEditorBench(opt);
   if (opt.editorBind) return runEditorBindBench(opt);
+  if (opt.cages) return runCageBench(opt);
   if (!opt.cage.empty()) {
     std::vector<std::string> warnings;
     const LoadedCage cage = loadCage(opt.cage, warnings);
@@ -255,6 +308,13 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--editor-frames", opt->editorFrames, "Frames of the --editor drag")
       ->capture_default_str();
   addMaxMemoryOption(cmd, opt->maxMemory);
+  cmd->add_flag("--cages", opt->cages,
+                "Time generated cages instead: for models made in code (sphere, a four-legged "
+                "animal of capsules, a torus, a thin plate, two boxes, a 100K-vertex animal) and "
+                "--mesh when given; prints time, size, enclosure (min winding number at model "
+                "vertices, model-edge crossings), distances (/ diagonal) and self-intersections");
+  cmd->add_option("--vertices", opt->cageVertices, "Vertex budget of the --cages cages")
+      ->capture_default_str();
   cmd->add_flag(
       "--render", opt->render,
       "Also time 1280x720 frames of the generated cases (CPU deformation + upload + draw, "

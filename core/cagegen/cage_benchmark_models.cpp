@@ -60,21 +60,24 @@ BenchmarkModel makeTorus(double R, double r, int rings, int segments) {
   return m;
 }
 
-std::vector<BenchmarkModel> cageBenchmarkModels() {
-  std::vector<BenchmarkModel> models;
-  models.push_back(fromCage("sphere", makeUvSphereCage(32, 64, glm::dvec3(1.0))));
-
-  // Body along x, four legs down, a neck and head, a thin tail: 9 overlapping capsules.
+BenchmarkModel makeCapsuleAnimal(int rings, int segments) {
+  // Body along x, four legs down, a neck and head, a thin tail.
   BenchmarkModel animal;
   animal.name = "animal";
-  const int rings = 16, segments = 24;
   append(animal, makeCapsule({-0.8, 0, 0}, {0.8, 0, 0}, 0.35, rings, segments));
   for (double x : {-0.65, 0.65})
     for (double z : {-0.22, 0.22}) append(animal, makeCapsule({x, -0.1, z}, {x, -1.1, z}, 0.11, rings, segments));
   append(animal, makeCapsule({0.9, 0.2, 0}, {1.3, 0.8, 0}, 0.16, rings, segments));
   append(animal, makeCapsule({1.3, 0.85, 0}, {1.65, 0.85, 0}, 0.2, rings, segments));
   append(animal, makeCapsule({-1.1, 0.05, 0}, {-1.8, 0.4, 0}, 0.05, rings, segments));
-  models.push_back(animal);
+  return animal;
+}
+
+std::vector<BenchmarkModel> cageBenchmarkModels() {
+  std::vector<BenchmarkModel> models;
+  models.push_back(fromCage("sphere", makeUvSphereCage(32, 64, glm::dvec3(1.0))));
+
+  models.push_back(makeCapsuleAnimal(16, 24));
 
   models.push_back(makeTorus(1.0, 0.3, 64, 24));
   models.push_back(fromCage("plate", makeBoxCage({-1.0, -0.02, -0.6}, {1.0, 0.02, 0.6}, {20, 1, 12})));
