@@ -7,8 +7,8 @@ namespace gc {
 
 /// Throws InvalidInput naming two edges of the cage (and about where they meet) when two edges
 /// that are not neighbours in a loop intersect, or two neighbours overlap beyond their shared
-/// vertex. Exact predicates; a sweep over the edges sorted by x, so about n log n for cages
-/// without many edges over the same x.
+/// vertex (findSelfIntersections: exact predicates over the edges' boxes; the first pair is
+/// named, with the count when there are more).
 void checkCageEdgesDisjoint(const Cage2& cage);
 
 }  // namespace gc

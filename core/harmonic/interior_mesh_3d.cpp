@@ -7,7 +7,6 @@
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
 #include <CGAL/Random.h>
 #include <CGAL/Real_timer.h>
@@ -24,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/geometry/cage_self_intersections.h"
 #include "core/harmonic/interior_mesh.h"
 #include "core/util/errors.h"
 
@@ -227,21 +227,10 @@ SurfaceMesh toSurfaceMesh(const Cage3& cage, double diameter) {
   for (auto h : mesh.halfedges())
     if (mesh.is_border(h))
       throw InvalidInput("the cage is not closed (an edge with one face): the interior cannot be meshed");
-  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> crossings;
-  CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(crossings));
-  if (!crossings.empty()) {
-    std::pair<std::size_t, std::size_t> first(std::numeric_limits<std::size_t>::max(), 0);
-    for (const auto& c : crossings) {
-      const std::size_t a = std::size_t(c.first), b = std::size_t(c.second);
-      first = std::min(first, std::make_pair(std::min(a, b), std::max(a, b)));
-    }
-    throw InvalidInput("the cage's faces " + std::to_string(first.first) + " and " +
-                       std::to_string(first.second) + " intersect" +
-                       (crossings.size() > 1
-                            ? " (" + std::to_string(crossings.size()) + " intersecting pairs)"
-                            : std::string()) +
+  const SelfIntersections crossings = findSelfIntersections(cage, 1);
+  if (crossings.any())
+    throw InvalidInput("the cage's " + describeSelfIntersections(crossings, 3) +
                        ": the interior cannot be meshed");
-  }
   return mesh;
 }
 
