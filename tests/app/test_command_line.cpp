@@ -19,6 +19,9 @@
 #include <thread>
 #include <vector>
 
+#include "core/cagegen/cage_benchmark_models.h"
+#include "core/geometry/winding_number.h"
+#include "core/io/cage_io.h"
 #include "core/io/image.h"
 #include "core/io/obj_io.h"
 #include "core/io/points_io.h"
@@ -98,7 +101,7 @@ TEST_CASE("version and help flags on every command", "[cli]") {
   const Result v = w.run("--version");
   CHECK(v.status == 0);
   CHECK_THAT(v.out, Contains("greencage"));
-  for (const std::string cmd : {"", "coords ", "deform ", "bench ", "example "}) {
+  for (const std::string cmd : {"", "coords ", "deform ", "bench ", "example ", "cage "}) {
     const Result h = w.run(cmd + "--help");
     INFO(cmd);
     CHECK(h.status == 0);
@@ -921,5 +924,56 @@ TEST_CASE("blocks: results in blocks are byte-identical to one block", "[cli][me
       fs::remove(w.path("whole" + ext));
       fs::remove(w.path("blocks" + ext));
     }
+  }
+}
+
+TEST_CASE("cage --mesh: a closed cage around a torus, with its report", "[cli][cagegen]") {
+  Workspace w;
+  const gc::BenchmarkModel torus = gc::makeTorus(1.0, 0.3, 48, 16);
+  std::ostringstream obj;
+  for (const auto& p : torus.points) obj << "v " << p.x << " " << p.y << " " << p.z << "\n";
+  for (const auto& t : torus.triangles) obj << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  w.write("torus.obj", obj.str());
+  const Result r = w.run("cage --mesh torus.obj --out cage.obj --vertices 80");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("genus 1"));
+  CHECK_THAT(r.err, Contains("encloses the model: min winding 1.000, 0 vertices outside, 0 edge crossings"));
+  CHECK_THAT(r.err, Contains("0 self-intersections"));
+  const gc::CageFile file = gc::readCageFile(w.path("cage.obj"));
+  REQUIRE(file.dim == 3);
+  CHECK(file.vertices.size() <= 100);
+  CHECK(file.vertices.size() >= 60);
+  gc::Cage3 cage;
+  cage.vertices = file.vertices;
+  cage.faces = file.triangles;
+  for (const auto& p : torus.points) CHECK(gc::windingNumber(cage, p) == Approx(1.0).margin(1e-9));
+  CHECK(gc::windingNumber(cage, glm::dvec3(0.0)) == Approx(0.0).margin(1e-9));  // the hole is kept
+
+  SECTION("a given offset") {
+    const Result o = w.run("cage --mesh torus.obj --out wide.obj --offset 0.15");
+    INFO(o.err);
+    REQUIRE(o.status == 0);
+    CHECK_THAT(o.err, Contains("offset 0.15 "));
+  }
+  SECTION("bad input: exit 2, one message, no file") {
+    const Result a = w.run("cage --mesh torus.obj --out cage.cage2");
+    CHECK(a.status == 2);
+    CHECK_THAT(a.err, Contains("a 3D cage is written as .obj"));
+    CHECK_FALSE(w.exists("cage.cage2"));
+    w.write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+    const Result b = w.run("cage --mesh points.obj --out b.obj");
+    CHECK(b.status == 2);
+    CHECK_THAT(b.err, Contains("points.obj: the model has no triangles"));
+    CHECK_FALSE(w.exists("b.obj"));
+    const Result c = w.run("cage --mesh torus.obj --picture x.png --out c.obj");
+    CHECK(c.status == 2);
+    CHECK_THAT(c.err, Contains("cage takes one model"));
+    const Result d = w.run("cage --mesh torus.obj --out d.obj --vertices 2");
+    CHECK(d.status == 2);
+    CHECK_THAT(d.err, Contains("between 8 and 5000"));
+    const Result e = w.run("cage --mesh missing.obj --out e.obj");
+    CHECK(e.status == 2);
+    CHECK_FALSE(w.exists("e.obj"));
   }
 }
