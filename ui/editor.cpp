@@ -179,7 +179,7 @@ void Editor::setScene(Scene scene, const std::string& path) {
       tool_ = Tool::DrawLoop;
       log_.info(
           "click to place the cage's vertices around the picture; click the first vertex "
-          "(or press Enter) to close the loop");
+          "(or press Enter) to close the loop; or Cage > Generate cage");
     } else {
       log_.info("the model has no cage yet: Cage > Generate cage, Generate box cage, or File > Open cage");
     }

@@ -363,7 +363,8 @@ class Editor {
   std::array<int, 3> boxCells_{2, 2, 2};
   float boxMargin_ = 0.05f;
   bool cageDialog_ = false;
-  int cageVertices_ = 150;     ///< the dialog's vertex budget (3D; 2D starts at 24)
+  int cageVertices_ = 150;     ///< the dialog's vertex budget in 3D
+  int cageVertices2d_ = 24;    ///< and in 2D
   float cageOffset_ = 0.0f;    ///< the dialog's offset (0: automatic)
   std::unique_ptr<CageGenerationJob> cageJob_;
   std::uint64_t cageJobModel_ = 0;  ///< the model version the running generation is for

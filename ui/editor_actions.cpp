@@ -153,7 +153,11 @@ void Editor::buildActions() {
          generateBoxCage({a, b, c}, margin);
        }});
   add({"Cage/Generate cage", "", false, {}, {}, false,
-       [this] { return !generatingCage() && !doc_.scene().model.positions.empty(); }, nullptr,
+       [this] {
+         return !generatingCage() && !doc_.scene().model.positions.empty() &&
+                (doc_.scene().dim == 3 || doc_.scene().model.texture);
+       },
+       nullptr,
        [this](const std::string& p) {
          if (p.empty()) {
            cageDialog_ = true;

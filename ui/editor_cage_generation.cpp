@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/cagegen/mesh_cage.h"
+#include "core/cagegen/picture_cage.h"
 #include "core/util/errors.h"
 #include "ui/editor.h"
 
@@ -49,7 +50,37 @@ void Editor::startCageGeneration(int vertices, double offset) {
         return out;
       };
     } else {
-      throw InvalidInput("cages are generated for 3D models");
+      if (!scene.model.texture)
+        throw InvalidInput("2D cages are generated around a picture's shape; this 2D model has no picture");
+      if (vertices < 3 || vertices > 100000)
+        throw InvalidInput("a generated 2D cage has 3 to 100000 vertices, not " + std::to_string(vertices));
+      // Around the whole picture (its pixels, as the file has them), then placed as the picture is.
+      std::shared_ptr<const Image> picture = scene.model.texture;
+      const Similarity2 placement = scene.model.placement;
+      work = [picture, placement, vertices, offset](const std::atomic<bool>& cancel,
+                                                    const std::function<void(const std::string&, double)>& progress) {
+        PictureCageOptions options;
+        options.vertices = vertices;
+        if (offset > 0.0) options.margin = offset;
+        progress("tracing", 0.0);
+        PictureCageReport report;
+        GeneratedCage out;
+        out.dim = 2;
+        out.cage2 = generatePictureCage(*picture, options, &report);
+        if (cancel.load()) throw Cancelled();
+        for (glm::dvec2& v : out.cage2.vertices) v = placement.apply(v);
+        char line[256];
+        std::snprintf(line, sizeof line,
+                      "%zu vertices in %d loop%s (%d hole%s) around %zu shape pixels; distance to the "
+                      "shape %.1f to %.1f pixels, mean %.1f; %.2f s",
+                      report.vertices, report.outerLoops + report.holeLoops,
+                      report.outerLoops + report.holeLoops == 1 ? "" : "s", report.holeLoops,
+                      report.holeLoops == 1 ? "" : "s", report.shapePixels, report.minDistance,
+                      report.maxDistance, report.meanDistance, report.seconds);
+        out.summary = line;
+        if (!report.budgetMet) out.summary += " (the shape needs more than the " + std::to_string(vertices) + " asked)";
+        return out;
+      };
     }
     cageJobModel_ = versions().model;
     cageJobDim_ = scene.dim;
@@ -87,6 +118,8 @@ void Editor::pollCageGeneration() {
     scene.restCage3 = scene.deformedCage3 = cage.cage3;
   } else {
     scene.restCage2 = scene.deformedCage2 = cage.cage2;
+    loopPoints_.clear();  // a loop being clicked gives way to the generated cage
+    if (tool_ == Tool::DrawLoop) tool_ = Tool::Select;
   }
   scene.exitFaces.clear();
   scene.poses.clear();

@@ -318,7 +318,8 @@ void Editor::drawCageGenerationDialog() {
                                   "(limbs get their own parts), made in the background."
                                 : "A polygon cage around the picture's shape (where it is opaque,\n"
                                   "or differs from the border's colour), with holes where it has them.");
-    ImGui::SliderInt("vertices", &cageVertices_, in3d ? kMinCageVertices : 4, in3d ? 2000 : 500);
+    int& budget = in3d ? cageVertices_ : cageVertices2d_;
+    ImGui::SliderInt("vertices", &budget, in3d ? kMinCageVertices : 4, in3d ? 2000 : 500);
     if (in3d)
       ImGui::SliderFloat("offset", &cageOffset_, 0.0f, 0.1f,
                          cageOffset_ == 0.0f ? "automatic" : "%.3f of the diagonal");
@@ -331,7 +332,7 @@ void Editor::drawCageGenerationDialog() {
       ImGui::CloseCurrentPopup();
       cageDialog_ = false;
       if (ok) try {
-          startCageGeneration(cageVertices_, double(cageOffset_));
+          startCageGeneration(budget, double(cageOffset_));
         } catch (const std::exception& e) {
           reportError("could not generate a cage", e);
         }

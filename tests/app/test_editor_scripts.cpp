@@ -506,6 +506,37 @@ TEST_CASE("a generated cage encloses the model, is undoable, and can be cancelle
     CHECK_THAT(r.err, Contains("cage generation cancelled"));
     CHECK_THAT(r.err, !Contains("generated a cage"));
   }
+  SECTION("2D: around a picture's opaque shape") {
+    gc::Image picture(120, 80);  // transparent, with an opaque disc of radius 25 at (60, 40)
+    for (int y = 0; y < picture.height; ++y)
+      for (int x = 0; x < picture.width; ++x)
+        if ((x + 0.5 - 60) * (x + 0.5 - 60) + (y + 0.5 - 40) * (y + 0.5 - 40) < 25.0 * 25.0) {
+          std::uint8_t* p = picture.pixel(x, y);
+          p[0] = 200, p[1] = 40, p[2] = 40, p[3] = 255;
+        }
+    gc::writePngFile(w.path("disc.png"), picture);
+    const Run r = w.script("generate2d.txt",
+                           "menu \"Cage/Generate cage\" \"16\"\n"
+                           "screenshot generated.png\n"
+                           "menu \"File/Export cage\" disc.cage2\n",
+                           "disc.png");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("generated a cage: "));
+    CHECK_THAT(r.err, Contains("in 1 loop (0 holes)"));
+    const gc::CageFile file = gc::readCageFile(w.path("disc.cage2"));
+    REQUIRE(file.dim == 2);
+    CHECK(file.vertices.size() <= 16);
+    CHECK(file.vertices.size() >= 8);
+    gc::Cage2 cage;
+    for (const glm::dvec3& v : file.vertices) cage.vertices.emplace_back(v.x, v.y);
+    for (const auto& loop : file.loops)
+      for (std::size_t k = 0; k < loop.size(); ++k) cage.faces.push_back({loop[k], loop[(k + 1) % loop.size()]});
+    // The disc's centre and rim (world y up: row y at height - y) inside, the corners outside.
+    CHECK(gc::windingNumber(cage, glm::dvec2(60, 40)) == Approx(1.0).margin(1e-9));
+    CHECK(gc::windingNumber(cage, glm::dvec2(60, 80 - 14.6)) == Approx(1.0).margin(1e-9));
+    CHECK(gc::windingNumber(cage, glm::dvec2(2, 2)) == Approx(0.0).margin(1e-9));
+  }
   SECTION("a bad budget is refused with a message") {
     const Run r = w.script("bad.txt", "menu \"Cage/Generate cage\" \"3\"\n", "sphere.obj");
     CHECK(r.status == 0);  // a menu item's error is logged, as in the editor

@@ -40,6 +40,11 @@ class CagePanel final : public Panel {
                  Tool::DrawLoop);
       ImGui::SameLine();
       toolButton("Insert (I)", Tool::InsertVertex);
+      if (e.document().scene().model.texture) {
+        ImGui::SameLine();
+        if (ImGui::Button("Generate...") && !e.generatingCage()) e.openCageGenerationDialog();
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Generate a cage around the picture's shape");
+      }
       if (e.tool() == Tool::DrawLoop) {
         ImGui::Text("%zu points clicked", e.loopPointCount());
         ImGui::SameLine();
