@@ -171,7 +171,7 @@ Command addCageCommand(CLI::App& app) {
                   "would cut into the model); --picture: at most, when the shape allows, 3..100000, "
                   "default 24");
   cmd->add_option("--offset", opt->offset,
-                  "Distance between the model and the cage. --mesh: in model units (default 1.5% "
+                  "Distance between the model and the cage. --mesh: in model units (default 1% "
                   "of the bounding-box diagonal, widened when the budget needs it); --picture: "
                   "pixels (1..1000; default 4)");
   cmd->add_option("--shape-from", opt->shapeFrom,

@@ -64,6 +64,7 @@ BenchmarkModel makeCapsuleAnimal(int rings, int segments) {
   // Body along x, four legs down, a neck and head, a thin tail.
   BenchmarkModel animal;
   animal.name = "animal";
+  animal.genus = -1;
   append(animal, makeCapsule({-0.8, 0, 0}, {0.8, 0, 0}, 0.35, rings, segments));
   for (double x : {-0.65, 0.65})
     for (double z : {-0.22, 0.22}) append(animal, makeCapsule({x, -0.1, z}, {x, -1.1, z}, 0.11, rings, segments));

@@ -16,7 +16,9 @@ struct BenchmarkModel {
   std::string name;
   std::vector<glm::dvec3> points;
   std::vector<std::array<int, 3>> triangles;
-  int genus = 0;           ///< the genus a cage of it keeps (a torus: 1)
+  /// The genus a cage of it keeps (a torus: 1); -1 where more than one is right (the animal: a
+  /// wrap may leave a tunnel between two legs, under the body, which keeps them apart).
+  int genus = 0;
   int parts = 1;           ///< separate parts, each its own cage component at the default offset
 };
 

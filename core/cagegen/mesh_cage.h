@@ -36,7 +36,7 @@ struct MeshCageOptions {
 };
 
 /// The default offset relative to the model's bounding-box diagonal.
-constexpr double kDefaultRelativeOffset = 0.015;
+constexpr double kDefaultRelativeOffset = 0.01;
 
 struct MeshCageReport {
   double seconds = 0.0;            ///< the whole generation, checks included

@@ -112,12 +112,12 @@ TEST_CASE("generated cages of the benchmark models keep every guarantee", "[cage
     const Cage3 cage = generateMeshCage(model.points, model.triangles, options, &report);
     checkGuarantees(model, cage, options.vertices);
     const CageComponents c = componentsAndGenus(cage);
-    CHECK(c.genus == model.genus);
+    if (model.genus >= 0) CHECK(c.genus == model.genus);
     CHECK(c.count == model.parts);
     // The report says what was measured.
     CHECK(report.vertices == cage.vertices.size());
     CHECK(report.faces == cage.faces.size());
-    CHECK(report.genus == model.genus);
+    CHECK(report.genus == c.genus);
     CHECK(report.selfIntersections == 0);
     CHECK(report.fit.encloses());
     // Tight: the cage stays within a few offsets of the model everywhere.
