@@ -499,8 +499,8 @@ Cage3 generateMeshCage(const std::vector<glm::dvec3>& points, const std::vector<
   for (int k = 0; k < 4; ++k) {
     Attempt a = wrapAndSimplify(model, alpha, offset, options, report);
     ++report.attempts;
-    const bool better = !haveBest || (a.cage.vertices.size() < best.cage.vertices.size() &&
-                                      !a.cage.vertices.empty());
+    const bool better = !haveBest || best.cage.vertices.empty() ||
+                        (!a.cage.vertices.empty() && a.cage.vertices.size() < best.cage.vertices.size());
     if (better) {
       best = std::move(a);
       haveBest = true;
