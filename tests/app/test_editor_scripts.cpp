@@ -469,6 +469,82 @@ TEST_CASE("a generated box cage exported to a file holds every model vertex", "[
   CHECK(std::abs(gc::windingNumber(cage, glm::dvec3(1.2, 0.5, 0.5))) < 1e-6);
 }
 
+TEST_CASE("a generated cage encloses the model, is undoable, and can be cancelled", "[ui][editor]") {
+  Workspace w;
+  const Sphere sphere = makeSphere(24, 12);
+  w.write("sphere.obj", sphere.obj);
+  SECTION("generated, exported, undone") {
+    const Run r = w.script("generate.txt",
+                           "menu \"Cage/Generate cage\" \"40\"\n"
+                           "screenshot generated.png\n"
+                           "menu \"File/Export cage\" cage.obj\n"
+                           "menu \"Edit/Undo\"\n",
+                           "sphere.obj");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("generating a cage of about 40 vertices"));
+    CHECK_THAT(r.err, Contains("generated a cage: "));
+    CHECK_THAT(r.err, Contains("encloses the model"));
+    CHECK_THAT(r.err, Contains("undone: generated a cage"));
+    const gc::CageFile file = gc::readCageFile(w.path("cage.obj"));
+    REQUIRE(file.dim == 3);
+    CHECK(file.vertices.size() <= 52);
+    CHECK(file.vertices.size() >= 30);
+    gc::Cage3 cage;
+    cage.vertices = file.vertices;
+    cage.faces = file.triangles;
+    for (const auto& p : sphere.positions) CHECK(gc::windingNumber(cage, p) == Approx(1.0).margin(1e-9));
+  }
+  SECTION("cancelled at once: no cage") {
+    const Run r = w.script("cancel.txt",
+                           "menu \"Cage/Generate cage\" \"2000\"\n"
+                           "menu \"Cage/Cancel cage generation\"\n"
+                           "screenshot cancelled.png\n",
+                           "sphere.obj");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("cage generation cancelled"));
+    CHECK_THAT(r.err, !Contains("generated a cage"));
+  }
+  SECTION("2D: around a picture's opaque shape") {
+    gc::Image picture(120, 80);  // transparent, with an opaque disc of radius 25 at (60, 40)
+    for (int y = 0; y < picture.height; ++y)
+      for (int x = 0; x < picture.width; ++x)
+        if ((x + 0.5 - 60) * (x + 0.5 - 60) + (y + 0.5 - 40) * (y + 0.5 - 40) < 25.0 * 25.0) {
+          std::uint8_t* p = picture.pixel(x, y);
+          p[0] = 200, p[1] = 40, p[2] = 40, p[3] = 255;
+        }
+    gc::writePngFile(w.path("disc.png"), picture);
+    const Run r = w.script("generate2d.txt",
+                           "menu \"Cage/Generate cage\" \"16\"\n"
+                           "screenshot generated.png\n"
+                           "menu \"File/Export cage\" disc.cage2\n",
+                           "disc.png");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Contains("generated a cage: "));
+    CHECK_THAT(r.err, Contains("in 1 loop (0 holes)"));
+    const gc::CageFile file = gc::readCageFile(w.path("disc.cage2"));
+    REQUIRE(file.dim == 2);
+    CHECK(file.vertices.size() <= 16);
+    CHECK(file.vertices.size() >= 8);
+    gc::Cage2 cage;
+    for (const glm::dvec3& v : file.vertices) cage.vertices.emplace_back(v.x, v.y);
+    for (const auto& loop : file.loops)
+      for (std::size_t k = 0; k < loop.size(); ++k) cage.faces.push_back({loop[k], loop[(k + 1) % loop.size()]});
+    // The disc's centre and rim (world y up: row y at height - y) inside, the corners outside.
+    CHECK(gc::windingNumber(cage, glm::dvec2(60, 40)) == Approx(1.0).margin(1e-9));
+    CHECK(gc::windingNumber(cage, glm::dvec2(60, 80 - 14.6)) == Approx(1.0).margin(1e-9));
+    CHECK(gc::windingNumber(cage, glm::dvec2(2, 2)) == Approx(0.0).margin(1e-9));
+  }
+  SECTION("a bad budget is refused with a message") {
+    const Run r = w.script("bad.txt", "menu \"Cage/Generate cage\" \"3\"\n", "sphere.obj");
+    CHECK(r.status == 0);  // a menu item's error is logged, as in the editor
+    CHECK_THAT(r.err, Contains("a generated cage has 8 to 5000 vertices, not 3"));
+    CHECK_THAT(r.err, !Contains("generating a cage"));
+  }
+}
+
 namespace {
 
 /// One run on a model of about 200 000 vertices in an 8x8x8 box cage (768 faces), whose bind
