@@ -5,6 +5,7 @@
 
 #include "core/cagegen/mesh_cage.h"
 #include "core/cagegen/picture_cage.h"
+#include "core/geometry/cage_self_intersections.h"
 #include "core/util/errors.h"
 #include "ui/editor.h"
 
@@ -69,6 +70,13 @@ void Editor::startCageGeneration(int vertices, double offset) {
         out.cage2 = generatePictureCage(*picture, options, &report);
         if (cancel.load()) throw Cancelled();
         for (glm::dvec2& v : out.cage2.vertices) v = placement.apply(v);
+        // The placement rounds the vertices: the loops must still be simple and apart.
+        if (!placement.isIdentity()) {
+          const SelfIntersections crossings = findSelfIntersections(out.cage2, 1);
+          if (crossings.any())
+            throw InvalidInput("the cage placed with the picture touches itself (" +
+                               describeSelfIntersections(crossings, 2) + "); try a larger margin");
+        }
         char line[256];
         std::snprintf(line, sizeof line,
                       "%zu vertices in %d loop%s (%d hole%s) around %zu shape pixels; distance to the "
