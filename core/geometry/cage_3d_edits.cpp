@@ -246,10 +246,6 @@ double componentVolume(const Cage3& cage, const VertexTriangles& incidence, int 
   return six / 6.0;
 }
 
-bool contains(const std::vector<int>& sorted, int x) {
-  return std::binary_search(sorted.begin(), sorted.end(), x);
-}
-
 /// Checks the built cage and makes the edit: validation (closed, edge-manifold, oriented, no
 /// zero-length edge or zero-area face, not inside out), 2-manifold vertices at the changed faces,
 /// no two faces on the same three vertices, and no intersection of a changed face that the faces
@@ -308,20 +304,20 @@ Cage3Edit finish(Builder& b, const std::string& what, const std::string& descrip
 
   // New intersections: pairs with a changed face, unless the faces they come from intersected.
   constexpr std::size_t kAll = std::numeric_limits<std::size_t>::max();
-  const SelfIntersections after = findSelfIntersections(cage, kAll);
-  bool any = false;
-  for (const auto& [p, q] : after.pairs)
-    any = any || contains(edit.changedFaces, p) || contains(edit.changedFaces, q);
-  if (!any) return edit;
-  const SelfIntersections beforePairs = findSelfIntersections(b.before, kAll);
-  const std::set<std::pair<int, int>> old(beforePairs.pairs.begin(), beforePairs.pairs.end());
+  const SelfIntersections after = findSelfIntersectionsOf(cage, edit.changedFaces, kAll);
+  if (!after.any()) return edit;
+  std::vector<int> from;
+  for (const int j : edit.changedFaces)
+    from.insert(from.end(), edit.faceOrigins[std::size_t(j)].begin(),
+                edit.faceOrigins[std::size_t(j)].end());
+  const SelfIntersections had = findSelfIntersectionsOf(b.before, from, kAll);
+  const std::set<std::pair<int, int>> old(had.pairs.begin(), had.pairs.end());
   for (const auto& [p, q] : after.pairs) {
-    if (!contains(edit.changedFaces, p) && !contains(edit.changedFaces, q)) continue;
-    bool had = false;
+    bool known = false;
     for (const int o1 : edit.faceOrigins[std::size_t(p)])
       for (const int o2 : edit.faceOrigins[std::size_t(q)])
-        had = had || (o1 != o2 && old.count({std::min(o1, o2), std::max(o1, o2)}) > 0);
-    if (!had)
+        known = known || (o1 != o2 && old.count({std::min(o1, o2), std::max(o1, o2)}) > 0);
+    if (!known)
       throw InvalidInput(what + ": the cage would intersect itself (faces " + std::to_string(p) +
                          " and " + std::to_string(q) + " of the edited cage)");
   }

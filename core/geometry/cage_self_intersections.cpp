@@ -97,6 +97,37 @@ SelfIntersections collect(const Cage<D>& cage, std::size_t maxPairs, Decide deci
   return pairs.result();
 }
 
+/// The same for the pairs that hold one of `faces` at least: their boxes against every face's.
+template <int D, typename Decide>
+SelfIntersections collectAmong(const Cage<D>& cage, std::vector<int> faces, std::size_t maxPairs,
+                               Decide decide) {
+  std::vector<FaceBox<D>> all = faceBoxes(cage);
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  std::vector<FaceBox<D>> some;
+  some.reserve(faces.size());
+  for (const int j : faces) {
+    if (j < 0 || std::size_t(j) >= cage.numFaces())
+      throw InvalidInput("the cage has no " + std::string(D == 2 ? "edge " : "face ") +
+                         std::to_string(j));
+    some.push_back(all[std::size_t(j)]);
+  }
+  // A pair of two listed faces comes twice (once from each side).
+  std::vector<std::pair<std::size_t, std::size_t>> candidates;
+  CGAL::box_intersection_d(some.begin(), some.end(), all.begin(), all.end(),
+                           [&](const FaceBox<D>& a, const FaceBox<D>& b) {
+                             if (a.face != b.face)
+                               candidates.emplace_back(std::min(a.face, b.face),
+                                                       std::max(a.face, b.face));
+                           });
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  PairCollector pairs(maxPairs);
+  for (const auto& [a, b] : candidates)
+    if (decide(a, b)) pairs.add(a, b);
+  return pairs.result();
+}
+
 // ---- 3D ------------------------------------------------------------------------------------
 
 /// The point set of a triangle as the simplex it spans: a triangle, or the segment or point a
@@ -215,13 +246,15 @@ bool segmentsMeet(const Point2& a, const Point2& b, const Point2& c, const Point
   return CGAL::do_intersect(Kernel::Segment_2(a, b), Kernel::Segment_2(c, d));
 }
 
-}  // namespace
-
-SelfIntersections findSelfIntersections(const Cage3& cage, std::size_t maxPairs) {
+/// Whether faces i and j of a 3D cage meet anywhere but in the vertices and edge they share.
+struct Faces3Meet {
+  const Cage3& cage;
   std::vector<Point3> pts;
-  pts.reserve(cage.numVertices());
-  for (const auto& v : cage.vertices) pts.emplace_back(v.x, v.y, v.z);
-  return collect(cage, maxPairs, [&](std::size_t i, std::size_t j) {
+  explicit Faces3Meet(const Cage3& c) : cage(c) {
+    pts.reserve(c.numVertices());
+    for (const auto& v : c.vertices) pts.emplace_back(v.x, v.y, v.z);
+  }
+  bool operator()(std::size_t i, std::size_t j) const {
     const auto& f = cage.faces[i];
     const auto& g = cage.faces[j];
     const auto P = [&](int v) -> const Point3& { return pts[std::size_t(v)]; };
@@ -257,14 +290,18 @@ SelfIntersections findSelfIntersections(const Cage3& cage, std::size_t maxPairs)
     for (const int v : g)
       if (v != s && v != t) other = v;
     return meetBeyondEdge(P(s), P(t), P(f[k]), P(other));
-  });
-}
+  }
+};
 
-SelfIntersections findSelfIntersections(const Cage2& cage, std::size_t maxPairs) {
+/// Whether edges i and j of a 2D cage meet anywhere but in the vertices they share.
+struct Edges2Meet {
+  const Cage2& cage;
   std::vector<Point2> pts;
-  pts.reserve(cage.numVertices());
-  for (const auto& v : cage.vertices) pts.emplace_back(v.x, v.y);
-  return collect(cage, maxPairs, [&](std::size_t i, std::size_t j) {
+  explicit Edges2Meet(const Cage2& c) : cage(c) {
+    pts.reserve(c.numVertices());
+    for (const auto& v : c.vertices) pts.emplace_back(v.x, v.y);
+  }
+  bool operator()(std::size_t i, std::size_t j) const {
     const auto& f = cage.faces[i];
     const auto& g = cage.faces[j];
     const auto P = [&](int v) -> const Point2& { return pts[std::size_t(v)]; };
@@ -282,7 +319,27 @@ SelfIntersections findSelfIntersections(const Cage2& cage, std::size_t maxPairs)
       return meetBeyondVertex(P(s), P(x), P(y));
     }
     return segmentsMeet(P(f[0]), P(f[1]), P(g[0]), P(g[1]));
-  });
+  }
+};
+
+}  // namespace
+
+SelfIntersections findSelfIntersections(const Cage3& cage, std::size_t maxPairs) {
+  return collect(cage, maxPairs, Faces3Meet(cage));
+}
+
+SelfIntersections findSelfIntersections(const Cage2& cage, std::size_t maxPairs) {
+  return collect(cage, maxPairs, Edges2Meet(cage));
+}
+
+SelfIntersections findSelfIntersectionsOf(const Cage3& cage, const std::vector<int>& faces,
+                                          std::size_t maxPairs) {
+  return collectAmong(cage, faces, maxPairs, Faces3Meet(cage));
+}
+
+SelfIntersections findSelfIntersectionsOf(const Cage2& cage, const std::vector<int>& edges,
+                                          std::size_t maxPairs) {
+  return collectAmong(cage, edges, maxPairs, Edges2Meet(cage));
 }
 
 std::string describeSelfIntersections(const SelfIntersections& found, int dim) {

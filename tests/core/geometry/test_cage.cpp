@@ -11,7 +11,8 @@ TEST_CASE("cube cage normals point outward and areas add up", "[cage]") {
   for (std::size_t j = 0; j < cube.numFaces(); ++j) {
     const glm::dvec3 n = faceNormal(cube, j);
     const auto& f = cube.faces[j];
-    const glm::dvec3 centroid = (cube.vertices[f[0]] + cube.vertices[f[1]] + cube.vertices[f[2]]) / 3.0;
+    const glm::dvec3 centroid =
+        (cube.vertices[f[0]] + cube.vertices[f[1]] + cube.vertices[f[2]]) / 3.0;
     CHECK(glm::dot(n, centroid - glm::dvec3(0.5)) > 0);
     area += faceMeasure(cube, j);
   }

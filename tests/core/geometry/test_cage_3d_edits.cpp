@@ -1,6 +1,8 @@
 // 3D cage edits: each keeps the cage closed, 2-manifold, oriented and free of new
 // self-intersections, maps the deformed cage and the exit faces, and refuses what would break it.
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -251,4 +253,24 @@ TEST_CASE("edits refuse a cage of the wrong size and find faces and edges",
   CHECK(hasCageEdge(cube, 3, 0));
   CHECK_FALSE(hasCageEdge(cube, 0, 7));
   CHECK_FALSE(hasCageEdge(cube, 2, 2));
+}
+
+// Not run by default: `core_tests "[.cage-edits-3d-bench]"` prints the time of each edit on a
+// sphere of 10,224 faces (the checks of the result included).
+TEST_CASE("3D cage edits: time", "[.cage-edits-3d-bench]") {
+  const Cage3 sphere = makeUvSphereCage(71, 72, {1.0, 0.8, 1.2});
+  const int a = 1 + 30 * 72, b = a + 1;  // neighbours on ring 31
+  REQUIRE(hasCageEdge(sphere, a, b));
+  const auto time = [](const char* name, const auto& edit) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Cage3Edit e = edit();
+    const double ms =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3;
+    std::printf("%s: %.2f ms (%zu faces)\n", name, ms, e.cage.numFaces());
+  };
+  time("split edge", [&] { return splitEdge(sphere, a, b); });
+  time("split face", [&] { return splitFace(sphere, 5000); });
+  time("collapse edge", [&] { return collapseEdge(sphere, a, b); });
+  time("delete vertex", [&] { return deleteVertex(sphere, a); });
+  time("flip edge", [&] { return flipEdge(sphere, a, b); });
 }

@@ -1,5 +1,6 @@
 // Self-intersections of 2D and 3D cages: pairs known by construction, clean cages, the shared
 // real cages known to intersect themselves.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdio>
@@ -303,4 +304,29 @@ TEST_CASE("the shared cages known to self-intersect are reported",
   std::vector<std::string> warnings;
   CHECK(findSelfIntersections(loadCage((root / "armadilloman_cage.obj").string(), warnings).cage3)
             .count == 0);
+}
+
+TEST_CASE("the pairs of some faces are those of the whole check that hold them",
+          "[geometry][self-intersections]") {
+  const Cage3 overlap = merged(test::cubeCage(), translated(test::cubeCage(), {0.5, 0.5, 0.5}));
+  const SelfIntersections all = findSelfIntersections(overlap, 1000);
+  for (const std::vector<int>& faces :
+       {std::vector<int>{2}, std::vector<int>{0, 13, 2, 2}, std::vector<int>{5, 20, 23}}) {
+    Pairs expected;
+    for (const auto& p : all.pairs)
+      if (std::find(faces.begin(), faces.end(), p.first) != faces.end() ||
+          std::find(faces.begin(), faces.end(), p.second) != faces.end())
+        expected.push_back(p);
+    const SelfIntersections some = findSelfIntersectionsOf(overlap, faces, 1000);
+    CHECK(some.pairs == expected);
+    CHECK(some.count == expected.size());
+  }
+  CHECK(findSelfIntersectionsOf(overlap, {}).count == 0);
+  CHECK(test::invalidInputMessage([&] {
+          findSelfIntersectionsOf(overlap, {24});
+        }).find("no face 24") != std::string::npos);
+  // 2D: the touching and overlapping loop, from edge 2 and from edge 3.
+  const Cage2 t = loops({{0, 0}, {4, 0}, {4, 4}, {2, 0}}, {4});
+  CHECK(findSelfIntersectionsOf(t, {2}).pairs == Pairs{{0, 2}});
+  CHECK(findSelfIntersectionsOf(t, {3, 1}).pairs == Pairs{{0, 3}});
 }

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include "core/geometry/cage_validation.h"
-#include "core/util/errors.h"
 #include "core/geometry/winding_number.h"
+#include "core/util/errors.h"
 #include "support/cage_family.h"
 
 using namespace gc;
@@ -23,7 +23,8 @@ std::string validationError(Cage<D> cage) {
 }  // namespace
 
 TEST_CASE("valid cages of the family pass unchanged", "[validation]") {
-  for (Cage3 c : {test::tetrahedronCage(), test::cubeCage(), test::lPrismCage(), test::torusCage()}) {
+  for (Cage3 c :
+       {test::tetrahedronCage(), test::cubeCage(), test::lPrismCage(), test::torusCage()}) {
     std::vector<std::string> warnings;
     const auto before = c.faces;
     CHECK(validateCage(c, "c.obj", warnings).empty());
@@ -40,7 +41,8 @@ TEST_CASE("valid cages of the family pass unchanged", "[validation]") {
 TEST_CASE("3D validation names the bad element", "[validation]") {
   Cage3 open = test::cubeCage();
   open.faces.pop_back();
-  CHECK_THAT(validationError(open), Contains("c.obj") && Contains("open") && Contains("edge 1-5") && Contains("face 4"));
+  CHECK_THAT(validationError(open),
+             Contains("c.obj") && Contains("open") && Contains("edge 1-5") && Contains("face 4"));
 
   Cage3 nonManifold = test::cubeCage();
   nonManifold.vertices.push_back({0.5, -1, 0.5});
@@ -124,7 +126,8 @@ TEST_CASE("deformed cages must match the rest cage", "[validation]") {
   const Cage3 rest = test::cubeCage();
   Cage3 fewer = rest;
   fewer.vertices.pop_back();
-  CHECK_THROWS_WITH(checkDeformedCage(rest, fewer, "d.obj"), Contains("d.obj") && Contains("7 vertices"));
+  CHECK_THROWS_WITH(checkDeformedCage(rest, fewer, "d.obj"),
+                    Contains("d.obj") && Contains("7 vertices"));
   Cage3 otherFaces = rest;
   otherFaces.faces[4] = {0, 1, 2};
   CHECK_THROWS_WITH(checkDeformedCage(rest, otherFaces, "d.obj"), Contains("face 4"));

@@ -52,7 +52,9 @@ TEST_CASE("open, inconsistently wound, non-manifold and degenerate meshes are no
     degenerate.push_back({1, 1, 2});
     CHECK_FALSE(isClosedOrientedSurface(degenerate, kCorners.size()));
   }
-  SECTION("no triangles") { CHECK_FALSE(isClosedOrientedSurface({}, 0)); }
+  SECTION("no triangles") {
+    CHECK_FALSE(isClosedOrientedSurface({}, 0));
+  }
 }
 
 TEST_CASE("a UV sphere cage is a closed oriented surface facing out", "[geometry][closed]") {

@@ -31,7 +31,8 @@ TEST_CASE("box cages are closed, outward and enclose their interior", "[procedur
 }
 
 TEST_CASE("ellipsoid samples stay inside and are reproducible", "[procedural]") {
-  const auto a = samplePointsInEllipsoid(1000, {1, 2, 3}, 7), b = samplePointsInEllipsoid(1000, {1, 2, 3}, 7);
+  const auto a = samplePointsInEllipsoid(1000, {1, 2, 3}, 7),
+             b = samplePointsInEllipsoid(1000, {1, 2, 3}, 7);
   CHECK(a == b);
   for (const auto& p : a) CHECK(glm::dot(p / glm::dvec3(1, 2, 3), p / glm::dvec3(1, 2, 3)) <= 1.0);
 }
@@ -55,7 +56,8 @@ TEST_CASE("a star cage is a valid concave polygon and its samples lie inside it"
   CHECK(glm::length(star.vertices[0]) == Approx(1.0));
   CHECK(glm::length(star.vertices[1]) == Approx(0.55));
   // Concave: the middle of the segment between two spike tips lies outside.
-  CHECK(windingNumber(star, 0.5 * (star.vertices[0] + star.vertices[2])) == Approx(0.0).margin(1e-12));
+  CHECK(windingNumber(star, 0.5 * (star.vertices[0] + star.vertices[2])) ==
+        Approx(0.0).margin(1e-12));
   const auto a = samplePointsInCage(star, 2000, 3), b = samplePointsInCage(star, 2000, 3);
   CHECK(a == b);
   for (const auto& p : a) CHECK(windingNumber(star, p) == Approx(1.0));

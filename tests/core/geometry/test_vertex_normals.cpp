@@ -1,6 +1,5 @@
 // Parallel vertex normals: the same as the serial definition, whatever the threads.
 #include <catch2/catch.hpp>
-
 #include <random>
 
 #include "core/geometry/procedural_shapes.h"
@@ -26,7 +25,8 @@ TEST_CASE("vertex normals match computeVertexNormals, in any thread count", "[no
     normals.compute(sphere.vertices, out.data(), threads);
     double worst = 0;
     for (std::size_t v = 0; v < expected.size(); ++v)
-      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(double(out[3 * v + k]) - expected[v][k]));
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(double(out[3 * v + k]) - expected[v][k]));
     CHECK(worst < 1e-6);  // float output of the same sums
     const std::size_t unused = sphere.vertices.size() - 1;
     CHECK(out[3 * unused] == 0.0f);
