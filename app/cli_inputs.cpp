@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "core/geometry/cage_self_intersections.h"
 #include "core/geometry/winding_number.h"
 #include "core/io/mesh.h"
 #include "core/io/points_io.h"
@@ -50,6 +51,25 @@ std::vector<int> parseExitFaces(const std::string& list) {
 
 void printWarnings(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::fprintf(stderr, "greencage: warning: %s\n", w.c_str());
+}
+
+template <int D>
+std::string selfIntersectionWarning(const Cage<D>& cage, const std::string& source) {
+  const SelfIntersections found = findSelfIntersections(cage, 1);
+  if (!found.any()) return "";
+  return source + ": " + describeSelfIntersections(found, D) +
+         ": the cage intersects or touches itself (its coordinates are still defined; harmonic "
+         "coordinates refuse such a cage)";
+}
+
+template std::string selfIntersectionWarning<2>(const Cage2&, const std::string&);
+template std::string selfIntersectionWarning<3>(const Cage3&, const std::string&);
+
+void addSelfIntersectionWarning(const LoadedCage& cage, const std::string& source,
+                                std::vector<std::string>& warnings) {
+  const std::string w = cage.dim == 2 ? selfIntersectionWarning(cage.cage2, source)
+                                      : selfIntersectionWarning(cage.cage3, source);
+  if (!w.empty()) warnings.push_back(w);
 }
 
 template <int D>

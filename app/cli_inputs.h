@@ -25,6 +25,16 @@ std::vector<int> parseExitFaces(const std::string& list);
 /// Prints each warning to stderr as "greencage: warning: ...".
 void printWarnings(const std::vector<std::string>& warnings);
 
+/// "SOURCE: faces 189 and 465 intersect (21 intersecting pairs): the cage intersects or touches
+/// itself (...)" for a cage whose faces (3D) or edges (2D) cross or touch, "" for one whose do not:
+/// the coordinates are still defined on it, so it is a warning, not a refusal.
+template <int D>
+std::string selfIntersectionWarning(const Cage<D>& cage, const std::string& source);
+
+/// Appends selfIntersectionWarning of the loaded cage, if any, to `warnings`.
+void addSelfIntersectionWarning(const LoadedCage& cage, const std::string& source,
+                                std::vector<std::string>& warnings);
+
 /// What a bind found worth a warning, summed over the blocks of a job.
 struct BindWarningCounts {
   std::size_t onCage = 0;   ///< points on the cage

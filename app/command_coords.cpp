@@ -63,6 +63,7 @@ void writeCoords(const Cage<D>& cage, const std::vector<typename Cage<D>::Vec>& 
 int runCoords(const CoordsOptions& opt) {
   std::vector<std::string> warnings;
   const LoadedCage cage = loadCage(opt.cage, warnings);
+  addSelfIntersectionWarning(cage, opt.cage, warnings);
   const std::vector<glm::dvec3> points = readPointsFile(opt.points, cage.dim);
   printWarnings(warnings);
   if (cage.dim == 2)

@@ -119,6 +119,7 @@ int runDeform(const DeformOptions& opt) {
     throw InvalidInput("deform needs exactly one of --points and --mesh");
   std::vector<std::string> warnings;
   const LoadedCage rest = loadCage(opt.cage, warnings);
+  addSelfIntersectionWarning(rest, opt.cage, warnings);
   const LoadedCage deformed = loadDeformedCage(rest, opt.deformedCage);
   std::unique_ptr<Mesh> model;
   std::vector<glm::dvec3> points;

@@ -63,6 +63,16 @@ int runRender(const RenderOptions& opt) {
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "greencage: warning: %s\n", w.c_str());
   if (!sceneHasCage(scene))
     throw InvalidInput(opt.scene.front() + ": the scene has no cage to deform with (name its cage)");
+  {
+    // The rest cage, which the coordinates are bound to (a deformed cage may fold: the paper's
+    // twisted bar does).
+    const std::string cageName = !scene.cagePath.empty() ? scene.cagePath
+                                 : opt.scene.size() > 1  ? opt.scene[1]
+                                                         : scene.name + "'s rest cage";
+    const std::string w = scene.dim == 2 ? selfIntersectionWarning(scene.restCage2, cageName)
+                                         : selfIntersectionWarning(scene.restCage3, cageName);
+    if (!w.empty()) std::fprintf(stderr, "greencage: warning: %s\n", w.c_str());
+  }
   if (!opt.view.empty()) {
     scene.view = parseView(opt.view);
     checkView(scene.view, scene.dim);

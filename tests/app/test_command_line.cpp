@@ -354,6 +354,48 @@ TEST_CASE("inverted cages are flipped with a warning", "[cli]") {
   CHECK(s == Approx(1.0));
 }
 
+TEST_CASE("self-intersecting cages: a warning naming the first pair and the count, exit 0",
+          "[cli][self-intersections]") {
+  Workspace w;
+  // Two unit cubes overlapping in [0.5, 1] x [0.5, 1] x [0, 0.5] (neither first vertex inside the
+  // other cube, so no component is re-oriented).
+  std::string two = kCube;
+  two += "v 0.5 0.5 -0.5\nv 1.5 0.5 -0.5\nv 0.5 1.5 -0.5\nv 1.5 1.5 -0.5\n"
+         "v 0.5 0.5 0.5\nv 1.5 0.5 0.5\nv 0.5 1.5 0.5\nv 1.5 1.5 0.5\n"
+         "f 9 11 12\nf 9 12 10\nf 13 14 16\nf 13 16 15\nf 9 10 14\nf 9 14 13\n"
+         "f 11 15 16\nf 11 16 12\nf 9 13 15\nf 9 15 11\nf 10 12 16\nf 10 16 14\n";
+  w.write("two.obj", two);
+  w.write("cube.obj", kCube);
+  w.write("model.obj", "v 0.2 0.2 0.2\nv 0.4 0.2 0.2\nv 0.2 0.4 0.2\nf 1 2 3\n");
+  w.write("p.txt", "0.2 0.2 0.2\n");
+  // A loop whose vertex 3 lies on edge 0, and whose edge 3 runs back along it.
+  w.write("touching.cage2", "0 0\n4 0\n4 4\n2 0\n");
+  w.write("p2.txt", "3 1\n");
+  const std::string warning = "the cage intersects or touches itself";
+  for (const std::string& args :
+       {std::string("coords --cage two.obj --points p.txt --method mvc --out c.csv"),
+        std::string("deform --cage two.obj --deformed-cage two.obj --points p.txt --method green "
+                    "--out d.txt"),
+        std::string("render model.obj two.obj --out r.png --size 64x48")}) {
+    const Result r = w.run(args);
+    INFO(args << "\nstderr: " << r.err);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.err, Contains("two.obj: faces ") && Contains(" intersect (") &&
+                          Contains(" intersecting pairs)") && Contains(warning));
+  }
+  CHECK(w.exists("c.csv"));
+  CHECK(w.exists("d.txt"));
+  CHECK(w.exists("r.png"));
+  const Result r2 = w.run("coords --cage touching.cage2 --points p2.txt --method mvc --out c2.csv");
+  CHECK(r2.status == 0);
+  CHECK_THAT(r2.err, Contains("touching.cage2: edges 0 and 2 intersect (2 intersecting pairs)") &&
+                         Contains(warning));
+  // A clean cage: no warning.
+  const Result clean = w.run("coords --cage cube.obj --points p.txt --method mvc --out c3.csv");
+  CHECK(clean.status == 0);
+  CHECK_THAT(clean.err, !Contains(warning));
+}
+
 TEST_CASE("bad input: exit status 2, one line on stderr, no output left behind", "[cli]") {
   Workspace w;
   w.write("cube.obj", kCube);
