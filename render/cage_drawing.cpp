@@ -1,4 +1,5 @@
-// Drawing the cages of a view: hidden-line ghosting, quad diagonals, exit faces, vertex discs.
+// Drawing the cages of a view: hidden-line ghosting, quad diagonals, exit faces, intersecting
+// faces, vertex discs.
 #include "render/scene_drawing.h"
 
 namespace gc {
@@ -68,6 +69,38 @@ void SceneRenderer::drawCages(const FrameInput& in, const ViewLayout& view,
               rgba(palette::kCageEdge, 1.0f));
     drawPoints(deformed.vertices, allVertices, matrix, 2.0f * std::round(5.0f * d) + 1.0f,
                rgba(palette::kCageVertex, 1.0f), white);
+  }
+
+  // Faces that intersect another: over the cage lines, and seen through the model (they are
+  // what needs fixing).
+  if (scene.display.showCage && !in.intersectingFaces.empty()) {
+    std::vector<unsigned> triangles, outline;
+    const std::size_t n = deformed.vertices.size();
+    const auto addFace = [&](const auto& face) {
+      for (const int v : face)
+        if (v < 0 || std::size_t(v) >= n) return;
+      const int d = int(face.size());
+      for (int k = 0; k < d; ++k) {
+        if (d == 2 && k == 1) break;
+        outline.push_back(unsigned(face[std::size_t(k)]));
+        outline.push_back(unsigned(face[std::size_t((k + 1) % d)]));
+      }
+      if (d == 3)
+        for (const int v : face) triangles.push_back(unsigned(v));
+    };
+    for (const int j : in.intersectingFaces) {
+      if (j < 0) continue;
+      if (is3d && std::size_t(j) < scene.deformedCage3.numFaces())
+        addFace(scene.deformedCage3.faces[std::size_t(j)]);
+      if (!is3d && std::size_t(j) < scene.deformedCage2.numFaces())
+        addFace(scene.deformedCage2.faces[std::size_t(j)]);
+    }
+    glDisable(GL_DEPTH_TEST);
+    if (is3d)
+      drawFlat(deformed.vertices, nullptr, triangles, matrix,
+               rgba(palette::kIntersectingFace, 0.30f), GL_TRIANGLES);
+    drawLines(deformed.vertices, outline, matrix, size, is3d ? 1.6f * s : std::max(3.0f, 3.5f * s),
+              rgba(palette::kIntersectingFace, 0.95f));
   }
 
   std::vector<unsigned> selected;

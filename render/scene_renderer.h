@@ -39,6 +39,9 @@ struct FrameInput {
   ModelFrame& of(const std::string& method) { return methods[method]; }
   /// Indices of deformed-cage vertices drawn in the selection colour (out-of-range ones skipped).
   std::vector<int> selectedVertices;
+  /// Faces of the deformed cage (3D triangles, 2D edges) drawn in the intersection colour: those
+  /// that cross or touch another face (the editor's highlight; out-of-range ones skipped).
+  std::vector<int> intersectingFaces;
   /// GPU positions: the model positions are already in modelBuffers(...).positionBuffer() (filled
   /// by a GPU deformation pass after prepare()), so ModelFrame::positions is not read; autoFrame
   /// reads the buffer back (a GPU-to-CPU copy: interactive callers keep autoFrame off); and 3D
@@ -62,6 +65,9 @@ inline const glm::vec3 kCageEdge{0.10f, 0.24f, 0.50f};
 inline const glm::vec3 kCageVertex{0.16f, 0.42f, 0.85f};
 inline const glm::vec3 kSelectedVertex{0.95f, 0.18f, 0.12f};
 inline const glm::vec3 kExitFace{1.00f, 0.55f, 0.10f};  ///< drawn translucent
+/// Faces of a cage that intersect another: magenta, apart from the selection's red and the exit
+/// faces' orange (3D faces translucent with their outline, 2D edges broad).
+inline const glm::vec3 kIntersectingFace{0.85f, 0.05f, 0.75f};
 inline const glm::vec3 kRestCage{0.35f, 0.37f, 0.42f};  ///< drawn faint
 inline const glm::vec3 kText{0.10f, 0.11f, 0.14f};
 }  // namespace palette
@@ -72,7 +78,9 @@ inline const glm::vec3 kText{0.10f, 0.11f, 0.14f};
 /// recomputed from the deformed positions each frame; an optional wireframe overlay; the deformed
 /// cage as anti-aliased screen-space lines (quads from a geometry shader) and round point sprites,
 /// the parts hidden by the model drawn faint, the diagonals that split the rest cage's flat quads
-/// thin and light; exit faces translucent orange with their outline. 2D: the model unlit, textured
+/// thin and light; exit faces translucent orange with their outline; faces that intersect
+/// another (FrameInput::intersectingFaces) translucent magenta with their outline, drawn through
+/// the model. 2D: the model unlit, textured
 /// (texcoords in image order: (0, 0) is the top-left pixel of the picture, v down, i.e. v = 1 - y /
 /// height for a picture spanning [0, height] with y up; alpha blended over the background) or
 /// coloured. Distortion colours: viridis of log(ratio) / log(distortionMax), interpolated per

@@ -256,6 +256,53 @@ TEST_CASE("3D exit faces and the rest cage ghost are drawn", "[render][scene]") 
   CHECK(distance(colourAt(plain, r.x, r.y), colourAt(marked, r.x, r.y)) > 0.05f);
 }
 
+TEST_CASE("intersecting cage faces are drawn magenta, in 3D and 2D", "[render][scene]") {
+  auto ctx = openContext();
+  if (!ctx) return;
+  SceneRenderer renderer;
+  Framebuffer fb(kW, kH);
+  Scene scene = cubeScene();
+  FrameInput in;
+  in.scene = &scene;
+  renderer.render(in, fb);
+  const Image plain = fb.read();
+  in.intersectingFaces = {2, 3, 99, -1};  // the +z face; out-of-range ones skipped
+  renderer.render(in, fb);
+  const Image marked = fb.read();
+  keep(marked, "cube_intersecting");
+  // Inside triangle (4, 5, 7), towards the camera: red and blue up against green.
+  const auto& v = scene.deformedCage3.vertices;
+  const glm::ivec2 c = pixelOf(renderer, in, 0.5 * v[4] + 0.25 * v[5] + 0.25 * v[7]);
+  const glm::vec3 before = colourAt(plain, c.x, c.y), after = colourAt(marked, c.x, c.y);
+  CHECK(after.x - after.y > before.x - before.y + 0.1f);
+  CHECK(after.z - after.y > before.z - before.y + 0.1f);
+  // Their outline in the colour, a face not listed unchanged.
+  const glm::ivec2 e = pixelOf(renderer, in, 0.5 * (v[4] + v[5]));
+  CHECK(anyPixelNear(marked, e.x - 2, e.y - 2, e.x + 3, e.y + 3, palette::kIntersectingFace, 0.2f));
+  const glm::ivec2 other = pixelOf(renderer, in, (v[1] + v[3] + v[7]) / 3.0);  // on the +x face
+  CHECK(distance(colourAt(plain, other.x, other.y), colourAt(marked, other.x, other.y)) < 0.01f);
+  // Hidden with the cage.
+  scene.display.showCage = false;
+  renderer.render(in, fb);
+  const Image hidden = fb.read();
+  in.intersectingFaces.clear();
+  renderer.render(in, fb);
+  CHECK(countDifferent(hidden, fb.read(), 0, 0, kW, kH) == 0);
+
+  // 2D: edge 0 (the bottom of the square's cage) broad in the colour.
+  Scene square = squareScene();
+  FrameInput in2;
+  in2.scene = &square;
+  in2.intersectingFaces = {0};
+  renderer.render(in2, fb);
+  const Image edge = fb.read();
+  keep(edge, "square_intersecting_edge");
+  const glm::ivec2 b = pixelOf(renderer, in2, {0.5, -0.25, 0.0});
+  CHECK(distance(colourAt(edge, b.x, b.y), palette::kIntersectingFace) < 0.1f);
+  const glm::ivec2 t = pixelOf(renderer, in2, {0.5, 1.25, 0.0});
+  CHECK(distance(colourAt(edge, t.x, t.y), palette::kIntersectingFace) > 0.3f);
+}
+
 TEST_CASE("2D textured square: picture upright, alpha blended, cage around it", "[render][scene]") {
   auto ctx = openContext();
   if (!ctx) return;
