@@ -1,4 +1,5 @@
-// Cage editing: loops added by clicking, edges split, vertices deleted, exit faces toggled.
+// Cage editing: loops added by clicking, edges split, vertices deleted, exit faces toggled, 3D
+// topology edits taken by rest and deformed cages together.
 #include "ui/cage_edits.h"
 
 #include <algorithm>
@@ -293,6 +294,13 @@ std::vector<int> deleteVertices(CagePair2& cage, const std::vector<int>& vertice
   orientByNesting(out);
   cage = std::move(out);
   return newIndex;
+}
+
+void applyTopologyEdit(CagePair3& cage, const Cage3Edit& edit) {
+  Cage3 deformed = applyCage3Edit(edit, cage.deformed);  // throws before anything changes
+  cage.exitFaces = mapExitFaces(edit, cage.exitFaces);
+  cage.rest = edit.cage;
+  cage.deformed = std::move(deformed);
 }
 
 template <int D>

@@ -1,10 +1,12 @@
 // Editing operations on the cage being edited (add a loop, split an edge, delete vertices, toggle
-// exit faces), on rest and deformed cages together; pure logic, no GL and no ImGui.
+// exit faces; the 3D topology edits), on rest and deformed cages together; pure logic, no GL and
+// no ImGui.
 #pragma once
 
 #include <vector>
 
 #include "core/geometry/cage.h"
+#include "core/geometry/cage_3d_edits.h"
 
 namespace gc {
 
@@ -57,6 +59,13 @@ std::vector<int> deleteVertices(CagePair2& cage, const std::vector<int>& vertice
 /// loops ordered by that vertex); vertices on no edge are in no loop. Throws InvalidInput for an
 /// index out of range, a vertex starting or ending two edges, or an open chain.
 std::vector<std::vector<int>> cageLoops(const Cage2& cage);
+
+/// 3D: takes `edit` (made on cage.rest by splitEdge, splitFace, collapseEdge, deleteVertex or
+/// flipEdge): the rest cage becomes edit.cage, the deformed cage gets the same change
+/// (applyCage3Edit: a new vertex at the same combination of the deformed vertices), and the exit
+/// faces follow (mapExitFaces). InvalidInput, the pair unchanged, when the deformed cage does not
+/// have the rest cage's vertex count.
+void applyTopologyEdit(CagePair3& cage, const Cage3Edit& edit);
 
 /// Adds or removes `face` in the exit faces (kept sorted); InvalidInput when out of range.
 template <int D>

@@ -174,6 +174,9 @@ void Editor::setScene(Scene scene, const std::string& path) {
   log_.info("opened " + doc_.scene().name + " (" +
             std::to_string(doc_.scene().model.positions.size()) + " vertices, " +
             std::to_string(doc_.scene().dim) + "D)");
+  warnIfCageIntersects(doc_.scene().cagePath.empty()
+                           ? doc_.scene().name + "'s cage"
+                           : fs::path(doc_.scene().cagePath).filename().string());
   if (!sceneHasCage(doc_.scene())) {
     if (doc_.scene().dim == 2) {
       tool_ = Tool::DrawLoop;
@@ -243,6 +246,7 @@ void Editor::loadCageFile(const std::string& path) {
     tool_ = Tool::Select;
     doc_.scene().camera.autoFrame = true;  // the new cage may reach beyond the model's view
     commitEdit("loaded the cage " + fs::path(path).filename().string());
+    warnIfCageIntersects(fs::path(path).filename().string());
     rememberRecent(path);
   } catch (const std::exception& e) {
     reportError("could not load the cage " + path, e);
@@ -502,6 +506,11 @@ void Editor::frame(int width, int height) {
   const bool distortion = !rest && wantsDistortion();
   in.gpuPositions = !rest && session_.fill(in, doc_.scene(), distortion);
   in.selectedVertices = selection_.indices();
+  // The drawn cage's faces that intersect another (the rest cage while it is edited).
+  if (showIntersections_ && doc_.scene().display.showCage && sceneHasCage(doc_.scene()))
+    in.intersectingFaces = doc_.scene().dim == 2
+                               ? intersections_.update(doc_.scene().deformedCage2)
+                               : intersections_.update(doc_.scene().deformedCage3);
   const bool hadAutoFrame = doc_.scene().camera.autoFrame;
   const auto sceneStart = std::chrono::steady_clock::now();
   if (viewport_.width > 0 && viewport_.height > 0) {

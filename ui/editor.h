@@ -19,6 +19,7 @@
 #include "render/method_deformation.h"
 #include "render/scene_renderer.h"
 #include "ui/cage_edits.h"
+#include "ui/cage_intersection_highlight.h"
 #include "ui/deformation_session.h"
 #include "ui/document.h"
 #include "ui/edit_history.h"
@@ -241,6 +242,20 @@ class Editor {
   EdgePick cageEdgeAt(const PickView& view, glm::dvec2 mouse) const;
   void toggleExitFaceAt(glm::dvec2 mouse);
   void insertVertexAt(glm::dvec2 mouse);
+  // 3D topology edits of the selection (editor_cage_3d_edits.cpp)
+  enum class Cage3Op { SplitEdge, SplitFace, CollapseEdge, DeleteVertex, FlipEdge };
+  /// Runs `op` on the selected vertices (two joined by an edge, the three of a face, or one) of
+  /// the rest cage, the deformed cage following, as one undo step; the coordinates are bound
+  /// again as after any rest-cage edit. A selection that does not fit, or an edit refused by
+  /// core/geometry/cage_3d_edits.h, is logged with the reason and changes nothing.
+  void editCage3(Cage3Op op);
+  /// Takes the 3D cage of `state` (rest, deformed, exit faces) as an edit of the cage's topology:
+  /// the cage's file paths and the poses are dropped.
+  void takeEditedCage3(const CageState& state);
+  /// Warns in the log when the rest cage intersects or touches itself (the first pair and the
+  /// count; its faces are highlighted in the view), and says so when only the deformed cage does.
+  /// `source` names the cage.
+  void warnIfCageIntersects(const std::string& source);
 
   // deformation (editor_deform.cpp; the work is DeformationSession's)
   /// Takes finished binds and starts the needed ones (none while the rest cage is dragged).
@@ -322,6 +337,9 @@ class Editor {
   std::optional<TransformTool> transform_;
   std::vector<int> transformIndices_;
   CageState transformStart_;
+  /// The drawn cage's intersecting faces, found again when it changed (once a frame at most).
+  CageIntersectionHighlight intersections_;
+  bool showIntersections_ = true;  ///< View > Cage intersections
 
   Drag drag_ = Drag::None;
   MouseButton dragButton_ = MouseButton::Left;

@@ -119,7 +119,7 @@ void Editor::buildActions() {
        [this](const std::string&) { selection_.selectAll(editedVertexCount()); }});
   add({"Edit/Select none", "Alt+A", false, {}, {}, false, nullptr, nullptr,
        [this](const std::string&) { selection_.clear(); }});
-  add({"Edit/Delete vertices", "X", false, {}, {}, true, has2dCage, nullptr,
+  add({"Edit/Delete vertices", "X", false, {}, {}, true, hasCage, nullptr,
        [this](const std::string&) { deleteSelected(); }});
   add({"Edit/Reset cage", "", false, {}, {}, false, hasCage, nullptr,
        [this](const std::string&) { resetCage(); }});
@@ -152,6 +152,18 @@ void Editor::buildActions() {
          if (n < 3) throw InvalidInput("Generate box cage takes \"NXxNYxNZ [MARGIN]\", e.g. \"2x2x2 0.05\"");
          generateBoxCage({a, b, c}, margin);
        }});
+  // 3D topology edits of the selection: two vertices of an edge, three of a face, one vertex.
+  const auto has3dCage = [this] { return doc_.scene().dim == 3 && sceneHasCage(doc_.scene()); };
+  add({"Cage/Split edge", "", false, {}, {}, true, has3dCage, nullptr,
+       [this](const std::string&) { editCage3(Cage3Op::SplitEdge); }});
+  add({"Cage/Split face", "", false, {}, {}, false, has3dCage, nullptr,
+       [this](const std::string&) { editCage3(Cage3Op::SplitFace); }});
+  add({"Cage/Collapse edge", "", false, {}, {}, false, has3dCage, nullptr,
+       [this](const std::string&) { editCage3(Cage3Op::CollapseEdge); }});
+  add({"Cage/Delete vertex", "", false, {}, {}, false, has3dCage, nullptr,
+       [this](const std::string&) { editCage3(Cage3Op::DeleteVertex); }});
+  add({"Cage/Flip edge", "", false, {}, {}, false, has3dCage, nullptr,
+       [this](const std::string&) { editCage3(Cage3Op::FlipEdge); }});
   add({"Cage/Flip cage vertically", "", false, {}, {}, false, has2dCage, nullptr,
        [this](const std::string&) { flipCageVertically(); }});
   const auto pictureWithCage = [this] {
@@ -200,6 +212,8 @@ void Editor::buildActions() {
     auto [checked, run] = flag(&DisplayOptions::showRestCage);
     add({"View/Rest-cage ghost", "", false, {}, {}, false, nullptr, checked, run});
   }
+  add({"View/Cage intersections", "", false, {}, {}, false, nullptr, [this] { return showIntersections_; },
+       [this](const std::string&) { showIntersections_ = !showIntersections_; }});
   {
     auto [checked, run] = flag(&DisplayOptions::wireframe);
     add({"View/Wireframe", "W", false, {}, {}, false, nullptr, checked, run});

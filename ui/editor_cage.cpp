@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/geometry/cage_self_intersections.h"
 #include "core/geometry/cage_validation.h"
 #include "core/scene/picture_cage_fit.h"
 #include "core/scene/picture_clip.h"
@@ -69,6 +70,38 @@ void Editor::stepHistory(bool forward) {
     tool_ = Tool::Select;
   selection_.clampTo(editedVertexCount());
   log_.info(std::string(forward ? "redone: " : "undone: ") + (what.empty() ? "the edit" : what));
+}
+
+void Editor::warnIfCageIntersects(const std::string& source) {
+  const Scene& scene = doc_.scene();
+  if (!sceneHasCage(scene)) return;
+  SelfIntersections found;
+  try {
+    found = scene.dim == 2 ? findSelfIntersections(scene.restCage2, 1)
+                           : findSelfIntersections(scene.restCage3, 1);
+  } catch (const std::exception& e) {
+    reportError("the cage could not be checked for self-intersections", e);
+    return;
+  }
+  const std::string faces = scene.dim == 2 ? "edges" : "faces";
+  if (found.any()) {
+    log_.warning(source + ": " + describeSelfIntersections(found, scene.dim) +
+                 ": the cage intersects or touches itself (its coordinates are still defined; "
+                 "harmonic coordinates refuse such a cage); the view draws those " +
+                 faces + " in magenta");
+    return;
+  }
+  // A pose that folds the cage (the twisted bar's does): drawn the same way, worth a word.
+  try {
+    found = scene.dim == 2 ? findSelfIntersections(scene.deformedCage2, 1)
+                           : findSelfIntersections(scene.deformedCage3, 1);
+  } catch (const std::exception&) {
+    return;
+  }
+  if (found.any())
+    log_.info("the deformed cage folds through itself (" +
+              describeSelfIntersections(found, scene.dim) + "); the view draws those " + faces +
+              " in magenta (View > Cage intersections)");
 }
 
 void Editor::resetCage() {
@@ -260,9 +293,7 @@ void Editor::deleteSelected() {
     return;
   }
   if (doc_.scene().dim != 2) {
-    log_.warning(
-        "vertices of a 3D cage cannot be deleted here; edit the cage file, or generate "
-        "another box cage");
+    editCage3(Cage3Op::DeleteVertex);  // one at a time, its hole filled
     return;
   }
   CageState state = doc_.captureCage();

@@ -930,6 +930,187 @@ TEST_CASE("without a display the editor says to use greencage render", "[ui][edi
   CHECK_FALSE(w.exists("never.png"));
 }
 
+/// A 3D scene: a small tetrahedron in the cube cage (kCubeCage), seen from the default camera
+/// (every cage vertex but 0 in view); `cage` replaces the cube.
+void writeCubeCageScene(const Workspace& w, const char* cage = kCubeCage) {
+  w.write("tet.obj",
+          "v 0.4 0.4 0.4\nv 0.6 0.4 0.4\nv 0.4 0.6 0.4\nv 0.4 0.4 0.6\n"
+          "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  w.write("cube.obj", cage);
+  w.write("cube.json", R"({"version": 1, "dim": 3, "model": "tet.obj", "cage": "cube.obj",
+                           "view": "green"})");
+}
+
+/// Whether `cage` has an edge from a to b.
+bool hasEdge(const gc::Cage3& cage, int a, int b) {
+  for (const auto& f : cage.faces)
+    for (int k = 0; k < 3; ++k)
+      if ((f[k] == a && f[(k + 1) % 3] == b) || (f[k] == b && f[(k + 1) % 3] == a)) return true;
+  return false;
+}
+
+TEST_CASE("3D cage edits from the Cage menu on the selection, each undone",
+          "[ui][editor][cage-edits-3d]") {
+  Workspace w;
+  writeCubeCageScene(w);
+  const std::string edge = "click-cage-vertex 4\nclick-cage-vertex 7 SHIFT\n";
+  const Run r = w.script("edits.txt",
+                         edge +
+                             "menu \"Cage/Split edge\"\n"
+                             "menu \"File/Save scene as\" split-edge.json\n"
+                             "key Z CTRL\n" +
+                             edge +
+                             "menu \"Cage/Flip edge\"\n"
+                             "menu \"File/Save scene as\" flipped.json\n"
+                             "key Z CTRL\n" +
+                             edge +
+                             "menu \"Cage/Collapse edge\"\n"
+                             "menu \"File/Save scene as\" collapsed.json\n"
+                             "key Z CTRL\n"
+                             "click-cage-vertex 4\n"
+                             "click-cage-vertex 5 SHIFT\n"
+                             "click-cage-vertex 7 SHIFT\n"
+                             "menu \"Cage/Split face\"\n"
+                             "menu \"File/Save scene as\" split-face.json\n"
+                             "key Z CTRL\n"
+                             "click-cage-vertex 5\n"
+                             "menu \"Cage/Delete vertex\"\n"
+                             "menu \"File/Save scene as\" deleted.json\n"
+                             "key Z CTRL\n"
+                             "click-cage-vertex 5\n"
+                             "key X\n"
+                             "menu \"File/Save scene as\" deleted-by-x.json\n"
+                             "key Z CTRL\n"
+                             "menu \"File/Save scene as\" undone.json\n",
+                         "cube.json");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  for (const char* line :
+       {"split edge 4-7 (new vertex 8)", "undone: split edge 4-7", "flipped edge 4-7 to 6-5",
+        "undone: flipped edge", "collapsed edge 4-7 into vertex 4", "split face 2 (new vertex 8)",
+        "deleted vertex 5 (its hole filled with 2 faces)", "undone: deleted vertex 5"})
+    CHECK_THAT(r.err, Contains(line));
+  // Each edit of the rest cage is bound again before the next one.
+  const std::size_t split = r.err.find("split edge 4-7"), undone = r.err.find("undone: split");
+  CHECK(r.err.find("bound Green", split) < undone);
+
+  const gc::Scene original = gc::loadScene(w.path("cube.json"));
+  const gc::Scene splitEdge = gc::loadScene(w.path("split-edge.json"));
+  REQUIRE(splitEdge.restCage3.numVertices() == 9);
+  CHECK(splitEdge.restCage3.numFaces() == 14);
+  CHECK(splitEdge.restCage3.vertices[8] == glm::dvec3(0.5, 0.5, 1.0));
+  CHECK(splitEdge.deformedCage3.numVertices() == 9);
+  const gc::Scene flipped = gc::loadScene(w.path("flipped.json"));
+  CHECK(hasEdge(flipped.restCage3, 5, 6));
+  CHECK_FALSE(hasEdge(flipped.restCage3, 4, 7));
+  const gc::Scene collapsed = gc::loadScene(w.path("collapsed.json"));
+  CHECK(collapsed.restCage3.numVertices() == 7);
+  CHECK(collapsed.restCage3.numFaces() == 10);
+  CHECK(collapsed.restCage3.vertices[4] == glm::dvec3(0.5, 0.5, 1.0));
+  const gc::Scene splitFace = gc::loadScene(w.path("split-face.json"));
+  REQUIRE(splitFace.restCage3.numVertices() == 9);
+  CHECK(splitFace.restCage3.vertices[8].x == Approx(2.0 / 3.0));
+  CHECK(splitFace.restCage3.vertices[8].z == Approx(1.0));
+  for (const char* name : {"deleted.json", "deleted-by-x.json"}) {
+    const gc::Scene deleted = gc::loadScene(w.path(name));
+    CHECK(deleted.restCage3.numVertices() == 7);
+    CHECK(deleted.restCage3.numFaces() == 10);
+  }
+  const gc::Scene undoneAll = gc::loadScene(w.path("undone.json"));
+  CHECK(undoneAll.restCage3.vertices == original.restCage3.vertices);
+  CHECK(undoneAll.restCage3.faces == original.restCage3.faces);
+}
+
+TEST_CASE("3D cage edits: the deformed cage follows, and refusals are messages",
+          "[ui][editor][cage-edits-3d]") {
+  Workspace w;
+  writeCubeCageScene(w);
+  const Run r = w.script("mapped.txt",
+                         // Pose the cage: vertex 7 half a unit along x.
+                         "click-cage-vertex 7\n"
+                         "key G\nkey X\ntype 0.5\nkey ENTER\n"
+                         "click-cage-vertex 4\nclick-cage-vertex 7 SHIFT\n"
+                         "menu \"Cage/Split edge\"\n"
+                         "menu \"File/Save scene as\" mapped.json\n"
+                         // Not an edge; one vertex for an edge; a split face's corner pinching.
+                         "click-cage-vertex 4\nclick-cage-vertex 3 SHIFT\n"
+                         "menu \"Cage/Flip edge\"\n"
+                         "click-cage-vertex 5\n"
+                         "menu \"Cage/Collapse edge\"\n"
+                         "click-cage-vertex 1\nclick-cage-vertex 3 SHIFT\n"
+                         "click-cage-vertex 7 SHIFT\n"
+                         "menu \"Cage/Split face\"\n"
+                         "click-cage-vertex 1\nclick-cage-vertex 3 SHIFT\n"
+                         "menu \"Cage/Collapse edge\"\n"
+                         "menu \"File/Save scene as\" refused.json\n",
+                         "cube.json");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const gc::Scene mapped = gc::loadScene(w.path("mapped.json"));
+  REQUIRE(mapped.restCage3.numVertices() == 9);
+  REQUIRE(mapped.deformedCage3.numVertices() == 9);
+  CHECK(mapped.restCage3.vertices[8] == glm::dvec3(0.5, 0.5, 1.0));
+  // The midpoint of the deformed edge from (0, 0, 1) to (1.5, 1, 1).
+  CHECK(glm::length(mapped.deformedCage3.vertices[8] - glm::dvec3(0.75, 0.5, 1.0)) < 1e-12);
+  CHECK_THAT(r.err, Contains("Cage > Flip edge: select the two vertices of a cage edge (2 "
+                             "selected, not joined by an edge)"));
+  CHECK_THAT(r.err, Contains("Cage > Collapse edge: select the two vertices of a cage edge (1 "
+                             "selected)"));
+  CHECK_THAT(r.err, Contains("Cage > Collapse edge: edge 1-3 cannot be collapsed: its ends share "
+                             "the neighbour 7"));
+  // The refused collapse left the split face as it was.
+  const gc::Scene refused = gc::loadScene(w.path("refused.json"));
+  CHECK(refused.restCage3.numVertices() == 10);
+  CHECK(refused.restCage3.numFaces() == 16);
+}
+
+/// The cube cage with its corner (1, 1, 1) pushed through the bottom to (0.3, 0.4, -0.5).
+const char* kFoldedCubeCage =
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 0.3 0.4 -0.5\n"
+    "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\n"
+    "f 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n";
+
+/// The pixels of the view drawn in the intersection colour (magenta: red and blue well above
+/// green).
+int magentaPixels(const gc::Image& view) {
+  int n = 0;
+  for (int y = 0; y < view.height; ++y)
+    for (int x = 0; x < view.width; ++x) {
+      const std::uint8_t* p = view.pixel(x, y);
+      if (p[0] > 150 && p[2] > 130 && p[1] < 90) ++n;
+    }
+  return n;
+}
+
+TEST_CASE("a self-intersecting cage is warned about and highlighted while it is dragged",
+          "[ui][editor][self-intersections]") {
+  Workspace w;
+  writeCubeCageScene(w, kFoldedCubeCage);
+  // Deform mode: vertex 7 moved back to (1, 1, 1) unfolds the deformed cage; the rest cage
+  // (Tab) still folds.
+  const Run r = w.script("folded.txt",
+                         "screenshot folded.png\n"
+                         "click-cage-vertex 7\n"
+                         "key G\nkey X\ntype 0.7\nkey ENTER\n"
+                         "key G\nkey Y\ntype 0.6\nkey ENTER\n"
+                         "key G\nkey Z\ntype 1.5\nkey ENTER\n"
+                         "screenshot unfolded.png\n"
+                         "key TAB\n"
+                         "screenshot rest.png\n"
+                         "menu \"View/Cage intersections\"\n"
+                         "screenshot hidden.png\n",
+                         "cube.json");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Contains("cube.obj: faces 0 and 2 intersect (5 intersecting pairs): the cage "
+                             "intersects or touches itself"));
+  const int folded = magentaPixels(w.view("folded.png"));
+  CHECK(folded > 200);
+  CHECK(magentaPixels(w.view("unfolded.png")) < 10);
+  CHECK(magentaPixels(w.view("rest.png")) > 200);
+  CHECK(magentaPixels(w.view("hidden.png")) < 10);
+}
+
 TEST_CASE("a script in a real window draws what the headless run draws", "[ui][editor][.xvfb]") {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display) {

@@ -318,3 +318,33 @@ TEST_CASE("exit faces toggle in sorted order in 2D and 3D", "[ui][cage-edits]") 
   other.deformed.vertices[0].z = 0.5;
   CHECK(other != box);
 }
+
+TEST_CASE("a 3D topology edit is taken by the rest and deformed cages and the exit faces",
+          "[ui][cage-edits]") {
+  CagePair3 pair;
+  pair.rest.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
+                        {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+  pair.rest.faces = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                     {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  pair.deformed = pair.rest;
+  pair.deformed.vertices[7] = {2, 1, 1};
+  pair.exitFaces = {2, 5};
+  // The top's diagonal 4-7 between faces 2 (4, 5, 7) and 3 (4, 7, 6).
+  const Cage3Edit split = splitEdge(pair.rest, 4, 7);
+  CagePair3 edited = pair;
+  applyTopologyEdit(edited, split);
+  CHECK(edited.rest.vertices == split.cage.vertices);
+  CHECK(edited.rest.faces == split.cage.faces);
+  CHECK(edited.deformed.faces == split.cage.faces);
+  CHECK(edited.deformed.vertices[8] == glm::dvec3(1.0, 0.5, 1.0));  // the deformed edge's middle
+  CHECK(edited.deformed.vertices[7] == glm::dvec3(2, 1, 1));
+  // Face 2 runs 7 -> 4: its other half is appended after face 3's (4 -> 7).
+  CHECK(edited.exitFaces == std::vector<int>{2, 5, 13});
+  // A deformed cage of another size: refused, nothing changed.
+  CagePair3 wrong = pair;
+  wrong.deformed.vertices.pop_back();
+  const CagePair3 before = wrong;
+  CHECK(invalidInputMessage([&] { applyTopologyEdit(wrong, split); }).find("8 vertices, not 7") !=
+        std::string::npos);
+  CHECK(wrong == before);
+}
