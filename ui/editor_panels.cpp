@@ -377,6 +377,9 @@ void Editor::drawDialogs() {
           "2D: P draw a loop (click the first vertex or Enter to close)    I insert a vertex on an "
           "edge",
           "    X or Delete: delete the selected vertices",
+          "3D: X or Delete: delete the selected vertex (its hole filled); Cage menu: split an edge "
+          "(2 selected),",
+          "    split a face (3), collapse or flip an edge (2)",
           "E: mark / unmark exit faces (click edges in 2D, triangles in 3D)",
           viewLine.c_str(),
           "Ctrl+Z undo    Ctrl+Shift+Z or Ctrl+Y redo    Ctrl+S save    Ctrl+O open    F12 "
