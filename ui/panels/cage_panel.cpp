@@ -40,12 +40,19 @@ class CagePanel final : public Panel {
                  Tool::DrawLoop);
       ImGui::SameLine();
       toolButton("Insert (I)", Tool::InsertVertex);
+      if (e.document().scene().model.texture) {
+        ImGui::SameLine();
+        if (ImGui::Button("Generate...") && !e.generatingCage()) e.openCageGenerationDialog();
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Generate a cage around the picture's shape");
+      }
       if (e.tool() == Tool::DrawLoop) {
         ImGui::Text("%zu points clicked", e.loopPointCount());
         ImGui::SameLine();
         if (ImGui::SmallButton("Close loop (Enter)")) e.closeLoop();
       }
     } else {
+      ImGui::SameLine();
+      if (ImGui::Button("Generate cage...") && !e.generatingCage()) e.openCageGenerationDialog();
       ImGui::SameLine();
       if (ImGui::Button("Box cage...")) e.openBoxCageDialog();
       ImGui::SameLine();
@@ -54,6 +61,16 @@ class CagePanel final : public Panel {
     if (sceneHasCage(e.document().scene())) {
       ImGui::SameLine();
       if (ImGui::Button("Reset")) e.resetCage();
+    }
+    // A cage being generated: its phase, progress and cancel.
+    if (const CageGenerationJob* job = e.cageGenerationJob()) {
+      char label[96];
+      const std::string phase = job->phase();
+      std::snprintf(label, sizeof label, "%s %.0f%%", phase.empty() ? "starting" : phase.c_str(),
+                    100.0 * job->progress());
+      ImGui::ProgressBar(float(job->progress()), ImVec2(-70.0f * e.options().uiScale, 0.0f), label);
+      ImGui::SameLine();
+      if (ImGui::Button("Cancel")) e.cancelCageGeneration();
     }
     // Selection and numeric entry.
     const int count = e.editedVertexCount();
