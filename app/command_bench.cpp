@@ -194,8 +194,8 @@ int runEditorBindBench(const BenchOptions& opt) {
 /// Generated cages for the benchmark models (and --mesh): time (median), size and every check.
 int runCageBench(const BenchOptions& opt) {
   std::vector<BenchmarkModel> models = cageBenchmarkModels();
-  // The speed anchor: about 100K vertices (9 capsules of 2 + 64 x 180 vertices: 103,698).
-  BenchmarkModel large = makeCapsuleAnimal(64, 180);
+  // The speed anchor: about 100K vertices (8 capsules of 2 + 64 x 196 vertices: 100,368).
+  BenchmarkModel large = makeCapsuleAnimal(64, 196);
   large.name = "animal100k";
   models.push_back(std::move(large));
   if (!opt.mesh.empty()) {

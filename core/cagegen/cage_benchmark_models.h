@@ -29,8 +29,8 @@ BenchmarkModel makeCapsule(const glm::dvec3& a, const glm::dvec3& b, double r, i
 /// A torus about the z axis, tube centre at radius R, tube radius r, outward.
 BenchmarkModel makeTorus(double R, double r, int rings, int segments);
 
-/// A four-legged animal of 9 overlapping capsules (body, legs, neck, head, thin tail), each with
-/// `rings` x `segments` vertices: 9 (2 + rings segments) vertices in all.
+/// A four-legged animal of 8 overlapping capsules (body, legs, neck, head, thin tail), each with
+/// `rings` x `segments` vertices: 8 (2 + rings segments) vertices in all.
 BenchmarkModel makeCapsuleAnimal(int rings, int segments);
 
 /// The five models: "sphere", "animal", "torus", "plate", "two-boxes".
