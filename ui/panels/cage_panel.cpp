@@ -53,8 +53,7 @@ class CagePanel final : public Panel {
     } else {
       ImGui::SameLine();
       if (ImGui::Button("Generate cage...") && !e.generatingCage()) e.openCageGenerationDialog();
-      ImGui::SameLine();
-      if (ImGui::Button("Box cage...")) e.openBoxCageDialog();
+      if (ImGui::Button("Box cage...")) e.openBoxCageDialog();  // a second row: the column is narrow
       ImGui::SameLine();
       if (ImGui::Button("Open cage...")) e.runMenuItem("File/Open cage", "");
     }
