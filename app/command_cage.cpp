@@ -26,6 +26,7 @@ struct CageOptions {
   std::optional<int> vertices;
   std::optional<double> offset;
   std::string shapeFrom = "auto";
+  std::string method = "wrap";  ///< --mesh: wrap or box
   int alphaThreshold = PictureShapeOptions{}.alphaThreshold;
   int colourTolerance = PictureShapeOptions{}.colourTolerance;
 };
@@ -103,6 +104,7 @@ int runMeshCage(const CageOptions& opt) {
   if (opt.shapeFrom != "auto")
     throw InvalidInput("--shape-from is for --picture, not --mesh");
   MeshCageOptions options;
+  options.method = meshCageMethodNamed(opt.method);
   if (opt.vertices) options.vertices = *opt.vertices;
   if (opt.offset) {
     if (!(*opt.offset > 0.0)) throw InvalidInput("--offset must be a distance > 0 in model units");
@@ -145,6 +147,8 @@ int runMeshCage(const CageOptions& opt) {
 int runCage(const CageOptions& opt) {
   if (opt.mesh.empty() == opt.picture.empty())
     throw InvalidInput("cage takes one model: --mesh M (a 3D cage) or --picture P (a 2D cage)");
+  if (!opt.picture.empty() && opt.method != "wrap")
+    throw InvalidInput("--method is for --mesh (wrap or box); a picture's cage is traced");
   return opt.mesh.empty() ? runPictureCage(opt) : runMeshCage(opt);
 }
 
@@ -175,6 +179,10 @@ Command addCageCommand(CLI::App& app) {
                   "Distance between the model and the cage. --mesh: in model units (default 1% "
                   "of the bounding-box diagonal, widened when the budget needs it); --picture: "
                   "pixels (1..1000; default 4)");
+  cmd->add_option("--method", opt->method,
+                  "--mesh: wrap (CGAL's alpha wrap simplified under checks, following the shape) or "
+                  "box (a subdivided box around the model, cells about cubic)")
+      ->capture_default_str();
   cmd->add_option("--shape-from", opt->shapeFrom,
                   "auto (alpha when the picture has transparency, else colour), alpha or colour")
       ->capture_default_str();

@@ -25,6 +25,7 @@
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/alpha_wrap_3.h>
 
+#include "core/geometry/box_cage.h"
 #include "core/geometry/cage_self_intersections.h"
 #include "core/geometry/winding_number.h"
 #include "core/util/errors.h"
@@ -456,7 +457,75 @@ int eulerGenus(const Cage3& cage, int* components) {
   return int((2 * c - (V - E + F)) / 2);
 }
 
+/// First a wrap fine enough to follow limbs; when the budget cannot be met without cutting into
+/// the model, a coarser and (unless the offset was given) wider one, keeping the closest result.
+Attempt wrapWithinBudget(const Model& model, double offset, bool offsetGiven, const MeshCageOptions& options,
+                         MeshCageReport& report) {
+  // An alpha wrap has about 0.56 (diagonal / alpha)^2 vertices; aim at 4 times the budget, and
+  // never coarser than diagonal / 25, which keeps limbs apart.
+  const double wrapDivisions = std::clamp(std::sqrt(4.0 * options.vertices / 0.56), 25.0, 150.0);
+  double alpha = model.diagonal / wrapDivisions;
+  Attempt best;
+  bool haveBest = false;
+  for (int k = 0; k < 4; ++k) {
+    Attempt a = wrapAndSimplify(model, alpha, offset, options, report);
+    ++report.attempts;
+    const bool better = !haveBest || best.cage.vertices.empty() ||
+                        (!a.cage.vertices.empty() && a.cage.vertices.size() < best.cage.vertices.size());
+    if (better) {
+      best = std::move(a);
+      haveBest = true;
+    }
+    if (best.cage.vertices.size() <= std::size_t(options.vertices * 1.2) + 4) break;
+    alpha *= 1.5;
+    if (!offsetGiven) offset *= 1.6;
+  }
+  return best;
+}
+
+/// A box cage of about `vertices` vertices with cells about cubic, `offset` outside the model's
+/// bounding box.
+Cage3 boxCage(const Model& model, const std::vector<glm::dvec3>& points,
+              const std::vector<std::array<int, 3>>& triangles, int vertices, double offset) {
+  std::vector<glm::dvec3> used;
+  used.reserve(points.size());
+  std::vector<char> seen(points.size(), 0);
+  for (const auto& t : triangles)
+    for (int v : t)
+      if (!seen[v]) {
+        seen[v] = 1;
+        used.push_back(points[v]);
+      }
+  glm::dvec3 lo = used.front(), hi = used.front();
+  for (const glm::dvec3& p : used) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const glm::dvec3 extent = hi - lo + glm::dvec3(2.0 * offset);
+  // The cell size whose box has the vertex count nearest the budget (2 (ab + bc + ca) + 2).
+  std::array<int, 3> best{1, 1, 1};
+  long long bestError = -1;
+  for (double cell = glm::length(extent); cell > glm::length(extent) / 200.0; cell *= 0.97) {
+    std::array<int, 3> n;
+    for (int k = 0; k < 3; ++k) n[k] = std::clamp(int(std::lround(extent[k] / cell)), 1, 64);
+    const long long count = 2LL * (n[0] * n[1] + n[1] * n[2] + n[2] * n[0]) + 2;
+    const long long error = std::llabs(count - vertices);
+    if (bestError < 0 || error < bestError) {
+      bestError = error;
+      best = n;
+    }
+    if (count > 2LL * vertices) break;
+  }
+  return makeBoxCageAround(used, best, std::clamp(offset / model.diagonal, 1e-6, 1.0));
+}
+
 }  // namespace
+
+MeshCageMethod meshCageMethodNamed(const std::string& name) {
+  if (name == "wrap") return MeshCageMethod::Wrap;
+  if (name == "box") return MeshCageMethod::Box;
+  throw InvalidInput("the cage method must be wrap (following the shape) or box, not '" + name + "'");
+}
 
 std::string describeMeshCageReport(const MeshCageReport& r) {
   char buffer[512];
@@ -486,29 +555,17 @@ Cage3 generateMeshCage(const std::vector<glm::dvec3>& points, const std::vector<
   report.modelComponents = model.partSeeds.size();
   throwIfCancelled(options);
 
-  // First a wrap fine enough to follow limbs; when the budget cannot be met without cutting into
-  // the model, a coarser and (unless the offset was given) wider one, keeping the closest result.
   const bool offsetGiven = options.offset > 0.0;
   double offset = offsetGiven ? options.offset : kDefaultRelativeOffset * model.diagonal;
-  // An alpha wrap has about 0.56 (diagonal / alpha)^2 vertices; aim at 4 times the budget, and
-  // never coarser than diagonal / 25, which keeps limbs apart.
-  const double wrapDivisions = std::clamp(std::sqrt(4.0 * options.vertices / 0.56), 25.0, 150.0);
-  double alpha = model.diagonal / wrapDivisions;
   Attempt best;
-  bool haveBest = false;
-  for (int k = 0; k < 4; ++k) {
-    Attempt a = wrapAndSimplify(model, alpha, offset, options, report);
-    ++report.attempts;
-    const bool better = !haveBest || best.cage.vertices.empty() ||
-                        (!a.cage.vertices.empty() && a.cage.vertices.size() < best.cage.vertices.size());
-    if (better) {
-      best = std::move(a);
-      haveBest = true;
-    }
-    if (best.cage.vertices.size() <= std::size_t(options.vertices * 1.2) + 4) break;
-    alpha *= 1.5;
-    if (!offsetGiven) offset *= 1.6;
+  if (options.method == MeshCageMethod::Box) {
+    best.cage = boxCage(model, points, triangles, options.vertices, offset);
+    best.offset = offset;
+    report.attempts = 1;
+  } else {
+    best = wrapWithinBudget(model, offset, offsetGiven, options, report);
   }
+
   if (best.cage.faces.empty()) throw InvalidInput("the model could not be wrapped (it is too thin or too small)");
 
   const Clock::time_point tc = Clock::now();

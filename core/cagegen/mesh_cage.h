@@ -22,7 +22,15 @@ constexpr int kDefaultCageVertices = 150;
 constexpr int kMinCageVertices = 8;
 constexpr int kMaxCageVertices = 5000;
 
+/// How a cage is made: CGAL's alpha wrap simplified under checks (following the shape), or a
+/// subdivided box around the model (the bounding box grown by the offset, cells about cubic).
+enum class MeshCageMethod { Wrap, Box };
+
+/// "wrap" or "box" (InvalidInput naming both otherwise).
+MeshCageMethod meshCageMethodNamed(const std::string& name);
+
 struct MeshCageOptions {
+  MeshCageMethod method = MeshCageMethod::Wrap;
   /// About how many vertices the cage gets (kMinCageVertices..kMaxCageVertices). A model whose
   /// shape cannot be enclosed with so few keeps more (MeshCageReport says how many).
   int vertices = kDefaultCageVertices;

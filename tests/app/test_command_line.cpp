@@ -1083,6 +1083,19 @@ TEST_CASE("cage --mesh: a closed cage around a torus, with its report", "[cli][c
     REQUIRE(o.status == 0);
     CHECK_THAT(o.err, Contains("offset 0.15 "));
   }
+  SECTION("--method box: a subdivided box, also enclosing") {
+    const Result b = w.run("cage --mesh torus.obj --out box.obj --method box --vertices 100");
+    INFO(b.err);
+    REQUIRE(b.status == 0);
+    CHECK_THAT(b.err, Contains("genus 0"));
+    CHECK_THAT(b.err, Contains("encloses the model"));
+    const gc::CageFile boxFile = gc::readCageFile(w.path("box.obj"));
+    CHECK(boxFile.vertices.size() >= 80);
+    CHECK(boxFile.vertices.size() <= 120);
+    const Result bad = w.run("cage --mesh torus.obj --out b2.obj --method blob");
+    CHECK(bad.status == 2);
+    CHECK_THAT(bad.err, Contains("wrap (following the shape) or box"));
+  }
   SECTION("bad input: exit 2, one message, no file") {
     const Result a = w.run("cage --mesh torus.obj --out cage.cage2");
     CHECK(a.status == 2);

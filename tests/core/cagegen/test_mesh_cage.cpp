@@ -212,7 +212,7 @@ TEST_CASE("open meshes, inward-facing pieces and non-manifold parts are enclosed
 TEST_CASE("a cage vertex near a foot moves that foot and not the body", "[cagegen][mesh-cage]") {
   const BenchmarkModel& animal = benchmarkModel("animal");
   const Cage3 cage = generateMeshCage(animal.points, animal.triangles, {});
-  const glm::dvec3 foot(0.65, -1.2, 0.22), body(0.0, 0.0, 0.0), otherFoot(0.65, -1.2, -0.22);
+  const glm::dvec3 foot(0.65, -1.2, 0.22), body(0.0, 0.0, 0.0);
   int nearest = 0;
   for (std::size_t v = 0; v < cage.vertices.size(); ++v)
     if (glm::length(cage.vertices[v] - foot) < glm::length(cage.vertices[nearest] - foot)) nearest = int(v);
@@ -228,6 +228,20 @@ TEST_CASE("a cage vertex near a foot moves that foot and not the body", "[cagege
   CHECK(weightAt(footPoint) > 0.15);
   CHECK(weightAt(body) < 0.01);
   CHECK(weightAt(otherFootPoint) < 0.5 * weightAt(footPoint));
+}
+
+TEST_CASE("the box method gives a closed box near the budget around the model", "[cagegen][mesh-cage]") {
+  const BenchmarkModel& animal = benchmarkModel("animal");
+  MeshCageOptions options;
+  options.method = MeshCageMethod::Box;
+  options.vertices = 100;
+  MeshCageReport report;
+  const Cage3 cage = generateMeshCage(animal.points, animal.triangles, options, &report);
+  checkGuarantees(animal, cage, 100);
+  CHECK(report.genus == 0);
+  CHECK(meshCageMethodNamed("box") == MeshCageMethod::Box);
+  CHECK(meshCageMethodNamed("wrap") == MeshCageMethod::Wrap);
+  CHECK_THROWS_AS(meshCageMethodNamed("voxels"), InvalidInput);
 }
 
 TEST_CASE("cage generation refuses bad input with a message", "[cagegen][mesh-cage]") {
