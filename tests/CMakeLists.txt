@@ -12,7 +12,7 @@ target_link_libraries(core_tests PRIVATE greencage_core Catch2::Catch2WithMain)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(core_tests PRIVATE CGAL::CGAL Eigen3::Eigen)
-catch_discover_tests(core_tests)
+catch_discover_tests(core_tests PROPERTIES LABELS core)  # CI runs these apart, with leak checks
 
 # The command line, run as a user runs it (exit statuses, files, messages).
 add_executable(app_tests app/test_command_line.cpp)

@@ -545,74 +545,51 @@ TEST_CASE("a generated cage encloses the model, is undoable, and can be cancelle
   }
 }
 
-namespace {
-
-/// One run on a model of about 200 000 vertices in an 8x8x8 box cage (768 faces), whose bind
-/// takes a while on any machine (about 150 million point-face pairs: around a second on two
-/// threads, more with gradients), so the cancel, one frame after the bind starts, always finds it
-/// running (with a 2x2x2 cage a fast machine finished the gradient bind first and "Cancel bind"
-/// was no longer enabled): a box cage, a picture, distortion colours turned on (a new bind, with
-/// gradients; "Bind now" in case it is too big to start by itself), cancelled at once, a picture,
-/// then a vertex dragged and the deformed model exported. Shared by the tests below (run once per
-/// process).
-struct CancelledBind {
+TEST_CASE("a cancelled bind keeps the previous state, its binding still deforms, editing goes on",
+          "[ui][editor]") {
+  // One run on a model of about 100 000 vertices in an 8x8x8 box cage (768 faces), whose bind
+  // takes a while on any machine (about 77 million point-face pairs, three times the work with
+  // gradients), so the cancel, one frame after the bind starts, always finds it running (with a
+  // 2x2x2 cage a fast machine finished the gradient bind first and "Cancel bind" was no longer
+  // enabled): a box cage, a picture, distortion colours turned on (a new bind, with gradients;
+  // "Bind now" in case it is too big to start by itself), cancelled at once, a picture, then a
+  // vertex dragged and the deformed model exported. One test case, so that the run is made once.
   Workspace w;
-  Sphere model = makeSphere(500, 400);
-  Run run;
-  CancelledBind() {
-    w.write("big.obj", model.obj);
-    run = w.script("cancel.txt",
-                   "menu \"Cage/Generate box cage\" \"8x8x8 0.05\"\n"
-                   "menu \"Cage/Bind now\"\n"
-                   "screenshot before.png\n"
-                   "menu \"View/Distortion colours\"\n"
-                   "menu \"Cage/Bind now\"\n"
-                   "menu \"Cage/Cancel bind\"\n"
-                   "screenshot cancelled.png\n"
-                   "click-cage-vertex 25\n"
-                   "mouse-down\n"
-                   "mouse-move 480 80\n"
-                   "mouse-move 470 90\n"
-                   "mouse-up\n"
-                   "screenshot edited.png\n"
-                   "menu \"File/Export deformed model as OBJ\" deformed.obj\n",
-                   "big.obj");
-  }
-};
-
-const CancelledBind& cancelledBind() {
-  static const CancelledBind result;
-  return result;
-}
-
-}  // namespace
-
-TEST_CASE("a cancelled bind keeps the previous state and editing goes on", "[ui][editor]") {
-  const CancelledBind& c = cancelledBind();
-  INFO(c.run.err);
-  REQUIRE(c.run.status == 0);
-  CHECK_THAT(c.run.err, Contains("opened big.obj (199502 vertices, 3D)"));
-  CHECK_THAT(c.run.err, Contains("bound Green"));
-  CHECK_THAT(c.run.err, Contains("binding cancelled"));
-  CHECK(samePicture(c.w.view("before.png"), c.w.view("cancelled.png")));
+  const Sphere model = makeSphere(400, 250);
+  w.write("big.obj", model.obj);
+  const Run run = w.script("cancel.txt",
+                           "menu \"Cage/Generate box cage\" \"8x8x8 0.05\"\n"
+                           "menu \"Cage/Bind now\"\n"
+                           "screenshot before.png\n"
+                           "menu \"View/Distortion colours\"\n"
+                           "menu \"Cage/Bind now\"\n"
+                           "menu \"Cage/Cancel bind\"\n"
+                           "screenshot cancelled.png\n"
+                           "click-cage-vertex 25\n"
+                           "mouse-down\n"
+                           "mouse-move 480 80\n"
+                           "mouse-move 470 90\n"
+                           "mouse-up\n"
+                           "screenshot edited.png\n"
+                           "menu \"File/Export deformed model as OBJ\" deformed.obj\n",
+                           "big.obj");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK_THAT(run.err, Contains("opened big.obj (99602 vertices, 3D)"));
+  CHECK_THAT(run.err, Contains("bound Green"));
+  CHECK_THAT(run.err, Contains("binding cancelled"));
+  CHECK(samePicture(w.view("before.png"), w.view("cancelled.png")));
   // Editing goes on: the drag was done, later commands ran.
-  CHECK_THAT(c.run.err, Contains("Grab:"));
-  CHECK(c.w.exists("edited.png"));
-  CHECK(c.w.exists("deformed.obj"));
-}
-
-TEST_CASE("after a cancelled bind the kept binding still deforms the model", "[ui][editor]") {
+  CHECK_THAT(run.err, Contains("Grab:"));
+  CHECK(w.exists("edited.png"));
   // The cancel said "the previous binding is kept", but with distortion colours on, the kept
-  // binding (without gradients) is not used: a cage edit leaves the model where it was.
-  const CancelledBind& c = cancelledBind();
-  INFO(c.run.err);
-  REQUIRE(c.run.status == 0);
-  REQUIRE(c.w.exists("deformed.obj"));
-  const gc::ObjModel deformed = gc::readObjFile(c.w.path("deformed.obj"));
-  REQUIRE(deformed.positions.size() == c.model.positions.size());
+  // binding (without gradients) was once not used: a cage edit left the model where it was.
+  REQUIRE(w.exists("deformed.obj"));
+  const gc::ObjModel deformed = gc::readObjFile(w.path("deformed.obj"));
+  REQUIRE(deformed.positions.size() == model.positions.size());
   double moved = 0;
   for (std::size_t i = 0; i < deformed.positions.size(); ++i)
-    moved = std::max(moved, glm::length(deformed.positions[i] - c.model.positions[i]));
+    moved = std::max(moved, glm::length(deformed.positions[i] - model.positions[i]));
   CHECK(moved > 0.01);
 }
 
