@@ -17,7 +17,7 @@ struct BenchmarkModel {
   std::vector<glm::dvec3> points;
   std::vector<std::array<int, 3>> triangles;
   /// The genus a cage of it keeps (a torus: 1); -1 where more than one is right (the animal: a
-  /// wrap may leave a tunnel between two legs, under the body, which keeps them apart).
+  /// wrap may leave a tunnel between close parts at the default offset).
   int genus = 0;
   int parts = 1;           ///< separate parts, each its own cage component at the default offset
 };
