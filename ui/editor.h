@@ -385,6 +385,9 @@ class Editor {
   int cageVertices2d_ = 24;    ///< and in 2D
   float cageOffset_ = 0.0f;    ///< the dialog's offset (0: automatic)
   std::unique_ptr<CageGenerationJob> cageJob_;
+  /// Cancelled generations still finishing their current step (the wrap cannot be interrupted):
+  /// kept until done, so that Cancel does not wait for them.
+  std::vector<std::unique_ptr<CageGenerationJob>> cancelledCageJobs_;
   std::uint64_t cageJobModel_ = 0;  ///< the model version the running generation is for
   int cageJobDim_ = 3;
   bool checkerDialog_ = false;

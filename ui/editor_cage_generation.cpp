@@ -1,6 +1,7 @@
 // The editor's generated cages: Cage > Generate cage starts a background job (3D: around the
 // model; 2D: around the picture's shape), each frame takes a finished one into the document as
 // one undoable edit.
+#include <algorithm>
 #include <cstdio>
 
 #include "core/cagegen/mesh_cage.h"
@@ -99,11 +100,15 @@ void Editor::startCageGeneration(int vertices, double offset) {
 
 void Editor::cancelCageGeneration() {
   if (!cageJob_) return;
-  cageJob_.reset();  // cancels and waits
+  cageJob_->cancel();  // it stops at its next check; the editor does not wait for it
+  cancelledCageJobs_.push_back(std::move(cageJob_));
   log_.info("cage generation cancelled; the cage is unchanged");
 }
 
 void Editor::pollCageGeneration() {
+  cancelledCageJobs_.erase(std::remove_if(cancelledCageJobs_.begin(), cancelledCageJobs_.end(),
+                                          [](const std::unique_ptr<CageGenerationJob>& j) { return j->done(); }),
+                           cancelledCageJobs_.end());
   if (!cageJob_ || !cageJob_->done()) return;
   std::unique_ptr<CageGenerationJob> job = std::move(cageJob_);
   GeneratedCage cage;
