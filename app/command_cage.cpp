@@ -1,7 +1,6 @@
 // `greencage cage`: a cage generated around a model: around a mesh (--mesh), a closed 3D cage
 // written as OBJ; from a picture (--picture), a 2D cage round its shape, written as .cage2 (or 2D
 // OBJ); either with its figures on stderr.
-#include <cctype>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -34,17 +33,21 @@ struct CageOptions {
 /// Whether `path` names a 2D cage format: .cage2, .obj (any letter case), or "-" (.cage2 text on
 /// standard output).
 bool asCage2(const std::string& path) {
-  const auto endsWith = [&](const std::string& ext) {
-    if (path.size() < ext.size()) return false;
-    for (std::size_t k = 0; k < ext.size(); ++k)
-      if (std::tolower(static_cast<unsigned char>(path[path.size() - ext.size() + k])) != ext[k])
-        return false;
-    return true;
-  };
-  if (path == "-" || endsWith(".cage2")) return true;
-  if (endsWith(".obj")) return false;
+  if (path == "-" || lowerExtension(path) == "cage2") return true;
+  if (lowerExtension(path) == "obj") return false;
   throw InvalidInput(path +
                      ": a 2D cage is written as .cage2 or .obj (or '-' for standard output)");
+}
+
+/// Writes a generated cage to `out` (atomically; "-": standard output) after a comment line.
+void writeGeneratedCage(const std::string& out, const CageFile& cage, const std::string& comment,
+                        bool asCage2) {
+  CageFile raw = cage;
+  raw.name = outputName(out);
+  raw.warnings.clear();
+  OutputFiles outputs;
+  outputs.open(out) << "# " << comment << "\n" << encodeCage(raw, asCage2);
+  outputs.commit();
 }
 
 PictureShapeSource parseShapeFrom(const std::string& name) {
@@ -70,14 +73,10 @@ int runPictureCage(const CageOptions& opt) {
   } catch (const InvalidInput& e) {
     throw InvalidInput(opt.picture + ": " + e.what());
   }
-  CageFile raw = cageFileFrom(cage);
-  raw.name = outputName(opt.out);
-  raw.warnings.clear();
-  OutputFiles outputs;
-  outputs.open(opt.out) << "# greencage cage --picture: " << report.vertices
-                        << " vertices around the shape of " << opt.picture << "\n"
-                        << encodeCage(raw, cage2);
-  outputs.commit();
+  writeGeneratedCage(opt.out, cageFileFrom(cage),
+                     "greencage cage --picture: " + std::to_string(report.vertices) +
+                         " vertices around the shape of " + opt.picture,
+                     cage2);
   const std::string text = describePictureCageReport(report);
   std::fprintf(stderr, "greencage: cage around %s -> %s\n%s", opt.picture.c_str(),
                outputName(opt.out).c_str(), text.c_str());
@@ -89,17 +88,8 @@ int runPictureCage(const CageOptions& opt) {
   return 0;
 }
 
-/// Whether `path` ends in .obj (any letter case) or is "-".
-bool isObjOrStdout(const std::string& path) {
-  if (path == "-") return true;
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".obj";
-}
-
 int runMeshCage(const CageOptions& opt) {
-  if (!isObjOrStdout(opt.out))
+  if (opt.out != "-" && lowerExtension(opt.out) != "obj")
     throw InvalidInput(opt.out + ": a 3D cage is written as .obj (or '-' for standard output)");
   if (opt.shapeFrom != "auto")
     throw InvalidInput("--shape-from is for --picture, not --mesh");
@@ -119,14 +109,10 @@ int runMeshCage(const CageOptions& opt) {
   } catch (const InvalidInput& e) {
     throw InvalidInput(opt.mesh + ": " + e.what());
   }
-  CageFile raw = cageFileFrom(cage);
-  raw.name = outputName(opt.out);
-  raw.warnings.clear();
-  OutputFiles outputs;
-  outputs.open(opt.out) << "# greencage cage --mesh: " << report.vertices << " vertices, " << report.faces
-                        << " triangles around " << opt.mesh << "\n"
-                        << encodeCage(raw, false);
-  outputs.commit();
+  writeGeneratedCage(opt.out, cageFileFrom(cage),
+                     "greencage cage --mesh: " + std::to_string(report.vertices) + " vertices, " +
+                         std::to_string(report.faces) + " triangles around " + opt.mesh,
+                     false);
   std::fprintf(stderr,
                "greencage: cage around %s -> %s\n"
                "cage: %s\n"

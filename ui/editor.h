@@ -251,9 +251,9 @@ class Editor {
   /// selected afresh.
   void modelReplaced();
   void deleteSelected();
-  /// Takes the 2D cage of `state` (rest, deformed, exit faces) as an edit of the cage's topology:
-  /// the cage's file paths and the poses are dropped.
-  void takeEditedCage2(const CageState& state);
+  /// Takes the cage of `state` of the scene's dimension (rest, deformed, exit faces) as an edit of
+  /// the cage's topology: the cage's file paths and the poses are dropped.
+  void takeEditedCage(const CageState& state);
   /// 2D: the cage edge (as the edited cage is drawn) near `mouse` in `view`.
   EdgePick cageEdgeAt(const PickView& view, glm::dvec2 mouse) const;
   void toggleExitFaceAt(glm::dvec2 mouse);
@@ -265,9 +265,6 @@ class Editor {
   /// again as after any rest-cage edit. A selection that does not fit, or an edit refused by
   /// core/geometry/cage_3d_edits.h, is logged with the reason and changes nothing.
   void editCage3(Cage3Op op);
-  /// Takes the 3D cage of `state` (rest, deformed, exit faces) as an edit of the cage's topology:
-  /// the cage's file paths and the poses are dropped.
-  void takeEditedCage3(const CageState& state);
   /// Warns in the log when the rest cage intersects or touches itself (the first pair and the
   /// count; its faces are highlighted in the view), and says so when only the deformed cage does.
   /// `source` names the cage.

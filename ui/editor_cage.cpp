@@ -276,11 +276,17 @@ void Editor::closeLoop() {
              std::to_string(added) + " vertices)");
 }
 
-void Editor::takeEditedCage2(const CageState& state) {
+void Editor::takeEditedCage(const CageState& state) {
   Scene& scene = doc_.scene();
-  scene.restCage2 = state.cage2.rest;
-  scene.deformedCage2 = state.cage2.deformed;
-  scene.exitFaces = state.cage2.exitFaces;
+  if (scene.dim == 2) {
+    scene.restCage2 = state.cage2.rest;
+    scene.deformedCage2 = state.cage2.deformed;
+    scene.exitFaces = state.cage2.exitFaces;
+  } else {
+    scene.restCage3 = state.cage3.rest;
+    scene.deformedCage3 = state.cage3.deformed;
+    scene.exitFaces = state.cage3.exitFaces;
+  }
   // An edited cage is no longer the file's, and poses no longer fit its vertices.
   scene.cagePath.clear();
   scene.deformedCagePath.clear();
@@ -306,7 +312,7 @@ void Editor::deleteSelected() {
   }
   const std::size_t count = selection_.size();
   cancelTransform();
-  takeEditedCage2(state);
+  takeEditedCage(state);
   selection_.clear();
   commitEdit("deleted " + std::to_string(count) + " cage vertices");
   if (doc_.scene().restCage2.numFaces() == 0) tool_ = Tool::DrawLoop;
@@ -358,7 +364,7 @@ void Editor::insertVertexAt(glm::dvec2 mouse) {
     reportError("no vertex inserted", e);
     return;
   }
-  takeEditedCage2(state);
+  takeEditedCage(state);
   selection_.set({v});
   commitEdit("inserted vertex " + std::to_string(v) + " on edge " + std::to_string(pick.edge));
 }

@@ -21,17 +21,6 @@ const char* opItem(int op) {
 
 }  // namespace
 
-void Editor::takeEditedCage3(const CageState& state) {
-  Scene& scene = doc_.scene();
-  scene.restCage3 = state.cage3.rest;
-  scene.deformedCage3 = state.cage3.deformed;
-  scene.exitFaces = state.cage3.exitFaces;
-  // An edited cage is no longer the file's, and poses no longer fit its vertices.
-  scene.cagePath.clear();
-  scene.deformedCagePath.clear();
-  scene.poses.clear();
-}
-
 void Editor::editCage3(Cage3Op op) {
   const std::string what = opItem(int(op));
   const Scene& scene = doc_.scene();
@@ -89,7 +78,7 @@ void Editor::editCage3(Cage3Op op) {
     reportError(what, e);
     return;
   }
-  takeEditedCage3(state);
+  takeEditedCage(state);
   selection_.set(edit.focus);
   commitEdit(edit.description);
 }

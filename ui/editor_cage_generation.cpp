@@ -126,18 +126,15 @@ void Editor::pollCageGeneration() {
     return;
   }
   cancelTransform();
-  Scene& scene = doc_.scene();
+  CageState state = doc_.captureCage();
   if (cage.dim == 3) {
-    scene.restCage3 = scene.deformedCage3 = cage.cage3;
+    state.cage3 = {cage.cage3, cage.cage3, {}};
   } else {
-    scene.restCage2 = scene.deformedCage2 = cage.cage2;
+    state.cage2 = {cage.cage2, cage.cage2, {}};
     loopPoints_.clear();  // a loop being clicked gives way to the generated cage
     if (tool_ == Tool::DrawLoop) tool_ = Tool::Select;
   }
-  scene.exitFaces.clear();
-  scene.poses.clear();
-  scene.cagePath.clear();
-  scene.deformedCagePath.clear();
+  takeEditedCage(state);
   selection_.clear();
   commitEdit("generated a cage: " + cage.summary);
 }

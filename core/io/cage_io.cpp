@@ -15,12 +15,6 @@
 #include "core/io/text_lines.h"
 
 namespace gc {
-namespace {
-
-[[noreturn]] void fail(const std::string& name, int line, const std::string& problem) {
-  if (line > 0) throw InvalidInput(name + ":" + std::to_string(line) + ": " + problem);
-  throw InvalidInput(name + ": " + problem);
-}
 
 std::string lowerExtension(const std::string& path) {
   const std::size_t dot = path.find_last_of('.');
@@ -29,6 +23,13 @@ std::string lowerExtension(const std::string& path) {
   std::string ext = path.substr(dot + 1);
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext;
+}
+
+namespace {
+
+[[noreturn]] void fail(const std::string& name, int line, const std::string& problem) {
+  if (line > 0) throw InvalidInput(name + ":" + std::to_string(line) + ": " + problem);
+  throw InvalidInput(name + ": " + problem);
 }
 
 std::uint64_t edgeKey(int a, int b) {

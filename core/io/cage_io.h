@@ -32,6 +32,10 @@ struct CageFile {
   std::vector<std::string> warnings;           ///< non-fatal remarks ("name: ...")
 };
 
+/// The extension of `path` after its last dot, in lower case ("obj" for "A.OBJ"); "" when the
+/// file name has none.
+std::string lowerExtension(const std::string& path);
+
 /// Reads a cage file: `.cage2`, `.obj`, `.gltf` or `.glb` (any letter case). IoError when it
 /// cannot be read; InvalidInput "file[:line]: problem" when malformed or of another extension.
 CageFile readCageFile(const std::string& path);
