@@ -119,11 +119,8 @@ int runEditor(const EditorCommandOptions& opt) {
     editor.windowFramebuffer().blitTo(0, 0, 0, s.y);
     window->swapBuffers();
     // Sleep until input (or a finished bind) when nothing is moving; while a bind runs, draw its
-    // progress twice a second and leave the cores to it; at once when binds wait for a frame.
-    window->pollEvents(editor.bindPending()      ? 0.0
-                       : editor.generatingCage() ? 0.1
-                       : editor.binding()        ? 0.5
-                                                 : 0.25);
+    // progress twice a second and leave the cores to it.
+    window->pollEvents(editor.generatingCage() ? 0.1 : editor.binding() ? 0.5 : 0.25);
   }
   reportFrames(editor, opt.frameReport);
   return 0;

@@ -157,6 +157,7 @@ BindStatus DeformationSession::status(const MethodSlot& s, const Scene& scene,
 void DeformationSession::start(MethodSlot& s, const Scene& scene, const DocumentVersions& v) {
   s.job.reset();  // cancels a bind for an older cage
   s.failure.clear();
+  if (beforeBind) beforeBind();
   Scene copy;
   copy.dim = scene.dim;
   copy.model.positions = scene.model.positions;
@@ -271,19 +272,30 @@ void DeformationSession::take(MethodSlot& s, const Scene& scene, const DocumentV
   log_.info(text);
 }
 
+bool DeformationSession::needsStart(const MethodSlot& s, const Scene& scene,
+                                    const DocumentVersions& v, bool force) const {
+  if (!shown(scene, s.method) || current(s, scene, v)) return false;
+  if (s.job && s.jobModel == v.model && s.jobRest == v.rest &&
+      meshSizeFits(s, s.jobMeshSize, scene) && (s.job->withDistortion() || !wantsDistortion(scene)))
+    return false;  // the right bind is running
+  return force || startsAutomatically(s, scene, v);
+}
+
 void DeformationSession::update(const Scene& scene, const DocumentVersions& v, bool mayStart,
                                 bool force) {
   for (auto& s : slots_)
     if (s.job && s.job->done()) take(s, scene, v);
   if (!sceneHasCage(scene) || !mayStart) return;
-  const bool gradients = wantsDistortion(scene);
-  for (auto& s : slots_) {
-    if (!shown(scene, s.method) || current(s, scene, v)) continue;
-    if (s.job && s.jobModel == v.model && s.jobRest == v.rest &&
-        meshSizeFits(s, s.jobMeshSize, scene) && (s.job->withDistortion() || !gradients))
-      continue;  // the right bind is running
-    if (force || startsAutomatically(s, scene, v)) start(s, scene, v);
-  }
+  for (auto& s : slots_)
+    if (needsStart(s, scene, v, force)) start(s, scene, v);
+}
+
+bool DeformationSession::wouldStart(const Scene& scene, const DocumentVersions& v, bool mayStart,
+                                    bool force) const {
+  if (!sceneHasCage(scene) || !mayStart) return false;
+  for (const auto& s : slots_)
+    if (needsStart(s, scene, v, force)) return true;
+  return false;
 }
 
 void DeformationSession::evaluate(const Scene& scene, const DocumentVersions& v,

@@ -79,6 +79,9 @@ class DeformationSession {
   /// Called from a bind's thread when it is done (a window's event loop waiting for input wakes
   /// to take the result).
   std::function<void()> wake;
+  /// Called on the caller's thread just before a bind starts (the editor: wait for the GL work of
+  /// the frames given so far, which a software renderer still runs on the bind's cores).
+  std::function<void()> beforeBind;
   /// Binds estimated to take longer than this wait for the Bind button.
   static constexpr double kAutoBindSeconds = 1.5;
   /// Binds estimated to take at most this long are waited for before a frame draws.
@@ -111,6 +114,8 @@ class DeformationSession {
   /// Takes finished binds (logging each), then starts the binds the shown methods need: by
   /// themselves when `mayStart` and autoBind and the estimate is small, always with `force`.
   void update(const Scene& scene, const DocumentVersions& v, bool mayStart, bool force);
+  /// Whether update() with these arguments would start a bind.
+  bool wouldStart(const Scene& scene, const DocumentVersions& v, bool mayStart, bool force) const;
   /// Waits up to `limit` seconds for the running binds when they are estimated to take no longer:
   /// a short bind then has every core to itself instead of sharing them with a frame drawn beside
   /// it, and that frame shows its result (the window waits at most `limit`).
@@ -131,6 +136,10 @@ class DeformationSession {
   /// Whether update() starts the slot's bind without being forced (it is not current then).
   bool startsAutomatically(const MethodSlot& s, const Scene& scene,
                            const DocumentVersions& v) const;
+  /// Whether update() starts the slot's bind (a shown method whose binding is not current and
+  /// whose right bind is not running; by itself, or with `force`).
+  bool needsStart(const MethodSlot& s, const Scene& scene, const DocumentVersions& v,
+                  bool force) const;
   void start(MethodSlot& s, const Scene& scene, const DocumentVersions& v);
   void take(MethodSlot& s, const Scene& scene, const DocumentVersions& v);
 

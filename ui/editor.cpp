@@ -77,6 +77,9 @@ Editor::Editor(const EditorOptions& options) : options_(options) {
   // Every core: while a bind runs the window draws only on input and twice a second.
   session_.bindThreads = int(hw);
   session_.wake = options_.wake;
+  // A frame's drawing may still be running on the software renderer's threads (llvmpipe), on the
+  // cores the bind is about to take: it is let finish first.
+  session_.beforeBind = [] { waitForGl(); };
   session_.deformOn = options_.deformOn;
   session_.glRenderer = options_.glRenderer;
   recent_.load();
@@ -162,7 +165,6 @@ void Editor::setScene(Scene scene, const std::string& path) {
   scene.warnings.clear();
   const std::string autosaveProblem = doc_.replace(std::move(scene), path);
   bindOnOpen_ = true;
-  firstFrameOfDocument_ = true;
   if (!autosaveProblem.empty()) log_.error(autosaveProblem);
   renderer_->invalidateModel();
   selection_.clear();
@@ -569,6 +571,7 @@ void Editor::frame(int width, int height) {
                                  float(viewport_.height)};
   imguiRenderer_->render(ui, window_->handle(), width, height, full, live);
   if (options_.finishEachPart) waitForGl();
+  startDeferredBinds();
   if (!pendingScreenshot_.empty() && !popupAtStart && !modalOpen_ && !browser_.isOpen() &&
       prompt_ == Prompt::None)
     writePendingScreenshot();

@@ -118,9 +118,9 @@ class Editor {
   std::optional<glm::dvec2> cageVertexPixel(int vertex, std::string* why) const;
   /// Whether a bind is running.
   bool binding() const;
-  /// Whether binds wait for the next frame to start: a newly opened document's first frame
-  /// (shaders, uploads) is drawn before its long binds start, so that they have the cores to
-  /// themselves. Draw the next frame at once (do not wait for input) while this holds.
+  /// Whether binds wait for the end of the frame being drawn to start: a bind too long to wait
+  /// for starts only once the frame's drawing (shaders, uploads, rasterisation on a software
+  /// renderer) has finished, so that it has the cores to itself. Holds during a frame only.
   bool bindPending() const { return bindsDeferred_; }
   /// Writes the last frame as a PNG (atomically). File > Save screenshot instead writes the next
   /// frame drawn without a menu, prompt or dialog (the browser that asked for the file included).
@@ -148,6 +148,9 @@ class Editor {
   bool wantsDistortion() const { return DeformationSession::wantsDistortion(doc_.scene()); }
   /// Binds the shown methods now (the Bind now button), however long the estimate.
   void bindNow() { updateBinds(true); }
+  /// Starts the binds that wait for the end of the frame (bindPending()), after the frame's GL
+  /// work has finished; frame() calls it last.
+  void startDeferredBinds();
   /// Whether binds may start now (not while the rest cage is being dragged or transformed).
   bool bindsMayStart() const;
   /// Shows `methods` (1-4 registered names); one method also becomes the scene's method.
@@ -271,7 +274,8 @@ class Editor {
   void warnIfCageIntersects(const std::string& source);
 
   // deformation (editor_deform.cpp; the work is DeformationSession's)
-  /// Takes finished binds and starts the needed ones (none while the rest cage is dragged).
+  /// Takes finished binds and starts the needed ones (none while the rest cage is dragged): short
+  /// ones at once (and waits for them), longer ones at the end of the frame (startDeferredBinds).
   void updateBinds(bool force);
   void cancelBinds() { session_.cancel(); }
   void evaluate();
@@ -340,8 +344,8 @@ class Editor {
   /// A document just opened: its binds start whatever their estimate (its saved pose shows as
   /// soon as they are done).
   bool bindOnOpen_ = false;
-  bool firstFrameOfDocument_ = false;  ///< set by setScene, cleared by the next frame's binds
-  bool bindsDeferred_ = false;         ///< see bindPending()
+  bool bindsDeferred_ = false;  ///< see bindPending()
+  bool forceDeferred_ = false;  ///< the deferred binds start whatever their estimate
 
   EditMode mode_ = EditMode::Deform;
   Tool tool_ = Tool::Select;

@@ -4,6 +4,7 @@
 #include "core/deform/deformation_method.h"
 #include "core/scene/scene_from_files.h"
 #include "core/scene/scene_view.h"
+#include "render/gl_context.h"
 #include "ui/editor.h"
 
 namespace gc {
@@ -18,26 +19,39 @@ bool Editor::bindsMayStart() const {
 }
 
 void Editor::updateBinds(bool force) {
-  // A new document's first frame is drawn before a bind too long to wait for starts: then the
-  // bind does not share the cores with that frame's shader compiles and uploads.
-  const bool firstFrame = firstFrameOfDocument_ && !force;
-  firstFrameOfDocument_ = false;
-  bindsDeferred_ = false;
-  if (firstFrame && sceneHasCage(doc_.scene()) &&
-      session_.estimatedBindSeconds(doc_.scene(), wantsDistortion()) >
-          DeformationSession::kShortBindWaitSeconds) {
-    session_.update(doc_.scene(), versions(), false, false);
-    bindsDeferred_ = bindsMayStart();
-    return;
-  }
-  session_.update(doc_.scene(), versions(), bindsMayStart(), force || bindOnOpen_);
+  force = force || bindOnOpen_;
   bindOnOpen_ = false;
+  const Scene& scene = doc_.scene();
+  const bool mayStart = bindsMayStart();
   // A bind estimated to be short is waited for (the window pauses that long at most), so that
   // the frame does not draw beside it on the same cores and shows the bound model at once.
-  if (session_.binding()) {
-    session_.waitForShortBinds(doc_.scene(), DeformationSession::kShortBindWaitSeconds);
-    session_.update(doc_.scene(), versions(), false, false);
+  if (session_.estimatedBindSeconds(scene, wantsDistortion()) <=
+      DeformationSession::kShortBindWaitSeconds) {
+    session_.update(scene, versions(), mayStart, force || forceDeferred_);
+    bindsDeferred_ = forceDeferred_ = false;
+    if (session_.binding()) {
+      session_.waitForShortBinds(scene, DeformationSession::kShortBindWaitSeconds);
+      session_.update(scene, versions(), false, false);
+    }
+    return;
   }
+  // A longer one starts when this frame has been drawn (startDeferredBinds): a frame drawn beside
+  // it (the first of a document compiles shaders and uploads the model; a software renderer
+  // rasterises on the same cores) would slow it down. Finished binds are taken now.
+  session_.update(scene, versions(), false, false);
+  if (session_.wouldStart(scene, versions(), mayStart, force)) {
+    bindsDeferred_ = true;
+    forceDeferred_ = forceDeferred_ || force;
+  }
+}
+
+void Editor::startDeferredBinds() {
+  if (!bindsDeferred_) return;
+  bindsDeferred_ = false;
+  const bool force = forceDeferred_;
+  forceDeferred_ = false;
+  waitForGl();
+  session_.update(doc_.scene(), versions(), bindsMayStart(), force);
 }
 
 void Editor::evaluate() {

@@ -1,5 +1,6 @@
-// The editor's binds when a document opens: short ones are waited for, long ones start after the
-// first frame (so that they do not share the cores with its shader compiles and uploads). Tagged
+// The editor's binds when a document opens: short ones are waited for, long ones start at the end
+// of the first frame, once its drawing has finished (so that they do not share the cores with its
+// shader compiles, uploads and rasterisation). Tagged
 // [gl]: they open a headless GL context, so the leak-checked CI run leaves them out.
 #include <catch2/catch.hpp>
 
@@ -22,7 +23,7 @@ EditorOptions headlessOptions(const std::string& renderer) {
 
 }  // namespace
 
-TEST_CASE("a new document's long bind starts after its first frame; a short one before it",
+TEST_CASE("a new document's long bind starts when its first frame is drawn; a short one before it",
           "[ui][editor][binds][gl]") {
   std::string renderer;
   const auto ctx = test::headlessContextOrSkip(&renderer);
@@ -39,11 +40,18 @@ TEST_CASE("a new document's long bind starts after its first frame; a short one 
           DeformationSession::kShortBindWaitSeconds);
   editor.openScene(large);
   editor.frame(320, 240);
-  CHECK_FALSE(editor.binding());
-  CHECK(editor.bindPending());
-  editor.frame(320, 240);
   CHECK(editor.binding());
   CHECK_FALSE(editor.bindPending());
+  // Bind now while it runs starts nothing new.
+  editor.bindNow();
+  CHECK_FALSE(editor.bindPending());
+  editor.session().cancel();
+  // Bind now after a cancel defers the bind to the end of the frame.
+  editor.bindNow();
+  CHECK(editor.bindPending());
+  CHECK_FALSE(editor.binding());
+  editor.startDeferredBinds();
+  CHECK(editor.binding());
   editor.session().cancel();
 
   // A built-in picture scene binds in a few milliseconds: waited for, posed in the first frame.

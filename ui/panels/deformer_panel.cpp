@@ -84,7 +84,7 @@ class DeformerPanel final : public Panel {
       ImGui::PushID(s.method.c_str());
       char label[96];
       BindStatus status = e.session().status(s, scene, e.versions(), e.bindsMayStart());
-      // A new document's long binds start after its first frame (Editor::bindPending()).
+      // Long binds start at the end of the frame being drawn (Editor::bindPending()).
       if (e.bindPending() && DeformationSession::shown(scene, s.method) &&
           status != BindStatus::Current && status != BindStatus::NoCage)
         status = BindStatus::Starting;
