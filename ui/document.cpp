@@ -14,6 +14,7 @@
 #include "core/scene/scene_file.h"
 #include "core/scene/scene_from_files.h"
 #include "core/util/errors.h"
+#include "core/util/file_extension.h"
 
 namespace gc {
 
@@ -142,13 +143,12 @@ void Document::exportModel(const std::string& path,
                            const std::vector<glm::dvec3>& positions) const {
   createParentFolder(path);
   const auto normals = computeVertexNormals(positions, scene_.model.triangles);
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  if (ext == ".obj")
+  const std::string ext = lowerExtension(path);
+  if (ext == "obj")
     writeFileAtomically(path, encodePlainObj(positions, scene_.model.triangles, normals));
-  else if (ext == ".gltf" || ext == ".glb")
+  else if (ext == "gltf" || ext == "glb")
     writeFileAtomically(path,
-                        encodePlainGltf(positions, scene_.model.triangles, normals, ext == ".glb"));
+                        encodePlainGltf(positions, scene_.model.triangles, normals, ext == "glb"));
   else
     throw InvalidInput(path + ": export as .obj, .gltf or .glb");
 }

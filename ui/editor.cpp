@@ -306,11 +306,10 @@ void Editor::generateBoxCage(const std::array<int, 3>& n, double margin) {
       throw InvalidInput("box cages are for 3D models (in 2D, click a polygon)");
     const Cage3 box = makeBoxCageAround(doc_.scene().model.positions, n, margin);
     cancelTransform();
-    doc_.scene().restCage3 = doc_.scene().deformedCage3 = box;
-    doc_.scene().exitFaces.clear();
-    doc_.scene().poses.clear();
-    doc_.scene().cagePath.clear();
-    doc_.scene().deformedCagePath.clear();
+    CageState state = doc_.captureCage();
+    state.cage3.rest = state.cage3.deformed = box;
+    state.cage3.exitFaces.clear();
+    takeEditedCage(state);
     selection_.clear();
     doc_.scene().camera.autoFrame = true;
     commitEdit("generated a box cage of " + std::to_string(box.numVertices()) + " vertices and " +

@@ -13,6 +13,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include "core/geometry/winding_number.h"
+#include "core/geometry/union_find.h"
 #include "core/util/parallel_for.h"
 
 namespace gc {
@@ -73,16 +74,8 @@ CageFit measureCageFit(const Cage3& cage, const std::vector<glm::dvec3>& points,
   // of the model has its part's winding number, and one vertex per part is enough.
   std::vector<int> windingAt = modelVertices;
   if (fit.edgeCrossings == 0) {
-    std::vector<int> parent(points.size());
-    for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = int(v);
-    auto root = [&](int v) {
-      while (parent[v] != v) v = parent[v] = parent[parent[v]];
-      return v;
-    };
-    for (const auto& t : triangles) {
-      parent[root(t[1])] = root(t[0]);
-      parent[root(t[2])] = root(t[0]);
-    }
+    UnionFind parts = vertexComponents(points.size(), triangles);
+    auto root = [&](int v) { return parts.find(v); };
     windingAt.clear();
     std::vector<std::size_t> partSize(points.size(), 0);
     for (int v : modelVertices) ++partSize[root(v)];

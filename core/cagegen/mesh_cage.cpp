@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <numeric>
 #include <optional>
 #include <unordered_map>
 
@@ -29,6 +28,7 @@
 #include "core/geometry/cage_self_intersections.h"
 #include "core/geometry/winding_number.h"
 #include "core/util/errors.h"
+#include "core/geometry/union_find.h"
 
 namespace gc {
 namespace {
@@ -67,11 +67,6 @@ struct Model {
   double diagonal = 0.0;
 };
 
-int findRoot(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
 void readModel(const std::vector<glm::dvec3>& points, const std::vector<std::array<int, 3>>& triangles,
                Model& model) {
   if (triangles.empty()) throw InvalidInput("the model has no triangles to make a cage around");
@@ -95,21 +90,18 @@ void readModel(const std::vector<glm::dvec3>& points, const std::vector<std::arr
 
   model.points.reserve(points.size());
   for (const glm::dvec3& p : points) model.points.push_back(toPoint(p));
-  std::vector<int> parent(points.size());
-  std::iota(parent.begin(), parent.end(), 0);
   for (const auto& t : triangles) {
-    parent[findRoot(parent, t[1])] = findRoot(parent, t[0]);
-    parent[findRoot(parent, t[2])] = findRoot(parent, t[0]);
     const Triangle tri(model.points[t[0]], model.points[t[1]], model.points[t[2]]);
     if (tri.is_degenerate()) continue;
     model.faces.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
     model.triangles.push_back(tri);
   }
   if (model.triangles.empty()) throw InvalidInput("every triangle of the model is degenerate");
+  UnionFind parts = vertexComponents(points.size(), triangles);
   std::vector<char> seeded(points.size(), 0);
   for (std::size_t v = 0; v < points.size(); ++v) {
     if (!used[v]) continue;
-    const int root = findRoot(parent, int(v));
+    const int root = parts.find(int(v));
     if (seeded[root]) continue;
     seeded[root] = 1;
     model.partSeeds.push_back(model.points[v]);
@@ -444,14 +436,7 @@ Attempt wrapAndSimplify(const Model& model, double alpha, double offset, const M
 
 int eulerGenus(const Cage3& cage, int* components) {
   // Components by faces sharing vertices; genus from V - E + F = 2 (c - g).
-  std::vector<int> parent(cage.vertices.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const auto& f : cage.faces) {
-    parent[findRoot(parent, f[1])] = findRoot(parent, f[0]);
-    parent[findRoot(parent, f[2])] = findRoot(parent, f[0]);
-  }
-  int c = 0;
-  for (std::size_t v = 0; v < parent.size(); ++v) c += findRoot(parent, int(v)) == int(v);
+  const int c = int(vertexComponents(cage.vertices.size(), cage.faces).count());
   if (components != nullptr) *components = c;
   const long long V = (long long)cage.vertices.size(), F = (long long)cage.faces.size(), E = 3 * F / 2;
   return int((2 * c - (V - E + F)) / 2);

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <utility>
 
 #include "core/util/errors.h"
+#include "core/geometry/union_find.h"
 #include "core/geometry/winding_number.h"
 
 namespace gc {
@@ -33,18 +33,12 @@ void checkFinite(const Cage<D>& cage, const std::string& source) {
 
 std::string edgeName(int a, int b) { return std::to_string(a) + "-" + std::to_string(b); }
 
-/// Union-find over face indices.
-struct Components {
-  std::vector<int> parent;
-  explicit Components(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) { parent[find(a)] = find(b); }
+/// Union-find over face indices, with its sets listed.
+struct Components : UnionFind {
+  using UnionFind::UnionFind;
   std::vector<std::vector<int>> groups() {
     std::map<int, std::vector<int>> byRoot;
-    for (std::size_t i = 0; i < parent.size(); ++i) byRoot[find(int(i))].push_back(int(i));
+    for (std::size_t i = 0; i < size(); ++i) byRoot[find(int(i))].push_back(int(i));
     std::vector<std::vector<int>> out;
     for (auto& kv : byRoot) out.push_back(std::move(kv.second));
     std::sort(out.begin(), out.end());  // by smallest face index: deterministic numbering

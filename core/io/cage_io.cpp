@@ -1,7 +1,6 @@
 // Cage file reading (.cage2, OBJ 2D/3D, glTF) into CageFile, and cage writing.
 #include "core/io/cage_io.h"
 
-#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -15,15 +14,6 @@
 #include "core/io/text_lines.h"
 
 namespace gc {
-
-std::string lowerExtension(const std::string& path) {
-  const std::size_t dot = path.find_last_of('.');
-  const std::size_t slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot + 1);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 namespace {
 

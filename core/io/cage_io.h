@@ -11,6 +11,7 @@
 #include "core/geometry/cage.h"
 #include "core/io/gltf_io.h"
 #include "core/io/obj_io.h"
+#include "core/util/file_extension.h"
 
 namespace gc {
 
@@ -31,10 +32,6 @@ struct CageFile {
   std::vector<int> loopLines;                  ///< source line where each loop starts
   std::vector<std::string> warnings;           ///< non-fatal remarks ("name: ...")
 };
-
-/// The extension of `path` after its last dot, in lower case ("obj" for "A.OBJ"); "" when the
-/// file name has none.
-std::string lowerExtension(const std::string& path);
 
 /// Reads a cage file: `.cage2`, `.obj`, `.gltf` or `.glb` (any letter case). IoError when it
 /// cannot be read; InvalidInput "file[:line]: problem" when malformed or of another extension.

@@ -1,21 +1,17 @@
 // Model mesh: reading by extension, point access, and format-preserving writing.
 #include "core/io/mesh.h"
 
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
 #include "core/io/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/file_extension.h"
 
 namespace gc {
 
 MeshFileFormat meshFileFormatOf(const std::string& path) {
-  const std::size_t dot = path.find_last_of('.');
-  const std::size_t slash = path.find_last_of('/');
-  std::string ext;
-  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ext = path.substr(dot + 1);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowerExtension(path);
   if (ext == "obj") return MeshFileFormat::Obj;
   if (ext == "gltf") return MeshFileFormat::Gltf;
   if (ext == "glb") return MeshFileFormat::Glb;

@@ -2,11 +2,11 @@
 #include "core/scene/scene_from_files.h"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 #include "core/io/cage_loading.h"
 #include "core/util/errors.h"
+#include "core/util/file_extension.h"
 #include "core/scene/picture_cage_fit.h"
 #include "core/scene/picture_clip.h"
 #include "core/scene/scene_file.h"
@@ -16,13 +16,6 @@ namespace gc {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
 
 std::string absolutePath(const std::string& path) {
   std::error_code ec;
@@ -36,10 +29,10 @@ FileRole fileRoleOf(const std::string& path) {
   if (path.rfind("demo:", 0) == 0) return FileRole::Scene;
   if (path.rfind("checkerboard:", 0) == 0) return FileRole::Picture;
   const std::string ext = lowerExtension(path);
-  if (ext == ".json") return FileRole::Scene;
-  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return FileRole::Picture;
-  if (ext == ".obj" || ext == ".gltf" || ext == ".glb") return FileRole::Mesh;
-  if (ext == ".cage2") return FileRole::Cage2;
+  if (ext == "json") return FileRole::Scene;
+  if (ext == "png" || ext == "jpg" || ext == "jpeg") return FileRole::Picture;
+  if (ext == "obj" || ext == "gltf" || ext == "glb") return FileRole::Mesh;
+  if (ext == "cage2") return FileRole::Cage2;
   return FileRole::Unknown;
 }
 

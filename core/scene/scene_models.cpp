@@ -6,28 +6,19 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <utility>
 
 #include "core/io/bounded_read.h"
 #include "core/io/gltf_io.h"
 #include "core/io/obj_io.h"
 #include "core/util/errors.h"
+#include "core/util/file_extension.h"
 
 namespace gc {
 
 namespace {
 
-namespace fs = std::filesystem;
-
 constexpr const char* kCheckerboardPrefix = "checkerboard:";
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 /// "checkerboard:NxM" -> (N, M); InvalidInput otherwise.
 std::pair<int, int> parseCheckerboardSpec(const std::string& spec) {
