@@ -71,7 +71,7 @@ void HarmonicCoordinates<D>::setUp(const HarmonicCoordinatesOptions& options,
   if (options.progress) options.progress("solves", kFactoredFraction);
   const auto t1 = std::chrono::steady_clock::now();
   const std::vector<double> hats = cageHatValues(mesh_, solver.boundaryNodes(), cage_);
-  values_ = solver.solve(hats, nv_, options.cancel, [&](double f) {
+  values_ = solver.solve(hats, nv_, options.threads, options.cancel, [&](double f) {
     if (options.progress)
       options.progress("solves", kFactoredFraction + (kSolvedFraction - kFactoredFraction) * f);
   });

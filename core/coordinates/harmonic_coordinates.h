@@ -19,10 +19,13 @@ class SimplexLocator;
 template <int D>
 class BoxGrid;
 
-/// How the kernel is set up: the interior mesh's size, a cancel flag and a progress report.
+/// How the kernel is set up: the interior mesh's size, its threads, a cancel flag and a progress
+/// report.
 struct HarmonicCoordinatesOptions {
   /// Target element size away from the cage vertices, relative to the cage diameter.
   double meshSize = 0.02;
+  /// Threads of the solves (0: every hardware thread).
+  int threads = 0;
   /// Set to stop; the setup then throws Cancelled at its next check.
   const std::atomic<bool>* cancel = nullptr;
   /// Each setup phase ("meshing", "factorisation", "solves", "gradients") with the fraction of

@@ -145,6 +145,7 @@ void CageDeformer<D>::bind(const Cage<D>& rest, const std::vector<Vec>& points,
   if (!reuse) {
     KernelSetup setup;
     setup.cancel = options.cancel;
+    setup.threads = options.threads;
     std::string lastPhase;
     setup.progress = [&](const std::string& phase, double fraction) {
       if (options.phase && phase != lastPhase) options.phase(phase);

@@ -72,6 +72,7 @@ struct MethodOptions {
 /// from any thread).
 struct KernelSetup {
   const std::atomic<bool>* cancel = nullptr;
+  int threads = 0;  ///< threads of the setup's parallel parts (0: every hardware thread)
   std::function<void(const std::string& phase, double fraction)> progress;
 };
 

@@ -53,6 +53,7 @@ std::unique_ptr<CoordinateKernel<D>> HarmonicMethod<D>::makeKernel(const Cage<D>
   HarmonicCoordinatesOptions options;
   options.meshSize = meshSize_;
   options.cancel = setup.cancel;
+  options.threads = setup.threads;
   options.progress = setup.progress;
   return std::make_unique<HarmonicCoordinates<D>>(rest, options);
 }

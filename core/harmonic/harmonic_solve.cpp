@@ -128,15 +128,16 @@ std::vector<double> nodalGradients(const SimplexMesh<D>& mesh, const std::vector
 namespace {
 
 /// Eigen's simplicial LDL^T with AMD ordering: fast for 2D meshes (little fill); its solves only
-/// read the factor, so columns run in parallel.
+/// read the factor, so columns run in parallel, one at a time.
 struct SimplicialFactor {
   using SpMat = Eigen::SparseMatrix<double>;
-  static constexpr bool kParallelSolves = true;
+  static constexpr std::size_t kBatch = 1;
   Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> llt;
   bool compute(const SpMat& a) {
     llt.compute(a);
     return llt.info() == Eigen::Success;
   }
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const { return llt.solve(b); }
   std::size_t bytes() const {
     return std::size_t(llt.matrixL().nestedExpression().nonZeros()) * (sizeof(double) + sizeof(int)) +
            std::size_t(llt.rows()) * (sizeof(double) + 2 * sizeof(int));
@@ -144,18 +145,44 @@ struct SimplicialFactor {
 };
 
 #if GREENCAGE_HAVE_CHOLMOD
+/// Eigen's CHOLMOD supernodal LL^T, with its factor reachable: Eigen solves through the one
+/// CHOLMOD workspace (cholmod_common) of the decomposition, which threads must not share.
+class CholmodSupernodal : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
+ public:
+  const cholmod_factor* factor() const { return m_cholmodFactor; }
+};
+
 /// CHOLMOD's supernodal LL^T (BLAS on dense blocks): on 3D meshes of 35K nodes it factors about
 /// 5 times faster than the simplicial LDL^T (measured: 2.6 s against 13.3 s with the reference
-/// BLAS). Its solves share CHOLMOD's workspace: one thread, many columns at a time.
+/// BLAS). Solves take many columns at a time (dense blocks), each call with a CHOLMOD workspace
+/// of its own, so batches run in parallel on the one factor (which a solve only reads).
 struct SupernodalFactor {
   using SpMat = Eigen::SparseMatrix<double>;
-  static constexpr bool kParallelSolves = false;
-  Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt;
+  static constexpr std::size_t kBatch = 16;
+  CholmodSupernodal llt;
   std::size_t inUse = 0;
   bool compute(const SpMat& a) {
     llt.compute(a);
     inUse = std::size_t(llt.cholmod().memory_inuse);
     return llt.info() == Eigen::Success;
+  }
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const {
+    cholmod_common common;
+    cholmod_start(&common);
+    Eigen::MatrixXd in = b;
+    cholmod_dense view = Eigen::viewAsCholmod(in);
+    cholmod_dense* x = cholmod_solve(CHOLMOD_A, const_cast<cholmod_factor*>(llt.factor()), &view, &common);
+    if (x == nullptr) {
+      cholmod_finish(&common);
+      throw std::bad_alloc();
+    }
+    Eigen::MatrixXd out(b.rows(), b.cols());
+    const double* values = static_cast<const double*>(x->x);
+    for (Eigen::Index c = 0; c < b.cols(); ++c)
+      for (Eigen::Index r = 0; r < b.rows(); ++r) out(r, c) = values[std::size_t(c) * x->d + std::size_t(r)];
+    cholmod_free_dense(&x, &common);
+    cholmod_finish(&common);
+    return out;
   }
   std::size_t bytes() const { return inUse; }
 };
@@ -258,7 +285,8 @@ std::size_t HarmonicSolver<D>::factorBytes() const {
 
 template <int D>
 std::vector<double> HarmonicSolver<D>::solve(const std::vector<double>& boundaryValues,
-                                             std::size_t columns, const std::atomic<bool>* cancel,
+                                             std::size_t columns, int threads,
+                                             const std::atomic<bool>* cancel,
                                              const std::function<void(double)>& progress) const {
   const std::size_t nb = boundary_.size(), ni = impl_->interior.size();
   if (boundaryValues.size() != nb * columns)
@@ -277,26 +305,19 @@ std::vector<double> HarmonicSolver<D>::solve(const std::vector<double>& boundary
       for (std::size_t i = 0; i < ni; ++i)
         out[std::size_t(impl_->interior[i]) * columns + first + std::size_t(c)] = x(Eigen::Index(i), c);
   };
-  if (decltype(impl_->factor)::kParallelSolves) {
-    // Columns in parallel: the factor is only read.
-    parallelFor(
-        columns, 1, resolveThreads(0),
-        [&](std::size_t begin, std::size_t end) {
-          for (std::size_t c = begin; c < end; ++c)
-            store(impl_->factor.llt.solve(rhs.col(Eigen::Index(c))), c);
-        },
-        progress, cancel);
-  } else {
-    // Batches of columns (dense blocks for the supernodal solves), cancel checked between them.
-    constexpr std::size_t kBatch = 16;
-    for (std::size_t first = 0; first < columns; first += kBatch) {
-      if (cancel && cancel->load()) throw Cancelled();
-      const std::size_t n = std::min(kBatch, columns - first);
-      const Eigen::MatrixXd b = rhs.middleCols(Eigen::Index(first), Eigen::Index(n));
-      store(impl_->factor.llt.solve(b), first);
-      if (progress) progress(double(first + n) / double(columns));
-    }
-  }
+  // Batches of columns in parallel (the factor is only read): single columns for the simplicial
+  // factor, dense blocks for the supernodal one; cancel checked between batches.
+  const std::size_t batch = FactorFor<D>::type::kBatch;
+  const std::size_t batches = (columns + batch - 1) / batch;
+  parallelFor(
+      batches, 1, resolveThreads(threads),
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+          const std::size_t first = k * batch, n = std::min(batch, columns - first);
+          store(impl_->factor.solve(rhs.middleCols(Eigen::Index(first), Eigen::Index(n))), first);
+        }
+      },
+      progress, cancel);
   return out;
 }
 

@@ -36,7 +36,8 @@ std::vector<double> nodalGradients(const SimplexMesh<D>& mesh, const std::vector
 /// The P1 Laplacian of a mesh with its boundary nodes fixed: assembled and factored once, then
 /// solved for any number of Dirichlet data. 2D: Eigen's simplicial LDL^T (AMD ordering), columns
 /// solved in parallel; 3D: CHOLMOD's supernodal LL^T when built with it (libsuitesparse-dev),
-/// columns in batches, else the simplicial LDL^T.
+/// batches of columns in parallel (each thread with its own CHOLMOD workspace), else the
+/// simplicial LDL^T.
 template <int D>
 class HarmonicSolver {
  public:
@@ -51,10 +52,11 @@ class HarmonicSolver {
   std::size_t numInteriorNodes() const;
 
   /// The discrete harmonic functions with the given boundary values (#boundaryNodes by columns,
-  /// row-major, in boundaryNodes() order): #nodes by columns, row-major. Checks *cancel before
-  /// each column (throws Cancelled); progress(fraction) after each.
+  /// row-major, in boundaryNodes() order): #nodes by columns, row-major, solved on `threads`
+  /// threads (0: every hardware thread). Checks *cancel between columns or batches of them
+  /// (throws Cancelled); progress(fraction) after each.
   std::vector<double> solve(const std::vector<double>& boundaryValues, std::size_t columns,
-                            const std::atomic<bool>* cancel = nullptr,
+                            int threads = 0, const std::atomic<bool>* cancel = nullptr,
                             const std::function<void(double)>& progress = {}) const;
 
   double assemblySeconds() const { return assemblySeconds_; }

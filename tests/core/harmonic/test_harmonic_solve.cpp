@@ -126,6 +126,36 @@ TEST_CASE("a set cancel flag stops the solves", "[harmonic]") {
   const HarmonicSolver<3> solver(mesh);
   std::atomic<bool> cancel{true};
   const std::vector<double> data(solver.boundaryNodes().size() * 3, 1.0);
-  CHECK_THROWS_AS(solver.solve(data, 3, &cancel), Cancelled);
+  CHECK_THROWS_AS(solver.solve(data, 3, 0, &cancel), Cancelled);
   CHECK_THROWS_AS(solver.solve({1.0}, 1), InvalidInput);
+}
+
+TEST_CASE("the solves give the same values on one thread and on several", "[harmonic]") {
+  // 3D: batches of columns on CHOLMOD workspaces of their own; 40 columns make three batches.
+  const SimplexMesh<3> mesh = test::cubeTetMesh(5);
+  const HarmonicSolver<3> solver(mesh);
+  const std::size_t nb = solver.boundaryNodes().size(), columns = 40;
+  std::vector<double> data(nb * columns);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const glm::dvec3 p = mesh.nodes[std::size_t(solver.boundaryNodes()[b])];
+    for (std::size_t c = 0; c < columns; ++c)
+      data[b * columns + c] = std::sin(double(c) + p.x) * p.y + double(c % 7) * p.z;
+  }
+  const std::vector<double> one = solver.solve(data, columns, 1);
+  const std::vector<double> several = solver.solve(data, columns, 4);
+  CHECK(one == several);
+  // Linear data is reproduced exactly in every column (each batch solved in full).
+  std::vector<double> linear(nb * columns);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const glm::dvec3 p = mesh.nodes[std::size_t(solver.boundaryNodes()[b])];
+    for (std::size_t c = 0; c < columns; ++c) linear[b * columns + c] = double(c) * p.x - p.y + 2 * p.z;
+  }
+  const std::vector<double> u = solver.solve(linear, columns, 3);
+  double worst = 0;
+  for (std::size_t v = 0; v < mesh.numNodes(); ++v)
+    for (std::size_t c = 0; c < columns; ++c) {
+      const glm::dvec3 p = mesh.nodes[v];
+      worst = std::max(worst, std::abs(u[v * columns + c] - (double(c) * p.x - p.y + 2 * p.z)));
+    }
+  CHECK(worst < 1e-9);
 }
