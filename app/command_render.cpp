@@ -9,6 +9,7 @@
 #include "app/command.h"
 #include "app/image_size.h"
 #include "core/deform/block_binding.h"
+#include "core/deform/distortion_summary.h"
 #include "core/io/image.h"
 #include "core/io/output_files.h"
 #include "core/scene/scene_deformation.h"
@@ -94,6 +95,11 @@ int runRender(const RenderOptions& opt) {
   if (!result.note.empty()) std::fprintf(stderr, "greencage: %s\n", result.note.c_str());
   if (!sceneRenderer.textureWarning().empty())
     std::fprintf(stderr, "greencage: warning: %s\n", sceneRenderer.textureWarning().c_str());
+  // The distortion figures per shown method, on standard output (standard error when the PNG
+  // goes there).
+  for (const auto& [method, summary] : result.distortion)
+    std::fprintf(opt.out == "-" ? stderr : stdout, "%s\n",
+                 distortionSummaryLine(method, summary).c_str());
   OutputFiles outputs;
   const std::string png = encodePng(result.image);
   outputs.open(opt.out).write(png.data(), static_cast<std::streamsize>(png.size()));
@@ -119,8 +125,11 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--view", opt->view,
                   "A method (" + knownMethodNames() +
                       "), side-by-side, or 2-4 methods separated by commas (default: the scene's)");
-  cmd->add_flag("--distortion", opt->distortion, "Colour the model by sigma_max/sigma_min");
-  cmd->add_flag("--histogram", opt->histogram, "Draw the distortion histogram");
+  cmd->add_flag("--distortion", opt->distortion,
+                "Colour the model by sigma_max/sigma_min (and print each shown method's max and "
+                "median of it)");
+  cmd->add_flag("--histogram", opt->histogram,
+                "Draw the distortion histogram (and print the figures as --distortion does)");
   addMeshSizeOption(cmd, opt->meshSize);
   cmd->add_option("--deform-on", opt->deformOn, "auto (the faster path for this GL), cpu or gpu")
       ->capture_default_str();

@@ -43,6 +43,9 @@ OffscreenFrame renderOffscreen(const Scene& scene, SceneRenderer& renderer,
     frame.gpuPositions =
         d->fill(frame.of(d->method()), scene.model.positions.size(), withDistortion) ||
         frame.gpuPositions;
+    if (withDistortion)
+      if (const std::vector<float>* values = frame.of(d->method()).distortion)
+        result.distortion.emplace_back(d->method(), summarizeDistortion(*values));
   }
   renderer.render(frame, target);
   result.image = target.read();

@@ -4,8 +4,10 @@
 
 #include <glm/glm.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/deform/distortion_summary.h"
 #include "core/io/image.h"
 #include "core/scene/scene.h"
 #include "render/method_deformation.h"
@@ -20,6 +22,9 @@ struct OffscreenFrame {
   /// Warnings of the binds, one per shown method that misplaces model points outside the cage
   /// (outsideCageWarning).
   std::vector<std::string> warnings;
+  /// With distortion or histogram on: each shown method's distortion figures over the model's
+  /// points, in the view's order (the numbers the histogram bins).
+  std::vector<std::pair<std::string, DistortionSummary>> distortion;
 };
 
 /// Renders `scene` at `size` with `renderer` (current context, GL loaded; `rendererString` as

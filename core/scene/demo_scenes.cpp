@@ -17,8 +17,8 @@ std::string assetsFolder() {
 }
 
 std::vector<std::string> demoSceneNames() {
-  return {"l-checkerboard", "bar-twist", "planes-circles", "torus",
-          "text",           "image",     "partial-cage"};
+  return {"l-checkerboard", "bar-twist", "planes-circles", "planes-circles-2",
+          "torus",          "text",      "image",          "partial-cage"};
 }
 
 Scene makeDemoScene(const std::string& name) {

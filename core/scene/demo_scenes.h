@@ -14,7 +14,7 @@ namespace gc {
 std::string assetsFolder();
 
 /// The names of the built-in scenes, without the "demo:" prefix, in a fixed order:
-/// l-checkerboard, bar-twist, planes-circles, torus, text, image, partial-cage.
+/// l-checkerboard, bar-twist, planes-circles, planes-circles-2, torus, text, image, partial-cage.
 std::vector<std::string> demoSceneNames();
 
 /// Reads the built-in scene `name` ("bar-twist" or "demo:bar-twist") from

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -516,6 +517,47 @@ TEST_CASE("render: a PNG for a built-in scene; bad scenes and sizes refused", "[
     CHECK_FALSE(w.exists("x.png"));
   }
   CHECK(w.fileCount() == before);
+  // Without distortion nothing is printed on standard output.
+  CHECK(ok.out.empty());
+}
+
+TEST_CASE("render: distortion figures per shown method (paper figure 13)", "[cli][render]") {
+  Workspace w;
+  const Result r = w.run("render demo:planes-circles-2 --view green,mvc --histogram --size 160x80 "
+                         "--out p.png");
+  if (r.status == 3) {
+    WARN("skipped: no GL context: " << r.err);
+    return;
+  }
+  REQUIRE(r.status == 0);
+  INFO("stdout:\n" << r.out);
+  // "distortion METHOD: max X, median Y (N points)", one line per shown method in the view's order.
+  std::istringstream lines(r.out);
+  std::vector<std::string> methods;
+  std::vector<double> maxima, medians;
+  std::string line;
+  while (std::getline(lines, line)) {
+    char method[32] = {};
+    double mx = 0, median = 0;
+    unsigned long points = 0;
+    REQUIRE(std::sscanf(line.c_str(), "distortion %31[a-z]: max %lf, median %lf (%lu points)", method,
+                        &mx, &median, &points) == 4);
+    methods.push_back(method);
+    maxima.push_back(mx);
+    medians.push_back(median);
+    CHECK(points == 13122);  // every model point
+  }
+  REQUIRE(methods == std::vector<std::string>{"green", "mvc"});
+  CHECK(maxima[0] < 3.2);
+  CHECK(maxima[1] > 100);
+  CHECK(medians[0] >= 1.0);
+  CHECK(medians[0] <= maxima[0]);
+  // With the PNG on standard output the figures go to standard error.
+  const Result piped =
+      w.run("render demo:planes-circles-2 --view mvc --distortion --size 64x48 --out -");
+  REQUIRE(piped.status == 0);
+  CHECK(piped.out.substr(1, 3) == "PNG");
+  CHECK_THAT(piped.err, Contains("distortion mvc: max "));
 }
 
 namespace {

@@ -54,11 +54,12 @@ TEST_CASE("golden images of every built-in scene", "[render][golden]") {
   const fs::path goldenDir = GREENCAGE_GOLDEN_DIR;
   const fs::path failDir = fs::current_path() / "golden-failures";
   // Every scene x {green, mvc, side-by-side with distortion}, and the paper's three-way
-  // comparisons (figures 1, 6 and 13: Green, MVC, Harmonic with distortion and histograms).
+  // comparisons (figures 1, 6 and 13, whose two rows are planes-circles and planes-circles-2:
+  // Green, MVC, Harmonic with distortion and histograms).
   std::vector<std::pair<std::string, std::string>> cases;
   for (const std::string& name : demoSceneNames())
     for (const std::string view : {"green", "mvc", "side-by-side"}) cases.emplace_back(name, view);
-  for (const std::string name : {"image", "text", "planes-circles"})
+  for (const std::string name : {"image", "text", "planes-circles", "planes-circles-2"})
     cases.emplace_back(name, "green,mvc,harmonic");
   for (const auto& [name, view] : cases) {
     Scene scene = loadScene("demo:" + name);

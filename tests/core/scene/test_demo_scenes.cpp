@@ -31,8 +31,9 @@ double winding(const Scene& s, const glm::dvec3& p) {
 }  // namespace
 
 TEST_CASE("the built-in scene list holds the paper's set-ups", "[scene][demo]") {
-  const std::vector<std::string> expected = {"l-checkerboard", "bar-twist", "planes-circles", "torus",
-                                             "text",           "image",     "partial-cage"};
+  const std::vector<std::string> expected = {
+      "l-checkerboard", "bar-twist", "planes-circles", "planes-circles-2", "torus", "text", "image",
+      "partial-cage"};
   CHECK(demoSceneNames() == expected);
 }
 
@@ -138,9 +139,28 @@ TEST_CASE("demo:bar-twist turns each cage level a quarter turn more", "[scene][d
 
 TEST_CASE("demo:planes-circles has two manipulations and the histogram on", "[scene][demo]") {
   const Scene s = makeDemoScene("planes-circles");
+  const Scene second = makeDemoScene("planes-circles-2");
   CHECK(s.display.histogram);
+  CHECK(second.display.histogram);
+  CHECK(s.display.distortionMax == 100.0);  // the histogram reaches the paper's 100
+  // The two rows of figure 13: each scene's deformed cage is the other's pose, and each moves one
+  // cage vertex of the rest cage (the top face's centre pushed down; a top edge's middle pushed
+  // in diagonally).
   REQUIRE(s.poses.size() == 1);
-  CHECK(s.poses[0].name == "twist");
+  REQUIRE(second.poses.size() == 1);
+  CHECK(s.poses[0].name == "edge-in");
+  CHECK(second.poses[0].name == "top-down");
+  CHECK(s.poses[0].cage3.vertices == second.deformedCage3.vertices);
+  CHECK(second.poses[0].cage3.vertices == s.deformedCage3.vertices);
+  CHECK(second.restCage3.vertices == s.restCage3.vertices);
+  for (const Scene* scene : {&s, &second}) {
+    int moved = 0;
+    for (std::size_t i = 0; i < scene->restCage3.numVertices(); ++i)
+      moved += scene->deformedCage3.vertices[i] != scene->restCage3.vertices[i];
+    CHECK(moved == 1);
+  }
+  CHECK(s.deformedCage3.vertices[21] == glm::dvec3(0, 0.25, 0));
+  CHECK(second.deformedCage3.vertices[16] == glm::dvec3(0.5, 0.5, 0));
   CHECK(s.model.colours.size() == s.model.positions.size());
   // The circles: both ink and paper colours occur.
   float lo = 1, hi = 0;
