@@ -10,24 +10,13 @@
 
 #include "core/deform/deformation_method.h"
 #include "core/deform/distortion_scale.h"
+#include "core/deform/distortion_summary.h"
 #include "ui/editor.h"
 #include "ui/panels/panel.h"
 
 namespace gc {
 
 namespace {
-
-/// Median and maximum of finite values (0, 0 when none).
-std::pair<double, double> medianAndMax(const std::vector<float>& values) {
-  std::vector<float> v;
-  v.reserve(values.size());
-  for (float x : values)
-    if (std::isfinite(x)) v.push_back(x);
-  if (v.empty()) return {0.0, 0.0};
-  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return {double(*mid), double(*std::max_element(v.begin(), v.end()))};
-}
 
 class DistortionPanel final : public Panel {
  public:
@@ -67,9 +56,9 @@ class DistortionPanel final : public Panel {
                            methodInfo(s.method).shortLabel.c_str());
         continue;
       }
-      const auto [median, maximum] = medianAndMax(s.model().distortion);
-      ImGui::Text("%s: median %.3f, max %.3f", methodInfo(s.method).shortLabel.c_str(), median,
-                  maximum);
+      const DistortionSummary d = summarizeDistortion(s.model().distortion);
+      ImGui::Text("%s: median %.3f, max %.3f", methodInfo(s.method).shortLabel.c_str(), d.median,
+                  d.max);
     }
     ImGui::Text("Under the cursor: %s", e.cursorValue().empty() ? "-" : e.cursorValue().c_str());
   }
