@@ -10,7 +10,7 @@ namespace gc {
 struct DistortionSummary {
   std::size_t points = 0;  ///< values counted (NaN left out)
   double max = 0.0;        ///< the largest (inf where some sigma_min is 0); 0 when points is 0
-  double median = 0.0;     ///< the middle value (the upper one of an even count); 0 when points is 0
+  double median = 0.0;  ///< the middle value (the upper one of an even count); 0 when points is 0
 };
 
 /// The summary of `ratios` (one per model point, as ModelFrame::distortion holds them); NaN

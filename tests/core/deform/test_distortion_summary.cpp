@@ -20,7 +20,8 @@ TEST_CASE("distortion summary: count, max and median", "[distortion]") {
   CHECK(even.max == 4.0);
 }
 
-TEST_CASE("distortion summary: NaN is left out, inf is the largest, empty is zero", "[distortion]") {
+TEST_CASE("distortion summary: NaN is left out, inf is the largest, empty is zero",
+          "[distortion]") {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
   const DistortionSummary s = summarizeDistortion({nan, 1.25f, inf, 1.0f, nan});
@@ -36,7 +37,7 @@ TEST_CASE("distortion summary: NaN is left out, inf is the largest, empty is zer
 TEST_CASE("distortion summary line", "[distortion]") {
   CHECK(distortionSummaryLine("mvc", summarizeDistortion({850.123f, 1.1f, 1.0f})) ==
         "distortion mvc: max 850.1, median 1.1 (3 points)");
-  CHECK(distortionSummaryLine("green", summarizeDistortion(
-                                           {std::numeric_limits<float>::infinity(), 2.0f})) ==
+  CHECK(distortionSummaryLine(
+            "green", summarizeDistortion({std::numeric_limits<float>::infinity(), 2.0f})) ==
         "distortion green: max inf, median inf (2 points)");
 }

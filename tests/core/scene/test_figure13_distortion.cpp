@@ -29,7 +29,8 @@ TEST_CASE("figure 13: Green's maximal distortion stays below 3.2, MVC's and HC's
     const DistortionSummary green = sceneDistortion(demo, "green");
     const DistortionSummary mvc = sceneDistortion(demo, "mvc");
     const DistortionSummary harmonic = sceneDistortion(demo, "harmonic");
-    INFO("demo:" << demo << "\n" << distortionSummaryLine("green", green) << "\n"
+    INFO("demo:" << demo << "\n"
+                 << distortionSummaryLine("green", green) << "\n"
                  << distortionSummaryLine("mvc", mvc) << "\n"
                  << distortionSummaryLine("harmonic", harmonic));
     CHECK(green.points == makeDemoScene(demo).model.positions.size());
