@@ -137,6 +137,11 @@ void CageDeformer<D>::bind(const Cage<D>& rest, const std::vector<Vec>& points,
       kernelRest_ = rest;
       kernelFigures_ = shared.figures;
       reuse = true;
+    } else {
+      // Another cage's kernel: let it go before the new one is made (its memory is freed unless
+      // a deformer still holds it), so the two are not in memory together.
+      shared.kernel.reset();
+      shared.rest = Cage<D>();
     }
   }
   // A kernel with a setup (Harmonic's mesh and solves) takes the first half of the bar.

@@ -105,6 +105,10 @@ class CageDeformer {
   /// Thread count used by deform(), partial updates and Jacobians (0: all).
   void setThreads(int threads) { threads_ = threads; }
 
+  /// The kernel of the last bind (null before one); a kernel with a setup may also be held by
+  /// the process for the next bind of the same cage (see bind()).
+  const std::shared_ptr<const CoordinateKernel<D>>& kernel() const { return kernel_; }
+
  private:
   template <typename Real>
   struct Storage {

@@ -169,3 +169,27 @@ TEST_CASE("a harmonic kernel is set up once for a cage and mesh size, whichever 
   other.bind(moved, points, {});
   CHECK(other.stats().setupSeconds > 0.0);
 }
+
+TEST_CASE("the process lets another cage's harmonic kernel go before it sets up a new one",
+          "[harmonic][deformer]") {
+  const Cage2 cage = test::lPolygon20Cage();
+  const std::vector<glm::dvec2> points = {{0.2, 0.2}, {0.3, 0.1}};
+  std::weak_ptr<const CoordinateKernel<2>> earlier;
+  {
+    CageDeformer<2> first(makeDeformationMethod<2>("harmonic", meshSize(0.08)));
+    first.bind(cage, points, {});
+    earlier = first.kernel();
+  }
+  REQUIRE_FALSE(earlier.expired());  // kept for the next bind of this cage
+  Cage2 moved = cage;
+  moved.vertices[0] += glm::dvec2(-0.01, 0.0);
+  CageDeformer<2> second(makeDeformationMethod<2>("harmonic", meshSize(0.08)));
+  bool goneWhileMeshing = false;
+  BindOptions options;
+  options.phase = [&](const std::string& phase) {
+    if (phase == "meshing") goneWhileMeshing = earlier.expired();
+  };
+  second.bind(moved, points, options);
+  CHECK(second.stats().setupSeconds > 0.0);
+  CHECK(goneWhileMeshing);  // the two kernels were never in memory together
+}
