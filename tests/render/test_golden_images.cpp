@@ -55,7 +55,7 @@ TEST_CASE("golden images of every built-in scene", "[render][golden]") {
   const fs::path failDir = fs::current_path() / "golden-failures";
   // Every scene x {green, mvc, side-by-side with distortion}, and the paper's three-way
   // comparisons (figures 1, 6 and 13, whose two rows are planes-circles and planes-circles-2:
-  // Green, MVC, Harmonic with distortion and histograms).
+  // Green, MVC, Harmonic, the deformed pictures and circles with the distortion histogram).
   std::vector<std::pair<std::string, std::string>> cases;
   for (const std::string& name : demoSceneNames())
     for (const std::string view : {"green", "mvc", "side-by-side"}) cases.emplace_back(name, view);
@@ -66,7 +66,7 @@ TEST_CASE("golden images of every built-in scene", "[render][golden]") {
     scene.view = parseView(view);
     if (view == "side-by-side") scene.display.distortion = true;
     const bool threeWay = scene.view.size() == 3;
-    if (threeWay) scene.display.distortion = scene.display.histogram = true;
+    if (threeWay) scene.display.histogram = true;
     const Image actual =
         renderOffscreen(scene, renderer, rendererString, {threeWay ? 480 : 320, 240}, DeformOn::Cpu)
             .image;

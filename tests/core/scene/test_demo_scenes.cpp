@@ -142,6 +142,9 @@ TEST_CASE("demo:planes-circles has two manipulations and the histogram on", "[sc
   const Scene second = makeDemoScene("planes-circles-2");
   CHECK(s.display.histogram);
   CHECK(second.display.histogram);
+  // The circles are shown (as in the paper's figure), not distortion colours over them.
+  CHECK_FALSE(s.display.distortion);
+  CHECK_FALSE(second.display.distortion);
   CHECK(s.display.distortionMax == 100.0);  // the histogram reaches the paper's 100
   // The two rows of figure 13: each scene's deformed cage is the other's pose, and each moves one
   // cage vertex of the rest cage (the top face's centre pushed down; a top edge's middle pushed
