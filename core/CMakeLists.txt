@@ -17,6 +17,11 @@ target_link_libraries(greencage_core PRIVATE PkgConfig::SPNG PkgConfig::TURBOJPE
 # Meshing (pictures clipped to their cages): CGAL's constrained Delaunay triangulation.
 find_package(CGAL REQUIRED)
 target_link_libraries(greencage_core PRIVATE CGAL::CGAL)
+# Harmonic coordinates' 3D interior meshes: Gmsh's C++ API (libgmsh-dev).
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+target_include_directories(greencage_core SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(greencage_core PRIVATE ${GMSH_LIBRARY})
 # Harmonic coordinates' sparse Laplacian: Eigen's simplicial LDL^T.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(greencage_core PRIVATE Eigen3::Eigen)

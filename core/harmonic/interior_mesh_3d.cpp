@@ -1,29 +1,33 @@
-// The tetrahedral mesh of a 3D cage's interior: CGAL Mesh_3 on a polyhedral domain whose every
-// cage edge is a protected feature and every cage face its own surface patch, so each cage vertex
-// is a mesh node and each boundary facet lies on one cage face; graded toward the cage's vertices
-// and edges by a sizing field. Mesh_3 is instantiated in this translation unit only (it is the
-// costliest one of the tree to compile).
+// The tetrahedral mesh of a 3D cage's interior, made with Gmsh 4.8 (its C++ API, libgmsh): each
+// cage vertex a geometric point, each cage edge a line, each cage face a plane surface of the
+// built-in kernel, a volume per outer shell (with the cavities inside it as holes). The lines and
+// faces are meshed first, then the volume by Gmsh's Delaunay mesher, which keeps the faces' mesh
+// (boundary recovery), so each cage vertex is a mesh node and each cage face the union of the
+// boundary facets on it by construction (checked below all the same). Graded toward the cage's
+// vertices and edges by a sizing field that Gmsh queries through its size callback.
+// (CGAL Mesh_3, used before, refused several real cages: boundary facets cutting across corners,
+// flat cells left on long boxes.)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
-#include <CGAL/Mesh_criteria_3.h>
-#include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
-#include <CGAL/Random.h>
-#include <CGAL/Real_timer.h>
-#include <CGAL/exceptions.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/make_mesh_3.h>
+
+#include <gmsh.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <numeric>
 #include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "core/geometry/cage_self_intersections.h"
+#include "core/geometry/winding_number.h"
 #include "core/harmonic/interior_mesh.h"
 #include "core/util/errors.h"
 
@@ -34,12 +38,6 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
-using Domain = CGAL::Polyhedral_mesh_domain_with_features_3<Kernel, SurfaceMesh>;
-// Sequential: the parallel refinement (TBB) gives a different mesh from run to run.
-using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
-using C3t3 =
-    CGAL::Mesh_complex_3_in_triangulation_3<Tr, Domain::Corner_index, Domain::Curve_index>;
-using Criteria = CGAL::Mesh_criteria_3<Tr>;
 
 // The grading: the target edge length is H (options.relativeSize * diameter) away from the cage;
 // at a cage vertex it is kVertexSize * H (kReflexVertexSize at a vertex with a reflex edge), on a
@@ -51,21 +49,10 @@ constexpr double kReflexVertexSize = 0.15;
 constexpr double kEdgeSize = 0.5;
 constexpr double kReflexEdgeSize = 0.3;
 constexpr double kGrowth = 0.4;
-// Mesh_3's bounds are radii: the Delaunay ball of a facet (an equilateral triangle of edge h has
-// circumradius h / sqrt(3)) and the circumsphere of a cell (a regular tetrahedron of edge h:
-// h sqrt(6) / 4). The grading test checks that cells far from the cage then have longest edges
-// between 0.7 H and 2 H.
-constexpr double kFacetRadiusPerEdge = 0.58;
-constexpr double kCellRadiusPerEdge = 0.61;
-// Refinement stops (and the mesh is refused) past this many vertices (about 30 million cells,
-// several GB): a guard against a size too small for memory and a refinement that does not end.
-constexpr std::size_t kMaxVertices = 5'000'000;
-// Exudation targets the cells with a dihedral angle below this (degrees).
-constexpr double kSliverBound = 8.0;
-// Exudation stops after max(this, the refinement's time) seconds.
-constexpr double kExudeMinSeconds = 2.0;
-// Mesh_3 runs at most this many times (see meshCageInterior).
-constexpr int kAttempts = 4;
+// The mesh is refused before meshing when the cells away from the cage alone (its volume over
+// the volume of a regular tetrahedron of edge H) would be more than this many: a guard against a
+// size too small for memory (HXT takes about 1 GB for 5 million cells).
+constexpr double kMaxCells = 30e6;
 
 /// The target edge length at a point: min(H, h_f + kGrowth * distance(p, f)) over the cage's
 /// vertices and edges f, evaluated through a grid of buckets holding the features whose graded
@@ -118,6 +105,9 @@ class SizingField {
                            h * (reflexEdge[e] ? kReflexEdgeSize : kEdgeSize)});
     buildGrid();
   }
+
+  /// H, the size away from the cage.
+  double largest() const { return h_; }
 
   double operator()(const glm::dvec3& p) const {
     glm::ivec3 c = glm::ivec3(glm::floor((p - lo_) / bucket_));
@@ -188,23 +178,13 @@ class SizingField {
   std::vector<std::vector<int>> buckets_;
 };
 
-/// A Mesh_3 sizing field (edges, facets or cells): the target edge length times a factor.
-struct MeshSizing {
-  using FT = Kernel::FT;
-  const SizingField* field;
-  double factor;
-  FT operator()(const Point& p, const int /*dim*/, const Domain::Index& /*index*/) const {
-    return factor * (*field)(glm::dvec3(p.x(), p.y(), p.z()));
-  }
-};
-
 void checkCancel(const InteriorMeshOptions& options) {
   if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed))
     throw Cancelled();
 }
 
-/// The cage as a CGAL surface mesh (face k = cage face k); InvalidInput where Mesh_3 cannot take
-/// it: a non-manifold or open surface, a degenerate face, faces that intersect.
+/// The cage's checks through a CGAL surface mesh (face k = cage face k): InvalidInput for what
+/// cannot be meshed: a non-manifold or open surface, a degenerate face, faces that intersect.
 SurfaceMesh toSurfaceMesh(const Cage3& cage, double diameter) {
   SurfaceMesh mesh;
   std::vector<SurfaceMesh::Vertex_index> vs;
@@ -234,147 +214,6 @@ SurfaceMesh toSurfaceMesh(const Cage3& cage, double diameter) {
   return mesh;
 }
 
-/// The distance from p to the triangle abc (not degenerate).
-double distanceToTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
-                          const glm::dvec3& c) {
-  const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
-  const double height = glm::dot(p - a, n);
-  const glm::dvec3 q = p - height * n;
-  if (glm::dot(glm::cross(b - a, q - a), n) >= 0 && glm::dot(glm::cross(c - b, q - b), n) >= 0 &&
-      glm::dot(glm::cross(a - c, q - c), n) >= 0)
-    return std::abs(height);
-  auto toSegment = [&](const glm::dvec3& u, const glm::dvec3& v) {
-    const double t = std::clamp(glm::dot(p - u, v - u) / glm::dot(v - u, v - u), 0.0, 1.0);
-    return glm::length(p - (u + t * (v - u)));
-  };
-  return std::min({toSegment(a, b), toSegment(b, c), toSegment(c, a)});
-}
-
-/// One run of Mesh_3 (protection of the edges, refinement, exudation) with the sizes scaled by
-/// `scale` and the generators seeded with `seed`; the cells of the complex and the vertices they
-/// use, numbered in the order met.
-SimplexMesh<3> refine(const Cage3& cage, const Domain& domain, const SizingField& field,
-                      double scale, int seed, CGAL::Random& domainRandom,
-                      const InteriorMeshOptions& options) {
-  // Fixed seeds: the domain's random points and CGAL's default generator (used by Mesh_3's
-  // initialisation), so the same cage gives the same mesh every time.
-  domainRandom = CGAL::Random(unsigned(seed));
-  CGAL::get_default_random() = CGAL::Random(unsigned(seed));
-  namespace params = CGAL::parameters;
-  const Criteria criteria(
-      params::edge_size = MeshSizing{&field, scale}, params::facet_angle = 25.0,
-      params::facet_size = MeshSizing{&field, scale * kFacetRadiusPerEdge},
-      params::facet_topology = CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH_WITH_ADJACENCY_CHECK,
-      params::cell_radius_edge_ratio = 3.0,
-      params::cell_size = MeshSizing{&field, scale * kCellRadiusPerEdge});
-
-  CGAL::Mesh_error_code error = CGAL::CGAL_MESH_3_NO_ERROR;
-  // Mesh_3 only reads the flag (its refinement loops test it between steps).
-  auto* stop = const_cast<std::atomic<bool>*>(options.cancel);
-  // No perturbation, and exudation below (on the slivers only): in make_mesh_3 both work until a
-  // limit of the refinement's own duration, which would make the mesh depend on the machine.
-  CGAL::Real_timer timer;
-  timer.start();
-  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(
-      domain, criteria, params::features(domain), params::no_perturb(),
-      params::no_exude(),
-      params::mesh_3_options(params::pointer_to_stop_atomic_boolean = stop,
-                             params::maximal_number_of_vertices = kMaxVertices,
-                             params::pointer_to_error_code = &error));
-  checkCancel(options);
-  if (error == CGAL::CGAL_MESH_3_MAXIMAL_NUMBER_OF_VERTICES_REACHED)
-    throw InvalidInput("the interior mesh would have more than " + std::to_string(kMaxVertices) +
-                       " vertices: the mesh size " + std::to_string(options.relativeSize) +
-                       " is too small for this cage");
-  // Exudation of the slivers only (cells with a dihedral angle under kSliverBound): it removes the
-  // flat cells Mesh_3 leaves on planar faces at about 2% of the refinement's time (exuding every
-  // cell, sliver_bound 0, took three times the refinement). Its time limit is only a guard: on
-  // the 33 x 3.65 x 3.65 box of the shared data it ran in exact arithmetic for minutes; where it
-  // stops early the mesh can depend on the machine's speed (flat cells left are caught below).
-  const double refineSeconds = timer.time();
-  CGAL::exude_mesh_3(c3t3, params::time_limit = std::max(kExudeMinSeconds, refineSeconds),
-                     params::sliver_bound = kSliverBound);
-  checkCancel(options);
-
-  // The cells' boundary must be the restricted surface (facets on one patch each): near some
-  // corners of real cages Mesh_3 leaves a cell facet that cuts across the corner instead.
-  std::size_t offSurface = 0;
-  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
-    for (int i = 0; i < 4; ++i)
-      if (!c3t3.is_in_complex(c->neighbor(i)) && !c3t3.is_in_complex(c, i)) ++offSurface;
-  if (offSurface > 0)
-    throw CGAL::Failure_exception("GreenCage", "", __FILE__, __LINE__,
-                                  std::to_string(offSurface) +
-                                      " boundary facets of the cells are off the cage's faces");
-
-  // Surface patch -> cage face (each face is a patch of its own: see detect_features(0) above).
-  // polyhedra() is the domain's copy of the surface (undocumented but public in CGAL 5.5).
-  const SurfaceMesh& stored = domain.polyhedra().front();
-  const auto patchOf = get(CGAL::face_patch_id_t<int>(), stored);
-  std::unordered_map<int, int> patchFace;
-  for (const auto f : stored.faces()) patchFace[get(patchOf, f)] = int(f.idx());
-  // A vertex Mesh_3 put on a surface patch is constructed as the crossing of a Voronoi edge with
-  // the face, which can be off the face's plane (seen: 7.5e-8 of the diameter, where the edge is
-  // very long); it is projected back onto the plane, so boundary facets lie on the cage faces.
-  auto onSurface = [&](const Tr::Vertex_handle v, glm::dvec3 p) {
-    if (c3t3.in_dimension(v) != 2) return p;
-    const auto it = patchFace.find(domain.surface_patch_index(c3t3.index(v)));
-    if (it == patchFace.end()) return p;
-    const glm::dvec3 n = faceNormal(cage, std::size_t(it->second));
-    const glm::dvec3& a = cage.vertices[std::size_t(cage.faces[std::size_t(it->second)][0])];
-    return p - glm::dot(p - a, n) * n;
-  };
-
-  const Tr& tr = c3t3.triangulation();
-  SimplexMesh<3> out;
-  std::unordered_map<Tr::Vertex_handle, int, CGAL::Handle_hash_function> node;
-  out.cells.reserve(std::size_t(c3t3.number_of_cells_in_complex()));
-  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
-    SimplexMesh<3>::Cell cell;
-    for (int k = 0; k < 4; ++k) {
-      const Tr::Vertex_handle v = c->vertex(k);
-      auto it = node.find(v);
-      if (it == node.end()) {
-        it = node.emplace(v, int(out.nodes.size())).first;
-        const auto& p = tr.point(v).point();
-        out.nodes.push_back(onSurface(v, glm::dvec3(p.x(), p.y(), p.z())));
-      }
-      cell[std::size_t(k)] = it->second;
-    }
-    out.cells.push_back(cell);
-  }
-  if (out.cells.empty())
-    throw InvalidInput("the interior mesh of the cage is empty (is the cage inside out?)");
-
-  // Every boundary facet must lie on the cage face of its patch: near some corners of real cages
-  // Mesh_3 keeps a surface facet whose vertices are on different faces (cutting the corner).
-  const double tolerance = 1e-9 * cageDiameter(cage);
-  std::size_t offFace = 0;
-  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
-    for (int i = 0; i < 4; ++i) {
-      if (c3t3.is_in_complex(c->neighbor(i))) continue;
-      const auto it = patchFace.find(c3t3.surface_patch_index(c, i));
-      if (it == patchFace.end()) {
-        ++offFace;
-        continue;
-      }
-      const auto& f = cage.faces[std::size_t(it->second)];
-      for (int k = 1; k < 4; ++k) {
-        const glm::dvec3& p = out.nodes[std::size_t(node.at(c->vertex((i + k) & 3)))];
-        if (distanceToTriangle(p, cage.vertices[std::size_t(f[0])], cage.vertices[std::size_t(f[1])],
-                               cage.vertices[std::size_t(f[2])]) > tolerance) {
-          ++offFace;
-          break;
-        }
-      }
-    }
-  if (offFace > 0)
-    throw CGAL::Failure_exception("GreenCage", "", __FILE__, __LINE__,
-                                  std::to_string(offFace) +
-                                      " boundary facets are not on their cage face");
-  return out;
-}
-
 /// A description of the first flat cell (volume below 1e-12 of its longest edge cubed), or "".
 std::string flatCell(const SimplexMesh<3>& m) {
   for (std::size_t i = 0; i < m.numCells(); ++i) {
@@ -391,6 +230,298 @@ std::string flatCell(const SimplexMesh<3>& m) {
   return {};
 }
 
+/// The cage's shells (connected sets of faces; closed, since the cage is a closed manifold), each
+/// with its signed volume, and for each outer shell (positive volume) the cavities (negative)
+/// whose nearest enclosing outer shell it is.
+struct Shells {
+  std::vector<std::vector<int>> faces;
+  std::vector<double> volume;
+  std::vector<std::vector<std::size_t>> cavities;  // indexed like faces; empty for cavities
+};
+
+Shells findShells(const Cage3& cage) {
+  // Union-find over the faces, joined through their shared vertices (the surface is a manifold:
+  // two shells do not share a vertex).
+  std::vector<int> parent(cage.numVertices());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int v) {
+    while (parent[std::size_t(v)] != v) v = parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
+    return v;
+  };
+  for (const auto& f : cage.faces)
+    for (int k = 1; k < 3; ++k) parent[std::size_t(root(f[std::size_t(k)]))] = root(f[0]);
+  Shells s;
+  std::unordered_map<int, std::size_t> shellOf;
+  for (std::size_t j = 0; j < cage.numFaces(); ++j) {
+    const int r = root(cage.faces[j][0]);
+    auto it = shellOf.find(r);
+    if (it == shellOf.end()) {
+      it = shellOf.emplace(r, s.faces.size()).first;
+      s.faces.emplace_back();
+    }
+    s.faces[it->second].push_back(int(j));
+  }
+  for (const auto& faces : s.faces) s.volume.push_back(signedMeasure(cage, faces));
+  s.cavities.assign(s.faces.size(), {});
+  for (std::size_t c = 0; c < s.faces.size(); ++c) {
+    if (s.volume[c] > 0) continue;
+    // The smallest outer shell around one of the cavity's vertices (the shells do not cross).
+    const glm::dvec3& p = cage.vertices[std::size_t(cage.faces[std::size_t(s.faces[c][0])][0])];
+    std::size_t best = s.faces.size();
+    for (std::size_t o = 0; o < s.faces.size(); ++o)
+      if (s.volume[o] > 0 && windingNumber(cage, p, s.faces[o]) > 0.5 &&
+          (best == s.faces.size() || s.volume[o] < s.volume[best]))
+        best = o;
+    if (best == s.faces.size())
+      throw InvalidInput("the cage has an inward-facing shell that no outward-facing one encloses "
+                         "(is the cage inside out?): the interior cannot be meshed");
+    s.cavities[best].push_back(c);
+  }
+  return s;
+}
+
+/// Gmsh's state is global (one model at a time, options): meshes are made one at a time.
+std::mutex& gmshMutex() {
+  static std::mutex m;
+  return m;
+}
+
+/// Clears Gmsh's model when leaving the scope (a mesh done, refused or cancelled).
+struct GmshModelScope {
+  GmshModelScope() {
+    // Initialised for each mesh (and finalised after), so no state is left from an earlier mesh;
+    // C's generator (which Gmsh uses) reseeded.
+    gmsh::initialize(0, nullptr, false);
+    std::srand(1);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 1);
+    // One thread, so the mesh does not depend on the machine.
+    gmsh::option::setNumber("General.NumThreads", 1);
+    gmsh::option::setNumber("Mesh.MaxNumThreads1D", 1);
+    gmsh::option::setNumber("Mesh.MaxNumThreads2D", 1);
+    gmsh::option::setNumber("Mesh.MaxNumThreads3D", 1);
+    // The sizes come from the callback only.
+    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+    // Frontal-Delaunay on the faces, Delaunay in the volume, its quality optimisation on. (HXT,
+    // Mesh.Algorithm3D 10, is 2 to 8 times faster but not deterministic: a second mesh of the same
+    // cage in a process differs from the first, even after finalize and initialize.)
+    gmsh::option::setNumber("Mesh.Algorithm", 6);
+    gmsh::option::setNumber("Mesh.Algorithm3D", 1);
+    gmsh::option::setNumber("Mesh.Optimize", 1);
+    // The lines' sizes integrated to 1e-3, not 1e-9: 20 times faster (0.65 s to 0.036 s for the
+    // 216-face cage of `bench`), the same nodes but for a few.
+    gmsh::option::setNumber("Mesh.LcIntegrationPrecision", 1e-3);
+    gmsh::model::add("greencage");
+  }
+  ~GmshModelScope() {
+    try {
+      gmsh::finalize();
+    } catch (...) {
+    }
+  }
+  GmshModelScope(const GmshModelScope&) = delete;
+  GmshModelScope& operator=(const GmshModelScope&) = delete;
+};
+
+/// The text of an exception Gmsh's API threw (it throws its last error message as a string).
+std::string gmshFailure(std::exception_ptr e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const std::string& s) {
+    return s;
+  } catch (const char* s) {
+    return s;
+  } catch (const std::exception& x) {
+    return x.what();
+  } catch (...) {
+    return "unknown error";
+  }
+}
+
+/// Builds the model and meshes it (every entity tag is its cage index + 1: points are vertices,
+/// plane surfaces faces; lines are numbered in the order met); the tetrahedra, each positively
+/// oriented, over the nodes they use, numbered in the order met.
+SimplexMesh<3> meshWithGmsh(const Cage3& cage, const Shells& shells, const SizingField& field,
+                            const InteriorMeshOptions& options) {
+  namespace geo = gmsh::model::geo;
+  for (std::size_t i = 0; i < cage.numVertices(); ++i)
+    geo::addPoint(cage.vertices[i].x, cage.vertices[i].y, cage.vertices[i].z, 0.0, int(i) + 1);
+  std::unordered_map<long long, int> lineOf;
+  const long long nv = static_cast<long long>(cage.numVertices());
+  for (std::size_t j = 0; j < cage.numFaces(); ++j) {
+    const auto& f = cage.faces[j];
+    std::vector<int> loop;
+    for (int k = 0; k < 3; ++k) {
+      const int a = f[std::size_t(k)], b = f[std::size_t((k + 1) % 3)];
+      const long long key = std::min(a, b) * nv + std::max(a, b);
+      auto it = lineOf.find(key);
+      if (it == lineOf.end())
+        it = lineOf.emplace(key, geo::addLine(std::min(a, b) + 1, std::max(a, b) + 1)).first;
+      loop.push_back(a < b ? it->second : -it->second);
+    }
+    geo::addPlaneSurface({geo::addCurveLoop(loop)}, int(j) + 1);
+  }
+  std::vector<int> shellLoop(shells.faces.size());
+  for (std::size_t s = 0; s < shells.faces.size(); ++s) {
+    std::vector<int> surfaces;
+    for (int j : shells.faces[s]) surfaces.push_back(j + 1);
+    shellLoop[s] = geo::addSurfaceLoop(surfaces);
+  }
+  std::vector<int> volumes;
+  for (std::size_t s = 0; s < shells.faces.size(); ++s) {
+    if (shells.volume[s] <= 0) continue;
+    std::vector<int> loops{shellLoop[s]};
+    for (std::size_t c : shells.cavities[s]) loops.push_back(shellLoop[c]);
+    volumes.push_back(geo::addVolume(loops));
+  }
+  geo::synchronize();
+  // Gmsh cannot be interrupted within a step (an exception from the size callback ends the
+  // process): the flag is looked at between the steps (lines, faces, volume), and once it is set
+  // the callback asks for cells much larger than the cage on the lines and faces, so those left
+  // are done fast. Not in the volume: the refinement, left with small cells beside large ones,
+  // then took longer than it would have (cube at size 0.012: 20 s after a cancel at 2 s, against
+  // 13 s without one), so a cancel there waits for the volume's mesh.
+  const double cancelledSize = 1e3 * field.largest();
+  gmsh::model::mesh::setSizeCallback(
+      [&field, &options, cancelledSize](int dim, int, double x, double y, double z) {
+        if (dim < 3 && options.cancel != nullptr &&
+            options.cancel->load(std::memory_order_relaxed))
+          return cancelledSize;
+        return field(glm::dvec3(x, y, z));
+      });
+
+  for (int dim = 1; dim <= 3; ++dim) {
+    gmsh::model::mesh::generate(dim);
+    checkCancel(options);
+  }
+
+  // The nodes: all of them, then those of each face projected onto its plane (Gmsh's are placed
+  // through the face's parametrisation, off the plane by rounding).
+  std::vector<std::size_t> tags;
+  std::vector<double> xyz, parametric;
+  gmsh::model::mesh::getNodes(tags, xyz, parametric, -1, -1, false, false);
+  std::unordered_map<std::size_t, std::size_t> position;
+  for (std::size_t i = 0; i < tags.size(); ++i) position.emplace(tags[i], i);
+  std::vector<glm::dvec3> points(tags.size());
+  for (std::size_t i = 0; i < tags.size(); ++i)
+    points[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+  std::vector<std::size_t> faceTags;
+  for (std::size_t j = 0; j < cage.numFaces(); ++j) {
+    std::vector<double> faceXyz;
+    gmsh::model::mesh::getNodes(faceTags, faceXyz, parametric, 2, int(j) + 1, false, false);
+    const glm::dvec3 n = faceNormal(cage, j);
+    const glm::dvec3& a = cage.vertices[std::size_t(cage.faces[j][0])];
+    for (std::size_t t : faceTags) {
+      glm::dvec3& p = points[position.at(t)];
+      p -= glm::dot(p - a, n) * n;
+    }
+  }
+  // The cage's vertices are the nodes of its points, exactly.
+  for (std::size_t i = 0; i < cage.numVertices(); ++i) {
+    std::vector<double> pointXyz;
+    gmsh::model::mesh::getNodes(faceTags, pointXyz, parametric, 0, int(i) + 1, false, false);
+    if (faceTags.size() != 1)
+      throw InvalidInput("Gmsh did not keep the cage's vertex " + std::to_string(i) +
+                         " as a node of the interior mesh");
+    points[position.at(faceTags[0])] = cage.vertices[i];
+  }
+
+  SimplexMesh<3> out;
+  std::unordered_map<std::size_t, int> node;
+  auto nodeOf = [&](std::size_t tag) {
+    auto it = node.find(tag);
+    if (it == node.end()) {
+      it = node.emplace(tag, int(out.nodes.size())).first;
+      out.nodes.push_back(points[position.at(tag)]);
+    }
+    return it->second;
+  };
+  std::vector<std::size_t> elementTags, elementNodes;
+  for (int v : volumes) {
+    // (getElementsByType appends to its vectors.)
+    elementTags.clear();
+    elementNodes.clear();
+    gmsh::model::mesh::getElementsByType(4, elementTags, elementNodes, v);
+    for (std::size_t e = 0; e + 4 <= elementNodes.size(); e += 4) {
+      SimplexMesh<3>::Cell cell;
+      for (std::size_t k = 0; k < 4; ++k) cell[k] = nodeOf(elementNodes[e + k]);
+      const glm::dvec3& a = out.nodes[std::size_t(cell[0])];
+      if (glm::dot(out.nodes[std::size_t(cell[1])] - a,
+                   glm::cross(out.nodes[std::size_t(cell[2])] - a, out.nodes[std::size_t(cell[3])] - a)) < 0)
+        std::swap(cell[2], cell[3]);
+      out.cells.push_back(cell);
+    }
+  }
+  if (out.cells.empty())
+    throw InvalidInput("the interior mesh of the cage is empty (is the cage inside out?)");
+  for (std::size_t i = 0; i < cage.numVertices(); ++i) {
+    gmsh::model::mesh::getNodes(faceTags, xyz, parametric, 0, int(i) + 1, false, false);
+    if (node.find(faceTags[0]) == node.end())
+      throw InvalidInput("the cage's vertex " + std::to_string(i) +
+                         " is not a node of Gmsh's interior mesh");
+  }
+
+  // The boundary facets of the cells (those of one cell) must be the triangles Gmsh made on the
+  // cage's faces, each once.
+  using Facet = std::array<int, 3>;
+  struct FacetHash {
+    std::size_t operator()(const Facet& f) const {
+      return (std::size_t(f[0]) * 73856093u) ^ (std::size_t(f[1]) * 19349663u) ^
+             (std::size_t(f[2]) * 83492791u);
+    }
+  };
+  auto sorted = [](Facet f) {
+    std::sort(f.begin(), f.end());
+    return f;
+  };
+  std::unordered_map<Facet, int, FacetHash> count;
+  count.reserve(out.cells.size() * 3);
+  for (const auto& c : out.cells)
+    for (int skip = 0; skip < 4; ++skip) {
+      Facet f;
+      for (int i = 0, k = 0; i < 4; ++i)
+        if (i != skip) f[std::size_t(k++)] = c[std::size_t(i)];
+      ++count[sorted(f)];
+    }
+  std::size_t boundary = 0, overfull = 0;
+  for (const auto& [f, n] : count) {
+    if (n == 1) ++boundary;
+    if (n > 2) ++overfull;
+  }
+  std::size_t onFaces = 0, missing = 0;
+  for (std::size_t j = 0; j < cage.numFaces(); ++j) {
+    elementTags.clear();
+    elementNodes.clear();
+    gmsh::model::mesh::getElementsByType(2, elementTags, elementNodes, int(j) + 1);
+    for (std::size_t e = 0; e + 3 <= elementNodes.size(); e += 3) {
+      Facet f;
+      bool known = true;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const auto it = node.find(elementNodes[e + k]);
+        if (it == node.end()) {
+          known = false;
+          break;
+        }
+        f[k] = it->second;
+      }
+      const auto it = known ? count.find(sorted(f)) : count.end();
+      if (it != count.end() && it->second == 1)
+        ++onFaces;
+      else
+        ++missing;
+    }
+  }
+  if (overfull > 0 || missing > 0 || onFaces != boundary)
+    throw InvalidInput("Gmsh's interior mesh does not conform to the cage (" +
+                       std::to_string(boundary) + " boundary facets, " + std::to_string(onFaces) +
+                       " of them on the cage's faces; " + std::to_string(missing) +
+                       " face triangles not boundary facets, " + std::to_string(overfull) +
+                       " facets of more than two cells)");
+  return out;
+}
+
 }  // namespace
 
 SimplexMesh<3> meshCageInterior(const Cage3& cage, const InteriorMeshOptions& options) {
@@ -405,34 +536,41 @@ SimplexMesh<3> meshCageInterior(const Cage3& cage, const InteriorMeshOptions& op
   if (!(diameter > 0.0)) throw InvalidInput("the cage has zero size");
   checkCancel(options);
 
-  const SurfaceMesh surface = toSurfaceMesh(cage, diameter);
+  toSurfaceMesh(cage, diameter);
+  checkCancel(options);
+  const Shells shells = findShells(cage);
+  const double volume = signedMeasure(cage);
+  if (!(volume > 0.0))
+    throw InvalidInput("the interior mesh of the cage is empty (is the cage inside out?)");
+  const double h = options.relativeSize * diameter;
+  const double bulkCells = volume / (h * h * h / (6.0 * std::sqrt(2.0)));
+  if (bulkCells > kMaxCells)
+    throw InvalidInput("the interior mesh would have more than " +
+                       std::to_string(static_cast<long long>(kMaxCells)) +
+                       " cells: the mesh size " + std::to_string(options.relativeSize) +
+                       " is too small for this cage");
+  const SizingField field(cage, h);
   checkCancel(options);
 
-  CGAL::Random random(0);
-  Domain domain(surface, &random);
-  // An angle bound of 0 makes every edge a feature, so every face is a surface patch of its own.
-  domain.detect_features(0.0);
+  std::lock_guard<std::mutex> lock(gmshMutex());
   checkCancel(options);
-
-  const SizingField field(cage, options.relativeSize * diameter);
-  // CGAL 5.5's Mesh_3 can stop on an inconsistency of its inexact constructions ("a facet is not
-  // in conflict with its refinement point"; seen on the 110-vertex ellipsoid cage at size 0.04; a
-  // related crash was fixed upstream in CGAL pull request 9005) or leave a flat cell;
-  // then it is run again with slightly smaller sizes and another seed (each attempt deterministic).
+  SimplexMesh<3> out;
   std::string failure;
-  for (int attempt = 0; attempt < kAttempts; ++attempt) {
-    try {
-      SimplexMesh<3> out = refine(cage, domain, field, 1.0 - 0.03 * attempt, attempt, random, options);
-      const std::string flat = flatCell(out);
-      if (flat.empty()) return out;
-      failure = flat;
-    } catch (const CGAL::Failure_exception& e) {
-      failure = e.message().empty() ? std::string(e.what()) : e.message();
-    }
-    checkCancel(options);
+  try {
+    GmshModelScope scope;
+    out = meshWithGmsh(cage, shells, field, options);
+  } catch (const Error&) {
+    throw;
+  } catch (...) {
+    failure = gmshFailure(std::current_exception());
   }
-  throw InvalidInput("CGAL Mesh_3 could not mesh the interior of this cage (" +
-                     failure.substr(0, failure.find('\n')) + ")");
+  if (!failure.empty())
+    throw InvalidInput("Gmsh could not mesh the interior of this cage (" +
+                       failure.substr(0, failure.find('\n')) + ")");
+  const std::string flat = flatCell(out);
+  if (!flat.empty())
+    throw InvalidInput("Gmsh's interior mesh of this cage has a flat cell (" + flat + ")");
+  return out;
 }
 
 }  // namespace gc

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <string>
@@ -219,6 +220,24 @@ TEST_CASE("the interior mesh of a curved cage (torus) conforms to it", "[harmoni
   checkConforms(torus, mesh(torus, 0.1));
 }
 
+TEST_CASE("the interior mesh of a cube with a cubic cavity conforms to it (the cavity empty)",
+          "[harmonic][mesh3d]") {
+  // The inner cube's faces reversed (pointing into the cavity) and scaled about the centre.
+  Cage3 inner = test::cubeCage();
+  for (auto& v : inner.vertices) v = glm::dvec3(0.5) + 0.4 * (v - glm::dvec3(0.5));
+  for (auto& f : inner.faces) std::swap(f[1], f[2]);
+  const Cage3 hollow = merged(test::cubeCage(), inner);
+  REQUIRE(signedMeasure(hollow) == Approx(1.0 - 0.064));
+  checkConforms(hollow, mesh(hollow, 0.08));
+}
+
+TEST_CASE("the interior mesh of bench's 16-vertex Raptor cage conforms at size 0.02",
+          "[harmonic][mesh3d]") {
+  // CGAL Mesh_3 left a flat cell here ("cell 1786 is flat").
+  const Cage3 raptor = makeUvSphereCage(2, 7, glm::dvec3(1.0, 0.7, 1.6));
+  checkConforms(raptor, mesh(raptor, 0.02));
+}
+
 TEST_CASE("the interior mesh is graded: cells at the cage vertices are smaller than far ones",
           "[harmonic][mesh3d]") {
   const Cage3 cube = test::cubeCage();
@@ -343,30 +362,38 @@ TEST_CASE("interior mesh of the 110/216 ellipsoid cage: time and size", "[.mesh3
   }
 }
 
-// Not run by default (the shared data is outside the repository): `core_tests "[.mesh3d-shared]"`
-// meshes real cages of ../shared/data/cages and prints their size, time and conformity, or the
-// error a cage gets (the bunny's cage intersects itself).
-TEST_CASE("interior meshes of the shared real cages", "[.mesh3d-shared]") {
+// Real cages of ../shared/data/cages (skipped where it is absent; `core_tests "[mesh3d-shared]"`
+// alone): each conforms (its size, time and conformity printed); the bunny's cage intersects
+// itself and must be refused, its faces named. CGAL Mesh_3 refused the first four (size 0.04).
+TEST_CASE("interior meshes of the shared real cages", "[harmonic][mesh3d][mesh3d-shared]") {
   const std::string root = std::string(GREENCAGE_SHARED_DATA) + "/cages/";
+  if (!std::filesystem::exists(root + "cylinder_pgc_cage.obj")) {
+    WARN("skipped: " << root << " is absent");
+    return;
+  }
   for (const char* name : {"cylinder_pgc_cage.obj", "armadillo_junyu_cage77.obj",
                            "horse_pgc_cage.obj", "hand_pgc_cage.obj", "bunny_junyu_cage.obj"}) {
+    INFO(name);
     std::vector<std::string> warnings;
-    Cage3 cage;
-    try {
-      cage = loadCage(root + name, warnings).cage3;
-      const auto t0 = std::chrono::steady_clock::now();
-      const SimplexMesh<3> m = mesh(cage, 0.04);
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const Conformity r = conformity(cage, m);
-      std::printf("%s (%zu/%zu): %zu cells, %.3f s; facet distance %.2e, face area %.2e, volume "
-                  "%.2e, smallest volume %.2e, missing %zu, off %zu\n",
-                  name, cage.numVertices(), cage.numFaces(), m.numCells(), seconds,
-                  r.worstFacetDistance, r.worstFaceAreaError, r.volumeError, r.minVolume,
-                  r.missingVertices, r.facetsOffTheCage);
-    } catch (const Error& e) {
-      std::printf("%s (%zu/%zu): %s\n", name, cage.numVertices(), cage.numFaces(), e.what());
+    const Cage3 cage = loadCage(root + name, warnings).cage3;
+    if (std::string(name) == "bunny_junyu_cage.obj") {
+      const std::string msg = test::invalidInputMessage([&] { mesh(cage, 0.04); });
+      std::printf("%s (%zu/%zu): %s\n", name, cage.numVertices(), cage.numFaces(), msg.c_str());
+      CHECK(msg.find("the cage's faces ") == 0);
+      CHECK(msg.find(" intersect") != std::string::npos);
+      continue;
     }
+    const auto t0 = std::chrono::steady_clock::now();
+    const SimplexMesh<3> m = mesh(cage, 0.04);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const Conformity r = conformity(cage, m);
+    std::printf("%s (%zu/%zu): %zu cells, %.3f s; facet distance %.2e, face area %.2e, volume "
+                "%.2e, smallest volume %.2e, missing %zu, off %zu\n",
+                name, cage.numVertices(), cage.numFaces(), m.numCells(), seconds,
+                r.worstFacetDistance, r.worstFaceAreaError, r.volumeError, r.minVolume,
+                r.missingVertices, r.facetsOffTheCage);
     std::fflush(stdout);
+    checkConforms(cage, m);
   }
 }
