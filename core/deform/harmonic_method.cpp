@@ -37,7 +37,7 @@ const MethodInfo& HarmonicMethod<D>::staticInfo() {
     i.cost.setupSeconds2d = 0.08;
     i.cost.setupSeconds3d = 3.0;
     i.defaultMeshSize2d = 0.02;
-    i.defaultMeshSize3d = 0.03;
+    i.defaultMeshSize3d = 0.02;
     return i;
   }();
   return info;

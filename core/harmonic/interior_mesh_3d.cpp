@@ -41,25 +41,35 @@ using SurfaceMesh = CGAL::Surface_mesh<Point>;
 
 // The grading: the target edge length is H (options.relativeSize * diameter) away from the cage;
 // at a cage vertex it is kVertexSize * H (kReflexVertexSize at a vertex with a reflex edge), on a
-// cage edge kEdgeSize * H (kReflexEdgeSize on a reflex edge: interior dihedral angle above pi,
-// where the harmonic functions are singular), and it grows away from them by kGrowth per unit of
-// distance, up to H.
+// cage edge kEdgeSize * H, and it grows away from them by kGrowth per unit of distance, up to H.
+// Toward a reflex edge (interior dihedral angle w above pi) the harmonic functions behave like
+// r^l, l = pi / w, whose second derivatives grow like l (1 - l) r^(l - 2): the P1 error of a cell
+// of size h at distance r, about h^2 l (1 - l) r^(l - 2), is that of the bulk (H^2) where
+// h = H (r / R)^(1 - l / 2), R = kReflexRadius * diameter * (l (1 - l) / (2/9))^(1 / (2 - l))
+// (2/9 is l (1 - l) for the right-angled reentrant edge, l = 2/3; R shrinks to 0 as w nears pi),
+// down to kReflexEdgeSize * H on the edge itself.
+// Measured on the L-shaped prism (scripts/harmonic_error_3d.py, README): with the edges at 0.5 H
+// growing by 0.4 and no power law, the default size missed 5e-3 (1.3e-2 in the bulk, 2e-2 beside
+// the reentrant edge at size 0.03); these constants meet it at 0.02.
 constexpr double kVertexSize = 0.25;
 constexpr double kReflexVertexSize = 0.15;
-constexpr double kEdgeSize = 0.5;
-constexpr double kReflexEdgeSize = 0.3;
-constexpr double kGrowth = 0.4;
+constexpr double kEdgeSize = 0.3;
+constexpr double kReflexEdgeSize = 0.05;
+constexpr double kGrowth = 0.3;
+constexpr double kReflexRadius = 0.1;
 // The mesh is refused before meshing when the cells away from the cage alone (its volume over
 // the volume of a regular tetrahedron of edge H) would be more than this many: a guard against a
-// size too small for memory (HXT takes about 1 GB for 5 million cells).
+// size too small for memory.
 constexpr double kMaxCells = 30e6;
 
-/// The target edge length at a point: min(H, h_f + kGrowth * distance(p, f)) over the cage's
-/// vertices and edges f, evaluated through a grid of buckets holding the features whose graded
-/// zone (where h_f + kGrowth * d < H) meets the bucket, so a query looks at a few features only.
+/// The target edge length at a point: the smallest over the cage's vertices and edges f of
+/// h_f + kGrowth * distance(p, f), or for a reflex edge max(h_f, H (distance / R_f)^a_f), and H;
+/// evaluated through a grid of buckets holding the features whose graded zone (where the size is
+/// below H) meets the bucket, so a query looks at a few features only.
 class SizingField {
  public:
   SizingField(const Cage3& cage, double h) : h_(h) {
+    const double diameter = cageDiameter(cage);
     // The cage's edges, with the faces on each side.
     std::vector<std::pair<int, int>> edges;
     std::vector<std::vector<std::size_t>> edgeFaces;
@@ -79,9 +89,10 @@ class SizingField {
       }
     }
     // An edge is reflex when the face on one side, seen from the other, bends outward (its third
-    // vertex lies on the outer side of the other face's plane).
+    // vertex lies on the outer side of the other face's plane); its interior angle is then pi
+    // plus the angle between the faces' normals.
     std::vector<bool> reflexVertex(cage.numVertices(), false);
-    std::vector<bool> reflexEdge(edges.size(), false);
+    std::vector<double> reflexAngle(edges.size(), 0.0);
     for (std::size_t e = 0; e < edges.size(); ++e) {
       if (edgeFaces[e].size() != 2) continue;
       const std::size_t f0 = edgeFaces[e][0], f1 = edgeFaces[e][1];
@@ -91,18 +102,26 @@ class SizingField {
         const int o = cage.faces[f1][std::size_t(k)];
         if (o == edges[e].first || o == edges[e].second) continue;
         if (glm::dot(n, cage.vertices[std::size_t(o)] - a) > 1e-9 * glm::length(n) * h) {
-          reflexEdge[e] = true;
+          const double c = glm::dot(faceNormal(cage, f0), faceNormal(cage, f1));
+          reflexAngle[e] = kPi + std::acos(std::clamp(c, -1.0, 1.0));
           reflexVertex[std::size_t(edges[e].first)] = reflexVertex[std::size_t(edges[e].second)] = true;
         }
       }
     }
     for (std::size_t v = 0; v < cage.numVertices(); ++v)
       features_.push_back({cage.vertices[v], cage.vertices[v],
-                           h * (reflexVertex[v] ? kReflexVertexSize : kVertexSize)});
-    for (std::size_t e = 0; e < edges.size(); ++e)
-      features_.push_back({cage.vertices[std::size_t(edges[e].first)],
-                           cage.vertices[std::size_t(edges[e].second)],
-                           h * (reflexEdge[e] ? kReflexEdgeSize : kEdgeSize)});
+                           h * (reflexVertex[v] ? kReflexVertexSize : kVertexSize), 0.0, 1.0});
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const glm::dvec3 &a = cage.vertices[std::size_t(edges[e].first)],
+                       &b = cage.vertices[std::size_t(edges[e].second)];
+      features_.push_back({a, b, h * kEdgeSize, 0.0, 1.0});
+      if (reflexAngle[e] > 0.0) {
+        const double l = kPi / reflexAngle[e];
+        const double radius = kReflexRadius * diameter *
+                              std::pow(l * (1.0 - l) / (2.0 / 9.0), 1.0 / (2.0 - l));
+        if (radius > 0.0) features_.push_back({a, b, h * kReflexEdgeSize, radius, 1.0 - 0.5 * l});
+      }
+    }
     buildGrid();
   }
 
@@ -114,18 +133,12 @@ class SizingField {
     if (glm::any(glm::lessThan(c, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(c, n_)))
       return h_;
     double size = h_;
-    for (int f : buckets_[index(c)]) {
-      const Feature& ft = features_[std::size_t(f)];
-      size = std::min(size, ft.size + kGrowth * distanceToSegment(p, ft.a, ft.b));
-    }
+    for (int f : buckets_[index(c)]) size = std::min(size, features_[std::size_t(f)].size(p, h_));
     return size;
   }
 
  private:
-  struct Feature {
-    glm::dvec3 a, b;  // a segment (a == b for a vertex)
-    double size;
-  };
+  static constexpr double kPi = 3.14159265358979323846;
 
   static double distanceToSegment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
     const glm::dvec3 ab = b - a;
@@ -134,16 +147,29 @@ class SizingField {
     return glm::length(p - (a + t * ab));
   }
 
+  struct Feature {
+    glm::dvec3 a, b;  // a segment (a == b for a vertex)
+    double least;     // the size on the feature
+    double radius;    // 0: the size grows linearly; else the distance where the power law gives H
+    double power;
+    double size(const glm::dvec3& p, double h) const {
+      const double d = distanceToSegment(p, a, b);
+      if (radius == 0.0) return least + kGrowth * d;
+      return std::max(least, h * std::pow(d / radius, power));
+    }
+    /// The distance beyond which the size is H or more.
+    double reach(double h) const { return radius == 0.0 ? (h - least) / kGrowth : radius; }
+  };
+
   std::size_t index(const glm::ivec3& c) const {
     return (std::size_t(c.z) * std::size_t(n_.y) + std::size_t(c.y)) * std::size_t(n_.x) +
            std::size_t(c.x);
   }
 
   void buildGrid() {
-    // The widest graded zone: where min(size) + kGrowth * d < H.
-    double minSize = h_;
-    for (const auto& f : features_) minSize = std::min(minSize, f.size);
-    const double reach = (h_ - minSize) / kGrowth;
+    // The widest graded zone.
+    double reach = 0.0;
+    for (const auto& f : features_) reach = std::max(reach, f.reach(h_));
     glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
     for (const auto& f : features_) {
       lo = glm::min(lo, glm::min(f.a, f.b));
@@ -160,7 +186,8 @@ class SizingField {
     buckets_.assign(std::size_t(n_.x) * std::size_t(n_.y) * std::size_t(n_.z), {});
     for (std::size_t i = 0; i < features_.size(); ++i) {
       const Feature& f = features_[i];
-      const double r = (h_ - f.size) / kGrowth;
+      const double r = f.reach(h_);
+      if (!(r > 0.0)) continue;
       const glm::ivec3 c0 = glm::clamp(glm::ivec3(glm::floor((glm::min(f.a, f.b) - r - lo_) / bucket_)),
                                        glm::ivec3(0), n_ - 1);
       const glm::ivec3 c1 = glm::clamp(glm::ivec3(glm::floor((glm::max(f.a, f.b) + r - lo_) / bucket_)),
