@@ -30,12 +30,13 @@ const MethodInfo& HarmonicMethod<D>::staticInfo() {
     // thread for a 20-vertex cage (doubled here, as for the others, for the editor drawing
     // meanwhile), gradients cost 2.2 times that; the 2D setup (mesh, factorisation, solves) of a
     // 20-vertex cage at the default mesh size takes about 0.08 s. The 3D setup at the default
-    // size (mostly Mesh_3's meshing): 3.8 s for the 110 / 216 ellipsoid cage of `bench` (108K
-    // tetrahedra), 1.9 s for an L-shaped prism, about 3 s for demo:planes-circles' cage.
+    // size 0.02 (mostly Gmsh's meshing; 2026-12-22, machine otherwise idle): 5.2 s for the
+    // 110 / 216 ellipsoid cage of `bench` (154K tetrahedra, 3.9 s of it meshing), 1.7 s for its
+    // 16 / 28 Raptor cage (86K); `coords` of 500 points in the L-shaped prism 4.6 s in all.
     i.cost.secondsPerPointFace = 35e-9;
     i.cost.gradientFactor = 2.5;
     i.cost.setupSeconds2d = 0.08;
-    i.cost.setupSeconds3d = 3.0;
+    i.cost.setupSeconds3d = 5.0;
     i.defaultMeshSize2d = 0.02;
     i.defaultMeshSize3d = 0.02;
     return i;

@@ -1,5 +1,5 @@
 // Meshing a cage's interior for harmonic coordinates: CGAL's constrained Delaunay mesher in 2D,
-// CGAL Mesh_3 in 3D, graded toward the cage vertices.
+// Gmsh in 3D, graded toward the cage vertices (3D: and edges, reflex edges most).
 #pragma once
 
 #include <atomic>

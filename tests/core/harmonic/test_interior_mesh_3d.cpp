@@ -1,4 +1,4 @@
-// The tetrahedral interior mesh of 3D cages (CGAL Mesh_3): conformity to the cage (every cage
+// The tetrahedral interior mesh of 3D cages (Gmsh): conformity to the cage (every cage
 // vertex a node, every boundary facet on one cage face, the faces covered), volumes, grading toward
 // the cage's vertices, determinism, bad cages and cancel.
 #include <catch2/catch.hpp>
