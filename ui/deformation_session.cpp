@@ -155,7 +155,7 @@ BindStatus DeformationSession::status(const MethodSlot& s, const Scene& scene,
 }
 
 void DeformationSession::start(MethodSlot& s, const Scene& scene, const DocumentVersions& v) {
-  s.job.reset();  // cancels a bind for an older cage
+  retire(std::move(s.job));  // a bind for an older cage
   s.failure.clear();
   if (beforeBind) beforeBind();
   Scene copy;
@@ -173,6 +173,20 @@ void DeformationSession::start(MethodSlot& s, const Scene& scene, const Document
   s.jobRest = v.rest;
 }
 
+void DeformationSession::retire(std::unique_ptr<BindJob> job) {
+  if (!job) return;
+  job->cancel();
+  // A setup step that cannot be interrupted (Gmsh's volume meshing) may run on for seconds: the
+  // job finishes on its own thread, dropped by a later update(), instead of blocking the window.
+  if (!job->done()) retired_.push_back(std::move(job));
+}
+
+void DeformationSession::dropFinishedRetired() {
+  retired_.erase(std::remove_if(retired_.begin(), retired_.end(),
+                                [](const std::unique_ptr<BindJob>& j) { return j->done(); }),
+                 retired_.end());
+}
+
 void DeformationSession::waitForShortBinds(const Scene& scene, double limit) {
   if (!binding() || estimatedBindSeconds(scene, wantsDistortion(scene)) > limit) return;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit);
@@ -186,8 +200,7 @@ void DeformationSession::waitForShortBinds(const Scene& scene, double limit) {
 void DeformationSession::cancel() {
   for (auto& s : slots_)
     if (s.job) {
-      s.job->cancel();
-      s.job.reset();
+      retire(std::move(s.job));
       s.cancelledModel = s.jobModel;
       s.cancelledRest = s.jobRest;
     }
@@ -285,6 +298,7 @@ void DeformationSession::update(const Scene& scene, const DocumentVersions& v, b
                                 bool force) {
   for (auto& s : slots_)
     if (s.job && s.job->done()) take(s, scene, v);
+  dropFinishedRetired();
   if (!sceneHasCage(scene) || !mayStart) return;
   for (auto& s : slots_)
     if (needsStart(s, scene, v, force)) start(s, scene, v);

@@ -120,8 +120,11 @@ class DeformationSession {
   /// a short bind then has every core to itself instead of sharing them with a frame drawn beside
   /// it, and that frame shows its result (the window waits at most `limit`).
   void waitForShortBinds(const Scene& scene, double limit);
-  /// Cancels the running binds (the previous bindings are kept).
+  /// Cancels the running binds (the previous bindings are kept). A cancelled bind that cannot stop
+  /// at once finishes on its own thread and is dropped later, without waiting for it.
   void cancel();
+  /// Cancelled binds still finishing (retiredBinds() of them).
+  std::size_t retiredBinds() const { return retired_.size(); }
   /// Drops every binding and evaluation (a new document).
   void reset();
   /// The next evaluation is a full one (no partial update).
@@ -141,6 +144,9 @@ class DeformationSession {
   bool needsStart(const MethodSlot& s, const Scene& scene, const DocumentVersions& v,
                   bool force) const;
   void start(MethodSlot& s, const Scene& scene, const DocumentVersions& v);
+  /// Cancels a job and keeps it until it is done (dropFinishedRetired) when it does not stop at once.
+  void retire(std::unique_ptr<BindJob> job);
+  void dropFinishedRetired();
   void take(MethodSlot& s, const Scene& scene, const DocumentVersions& v);
 
   MessageLog& log_;
@@ -149,6 +155,8 @@ class DeformationSession {
   std::map<std::pair<std::string, bool>, double> measured_;
   /// Learned kernel setups (seconds at the default mesh size), by method and dimension.
   std::map<std::pair<std::string, int>, double> measuredSetup_;
+  /// Cancelled binds still running (retire()); waited for when the session ends.
+  std::vector<std::unique_ptr<BindJob>> retired_;
 };
 
 }  // namespace gc

@@ -285,3 +285,35 @@ TEST_CASE("bind estimates read as a person would say them, never 'about 0.0 s'",
   CHECK(session.estimatedBindSeconds(demo, false) < 0.05);
   CHECK(bindEstimateText(session.estimatedBindSeconds(demo, false)) == "under 0.1 s");
 }
+
+TEST_CASE("a cancelled bind that cannot stop at once is not waited for; it is dropped when done",
+          "[ui][session]") {
+  MessageLog log;
+  DeformationSession session(log);
+  session.deformOn = DeformOn::Cpu;
+  Scene scene = cpuScene("planes-circles", {"harmonic"});
+  scene.meshSize = 0.03;
+  DocumentVersions v;
+  session.update(scene, v, true, true);
+  REQUIRE(session.binding());
+  // Cancelled while it meshes (Gmsh's steps are not interrupted): the session stops binding at
+  // once, keeps the job until it has finished, and drops it in a later update.
+  const auto start = std::chrono::steady_clock::now();
+  while (session.slot("harmonic").job && session.slot("harmonic").job->phase() != "meshing" &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(30))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  session.cancel();
+  CHECK_FALSE(session.binding());
+  CHECK(session.retiredBinds() <= 1);
+  while (session.retiredBinds() > 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    session.update(scene, v, false, false);
+  }
+  CHECK(session.retiredBinds() == 0);
+  CHECK_FALSE(session.slot("harmonic").deformation);  // nothing was bound
+  // A new bind (Bind now) runs and finishes as usual.
+  session.update(scene, v, true, true);
+  CHECK(session.binding());
+  finishBinds(session, scene, v);
+  CHECK(session.usable(session.slot("harmonic"), v));
+}
