@@ -20,13 +20,13 @@
 #include <exception>
 #include <limits>
 #include <mutex>
-#include <numeric>
 #include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "core/geometry/cage_self_intersections.h"
+#include "core/geometry/union_find.h"
 #include "core/geometry/winding_number.h"
 #include "core/harmonic/interior_mesh.h"
 #include "core/util/errors.h"
@@ -267,20 +267,13 @@ struct Shells {
 };
 
 Shells findShells(const Cage3& cage) {
-  // Union-find over the faces, joined through their shared vertices (the surface is a manifold:
-  // two shells do not share a vertex).
-  std::vector<int> parent(cage.numVertices());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](int v) {
-    while (parent[std::size_t(v)] != v) v = parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
-    return v;
-  };
-  for (const auto& f : cage.faces)
-    for (int k = 1; k < 3; ++k) parent[std::size_t(root(f[std::size_t(k)]))] = root(f[0]);
+  // The faces joined through their shared vertices (the surface is a manifold: two shells do not
+  // share a vertex).
+  UnionFind parts = vertexComponents(cage.numVertices(), cage.faces);
   Shells s;
   std::unordered_map<int, std::size_t> shellOf;
   for (std::size_t j = 0; j < cage.numFaces(); ++j) {
-    const int r = root(cage.faces[j][0]);
+    const int r = parts.find(cage.faces[j][0]);
     auto it = shellOf.find(r);
     if (it == shellOf.end()) {
       it = shellOf.emplace(r, s.faces.size()).first;
