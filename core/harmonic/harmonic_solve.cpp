@@ -166,20 +166,17 @@ struct SupernodalFactor {
     inUse = std::size_t(llt.cholmod().memory_inuse);
     return llt.info() == Eigen::Success;
   }
-  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const {
+  Eigen::MatrixXd solve(Eigen::MatrixXd b) const {
     cholmod_common common;
     cholmod_start(&common);
-    Eigen::MatrixXd in = b;
-    cholmod_dense view = Eigen::viewAsCholmod(in);
+    cholmod_dense view = Eigen::viewAsCholmod(b);
     cholmod_dense* x = cholmod_solve(CHOLMOD_A, const_cast<cholmod_factor*>(llt.factor()), &view, &common);
     if (x == nullptr) {
       cholmod_finish(&common);
       throw std::bad_alloc();
     }
-    Eigen::MatrixXd out(b.rows(), b.cols());
-    const double* values = static_cast<const double*>(x->x);
-    for (Eigen::Index c = 0; c < b.cols(); ++c)
-      for (Eigen::Index r = 0; r < b.rows(); ++r) out(r, c) = values[std::size_t(c) * x->d + std::size_t(r)];
+    const Eigen::MatrixXd out = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
+        static_cast<const double*>(x->x), b.rows(), b.cols(), Eigen::OuterStride<>(Eigen::Index(x->d)));
     cholmod_free_dense(&x, &common);
     cholmod_finish(&common);
     return out;
