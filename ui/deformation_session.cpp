@@ -155,7 +155,7 @@ BindStatus DeformationSession::status(const MethodSlot& s, const Scene& scene,
 }
 
 void DeformationSession::start(MethodSlot& s, const Scene& scene, const DocumentVersions& v) {
-  retire(std::move(s.job));  // a bind for an older cage
+  retired_.add(std::move(s.job));  // a bind for an older cage
   s.failure.clear();
   if (beforeBind) beforeBind();
   Scene copy;
@@ -173,20 +173,6 @@ void DeformationSession::start(MethodSlot& s, const Scene& scene, const Document
   s.jobRest = v.rest;
 }
 
-void DeformationSession::retire(std::unique_ptr<BindJob> job) {
-  if (!job) return;
-  job->cancel();
-  // A setup step that cannot be interrupted (Gmsh's volume meshing) may run on for seconds: the
-  // job finishes on its own thread, dropped by a later update(), instead of blocking the window.
-  if (!job->done()) retired_.push_back(std::move(job));
-}
-
-void DeformationSession::dropFinishedRetired() {
-  retired_.erase(std::remove_if(retired_.begin(), retired_.end(),
-                                [](const std::unique_ptr<BindJob>& j) { return j->done(); }),
-                 retired_.end());
-}
-
 void DeformationSession::waitForShortBinds(const Scene& scene, double limit) {
   if (!binding() || estimatedBindSeconds(scene, wantsDistortion(scene)) > limit) return;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit);
@@ -200,7 +186,7 @@ void DeformationSession::waitForShortBinds(const Scene& scene, double limit) {
 void DeformationSession::cancel() {
   for (auto& s : slots_)
     if (s.job) {
-      retire(std::move(s.job));
+      retired_.add(std::move(s.job));
       s.cancelledModel = s.jobModel;
       s.cancelledRest = s.jobRest;
     }
@@ -298,7 +284,7 @@ void DeformationSession::update(const Scene& scene, const DocumentVersions& v, b
                                 bool force) {
   for (auto& s : slots_)
     if (s.job && s.job->done()) take(s, scene, v);
-  dropFinishedRetired();
+  retired_.dropFinished();
   if (!sceneHasCage(scene) || !mayStart) return;
   for (auto& s : slots_)
     if (needsStart(s, scene, v, force)) start(s, scene, v);

@@ -15,6 +15,7 @@
 #include "core/scene/scene.h"
 #include "render/method_deformation.h"
 #include "render/scene_renderer.h"
+#include "ui/cancelled_jobs.h"
 #include "ui/message_log.h"
 
 namespace gc {
@@ -144,9 +145,6 @@ class DeformationSession {
   bool needsStart(const MethodSlot& s, const Scene& scene, const DocumentVersions& v,
                   bool force) const;
   void start(MethodSlot& s, const Scene& scene, const DocumentVersions& v);
-  /// Cancels a job and keeps it until it is done (dropFinishedRetired) when it does not stop at once.
-  void retire(std::unique_ptr<BindJob> job);
-  void dropFinishedRetired();
   void take(MethodSlot& s, const Scene& scene, const DocumentVersions& v);
 
   MessageLog& log_;
@@ -155,8 +153,9 @@ class DeformationSession {
   std::map<std::pair<std::string, bool>, double> measured_;
   /// Learned kernel setups (seconds at the default mesh size), by method and dimension.
   std::map<std::pair<std::string, int>, double> measuredSetup_;
-  /// Cancelled binds still running (retire()); waited for when the session ends.
-  std::vector<std::unique_ptr<BindJob>> retired_;
+  /// Cancelled binds still running (a setup step that cannot be interrupted, Gmsh's volume mesh,
+  /// may run on for seconds): dropped by a later update(), waited for when the session ends.
+  CancelledJobs<BindJob> retired_;
 };
 
 }  // namespace gc

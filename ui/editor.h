@@ -19,6 +19,7 @@
 #include "render/method_deformation.h"
 #include "render/scene_renderer.h"
 #include "ui/cage_edits.h"
+#include "ui/cancelled_jobs.h"
 #include "ui/cage_generation_job.h"
 #include "ui/cage_intersection_highlight.h"
 #include "ui/deformation_session.h"
@@ -388,7 +389,7 @@ class Editor {
   std::unique_ptr<CageGenerationJob> cageJob_;
   /// Cancelled generations still finishing their current step (the wrap cannot be interrupted):
   /// kept until done, so that Cancel does not wait for them.
-  std::vector<std::unique_ptr<CageGenerationJob>> cancelledCageJobs_;
+  CancelledJobs<CageGenerationJob> cancelledCageJobs_;
   std::uint64_t cageJobModel_ = 0;  ///< the model version the running generation is for
   int cageJobDim_ = 3;
   bool checkerDialog_ = false;

@@ -100,15 +100,13 @@ void Editor::startCageGeneration(int vertices, double offset) {
 
 void Editor::cancelCageGeneration() {
   if (!cageJob_) return;
-  cageJob_->cancel();  // it stops at its next check; the editor does not wait for it
-  cancelledCageJobs_.push_back(std::move(cageJob_));
+  // It stops at its next check; the editor does not wait for it.
+  cancelledCageJobs_.add(std::move(cageJob_));
   log_.info("cage generation cancelled; the cage is unchanged");
 }
 
 void Editor::pollCageGeneration() {
-  cancelledCageJobs_.erase(std::remove_if(cancelledCageJobs_.begin(), cancelledCageJobs_.end(),
-                                          [](const std::unique_ptr<CageGenerationJob>& j) { return j->done(); }),
-                           cancelledCageJobs_.end());
+  cancelledCageJobs_.dropFinished();
   if (!cageJob_ || !cageJob_->done()) return;
   std::unique_ptr<CageGenerationJob> job = std::move(cageJob_);
   GeneratedCage cage;

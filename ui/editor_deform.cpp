@@ -4,7 +4,6 @@
 #include "core/deform/deformation_method.h"
 #include "core/scene/scene_from_files.h"
 #include "core/scene/scene_view.h"
-#include "render/gl_context.h"
 #include "ui/editor.h"
 
 namespace gc {
@@ -50,7 +49,7 @@ void Editor::startDeferredBinds() {
   bindsDeferred_ = false;
   const bool force = forceDeferred_;
   forceDeferred_ = false;
-  waitForGl();
+  // (Each bind's start waits for the frame's GL work: DeformationSession::beforeBind.)
   session_.update(doc_.scene(), versions(), bindsMayStart(), force);
 }
 
