@@ -210,9 +210,10 @@ void checkCancel(const InteriorMeshOptions& options) {
     throw Cancelled();
 }
 
-/// The cage's checks through a CGAL surface mesh (face k = cage face k): InvalidInput for what
-/// cannot be meshed: a non-manifold or open surface, a degenerate face, faces that intersect.
-SurfaceMesh toSurfaceMesh(const Cage3& cage, double diameter) {
+/// InvalidInput for a cage whose interior cannot be meshed: a non-manifold or open surface (found
+/// by building it as a CGAL surface mesh, face k = cage face k), a degenerate face, faces that
+/// intersect.
+void checkMeshable(const Cage3& cage, double diameter) {
   SurfaceMesh mesh;
   std::vector<SurfaceMesh::Vertex_index> vs;
   vs.reserve(cage.numVertices());
@@ -238,7 +239,6 @@ SurfaceMesh toSurfaceMesh(const Cage3& cage, double diameter) {
   if (crossings.any())
     throw InvalidInput("the cage's " + describeSelfIntersections(crossings, 3) +
                        ": the interior cannot be meshed");
-  return mesh;
 }
 
 /// A description of the first flat cell (volume below 1e-12 of its longest edge cubed), or "".
@@ -439,13 +439,15 @@ SimplexMesh<3> meshWithGmsh(const Cage3& cage, const Shells& shells, const Sizin
     }
   }
   // The cage's vertices are the nodes of its points, exactly.
+  std::vector<std::size_t> vertexTag(cage.numVertices());
   for (std::size_t i = 0; i < cage.numVertices(); ++i) {
     std::vector<double> pointXyz;
     gmsh::model::mesh::getNodes(faceTags, pointXyz, parametric, 0, int(i) + 1, false, false);
     if (faceTags.size() != 1)
       throw InvalidInput("Gmsh did not keep the cage's vertex " + std::to_string(i) +
                          " as a node of the interior mesh");
-    points[position.at(faceTags[0])] = cage.vertices[i];
+    vertexTag[i] = faceTags[0];
+    points[position.at(vertexTag[i])] = cage.vertices[i];
   }
 
   SimplexMesh<3> out;
@@ -477,8 +479,7 @@ SimplexMesh<3> meshWithGmsh(const Cage3& cage, const Shells& shells, const Sizin
   if (out.cells.empty())
     throw InvalidInput("the interior mesh of the cage is empty (is the cage inside out?)");
   for (std::size_t i = 0; i < cage.numVertices(); ++i) {
-    gmsh::model::mesh::getNodes(faceTags, xyz, parametric, 0, int(i) + 1, false, false);
-    if (node.find(faceTags[0]) == node.end())
+    if (node.find(vertexTag[i]) == node.end())
       throw InvalidInput("the cage's vertex " + std::to_string(i) +
                          " is not a node of Gmsh's interior mesh");
   }
@@ -556,7 +557,7 @@ SimplexMesh<3> meshCageInterior(const Cage3& cage, const InteriorMeshOptions& op
   if (!(diameter > 0.0)) throw InvalidInput("the cage has zero size");
   checkCancel(options);
 
-  toSurfaceMesh(cage, diameter);
+  checkMeshable(cage, diameter);
   checkCancel(options);
   const Shells shells = findShells(cage);
   const double volume = signedMeasure(cage);
