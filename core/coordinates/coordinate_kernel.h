@@ -7,6 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include <array>
+
+#include "core/coordinates/coordinate_matrix.h"
 #include "core/geometry/cage.h"
 
 namespace gc {
@@ -59,6 +62,21 @@ class CoordinateKernel {
       for (std::size_t j = 0; j < width; ++j)
         for (std::size_t i = 0; i < m; ++i) grads[j * n + first + i] = rows[i * width + j];
     }
+  }
+
+  /// evaluateMany() with the gradients stored as floats straight into rows [firstRow, firstRow +
+  /// count) of gradients[k] (d coeff / d eta_k, numCoefficients() columns): for a bind of single
+  /// precision. A kernel may compute them in float arithmetic (float accuracy relative to the
+  /// row's largest gradient, as their storage has); the coefficients stay double. This default
+  /// takes evaluateMany()'s double gradients.
+  virtual void evaluateManyFloatGradients(const Vec* etas, int count, double* coeffs,
+                                          std::array<GradientMatrix<float>, D>& gradients,
+                                          std::size_t firstRow, bool* onCage) const {
+    const std::size_t n = static_cast<std::size_t>(count);
+    thread_local std::vector<double> grads;
+    grads.resize(n * D * static_cast<std::size_t>(numCoefficients()));
+    evaluateMany(etas, count, coeffs, grads.data(), onCage);
+    for (int k = 0; k < D; ++k) gradients[k].setColumns(firstRow, n, grads.data() + k * n, D * n);
   }
 };
 

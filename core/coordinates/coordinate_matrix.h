@@ -45,6 +45,20 @@ class CoordinateMatrix {
     Real* base = &data_[t * cols_ * kTile + p % kTile];
     for (std::size_t c = 0; c < cols_; ++c) base[c * n] = Real(values[c * stride]);
   }
+  /// Stores rows [first, first + count) from rows of values: row i at rows[i * rowStride], its
+  /// cols() values consecutive. Written column by column in runs (a row at a time would store
+  /// every value to a line of its own, cols() lines at a kTile stride that share few cache sets).
+  void setRows(std::size_t first, std::size_t count, const double* rows, std::size_t rowStride) {
+    for (std::size_t p = first, end = first + count; p < end;) {
+      const std::size_t t = p / kTile, n = tileRows(t), offset = p % kTile;
+      const std::size_t run = std::min(end, t * kTile + n) - p;
+      Real* base = &data_[t * cols_ * kTile + offset];
+      const double* from = rows + (p - first) * rowStride;
+      for (std::size_t c = 0; c < cols_; ++c)
+        for (std::size_t i = 0; i < run; ++i) base[c * n + i] = Real(from[i * rowStride + c]);
+      p += run;
+    }
+  }
   /// Stores rows [first, first + count) from columns of values: column c at columns[c * stride],
   /// one value per row.
   void setColumns(std::size_t first, std::size_t count, const double* columns, std::size_t stride) {
@@ -62,6 +76,7 @@ class CoordinateMatrix {
   const Real* tileColumn(std::size_t t, std::size_t c) const {
     return &data_[t * cols_ * kTile + c * tileRows(t)];
   }
+  Real* tileColumn(std::size_t t, std::size_t c) { return &data_[t * cols_ * kTile + c * tileRows(t)]; }
 
  private:
   std::size_t index(std::size_t p, std::size_t c) const {
@@ -71,5 +86,9 @@ class CoordinateMatrix {
   std::size_t rows_ = 0, cols_ = 0;
   PageBuffer<Real> data_;  // unspecified until written (a bind writes every value)
 };
+
+/// Gradient storage: 16-point tiles.
+template <typename Real>
+using GradientMatrix = CoordinateMatrix<Real, 16>;
 
 }  // namespace gc

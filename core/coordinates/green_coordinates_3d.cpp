@@ -111,6 +111,25 @@ GreenCoordinates3D::GreenCoordinates3D(const Cage3& cage)
     for (int k = 0; k < 3; ++k)
       for (int e = 0; e < 3; ++e) f.c[k][e] = glm::dot(f.beta[k], f.m[e]);
   }
+
+  // Float copies for the float gradient pass (broadcast straight from memory there).
+  facesF_.resize(nf_);
+  for (int j = 0; j < nf_; ++j) {
+    const FaceData& f = faces_[j];
+    FaceFloats& c = facesF_[j];
+    for (int d = 0; d < 3; ++d) {
+      c.n[d] = float(f.n[d]);
+      c.edgeDir[d] = float(f.edgeDir[d]);
+      for (int e = 0; e < 3; ++e) c.m[e][d] = float(f.m[e][d]);
+      for (int k = 0; k < 2; ++k) {
+        c.beta[k][d] = float(f.beta[k][d]);
+        c.c[k][d] = float(f.c[k][d]);
+      }
+    }
+  }
+  edgesF_.resize(ne_);
+  for (int e = 0; e < ne_; ++e)
+    edgesF_[e] = {{float(edgeVec_[e].x), float(edgeVec_[e].y), float(edgeVec_[e].z)}, float(edgeLen_[e])};
 }
 
 double GreenCoordinates3D::faceDistance2(const Vec& eta, int face, Vec* closest) const {
@@ -331,12 +350,20 @@ bool GreenCoordinates3D::evaluate(const Vec& etaIn, double* coeffs, double* grad
   return onCage;
 }
 
+#if GC_GREEN3D_AVX512
+namespace {
+bool hasAvx512() {
+  static const bool has = __builtin_cpu_supports("avx512f");
+  return has;
+}
+}  // namespace
+#endif
+
 void GreenCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs, double* grads,
                                           bool* onCage) const {
   if (count <= 0) return;
 #if GC_GREEN3D_AVX512
-  static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
-  if (hasAvx512) {
+  if (hasAvx512()) {
     if (grads)
       evaluateManyAvx512<true>(etas, count, coeffs, grads, onCage);
     else
@@ -347,6 +374,19 @@ void GreenCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs
   CoordinateKernel<3>::evaluateMany(etas, count, coeffs, grads, onCage);
 }
 
+void GreenCoordinates3D::evaluateManyFloatGradients(const Vec* etas, int count, double* coeffs,
+                                                    std::array<GradientMatrix<float>, 3>& gradients,
+                                                    std::size_t firstRow, bool* onCage) const {
+  if (count <= 0) return;
+#if GC_GREEN3D_AVX512
+  if (hasAvx512() && firstRow % 16 == 0) {
+    evaluateManyFloatAvx512(etas, count, coeffs, gradients, firstRow, onCage);
+    return;
+  }
+#endif
+  CoordinateKernel<3>::evaluateManyFloatGradients(etas, count, coeffs, gradients, firstRow, onCage);
+}
+
 #if GC_GREEN3D_AVX512
 #pragma GCC push_options
 #pragma GCC target("avx512f")
@@ -354,6 +394,47 @@ void GreenCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs
 // glibc libmvec (>= 2.35), AVX-512 variants: 8 doubles per call, a few ulp.
 extern "C" __m512d _ZGVeN8v_log1p(__m512d);
 extern "C" __m512d _ZGVeN8vv_atan2(__m512d, __m512d);
+
+/// Lane arrays of one batch (64-byte aligned, from the thread's lane buffer; every array is
+/// written before it is read in each batch). Double, 8 points: A (x, y, z, |A|) and phi per vertex,
+/// I_e and A.B per edge, h and Omega per face; with double gradients also 1 / |A| and grad phi per
+/// vertex, grad I_e and the Biot-Savart term grad Omega_e per edge. Float, 16 points (two batches
+/// of 8, for the float gradient pass): A and |A| (then 1 / |A|) and grad phi per vertex; q (0 where
+/// I_e is dropped), I_e, grad I_e and grad Omega_e per edge; h and Omega per face.
+struct GreenCoordinates3D::BatchLanes {
+  __m512d *ax, *ay, *az, *al, *phi, *invL, *gPhiX, *gPhiY, *gPhiZ;
+  __m512d *ie, *de, *gIx, *gIy, *gIz, *gOx, *gOy, *gOz;
+  __m512d *faceH, *faceOmega;
+  __m512 *fx, *fy, *fz, *fl, *fgx, *fgy, *fgz;
+  __m512 *fq, *fi, *fIx, *fIy, *fIz, *fOx, *fOy, *fOz;
+  __m512 *fh, *fOmega;
+
+  /// Carves the arrays of `mode` for nv vertices, ne edges and nf faces out of the thread's buffer.
+  BatchLanes(BatchMode mode, std::size_t nv, std::size_t ne, std::size_t nf) {
+    const bool grads = mode == BatchMode::DoubleGradients, floats = mode == BatchMode::FloatInputs;
+    const std::size_t total = (grads ? 9 : 5) * nv + (grads ? 8 : 2) * ne + 2 * nf +
+                              (floats ? 7 * nv + 8 * ne + 2 * nf : 0);
+    __m512d* next = reinterpret_cast<__m512d*>(threadLaneBuffer(8 * total));
+    auto take = [&next](std::size_t count) {
+      __m512d* p = next;
+      next += count;
+      return p;
+    };
+    ax = take(nv), ay = take(nv), az = take(nv), al = take(nv), phi = take(nv);
+    ie = take(ne), de = take(ne);
+    faceH = take(nf), faceOmega = take(nf);
+    const std::size_t gv = grads ? nv : 0, ge = grads ? ne : 0;
+    invL = take(gv), gPhiX = take(gv), gPhiY = take(gv), gPhiZ = take(gv);
+    gIx = take(ge), gIy = take(ge), gIz = take(ge), gOx = take(ge), gOy = take(ge), gOz = take(ge);
+    auto takeF = [&take](std::size_t count) { return reinterpret_cast<__m512*>(take(count)); };
+    const std::size_t fv = floats ? nv : 0, fe = floats ? ne : 0, ff = floats ? nf : 0;
+    fx = takeF(fv), fy = takeF(fv), fz = takeF(fv), fl = takeF(fv);
+    fgx = takeF(fv), fgy = takeF(fv), fgz = takeF(fv);
+    fq = takeF(fe), fi = takeF(fe), fIx = takeF(fe), fIy = takeF(fe), fIz = takeF(fe);
+    fOx = takeF(fe), fOy = takeF(fe), fOz = takeF(fe);
+    fh = takeF(ff), fOmega = takeF(ff);
+  }
+};
 
 namespace {
 
@@ -378,231 +459,354 @@ __m512d reciprocal(__m512d x) {
   return y;
 }
 
+/// 1 / x in float for positive normal x: the 14-bit estimate and one Newton step (~2 ulp).
+__m512 reciprocal(__m512 x) {
+  const __m512 y = _mm512_maskz_rcp14_ps(0xFFFF, x);
+  return y * _mm512_fnmadd_ps(x, y, _mm512_set1_ps(2.0f));
+}
+
+/// Stores the 8 lanes of x, rounded to float, as half `half` (0: lanes 0-7, 1: lanes 8-15) of v.
+void storeHalf(__m512* v, int half, __m512d x) {
+  _mm256_store_ps(reinterpret_cast<float*>(v) + 8 * half, _mm512_maskz_cvtpd_ps(0xFF, x));
+}
+
 }  // namespace
 
-template <bool Gradients>
-void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads,
-                                            bool* onCage) const {
-  const std::size_t nc = std::size_t(nv_) + std::size_t(nf_);
-  // 8-double lanes, 64-byte aligned: A (x, y, z, |A|) and phi per vertex, I_e and a.b per edge;
-  // with gradients also 1 / |A| and grad phi (x, y, z) per vertex, grad I_e and the Biot-Savart
-  // term grad Omega_e (x, y, z each) per edge.
-  // Also h and Omega per face. The library calls (log1p, atan2) run in loops with little else, so
-  // that the loops doing most of the arithmetic keep their values in registers.
-  const std::size_t perVertex = Gradients ? 9 : 5, perEdge = Gradients ? 8 : 2;
-  // (Every lane array is written before it is read in each batch.)
-  __m512d* ax = reinterpret_cast<__m512d*>(
-      threadLaneBuffer(8 * (perVertex * nv_ + perEdge * ne_ + 2 * std::size_t(nf_))));
-  __m512d* ay = ax + nv_;
-  __m512d* az = ay + nv_;
-  __m512d* al = az + nv_;
-  __m512d* phi = al + nv_;
-  __m512d* ie = phi + nv_;
-  __m512d* de = ie + ne_;
-  __m512d* invL = de + ne_;  // the gradient arrays follow (used only with Gradients)
-  __m512d* gPhiX = invL + nv_;
-  __m512d* gPhiY = gPhiX + nv_;
-  __m512d* gPhiZ = gPhiY + nv_;
-  __m512d* gIx = gPhiZ + nv_;
-  __m512d* gIy = gIx + ne_;
-  __m512d* gIz = gIy + ne_;
-  __m512d* gOx = gIz + ne_;
-  __m512d* gOy = gOx + ne_;
-  __m512d* gOz = gOy + ne_;
-  __m512d* faceH = Gradients ? gOz + ne_ : de + ne_;
-  __m512d* faceOmega = faceH + nf_;
+template <GreenCoordinates3D::BatchMode Mode>
+unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, double* coeffs, double* grads,
+                                    const BatchLanes& L, int half) const {
+  constexpr bool Gradients = Mode == BatchMode::DoubleGradients;
+  constexpr bool Floats = Mode == BatchMode::FloatInputs;
+  const std::size_t nc = std::size_t(nv_) + std::size_t(nf_), n = std::size_t(count);
+  __m512d *ax = L.ax, *ay = L.ay, *az = L.az, *al = L.al, *phi = L.phi, *ie = L.ie, *de = L.de;
+  __m512d *invL = L.invL, *gPhiX = L.gPhiX, *gPhiY = L.gPhiY, *gPhiZ = L.gPhiZ;
+  __m512d *gIx = L.gIx, *gIy = L.gIy, *gIz = L.gIz, *gOx = L.gOx, *gOy = L.gOy, *gOz = L.gOz;
   const __m512d zero = _mm512_setzero_pd();
   const __m512d one = _mm512_set1_pd(1.0);
   const __m512d tol = _mm512_set1_pd(onCageTol_);
   const __m512d inv4Pi = _mm512_set1_pd(kInv4Pi);
   const __m512d tiny = _mm512_set1_pd(kTinyRatio);
   alignas(64) double lane[8];
-  const std::size_t n = std::size_t(count);
+  // lanes real points; the others repeat the last point of the call (keeps every lane finite).
+  const int lanes = std::clamp(count - first, 0, 8);
+  alignas(64) double px[8], py[8], pz[8];
+  unsigned farMask = 0;
+  for (int l = 0; l < 8; ++l) {
+    const Vec& p = etas[std::min(first + l, count - 1)];
+    px[l] = p.x;
+    py[l] = p.y;
+    pz[l] = p.z;
+    const glm::dvec3 off = p - centre_;
+    if (!(glm::dot(off, off) <= farRadius_ * farRadius_)) {
+      farMask |= 1u << l;
+      px[l] = centre_.x;  // keep the batch finite; the lane is redone by the far field
+      py[l] = centre_.y;
+      pz[l] = centre_.z;
+    }
+  }
+  const __m512d ex = _mm512_load_pd(px), ey = _mm512_load_pd(py), ez = _mm512_load_pd(pz);
+  unsigned redoMask = 0;  // lanes close to an edge or on the cage: redone by the scalar path
+  for (int v = 0; v < nv_; ++v) {
+    const __m512d x = _mm512_set1_pd(verts_[v].x) - ex;
+    const __m512d y = _mm512_set1_pd(verts_[v].y) - ey;
+    const __m512d z = _mm512_set1_pd(verts_[v].z) - ez;
+    ax[v] = x;
+    ay[v] = y;
+    az[v] = z;
+    al[v] = _mm512_maskz_sqrt_pd(0xFF, x * x + y * y + z * z);
+    phi[v] = zero;
+    if constexpr (Gradients) {
+      const __mmask8 away = _mm512_cmp_pd_mask(al[v], zero, _CMP_GT_OQ);
+      invL[v] = _mm512_maskz_mov_pd(away, reciprocal(_mm512_mask_mov_pd(one, away, al[v])));
+      gPhiX[v] = gPhiY[v] = gPhiZ[v] = zero;
+    }
+    if constexpr (Floats) {
+      storeHalf(L.fx + v, half, x);
+      storeHalf(L.fy + v, half, y);
+      storeHalf(L.fz + v, half, z);
+      storeHalf(L.fl + v, half, al[v]);
+    }
+  }
+  for (int e = 0; e < ne_; ++e) {
+    const int a = edgeVerts_[e][0], b = edgeVerts_[e][1];
+    const __m512d dot = ax[a] * ax[b] + ay[a] * ay[b] + az[a] * az[b];
+    const __m512d ll = al[a] * al[b];
+    const __m512d gx = _mm512_set1_pd(edgeVec_[e].x), gy = _mm512_set1_pd(edgeVec_[e].y),
+                  gz = _mm512_set1_pd(edgeVec_[e].z);
+    const __m512d cx = ay[a] * gz - az[a] * gy;
+    const __m512d cy = az[a] * gx - ax[a] * gz;
+    const __m512d cz = ax[a] * gy - ay[a] * gx;
+    const __mmask8 apart = _mm512_cmp_pd_mask(dot, zero, _CMP_LT_OQ);
+    const __m512d q = _mm512_mask_div_pd(ll + dot, apart, cx * cx + cy * cy + cz * cz, ll - dot);
+    const __m512d len = _mm512_set1_pd(edgeLen_[e]);
+    const __m512d t = len * (al[a] + al[b] + len);
+    const __mmask8 ok = _mm512_cmp_pd_mask(q, tiny * t, _CMP_GT_OQ);
+    const __m512d safeQ = _mm512_mask_mov_pd(one, ok, q);
+    // (The coefficients are the same bits with or without gradients: 1 / q for the gradients
+    // does not replace the division.)
+    const __m512d ratio = _mm512_maskz_div_pd(ok, t, safeQ);
+    ie[e] = ratio;  // 0 where not ok: log1p below keeps it 0
+    de[e] = dot;
+    redoMask |= _mm512_cmp_pd_mask(q, _mm512_set1_pd(kNearEdge) * ll, _CMP_LT_OQ);
+    if constexpr (Gradients) {
+      // grad I_e = (L / q) (A / |A| + B / |B|); grad of the solid angle's edge term:
+      // (|A| + |B|) / (|A||B| q) (A x B) (see evaluate()).
+      const __m512d invQ = _mm512_maskz_mov_pd(ok, reciprocal(safeQ));
+      const __m512d sI = len * invQ;
+      gIx[e] = sI * (ax[a] * invL[a] + ax[b] * invL[b]);
+      gIy[e] = sI * (ay[a] * invL[a] + ay[b] * invL[b]);
+      gIz[e] = sI * (az[a] * invL[a] + az[b] * invL[b]);
+      const __m512d sO = (al[a] + al[b]) * invQ * invL[a] * invL[b];
+      gOx[e] = sO * cx;
+      gOy[e] = sO * cy;
+      gOz[e] = sO * cz;
+    }
+    if constexpr (Floats) storeHalf(L.fq + e, half, _mm512_maskz_mov_pd(ok, q));
+  }
+  for (int e = 0; e < ne_; ++e) {
+    ie[e] = _ZGVeN8v_log1p(ie[e]);
+    if constexpr (Floats) storeHalf(L.fi + e, half, ie[e]);
+  }
+  for (int j = 0; j < nf_; ++j) {
+    const FaceData& f = faces_[j];
+    const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
+    const __m512d nx = _mm512_set1_pd(f.n.x), ny = _mm512_set1_pd(f.n.y), nz = _mm512_set1_pd(f.n.z);
+    const __m512d l0 = al[i0], l1 = al[i1], l2 = al[i2];
+    // h from the nearest corner (see evaluate()).
+    const __mmask8 near1 = _mm512_cmp_pd_mask(l1, l0, _CMP_LT_OQ);
+    const __m512d l01 = _mm512_mask_mov_pd(l0, near1, l1);
+    const __mmask8 near2 = _mm512_cmp_pd_mask(l2, l01, _CMP_LT_OQ);
+    __m512d hx = _mm512_mask_mov_pd(ax[i0], near1, ax[i1]), hy = _mm512_mask_mov_pd(ay[i0], near1, ay[i1]),
+            hz = _mm512_mask_mov_pd(az[i0], near1, az[i1]);
+    hx = _mm512_mask_mov_pd(hx, near2, ax[i2]);
+    hy = _mm512_mask_mov_pd(hy, near2, ay[i2]);
+    hz = _mm512_mask_mov_pd(hz, near2, az[i2]);
+    const __m512d h = nx * hx + ny * hy + nz * hz;
+    const __m512d den = l0 * l1 * l2 + de[f.edge[0]] * l2 + de[f.edge[1]] * l0 + de[f.edge[2]] * l1;
+    const __m512d num = _mm512_set1_pd(f.twoArea) * h;
+    const __mmask8 offPlane = _mm512_cmp_pd_mask(_mm512_abs_pd(h), tol, _CMP_GT_OQ);
+    // Lanes on this face (on the cage) are redone by the scalar path, which snaps them.
+    const unsigned planar = ~unsigned(offPlane) & ((1u << lanes) - 1u) & ~(farMask | redoMask);
+    if (planar)
+      for (int l = 0; l < lanes; ++l)
+        if (((planar >> l) & 1u) && faceDistance2(etas[first + l], j) <= onCageTol_ * onCageTol_) redoMask |= 1u << l;
+    L.faceH[j] = h;
+    L.faceOmega[j] = _ZGVeN8vv_atan2(num, den) * _mm512_set1_pd(2.0);
+    if constexpr (Floats) {
+      storeHalf(L.fh + j, half, h);
+      storeHalf(L.fOmega + j, half, L.faceOmega[j]);
+    }
+  }
+  for (int j = 0; j < nf_; ++j) {
+    const FaceData& f = faces_[j];
+    const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
+    const __m512d nx = _mm512_set1_pd(f.n.x), ny = _mm512_set1_pd(f.n.y), nz = _mm512_set1_pd(f.n.z);
+    const __m512d h = L.faceH[j], omega = L.faceOmega[j];
+    const __m512d i[3] = {ie[f.edge[0]], ie[f.edge[1]], ie[f.edge[2]]};
+    const int ic[3] = {i0, i1, i2};
+    __m512d psi = -h * omega;
+    for (int k = 0; k < 3; ++k) {
+      const int v = ic[k];
+      const __m512d d = _mm512_set1_pd(f.m[k].x) * ax[v] + _mm512_set1_pd(f.m[k].y) * ay[v] +
+                        _mm512_set1_pd(f.m[k].z) * az[v];
+      psi += d * i[k];
+    }
+    _mm512_store_pd(lane, psi * inv4Pi);
+    for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + nv_ + j] = lane[l];
+    __m512d gamma[3], sum[3];
+    for (int k = 0; k < 3; ++k) {
+      const int v = ic[(k + 1) % 3];
+      gamma[k] = -(_mm512_set1_pd(f.beta[k].x) * ax[v] + _mm512_set1_pd(f.beta[k].y) * ay[v] +
+                   _mm512_set1_pd(f.beta[k].z) * az[v]);
+      sum[k] = _mm512_set1_pd(f.c[k][0]) * i[0] + _mm512_set1_pd(f.c[k][1]) * i[1] +
+               _mm512_set1_pd(f.c[k][2]) * i[2];
+      phi[ic[k]] += gamma[k] * omega - h * sum[k];
+    }
+    if constexpr (Gradients) {
+      // grad h = -n, grad d_e = -m_e, grad Gamma_k = beta_k (see evaluate()); in grad psi the
+      // terms d_e grad I_e and -h grad Omega cancel: grad psi = (n Omega - sum_e I_e m_e) / (4 pi),
+      // the tangential divergence theorem on the face.
+      __m512d gox = zero, goy = zero, goz = zero;
+      for (int e = 0; e < 3; ++e) {
+        const __m512d sign = _mm512_set1_pd(f.edgeDir[e]);
+        gox += sign * gOx[f.edge[e]];
+        goy += sign * gOy[f.edge[e]];
+        goz += sign * gOz[f.edge[e]];
+      }
+      __m512d qx = nx * omega, qy = ny * omega, qz = nz * omega;
+      for (int e = 0; e < 3; ++e) {
+        qx -= i[e] * _mm512_set1_pd(f.m[e].x);
+        qy -= i[e] * _mm512_set1_pd(f.m[e].y);
+        qz -= i[e] * _mm512_set1_pd(f.m[e].z);
+      }
+      storeGradient(grads, n, first, lanes, std::size_t(nv_) + j, qx * inv4Pi, qy * inv4Pi, qz * inv4Pi);
+      // Corners 0 and 1 in full; corner 2 from them, since the hats sum to 1 (the gamma_k sum
+      // to 1, the beta_k, c[k][e] and sum[k] to 0): the face's three gPhi sum to gOmega.
+      const int e0 = f.edge[0], e1 = f.edge[1], e2 = f.edge[2];
+      __m512d rx = gox, ry = goy, rz = goz;
+      for (int k = 0; k < 2; ++k) {
+        const __m512d c0 = _mm512_set1_pd(f.c[k][0]), c1 = _mm512_set1_pd(f.c[k][1]),
+                      c2 = _mm512_set1_pd(f.c[k][2]);
+        const __m512d sx = c0 * gIx[e0] + c1 * gIx[e1] + c2 * gIx[e2];
+        const __m512d sy = c0 * gIy[e0] + c1 * gIy[e1] + c2 * gIy[e2];
+        const __m512d sz = c0 * gIz[e0] + c1 * gIz[e1] + c2 * gIz[e2];
+        const __m512d tx = _mm512_set1_pd(f.beta[k].x) * omega + gamma[k] * gox + nx * sum[k] - h * sx;
+        const __m512d ty = _mm512_set1_pd(f.beta[k].y) * omega + gamma[k] * goy + ny * sum[k] - h * sy;
+        const __m512d tz = _mm512_set1_pd(f.beta[k].z) * omega + gamma[k] * goz + nz * sum[k] - h * sz;
+        gPhiX[ic[k]] += tx;
+        gPhiY[ic[k]] += ty;
+        gPhiZ[ic[k]] += tz;
+        rx -= tx;
+        ry -= ty;
+        rz -= tz;
+      }
+      gPhiX[i2] += rx;
+      gPhiY[i2] += ry;
+      gPhiZ[i2] += rz;
+    }
+  }
+  for (int v = 0; v < nv_; ++v) {
+    _mm512_store_pd(lane, phi[v] * inv4Pi);
+    for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + v] = lane[l];
+    if constexpr (Gradients)
+      storeGradient(grads, n, first, lanes, std::size_t(v), gPhiX[v] * inv4Pi, gPhiY[v] * inv4Pi, gPhiZ[v] * inv4Pi);
+  }
+  return (farMask | redoMask) & ((1u << lanes) - 1u);
+}
+
+void GreenCoordinates3D::floatGradients16(const BatchLanes& L, float* const* columns, std::size_t stride,
+                                          unsigned short mask) const {
+  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+  const __m512 inv4Pi = _mm512_set1_ps(float(kInv4Pi));
+  // A full tile's column is one cache line: streamed past the cache when aligned (the gradients
+  // are not read back during the bind, and a plain store would first read the line from memory).
+  bool stream = mask == 0xFFFF && stride == 16;
+  for (int k = 0; k < 3; ++k) stream = stream && reinterpret_cast<std::uintptr_t>(columns[k]) % 64 == 0;
+  auto store = [&](std::size_t c, __m512 x, __m512 y, __m512 z) {
+    const __m512 v[3] = {x * inv4Pi, y * inv4Pi, z * inv4Pi};
+    for (int k = 0; k < 3; ++k)
+      if (stream)
+        _mm512_stream_ps(columns[k] + c * stride, v[k]);
+      else
+        _mm512_mask_storeu_ps(columns[k] + c * stride, mask, v[k]);
+  };
+  __m512 *fx = L.fx, *fy = L.fy, *fz = L.fz, *invL = L.fl, *gx = L.fgx, *gy = L.fgy, *gz = L.fgz;
+  for (int v = 0; v < nv_; ++v) {
+    const __mmask16 away = _mm512_cmp_ps_mask(L.fl[v], zero, _CMP_GT_OQ);
+    invL[v] = _mm512_maskz_mov_ps(away, reciprocal(_mm512_mask_mov_ps(one, away, L.fl[v])));  // |A| -> 1 / |A|
+    gx[v] = gy[v] = gz[v] = zero;
+  }
+  for (int e = 0; e < ne_; ++e) {
+    // As in batch8: grad I_e = (L / q) (A / |A| + B / |B|), grad Omega_e = (1 / |A| + 1 / |B|) / q (A x B).
+    const int a = edgeVerts_[e][0], b = edgeVerts_[e][1];
+    const EdgeFloats& g = edgesF_[e];
+    const __mmask16 ok = _mm512_cmp_ps_mask(L.fq[e], zero, _CMP_GT_OQ);
+    const __m512 invQ = _mm512_maskz_mov_ps(ok, reciprocal(_mm512_mask_mov_ps(one, ok, L.fq[e])));
+    const __m512 sI = _mm512_set1_ps(g.length) * invQ;
+    L.fIx[e] = sI * (fx[a] * invL[a] + fx[b] * invL[b]);
+    L.fIy[e] = sI * (fy[a] * invL[a] + fy[b] * invL[b]);
+    L.fIz[e] = sI * (fz[a] * invL[a] + fz[b] * invL[b]);
+    const __m512 sO = (invL[a] + invL[b]) * invQ;
+    const __m512 ex = _mm512_set1_ps(g.vec[0]), ey = _mm512_set1_ps(g.vec[1]), ez = _mm512_set1_ps(g.vec[2]);
+    L.fOx[e] = sO * (fy[a] * ez - fz[a] * ey);
+    L.fOy[e] = sO * (fz[a] * ex - fx[a] * ez);
+    L.fOz[e] = sO * (fx[a] * ey - fy[a] * ex);
+  }
+  for (int j = 0; j < nf_; ++j) {
+    // As batch8's double gradients, from float inputs.
+    const FaceData& f = faces_[j];
+    const FaceFloats& c = facesF_[j];
+    const int e0 = f.edge[0], e1 = f.edge[1], e2 = f.edge[2];
+    const __m512 h = L.fh[j], omega = L.fOmega[j];
+    const __m512 i0 = L.fi[e0], i1 = L.fi[e1], i2 = L.fi[e2];
+    const __m512 s0 = _mm512_set1_ps(c.edgeDir[0]), s1 = _mm512_set1_ps(c.edgeDir[1]),
+                 s2 = _mm512_set1_ps(c.edgeDir[2]);
+    const __m512 gox = s0 * L.fOx[e0] + s1 * L.fOx[e1] + s2 * L.fOx[e2];
+    const __m512 goy = s0 * L.fOy[e0] + s1 * L.fOy[e1] + s2 * L.fOy[e2];
+    const __m512 goz = s0 * L.fOz[e0] + s1 * L.fOz[e1] + s2 * L.fOz[e2];
+    const __m512 nx = _mm512_set1_ps(c.n[0]), ny = _mm512_set1_ps(c.n[1]), nz = _mm512_set1_ps(c.n[2]);
+    auto m = [&c](int e, int d) { return _mm512_set1_ps(c.m[e][d]); };
+    store(std::size_t(nv_) + j, nx * omega - (i0 * m(0, 0) + i1 * m(1, 0) + i2 * m(2, 0)),
+          ny * omega - (i0 * m(0, 1) + i1 * m(1, 1) + i2 * m(2, 1)),
+          nz * omega - (i0 * m(0, 2) + i1 * m(1, 2) + i2 * m(2, 2)));
+    __m512 rx = gox, ry = goy, rz = goz;
+    for (int k = 0; k < 2; ++k) {
+      const int corner = f.corner[k], v = f.corner[k + 1];
+      const __m512 bx = _mm512_set1_ps(c.beta[k][0]), by = _mm512_set1_ps(c.beta[k][1]),
+                   bz = _mm512_set1_ps(c.beta[k][2]);
+      const __m512 c0 = _mm512_set1_ps(c.c[k][0]), c1 = _mm512_set1_ps(c.c[k][1]), c2 = _mm512_set1_ps(c.c[k][2]);
+      const __m512 gamma = -(bx * fx[v] + by * fy[v] + bz * fz[v]);
+      const __m512 sum = c0 * i0 + c1 * i1 + c2 * i2;
+      const __m512 tx = bx * omega + gamma * gox + nx * sum - h * (c0 * L.fIx[e0] + c1 * L.fIx[e1] + c2 * L.fIx[e2]);
+      const __m512 ty = by * omega + gamma * goy + ny * sum - h * (c0 * L.fIy[e0] + c1 * L.fIy[e1] + c2 * L.fIy[e2]);
+      const __m512 tz = bz * omega + gamma * goz + nz * sum - h * (c0 * L.fIz[e0] + c1 * L.fIz[e1] + c2 * L.fIz[e2]);
+      gx[corner] += tx;
+      gy[corner] += ty;
+      gz[corner] += tz;
+      rx -= tx;
+      ry -= ty;
+      rz -= tz;
+    }
+    gx[f.corner[2]] += rx;
+    gy[f.corner[2]] += ry;
+    gz[f.corner[2]] += rz;
+  }
+  for (int v = 0; v < nv_; ++v) store(std::size_t(v), gx[v], gy[v], gz[v]);
+}
+
+template <bool Gradients>
+void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads,
+                                            bool* onCage) const {
+  constexpr BatchMode mode = Gradients ? BatchMode::DoubleGradients : BatchMode::Coefficients;
+  const std::size_t nc = std::size_t(nv_) + std::size_t(nf_), n = std::size_t(count);
+  const BatchLanes lanes(mode, std::size_t(nv_), std::size_t(ne_), std::size_t(nf_));
   for (int first = 0; first < count; first += 8) {
-    const int lanes = std::min(8, count - first);
-    alignas(64) double px[8], py[8], pz[8];
-    unsigned farMask = 0;
-    for (int l = 0; l < lanes; ++l) onCage[first + l] = false;
-    for (int l = 0; l < 8; ++l) {
-      const Vec& p = etas[first + std::min(l, lanes - 1)];
-      px[l] = p.x;
-      py[l] = p.y;
-      pz[l] = p.z;
-      const glm::dvec3 off = p - centre_;
-      if (!(glm::dot(off, off) <= farRadius_ * farRadius_)) {
-        farMask |= 1u << l;
-        px[l] = centre_.x;  // keep the batch finite; the lane is redone by the far field below
-        py[l] = centre_.y;
-        pz[l] = centre_.z;
-      }
-    }
-    const __m512d ex = _mm512_load_pd(px), ey = _mm512_load_pd(py), ez = _mm512_load_pd(pz);
-    unsigned redoMask = 0;  // lanes close to an edge or on the cage: redone by the scalar path
-    for (int v = 0; v < nv_; ++v) {
-      const __m512d x = _mm512_set1_pd(verts_[v].x) - ex;
-      const __m512d y = _mm512_set1_pd(verts_[v].y) - ey;
-      const __m512d z = _mm512_set1_pd(verts_[v].z) - ez;
-      ax[v] = x;
-      ay[v] = y;
-      az[v] = z;
-      al[v] = _mm512_maskz_sqrt_pd(0xFF, x * x + y * y + z * z);
-      phi[v] = zero;
-      if constexpr (Gradients) {
-        const __mmask8 away = _mm512_cmp_pd_mask(al[v], zero, _CMP_GT_OQ);
-        invL[v] = _mm512_maskz_mov_pd(away, reciprocal(_mm512_mask_mov_pd(one, away, al[v])));
-        gPhiX[v] = gPhiY[v] = gPhiZ[v] = zero;
-      }
-    }
-    for (int e = 0; e < ne_; ++e) {
-      const int a = edgeVerts_[e][0], b = edgeVerts_[e][1];
-      const __m512d dot = ax[a] * ax[b] + ay[a] * ay[b] + az[a] * az[b];
-      const __m512d ll = al[a] * al[b];
-      const __m512d gx = _mm512_set1_pd(edgeVec_[e].x), gy = _mm512_set1_pd(edgeVec_[e].y),
-                    gz = _mm512_set1_pd(edgeVec_[e].z);
-      const __m512d cx = ay[a] * gz - az[a] * gy;
-      const __m512d cy = az[a] * gx - ax[a] * gz;
-      const __m512d cz = ax[a] * gy - ay[a] * gx;
-      const __mmask8 apart = _mm512_cmp_pd_mask(dot, zero, _CMP_LT_OQ);
-      const __m512d q = _mm512_mask_div_pd(ll + dot, apart, cx * cx + cy * cy + cz * cz, ll - dot);
-      const __m512d len = _mm512_set1_pd(edgeLen_[e]);
-      const __m512d t = len * (al[a] + al[b] + len);
-      const __mmask8 ok = _mm512_cmp_pd_mask(q, tiny * t, _CMP_GT_OQ);
-      const __m512d safeQ = _mm512_mask_mov_pd(one, ok, q);
-      // (The coefficients are the same bits with or without gradients: 1 / q for the gradients
-      // does not replace the division.)
-      const __m512d ratio = _mm512_maskz_div_pd(ok, t, safeQ);
-      __m512d invQ = zero;
-      if constexpr (Gradients) invQ = _mm512_maskz_mov_pd(ok, reciprocal(safeQ));
-      ie[e] = ratio;  // 0 where not ok: log1p below keeps it 0
-      de[e] = dot;
-      redoMask |= _mm512_cmp_pd_mask(q, _mm512_set1_pd(kNearEdge) * ll, _CMP_LT_OQ);
-      if constexpr (Gradients) {
-        // grad I_e = (L / q) (A / |A| + B / |B|); grad of the solid angle's edge term:
-        // (|A| + |B|) / (|A||B| q) (A x B) (see evaluate()).
-        const __m512d sI = len * invQ;
-        gIx[e] = sI * (ax[a] * invL[a] + ax[b] * invL[b]);
-        gIy[e] = sI * (ay[a] * invL[a] + ay[b] * invL[b]);
-        gIz[e] = sI * (az[a] * invL[a] + az[b] * invL[b]);
-        const __m512d sO = (al[a] + al[b]) * invQ * invL[a] * invL[b];
-        gOx[e] = sO * cx;
-        gOy[e] = sO * cy;
-        gOz[e] = sO * cz;
-      }
-    }
-    for (int e = 0; e < ne_; ++e) ie[e] = _ZGVeN8v_log1p(ie[e]);
-    for (int j = 0; j < nf_; ++j) {
-      const FaceData& f = faces_[j];
-      const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
-      const __m512d nx = _mm512_set1_pd(f.n.x), ny = _mm512_set1_pd(f.n.y), nz = _mm512_set1_pd(f.n.z);
-      const __m512d l0 = al[i0], l1 = al[i1], l2 = al[i2];
-      // h from the nearest corner (see evaluate()).
-      const __mmask8 near1 = _mm512_cmp_pd_mask(l1, l0, _CMP_LT_OQ);
-      const __m512d l01 = _mm512_mask_mov_pd(l0, near1, l1);
-      const __mmask8 near2 = _mm512_cmp_pd_mask(l2, l01, _CMP_LT_OQ);
-      __m512d hx = _mm512_mask_mov_pd(ax[i0], near1, ax[i1]), hy = _mm512_mask_mov_pd(ay[i0], near1, ay[i1]),
-              hz = _mm512_mask_mov_pd(az[i0], near1, az[i1]);
-      hx = _mm512_mask_mov_pd(hx, near2, ax[i2]);
-      hy = _mm512_mask_mov_pd(hy, near2, ay[i2]);
-      hz = _mm512_mask_mov_pd(hz, near2, az[i2]);
-      const __m512d h = nx * hx + ny * hy + nz * hz;
-      const __m512d den = l0 * l1 * l2 + de[f.edge[0]] * l2 + de[f.edge[1]] * l0 + de[f.edge[2]] * l1;
-      const __m512d num = _mm512_set1_pd(f.twoArea) * h;
-      const __mmask8 offPlane = _mm512_cmp_pd_mask(_mm512_abs_pd(h), tol, _CMP_GT_OQ);
-      // Lanes on this face (on the cage) are redone by the scalar path, which snaps them.
-      const unsigned planar = ~unsigned(offPlane) & ((1u << lanes) - 1u) & ~(farMask | redoMask);
-      if (planar)
-        for (int l = 0; l < lanes; ++l)
-          if (((planar >> l) & 1u) && faceDistance2(etas[first + l], j) <= onCageTol_ * onCageTol_) redoMask |= 1u << l;
-      faceH[j] = h;
-      faceOmega[j] = _ZGVeN8vv_atan2(num, den) * _mm512_set1_pd(2.0);
-    }
-    for (int j = 0; j < nf_; ++j) {
-      const FaceData& f = faces_[j];
-      const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
-      const __m512d nx = _mm512_set1_pd(f.n.x), ny = _mm512_set1_pd(f.n.y), nz = _mm512_set1_pd(f.n.z);
-      const __m512d h = faceH[j], omega = faceOmega[j];
-      const __m512d i[3] = {ie[f.edge[0]], ie[f.edge[1]], ie[f.edge[2]]};
-      const int ic[3] = {i0, i1, i2};
-      __m512d psi = -h * omega;
-      __m512d d[3];
-      for (int k = 0; k < 3; ++k) {
-        const int v = ic[k];
-        d[k] = _mm512_set1_pd(f.m[k].x) * ax[v] + _mm512_set1_pd(f.m[k].y) * ay[v] +
-               _mm512_set1_pd(f.m[k].z) * az[v];
-        psi += d[k] * i[k];
-      }
-      _mm512_store_pd(lane, psi * inv4Pi);
-      for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + nv_ + j] = lane[l];
-      __m512d gamma[3], sum[3];
-      for (int k = 0; k < 3; ++k) {
-        const int v = ic[(k + 1) % 3];
-        gamma[k] = -(_mm512_set1_pd(f.beta[k].x) * ax[v] + _mm512_set1_pd(f.beta[k].y) * ay[v] +
-                     _mm512_set1_pd(f.beta[k].z) * az[v]);
-        sum[k] = _mm512_set1_pd(f.c[k][0]) * i[0] + _mm512_set1_pd(f.c[k][1]) * i[1] +
-                 _mm512_set1_pd(f.c[k][2]) * i[2];
-        phi[ic[k]] += gamma[k] * omega - h * sum[k];
-      }
-      if constexpr (Gradients) {
-        // grad h = -n, grad d_e = -m_e, grad Gamma_k = beta_k (see evaluate()).
-        __m512d gox = zero, goy = zero, goz = zero;
-        for (int e = 0; e < 3; ++e) {
-          const __m512d sign = _mm512_set1_pd(f.edgeDir[e]);
-          gox += sign * gOx[f.edge[e]];
-          goy += sign * gOy[f.edge[e]];
-          goz += sign * gOz[f.edge[e]];
-        }
-        __m512d px = nx * omega - h * gox, py = ny * omega - h * goy, pz = nz * omega - h * goz;
-        for (int e = 0; e < 3; ++e) {
-          const int g = f.edge[e];
-          px += d[e] * gIx[g] - i[e] * _mm512_set1_pd(f.m[e].x);
-          py += d[e] * gIy[g] - i[e] * _mm512_set1_pd(f.m[e].y);
-          pz += d[e] * gIz[g] - i[e] * _mm512_set1_pd(f.m[e].z);
-        }
-        storeGradient(grads, n, first, lanes, std::size_t(nv_) + j, px * inv4Pi, py * inv4Pi, pz * inv4Pi);
-        // Corners 0 and 1 in full; corner 2 from them, since the hats sum to 1 (the gamma_k sum
-        // to 1, the beta_k, c[k][e] and sum[k] to 0): the face's three gPhi sum to gOmega.
-        const int e0 = f.edge[0], e1 = f.edge[1], e2 = f.edge[2];
-        __m512d rx = gox, ry = goy, rz = goz;
-        for (int k = 0; k < 2; ++k) {
-          const __m512d c0 = _mm512_set1_pd(f.c[k][0]), c1 = _mm512_set1_pd(f.c[k][1]),
-                        c2 = _mm512_set1_pd(f.c[k][2]);
-          const __m512d sx = c0 * gIx[e0] + c1 * gIx[e1] + c2 * gIx[e2];
-          const __m512d sy = c0 * gIy[e0] + c1 * gIy[e1] + c2 * gIy[e2];
-          const __m512d sz = c0 * gIz[e0] + c1 * gIz[e1] + c2 * gIz[e2];
-          const __m512d qx = _mm512_set1_pd(f.beta[k].x) * omega + gamma[k] * gox + nx * sum[k] - h * sx;
-          const __m512d qy = _mm512_set1_pd(f.beta[k].y) * omega + gamma[k] * goy + ny * sum[k] - h * sy;
-          const __m512d qz = _mm512_set1_pd(f.beta[k].z) * omega + gamma[k] * goz + nz * sum[k] - h * sz;
-          gPhiX[ic[k]] += qx;
-          gPhiY[ic[k]] += qy;
-          gPhiZ[ic[k]] += qz;
-          rx -= qx;
-          ry -= qy;
-          rz -= qz;
-        }
-        gPhiX[i2] += rx;
-        gPhiY[i2] += ry;
-        gPhiZ[i2] += rz;
-      }
-    }
-    for (int v = 0; v < nv_; ++v) {
-      _mm512_store_pd(lane, phi[v] * inv4Pi);
-      for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + v] = lane[l];
-      if constexpr (Gradients) storeGradient(grads, n, first, lanes, std::size_t(v), gPhiX[v] * inv4Pi, gPhiY[v] * inv4Pi,
-                                                  gPhiZ[v] * inv4Pi);
-    }
-    for (int l = 0; l < lanes; ++l) {
-      if (!(((farMask | redoMask) >> l) & 1u)) continue;
-      double* row = coeffs + std::size_t(first + l) * nc;
+    const unsigned redo = batch8<mode>(etas, count, first, coeffs, grads, lanes, 0);
+    for (int l = 0; l < std::min(8, count - first); ++l) {
+      const int p = first + l;
+      onCage[p] = false;
+      if (!((redo >> l) & 1u)) continue;
+      double* row = coeffs + std::size_t(p) * nc;
       if constexpr (Gradients) {
         thread_local std::vector<double> gradRow;
         gradRow.resize(3 * nc);
-        onCage[first + l] = evaluate(etas[first + l], row, gradRow.data());
-        for (std::size_t j = 0; j < 3 * nc; ++j) grads[j * n + std::size_t(first + l)] = gradRow[j];
+        onCage[p] = evaluate(etas[p], row, gradRow.data());
+        for (std::size_t j = 0; j < 3 * nc; ++j) grads[j * n + std::size_t(p)] = gradRow[j];
       } else {
-        onCage[first + l] = evaluate(etas[first + l], row, nullptr);
+        onCage[p] = evaluate(etas[p], row, nullptr);
       }
     }
   }
+}
+
+void GreenCoordinates3D::evaluateManyFloatAvx512(const Vec* etas, int count, double* coeffs,
+                                                 std::array<GradientMatrix<float>, 3>& gradients,
+                                                 std::size_t firstRow, bool* onCage) const {
+  const std::size_t nc = std::size_t(nv_) + std::size_t(nf_);
+  const BatchLanes lanes(BatchMode::FloatInputs, std::size_t(nv_), std::size_t(ne_), std::size_t(nf_));
+  for (int first = 0; first < count; first += 16) {
+    // Two batches of 8 in double (coefficients and the float pass's inputs), then the 16 points'
+    // gradients in float, stored into their tile (firstRow + first starts one).
+    const unsigned redo = batch8<BatchMode::FloatInputs>(etas, count, first, coeffs, nullptr, lanes, 0) |
+                          batch8<BatchMode::FloatInputs>(etas, count, first + 8, coeffs, nullptr, lanes, 1) << 8;
+    const int real = std::min(16, count - first);
+    const std::size_t tile = (firstRow + std::size_t(first)) / 16;
+    float* columns[3];
+    for (int k = 0; k < 3; ++k) columns[k] = gradients[k].tileColumn(tile, 0);
+    floatGradients16(lanes, columns, gradients[0].tileRows(tile), __mmask16((1u << real) - 1u));
+    if (redo) _mm_sfence();  // the streamed lines written before a lane of them is overwritten
+    for (int l = 0; l < real; ++l) {
+      const int p = first + l;
+      onCage[p] = false;
+      if (!((redo >> l) & 1u)) continue;
+      thread_local std::vector<double> gradRow;
+      gradRow.resize(3 * nc);
+      onCage[p] = evaluate(etas[p], coeffs + std::size_t(p) * nc, gradRow.data());
+      for (std::size_t c = 0; c < nc; ++c)
+        for (int k = 0; k < 3; ++k) gradients[k].set(firstRow + std::size_t(p), c, gradRow[c * 3 + k]);
+    }
+  }
+  _mm_sfence();  // the streamed stores, visible before the caller hands the rows on
 }
 
 #pragma GCC pop_options

@@ -42,6 +42,13 @@ class GreenCoordinates3D final : public CoordinateKernel<3> {
   /// AVX-512, gradients in the same pass (the same values as evaluate() to about 1e-14).
   void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const override;
 
+  /// evaluateMany() for a bind of single precision: the gradients in float arithmetic, 16 points
+  /// at a time, stored straight into their 16-point tiles (within a few float ulps of the row's
+  /// largest gradient; lanes near an edge, on the cage or far away come from evaluate()).
+  void evaluateManyFloatGradients(const Vec* etas, int count, double* coeffs,
+                                  std::array<GradientMatrix<float>, 3>& gradients, std::size_t firstRow,
+                                  bool* onCage) const override;
+
  private:
   /// Per-face constants, corners k = 0, 1, 2; face edge k runs from corner k to corner k + 1.
   struct FaceData {
@@ -66,9 +73,27 @@ class GreenCoordinates3D final : public CoordinateKernel<3> {
   /// offset W = A - (A.u) u derived from x = A x B (face orientation), without the cancellation of
   /// the van Oosterom-Strackee denominator there.
   double solidAngleNearEdge(const FaceData& f, int k, const glm::dvec3& x, const Vec& eta) const;
+  /// What one AVX-512 batch of 8 points computes besides the coefficients: nothing, the gradients
+  /// in double, or the inputs of the float gradient pass (into one half of its 16 lanes).
+  enum class BatchMode { Coefficients, DoubleGradients, FloatInputs };
+  struct BatchLanes;  // the batches' lane arrays (green_coordinates_3d.cpp)
+  /// Points first..first + 7 of etas[0..count) (beyond count: the last point again, not stored):
+  /// coefficient rows into coeffs, double gradients into grads' columns of count values, or float
+  /// inputs into half `half`. Returns the lanes the scalar path must redo (far, near an edge, on the cage).
+  template <BatchMode Mode>
+  unsigned batch8(const Vec* etas, int count, int first, double* coeffs, double* grads, const BatchLanes& lanes,
+                  int half) const;
+  /// The float gradient pass over 16 points from batch8's float inputs: coefficient c's gradient
+  /// along axis k into columns[k] + c * stride, the lanes of mask.
+  void floatGradients16(const BatchLanes& lanes, float* const* columns, std::size_t stride,
+                        unsigned short mask) const;
   /// The AVX-512 batches of evaluateMany(), with or without gradients (grads ignored without).
   template <bool Gradients>
   void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const;
+  /// The AVX-512 batches of evaluateManyFloatGradients() (firstRow a multiple of 16).
+  void evaluateManyFloatAvx512(const Vec* etas, int count, double* coeffs,
+                               std::array<GradientMatrix<float>, 3>& gradients, std::size_t firstRow,
+                               bool* onCage) const;
 
   int nv_ = 0, nf_ = 0, ne_ = 0;
   std::vector<glm::dvec3> verts_;
@@ -76,6 +101,15 @@ class GreenCoordinates3D final : public CoordinateKernel<3> {
   std::vector<double> edgeLen_;
   std::vector<glm::dvec3> edgeVec_;  // verts_[b] - verts_[a]
   std::vector<FaceData> faces_;
+  /// Float copies of the face and edge constants the float gradient pass uses.
+  struct FaceFloats {
+    float n[3], m[3][3], beta[2][3], c[2][3], edgeDir[3];
+  };
+  struct EdgeFloats {
+    float vec[3], length;
+  };
+  std::vector<FaceFloats> facesF_;
+  std::vector<EdgeFloats> edgesF_;
   glm::dvec3 centre_{0.0};
   double diameter_ = 0.0;
   double onCageTol_ = 0.0;  // kOnCageRelativeTolerance * diameter

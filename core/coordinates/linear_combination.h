@@ -10,10 +10,6 @@
 
 namespace gc {
 
-/// Gradient storage: 16-point tiles (see CoordinateMatrix).
-template <typename Real>
-using GradientMatrix = CoordinateMatrix<Real, 16>;
-
 /// out[p] = sum_c W(p, c) * C[c], accumulated in double; out has W.rows() entries, C W.cols().
 template <typename Real, typename Vec>
 void combineAll(const CoordinateMatrix<Real>& W, const std::vector<Vec>& C, Vec* out, int threads);

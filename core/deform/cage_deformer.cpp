@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <type_traits>
 
 #include "core/util/errors.h"
 #include "core/coordinates/linear_combination.h"
@@ -19,9 +20,10 @@ constexpr std::size_t kPointsPerChunk = 128;
 constexpr double kChunkScratchBytes = 256.0 * 1024;
 
 /// Points per parallel chunk: kPointsPerChunk, fewer (whole 16-point gradient tiles, at least
-/// one) when that many points' coefficients and gradients would outgrow kChunkScratchBytes.
-std::size_t pointsPerChunk(std::size_t coefficients, int dim, bool gradients) {
-  const double perPoint = 8.0 * double(coefficients) * (gradients ? 1.0 + dim : 1.0);
+/// one) when that many points' coefficients and double gradients would outgrow kChunkScratchBytes
+/// (float gradients go straight to their matrices).
+std::size_t pointsPerChunk(std::size_t coefficients, int dim, bool doubleGradients) {
+  const double perPoint = 8.0 * double(coefficients) * (doubleGradients ? 1.0 + dim : 1.0);
   const std::size_t fit = std::size_t(kChunkScratchBytes / std::max(perPoint, 1.0)) / 16 * 16;
   return std::clamp<std::size_t>(fit, 16, kPointsPerChunk);
 }
@@ -52,8 +54,11 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
   const bool countsOutside = method_->windingFromCoordinates(nullptr, 0, probe);
   const std::size_t nv = rest.numVertices();
   const auto t0 = std::chrono::steady_clock::now();
+  // Float gradients are written by the kernel into their matrices; double ones go through a
+  // buffer of the chunk's.
+  constexpr bool kSingle = std::is_same_v<Real, float>;
   parallelFor(
-      n, pointsPerChunk(nc, D, options.gradients), threads,
+      n, pointsPerChunk(nc, D, options.gradients && !kSingle), threads,
       [&](std::size_t begin, std::size_t end) {
         const int count = static_cast<int>(end - begin);
         // Coefficients and gradients of the chunk from one pass of the kernel, into buffers each
@@ -63,14 +68,21 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
         thread_local std::unique_ptr<bool[]> flagStore;
         thread_local std::size_t flagCapacity = 0;
         coeffs.resize(static_cast<std::size_t>(count) * nc);
-        if (options.gradients) grads.resize(static_cast<std::size_t>(count) * nc * D);
+        if (options.gradients && !kSingle) grads.resize(static_cast<std::size_t>(count) * nc * D);
         if (flagCapacity < static_cast<std::size_t>(count)) {
           flagStore.reset(new bool[static_cast<std::size_t>(count)]);
           flagCapacity = static_cast<std::size_t>(count);
         }
         bool* flags = flagStore.get();
-        kernel.evaluateMany(points.data() + begin, count, coeffs.data(),
-                            options.gradients ? grads.data() : nullptr, flags);
+        const Vec* at = points.data() + begin;
+        if constexpr (kSingle) {
+          if (options.gradients)
+            kernel.evaluateManyFloatGradients(at, count, coeffs.data(), storage.gradients, begin, flags);
+          else
+            kernel.evaluateMany(at, count, coeffs.data(), nullptr, flags);
+        } else {
+          kernel.evaluateMany(at, count, coeffs.data(), options.gradients ? grads.data() : nullptr, flags);
+        }
         std::size_t local = 0, localOutside = 0;
         for (int i = 0; i < count; ++i) {
           double* row = coeffs.data() + static_cast<std::size_t>(i) * nc;
@@ -79,10 +91,10 @@ void CageDeformer<D>::bindInto(Storage<Real>& storage, const CoordinateKernel<D>
             localOutside += winding < 0.5 - 1e-9 ? 1 : 0;
           if (flags[i] && options.interiorOnCage)
             method_->toInteriorLimit(rest, points[begin + std::size_t(i)], row);
-          storage.weights.setRow(begin + i, row);
           local += flags[i] ? 1 : 0;
         }
-        if (options.gradients)
+        storage.weights.setRows(begin, static_cast<std::size_t>(count), coeffs.data(), nc);
+        if (options.gradients && !kSingle)
           for (int k = 0; k < D; ++k)
             storage.gradients[k].setColumns(begin, static_cast<std::size_t>(count),
                                             grads.data() + static_cast<std::size_t>(k) * count,

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -554,6 +555,51 @@ TEST_CASE("green3d: evaluateMany matches evaluate point by point", "[green3d]") 
         CHECK(worstG <= 1e-13);
         CHECK(worstGrad <= gradTol);
       }
+    }
+  }
+}
+
+TEST_CASE("green3d: float gradients straight into tiles match evaluate()", "[green3d]") {
+  // The float pass (16 points at a time into 16-point tiles) against the double scalar path, for
+  // aligned and unaligned first rows (the latter through the default path) and partial tiles.
+  for (const auto& [name, cage] : cageFamily()) {
+    INFO(name);
+    const GreenCoordinates3D g(cage);
+    const std::size_t nc = std::size_t(g.numCoefficients());
+    const double diam = cageDiameter(cage);
+    const auto [lo, hi] = grownBox(cage, 0.3);
+    std::vector<glm::dvec3> pts = test::randomPointsInBox<3>(41, 53, lo, hi);
+    pts[3] = cage.vertices[1];                                                           // on the cage
+    pts[9] = (cage.vertices[cage.faces[2][0]] + cage.vertices[cage.faces[2][1]]) * 0.5;  // on an edge
+    pts[10] = pts[9] + glm::dvec3(1e-10, -2e-10, 3e-10) * diam;                           // near it
+    pts[20] = glm::dvec3(1e9, 2e8, -3e9) * diam;                                          // far
+    for (const auto& [first, count] : {std::pair<std::size_t, int>{0, 41}, {16, 16}, {32, 5}, {5, 13}}) {
+      INFO("first row " << first << ", " << count << " points");
+      const std::size_t rows = first + std::size_t(count) + 7;
+      std::array<GradientMatrix<float>, 3> grads;
+      for (auto& m : grads) m = GradientMatrix<float>(rows, nc);
+      std::vector<double> coeffs(std::size_t(count) * nc);
+      std::unique_ptr<bool[]> onCage(new bool[std::size_t(count)]);
+      g.evaluateManyFloatGradients(pts.data(), count, coeffs.data(), grads, first, onCage.get());
+      double worstCoeff = 0, worstGrad = 0;
+      for (int i = 0; i < count; ++i) {
+        std::vector<double> one(nc), oneGrads(nc * 3);
+        CHECK(g.evaluate(pts[std::size_t(i)], one.data(), oneGrads.data()) == onCage[std::size_t(i)]);
+        double scale = 1;
+        for (double v : oneGrads) scale = std::max(scale, std::abs(v));
+        for (std::size_t c = 0; c < nc; ++c) {
+          worstCoeff = std::max(worstCoeff, std::abs(coeffs[std::size_t(i) * nc + c] - one[c]) / (1 + std::abs(one[c])));
+          for (int k = 0; k < 3; ++k) {
+            const double got = grads[std::size_t(k)].get(first + std::size_t(i), c);
+            REQUIRE(std::isfinite(got));
+            worstGrad = std::max(worstGrad, std::abs(got - oneGrads[c * 3 + std::size_t(k)]) / scale);
+          }
+        }
+      }
+      // Float arithmetic over a face's ~20 terms: up to 4.6e-7 of the row's largest gradient seen
+      // (8 float ulps; rounding the stored value alone costs 6e-8).
+      CHECK(worstCoeff <= 1e-13);
+      CHECK(worstGrad <= 2e-6);
     }
   }
 }
