@@ -555,6 +555,20 @@ void MeanValueCoordinates3D::evaluateMany(const Vec* etas, int count, double* co
   CoordinateKernel<3>::evaluateMany(etas, count, coeffs, nullptr, onCage);
 }
 
+void MeanValueCoordinates3D::evaluateManyFloatGradients(const Vec* etas, int count, double* coeffs,
+                                                        std::array<GradientMatrix<float>, 3>& gradients,
+                                                        std::size_t firstRow, bool* onCage) const {
+  if (count <= 0) return;
+#if GC_MVC3D_AVX512
+  static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
+  if (hasAvx512 && nv_ > 0 && firstRow % 8 == 0) {
+    evaluateManyAvx512<true>(etas, count, coeffs, nullptr, onCage, &gradients, firstRow);
+    return;
+  }
+#endif
+  CoordinateKernel<3>::evaluateManyFloatGradients(etas, count, coeffs, gradients, firstRow, onCage);
+}
+
 #if GC_MVC3D_AVX512
 #pragma GCC push_options
 #pragma GCC target("avx512f")
@@ -680,7 +694,9 @@ void edgeStatesAvx512(const VertexState<double>* vertex, const std::array<int, 2
 
 template <bool Gradients>
 void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs,
-                                                double* grads, bool* onCage) const {
+                                                double* grads, bool* onCage,
+                                                std::array<GradientMatrix<float>, 3>* tiles,
+                                                std::size_t firstRow) const {
   const int nv = nv_, ne = int(edgeVerts_.size());
   // Per vertex r (x, y, z), d and w; per edge N (x, y, z) and q; each 8 points wide. With
   // gradients also grad w per vertex, grad q (x, y, z, in normalised units) and |N|^2 per edge, and
@@ -968,18 +984,30 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
         sz = _mm512_add_pd(sz, gwz[i]);
       }
       const __m512d invScaled = _mm512_mul_pd(inv, _mm512_set1_pd(1.0 / scale_));
-      // Gradient columns of `count` values (CoordinateKernel::evaluateMany's layout).
+      // Gradient columns of `count` values (CoordinateKernel::evaluateMany's layout), or floats
+      // into this batch's half of its 16-point tile (firstRow + first is a multiple of 8).
       const __mmask8 laneMask = __mmask8((1u << lanes) - 1u);
       double* column = grads + std::size_t(first);
       const std::size_t n = std::size_t(count);
+      float* tileColumns[3] = {nullptr, nullptr, nullptr};
+      std::size_t tileStride = 0;
+      if (tiles) {
+        const std::size_t row = firstRow + std::size_t(first), tile = row / 16;
+        tileStride = (*tiles)[0].tileRows(tile);
+        for (int k = 0; k < 3; ++k) tileColumns[k] = (*tiles)[k].tileColumn(tile, 0) + row % 16;
+      }
       for (int i = 0; i < nv; ++i) {
         const __m512d lambda = _mm512_mul_pd(w[i], inv);
         coeffRows.put(lambda);
-        double* g = column + std::size_t(3 * i) * n;
-        _mm512_mask_storeu_pd(g, laneMask, _mm512_mul_pd(_mm512_fnmadd_pd(lambda, sx, gwx[i]), invScaled));
-        _mm512_mask_storeu_pd(g + n, laneMask, _mm512_mul_pd(_mm512_fnmadd_pd(lambda, sy, gwy[i]), invScaled));
-        _mm512_mask_storeu_pd(g + 2 * n, laneMask,
-                              _mm512_mul_pd(_mm512_fnmadd_pd(lambda, sz, gwz[i]), invScaled));
+        const __m512d g[3] = {_mm512_mul_pd(_mm512_fnmadd_pd(lambda, sx, gwx[i]), invScaled),
+                              _mm512_mul_pd(_mm512_fnmadd_pd(lambda, sy, gwy[i]), invScaled),
+                              _mm512_mul_pd(_mm512_fnmadd_pd(lambda, sz, gwz[i]), invScaled)};
+        for (int k = 0; k < 3; ++k)
+          if (tiles)
+            _mm512_mask_storeu_ps(tileColumns[k] + std::size_t(i) * tileStride, laneMask,
+                                  _mm512_castps256_ps512(_mm512_maskz_cvtpd_ps(0xFF, g[k])));
+          else
+            _mm512_mask_storeu_pd(column + std::size_t(3 * i + k) * n, laneMask, g[k]);
       }
     }
     coeffRows.finish();
@@ -994,7 +1022,10 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
           values.resize(std::size_t(nv));
           gradRowValues.resize(gradRow);
           evaluateWith<Dual<3>>(etas[row], values.data(), gradRowValues.data());
-          for (std::size_t j = 0; j < gradRow; ++j) grads[j * std::size_t(count) + row] = gradRowValues[j];
+          if (tiles)
+            for (std::size_t j = 0; j < gradRow; ++j) (*tiles)[j % 3].set(firstRow + row, j / 3, gradRowValues[j]);
+          else
+            for (std::size_t j = 0; j < gradRow; ++j) grads[j * std::size_t(count) + row] = gradRowValues[j];
         }
       } else {
         onCage[row] = false;
@@ -1005,10 +1036,10 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
 
 // Instantiated here, under the target pragma: an implicit instantiation (from evaluateMany above)
 // would be compiled without AVX-512 where the build does not enable it globally.
-template void MeanValueCoordinates3D::evaluateManyAvx512<false>(const Vec*, int, double*, double*,
-                                                                bool*) const;
-template void MeanValueCoordinates3D::evaluateManyAvx512<true>(const Vec*, int, double*, double*,
-                                                               bool*) const;
+template void MeanValueCoordinates3D::evaluateManyAvx512<false>(
+    const Vec*, int, double*, double*, bool*, std::array<GradientMatrix<float>, 3>*, std::size_t) const;
+template void MeanValueCoordinates3D::evaluateManyAvx512<true>(
+    const Vec*, int, double*, double*, bool*, std::array<GradientMatrix<float>, 3>*, std::size_t) const;
 
 #pragma GCC pop_options
 #endif

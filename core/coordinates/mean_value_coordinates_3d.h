@@ -68,6 +68,12 @@ class MeanValueCoordinates3D final : public CoordinateKernel<3> {
   /// edge's line or beyond 4 diameters are redone by evaluate().
   void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const override;
 
+  /// evaluateMany() for a bind of single precision: the same double arithmetic, the gradients
+  /// rounded to float straight into their 16-point tiles (no buffer of doubles to copy from).
+  void evaluateManyFloatGradients(const Vec* etas, int count, double* coeffs,
+                                  std::array<GradientMatrix<float>, 3>& gradients, std::size_t firstRow,
+                                  bool* onCage) const override;
+
  private:
   /// Per-face constants; face edge k runs from corner k to corner k + 1, opposite corner k + 2.
   struct FaceData {
@@ -90,10 +96,12 @@ class MeanValueCoordinates3D final : public CoordinateKernel<3> {
   /// |rho|^-4, rho = (y - x) / M, M = max |x_k| (so nothing overflows).
   template <typename Real>
   void farField(const Real* x, double* coeffs, double* grads) const;
-  /// evaluateMany() on AVX-512; grads is written only when Gradients.
+  /// evaluateMany() on AVX-512; the gradients only when Gradients: into grads, or when tiles is
+  /// not null into rows firstRow.. of *tiles (firstRow a multiple of 8).
   template <bool Gradients>
-  void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads,
-                          bool* onCage) const;
+  void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage,
+                          std::array<GradientMatrix<float>, 3>* tiles = nullptr,
+                          std::size_t firstRow = 0) const;
 
   int nv_ = 0;
   std::vector<glm::dvec3> verts_;              // normalised: (v - centre_) / scale_
