@@ -68,15 +68,29 @@ class CoordinateKernel {
   /// count) of gradients[k] (d coeff / d eta_k, numCoefficients() columns): for a bind of single
   /// precision. A kernel may compute them in float arithmetic (float accuracy relative to the
   /// row's largest gradient, as their storage has); the coefficients stay double. This default
-  /// takes evaluateMany()'s double gradients.
+  /// takes evaluate()'s double gradients, a tile's points at a time, and writes each column's run
+  /// of them into the tile.
   virtual void evaluateManyFloatGradients(const Vec* etas, int count, double* coeffs,
                                           std::array<GradientMatrix<float>, D>& gradients,
                                           std::size_t firstRow, bool* onCage) const {
+    constexpr std::size_t kTile = GradientMatrix<float>::kTile;
+    const std::size_t nc = static_cast<std::size_t>(numCoefficients()), width = D * nc;
     const std::size_t n = static_cast<std::size_t>(count);
-    thread_local std::vector<double> grads;
-    grads.resize(n * D * static_cast<std::size_t>(numCoefficients()));
-    evaluateMany(etas, count, coeffs, grads.data(), onCage);
-    for (int k = 0; k < D; ++k) gradients[k].setColumns(firstRow, n, grads.data() + k * n, D * n);
+    thread_local std::vector<double> rows;
+    rows.resize(kTile * width);
+    for (std::size_t done = 0; done < n;) {
+      const std::size_t row = firstRow + done, t = row / kTile, offset = row % kTile;
+      const std::size_t m = std::min(n - done, gradients[0].tileRows(t) - offset);
+      for (std::size_t i = 0; i < m; ++i)
+        onCage[done + i] = evaluate(etas[done + i], coeffs + (done + i) * nc, rows.data() + i * width);
+      for (int k = 0; k < D; ++k)
+        for (std::size_t c = 0; c < nc; ++c) {
+          float* out = gradients[static_cast<std::size_t>(k)].tileColumn(t, c) + offset;
+          const double* in = rows.data() + c * D + static_cast<std::size_t>(k);
+          for (std::size_t i = 0; i < m; ++i) out[i] = static_cast<float>(in[i * width]);
+        }
+      done += m;
+    }
   }
 };
 

@@ -87,7 +87,7 @@ GreenCoordinates2D::GreenCoordinates2D(const Cage2& cage)
   }
   const std::size_t padded = (edges_.size() + kBlock - 1) / kBlock * kBlock;
   for (std::vector<double>* a :
-       {&soa_.ax, &soa_.ay, &soa_.bx, &soa_.by, &soa_.tx, &soa_.ty, &soa_.dx, &soa_.dy, &soa_.len})
+       {&soa_.ax, &soa_.ay, &soa_.bx, &soa_.by, &soa_.tx, &soa_.ty, &soa_.dx, &soa_.dy, &soa_.len, &soa_.invLen})
     a->assign(padded, 0.0);
   for (std::size_t i = 0; i < edges_.size(); ++i) {
     const Edge& e = edges_[i];
@@ -100,6 +100,7 @@ GreenCoordinates2D::GreenCoordinates2D(const Cage2& cage)
     soa_.dx[i] = e.dx;
     soa_.dy[i] = e.dy;
     soa_.len[i] = e.len;
+    soa_.invLen[i] = e.invLen;
   }
   const double diameter = cageDiameter(cage);
   diameter_ = diameter;
@@ -202,9 +203,11 @@ bool GreenCoordinates2D::fastPath(const Vec& eta, double* coeffs, double* grads)
   for (int start = 0; start < ne; start += kBlock) {
     // Angles, foot points and distances of kBlock edges; no calls, no branches: vectorises.
     double theta[kBlock], along[kBlock], dist[kBlock], r2aBlock[kBlock], r2bBlock[kBlock];
-    // With gradients: grad theta and grad (log r_b - log r_a) of each edge.
-    double gtxBlock[kGrad ? kBlock : 1], gtyBlock[kGrad ? kBlock : 1], glxBlock[kGrad ? kBlock : 1],
-        glyBlock[kGrad ? kBlock : 1];
+    // With gradients: each edge's gradient terms but those of log r_b - log r_a (L, from the
+    // scalar logs below): grad phi_b = gb - c n L, grad phi_a = ga + c n L, grad psi = gf + t L / (2 pi).
+    constexpr int kGradBlock = kGrad ? kBlock : 1;
+    double gbxBlock[kGradBlock], gbyBlock[kGradBlock], gaxBlock[kGradBlock], gayBlock[kGradBlock],
+        gfxBlock[kGradBlock], gfyBlock[kGradBlock];
     int near = 0;
     // (__restrict: the block arrays do not alias the edge data, which lets GCC vectorise at -O2.)
     const double* __restrict ax = &soa_.ax[start];
@@ -216,6 +219,7 @@ bool GreenCoordinates2D::fastPath(const Vec& eta, double* coeffs, double* grads)
     const double* __restrict dx = &soa_.dx[start];
     const double* __restrict dy = &soa_.dy[start];
     const double* __restrict len = &soa_.len[start];
+    const double* __restrict invLen = &soa_.invLen[start];
     for (int k = 0; k < kBlock; ++k) {
       const double pax = ax[k] - ex, pay = ay[k] - ey, pbx = bx[k] - ex, pby = by[k] - ey;
       const double r2a = pax * pax + pay * pay, r2b = pbx * pbx + pby * pby;
@@ -232,10 +236,15 @@ bool GreenCoordinates2D::fastPath(const Vec& eta, double* coeffs, double* grads)
         // (Infinite at a vertex on eta, or a padding edge at eta: such values are never used,
         // since the point is then near an edge and the block returns false, or the edge is padding.)
         const double ia = 1.0 / r2a, ib = 1.0 / r2b;
-        gtxBlock[k] = pby * ib - pay * ia;
-        gtyBlock[k] = pax * ia - pbx * ib;
-        glxBlock[k] = pax * ia - pbx * ib;
-        glyBlock[k] = pay * ia - pby * ib;
+        const double gtx = pby * ib - pay * ia, gty = pax * ia - pbx * ib;  // grad theta
+        const double glx = pax * ia - pbx * ib, gly = pay * ia - pby * ib;  // grad L
+        const double c = kInv2Pi * invLen[k];
+        gbxBlock[k] = c * (tx[k] * theta[k] + u * gtx + d * glx);
+        gbyBlock[k] = c * (ty[k] * theta[k] + u * gty + d * gly);
+        gaxBlock[k] = kInv2Pi * gtx - gbxBlock[k];
+        gayBlock[k] = kInv2Pi * gty - gbyBlock[k];
+        gfxBlock[k] = kInv2Pi * ty[k] * theta[k];  // n = (t_y, -t_x)
+        gfyBlock[k] = -kInv2Pi * tx[k] * theta[k];
       }
     }
     if (near) return false;
@@ -252,16 +261,14 @@ bool GreenCoordinates2D::fastPath(const Vec& eta, double* coeffs, double* grads)
         coeffs[e.a] += kInv2Pi * theta[k] - phiB;
         coeffs[nv + e.face] = -kInv2Pi * (l * lrb - u * lba - l + d * theta[k]);
         if constexpr (kGrad) {
-          // The gradients of accumulate(), from the block's grad theta and grad L.
-          const double nx = e.ty, ny = -e.tx;
-          const double gbx = c * (e.tx * theta[k] + u * gtxBlock[k] - nx * lba + d * glxBlock[k]);
-          const double gby = c * (e.ty * theta[k] + u * gtyBlock[k] - ny * lba + d * glyBlock[k]);
-          grads[2 * e.b] += gbx;
-          grads[2 * e.b + 1] += gby;
-          grads[2 * e.a] += kInv2Pi * gtxBlock[k] - gbx;
-          grads[2 * e.a + 1] += kInv2Pi * gtyBlock[k] - gby;
-          grads[2 * (nv + e.face)] = kInv2Pi * (e.tx * lba + nx * theta[k]);
-          grads[2 * (nv + e.face) + 1] = kInv2Pi * (e.ty * lba + ny * theta[k]);
+          // The gradients of accumulate(), from the block's terms and L.
+          const double cnx = c * e.ty, cny = -c * e.tx;  // c n
+          grads[2 * e.b] += gbxBlock[k] - cnx * lba;
+          grads[2 * e.b + 1] += gbyBlock[k] - cny * lba;
+          grads[2 * e.a] += gaxBlock[k] + cnx * lba;
+          grads[2 * e.a + 1] += gayBlock[k] + cny * lba;
+          grads[2 * (nv + e.face)] = gfxBlock[k] + kInv2Pi * e.tx * lba;
+          grads[2 * (nv + e.face) + 1] = gfyBlock[k] + kInv2Pi * e.ty * lba;
         }
       }
       lra = lrb;

@@ -73,7 +73,7 @@ class GreenCoordinates2D final : public CoordinateKernel<2> {
   static constexpr int kBlock = 32;
   /// Structure-of-arrays copy of edges_ for the vectorised loop (padding: zero-length edges).
   struct EdgeArrays {
-    std::vector<double> ax, ay, bx, by, tx, ty, dx, dy, len;
+    std::vector<double> ax, ay, bx, by, tx, ty, dx, dy, len, invLen;
   };
 
   std::vector<Vec> vertices_;

@@ -694,7 +694,6 @@ void GreenCoordinates3D::floatGradients16(const BatchLanes& L, float* const* col
   for (int v = 0; v < nv_; ++v) {
     const __mmask16 away = _mm512_cmp_ps_mask(L.fl[v], zero, _CMP_GT_OQ);
     invL[v] = _mm512_maskz_mov_ps(away, reciprocal(_mm512_mask_mov_ps(one, away, L.fl[v])));  // |A| -> 1 / |A|
-    gx[v] = gy[v] = gz[v] = zero;
   }
   for (int e = 0; e < ne_; ++e) {
     // As in batch8: grad I_e = (L / q) (A / |A| + B / |B|), grad Omega_e = (1 / |A| + 1 / |B|) / q (A x B).
@@ -751,7 +750,10 @@ void GreenCoordinates3D::floatGradients16(const BatchLanes& L, float* const* col
     gy[f.corner[2]] += ry;
     gz[f.corner[2]] += rz;
   }
-  for (int v = 0; v < nv_; ++v) store(std::size_t(v), gx[v], gy[v], gz[v]);
+  for (int v = 0; v < nv_; ++v) {
+    store(std::size_t(v), gx[v], gy[v], gz[v]);
+    gx[v] = gy[v] = gz[v] = zero;  // for the next pass (while the lines are at hand)
+  }
 }
 
 template <bool Gradients>
@@ -784,6 +786,7 @@ void GreenCoordinates3D::evaluateManyFloatAvx512(const Vec* etas, int count, dou
                                                  std::size_t firstRow, bool* onCage) const {
   const std::size_t nc = std::size_t(nv_) + std::size_t(nf_);
   const BatchLanes lanes(BatchMode::FloatInputs, std::size_t(nv_), std::size_t(ne_), std::size_t(nf_));
+  for (int v = 0; v < nv_; ++v) lanes.fgx[v] = lanes.fgy[v] = lanes.fgz[v] = _mm512_setzero_ps();  // (each pass zeroes them after)
   for (int first = 0; first < count; first += 16) {
     // Two batches of 8 in double (coefficients and the float pass's inputs), then the 16 points'
     // gradients in float, stored into their tile (firstRow + first starts one).

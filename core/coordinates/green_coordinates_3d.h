@@ -84,7 +84,8 @@ class GreenCoordinates3D final : public CoordinateKernel<3> {
   unsigned batch8(const Vec* etas, int count, int first, double* coeffs, double* grads, const BatchLanes& lanes,
                   int half) const;
   /// The float gradient pass over 16 points from batch8's float inputs: coefficient c's gradient
-  /// along axis k into columns[k] + c * stride, the lanes of mask.
+  /// along axis k into columns[k] + c * stride, the lanes of mask. The grad phi lanes are 0 on
+  /// entry and left 0.
   void floatGradients16(const BatchLanes& lanes, float* const* columns, std::size_t stride,
                         unsigned short mask) const;
   /// The AVX-512 batches of evaluateMany(), with or without gradients (grads ignored without).
