@@ -477,10 +477,22 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
                                     const BatchLanes& L, int half) const {
   constexpr bool Gradients = Mode == BatchMode::DoubleGradients;
   constexpr bool Floats = Mode == BatchMode::FloatInputs;
-  const std::size_t nc = std::size_t(nv_) + std::size_t(nf_), n = std::size_t(count);
-  __m512d *ax = L.ax, *ay = L.ay, *az = L.az, *al = L.al, *phi = L.phi, *ie = L.ie, *de = L.de;
-  __m512d *invL = L.invL, *gPhiX = L.gPhiX, *gPhiY = L.gPhiY, *gPhiZ = L.gPhiZ;
-  __m512d *gIx = L.gIx, *gIy = L.gIy, *gIz = L.gIz, *gOx = L.gOx, *gOy = L.gOy, *gOz = L.gOz;
+  // (__m512d may alias anything: sizes and pointers are copied into locals, or every lane store
+  // would make the loops load them again.)
+  const int nv = nv_, ne = ne_, nf = nf_;
+  const std::size_t nc = std::size_t(nv) + std::size_t(nf), n = std::size_t(count);
+  const glm::dvec3* const verts = verts_.data();
+  const std::array<int, 2>* const edgeVerts = edgeVerts_.data();
+  const glm::dvec3* const edgeVec = edgeVec_.data();
+  const double* const edgeLen = edgeLen_.data();
+  const FaceData* const faces = faces_.data();
+  __m512d *const ax = L.ax, *const ay = L.ay, *const az = L.az, *const al = L.al, *const phi = L.phi;
+  __m512d *const ie = L.ie, *const de = L.de, *const faceH = L.faceH, *const faceOmega = L.faceOmega;
+  __m512d *const invL = L.invL, *const gPhiX = L.gPhiX, *const gPhiY = L.gPhiY, *const gPhiZ = L.gPhiZ;
+  __m512d *const gIx = L.gIx, *const gIy = L.gIy, *const gIz = L.gIz;
+  __m512d *const gOx = L.gOx, *const gOy = L.gOy, *const gOz = L.gOz;
+  __m512 *const fx = L.fx, *const fy = L.fy, *const fz = L.fz, *const fl = L.fl, *const fq = L.fq;
+  __m512 *const fi = L.fi, *const fh = L.fh, *const fOmega = L.fOmega;
   const __m512d zero = _mm512_setzero_pd();
   const __m512d one = _mm512_set1_pd(1.0);
   const __m512d tol = _mm512_set1_pd(onCageTol_);
@@ -506,10 +518,10 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
   }
   const __m512d ex = _mm512_load_pd(px), ey = _mm512_load_pd(py), ez = _mm512_load_pd(pz);
   unsigned redoMask = 0;  // lanes close to an edge or on the cage: redone by the scalar path
-  for (int v = 0; v < nv_; ++v) {
-    const __m512d x = _mm512_set1_pd(verts_[v].x) - ex;
-    const __m512d y = _mm512_set1_pd(verts_[v].y) - ey;
-    const __m512d z = _mm512_set1_pd(verts_[v].z) - ez;
+  for (int v = 0; v < nv; ++v) {
+    const __m512d x = _mm512_set1_pd(verts[v].x) - ex;
+    const __m512d y = _mm512_set1_pd(verts[v].y) - ey;
+    const __m512d z = _mm512_set1_pd(verts[v].z) - ez;
     ax[v] = x;
     ay[v] = y;
     az[v] = z;
@@ -521,24 +533,24 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
       gPhiX[v] = gPhiY[v] = gPhiZ[v] = zero;
     }
     if constexpr (Floats) {
-      storeHalf(L.fx + v, half, x);
-      storeHalf(L.fy + v, half, y);
-      storeHalf(L.fz + v, half, z);
-      storeHalf(L.fl + v, half, al[v]);
+      storeHalf(fx + v, half, x);
+      storeHalf(fy + v, half, y);
+      storeHalf(fz + v, half, z);
+      storeHalf(fl + v, half, al[v]);
     }
   }
-  for (int e = 0; e < ne_; ++e) {
-    const int a = edgeVerts_[e][0], b = edgeVerts_[e][1];
+  for (int e = 0; e < ne; ++e) {
+    const int a = edgeVerts[e][0], b = edgeVerts[e][1];
     const __m512d dot = ax[a] * ax[b] + ay[a] * ay[b] + az[a] * az[b];
     const __m512d ll = al[a] * al[b];
-    const __m512d gx = _mm512_set1_pd(edgeVec_[e].x), gy = _mm512_set1_pd(edgeVec_[e].y),
-                  gz = _mm512_set1_pd(edgeVec_[e].z);
+    const __m512d gx = _mm512_set1_pd(edgeVec[e].x), gy = _mm512_set1_pd(edgeVec[e].y),
+                  gz = _mm512_set1_pd(edgeVec[e].z);
     const __m512d cx = ay[a] * gz - az[a] * gy;
     const __m512d cy = az[a] * gx - ax[a] * gz;
     const __m512d cz = ax[a] * gy - ay[a] * gx;
     const __mmask8 apart = _mm512_cmp_pd_mask(dot, zero, _CMP_LT_OQ);
     const __m512d q = _mm512_mask_div_pd(ll + dot, apart, cx * cx + cy * cy + cz * cz, ll - dot);
-    const __m512d len = _mm512_set1_pd(edgeLen_[e]);
+    const __m512d len = _mm512_set1_pd(edgeLen[e]);
     const __m512d t = len * (al[a] + al[b] + len);
     const __mmask8 ok = _mm512_cmp_pd_mask(q, tiny * t, _CMP_GT_OQ);
     const __m512d safeQ = _mm512_mask_mov_pd(one, ok, q);
@@ -561,14 +573,14 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
       gOy[e] = sO * cy;
       gOz[e] = sO * cz;
     }
-    if constexpr (Floats) storeHalf(L.fq + e, half, _mm512_maskz_mov_pd(ok, q));
+    if constexpr (Floats) storeHalf(fq + e, half, _mm512_maskz_mov_pd(ok, q));
   }
-  for (int e = 0; e < ne_; ++e) {
+  for (int e = 0; e < ne; ++e) {
     ie[e] = _ZGVeN8v_log1p(ie[e]);
-    if constexpr (Floats) storeHalf(L.fi + e, half, ie[e]);
+    if constexpr (Floats) storeHalf(fi + e, half, ie[e]);
   }
-  for (int j = 0; j < nf_; ++j) {
-    const FaceData& f = faces_[j];
+  for (int j = 0; j < nf; ++j) {
+    const FaceData& f = faces[j];
     const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
     const __m512d nx = _mm512_set1_pd(f.n.x), ny = _mm512_set1_pd(f.n.y), nz = _mm512_set1_pd(f.n.z);
     const __m512d l0 = al[i0], l1 = al[i1], l2 = al[i2];
@@ -590,18 +602,18 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
     if (planar)
       for (int l = 0; l < lanes; ++l)
         if (((planar >> l) & 1u) && faceDistance2(etas[first + l], j) <= onCageTol_ * onCageTol_) redoMask |= 1u << l;
-    L.faceH[j] = h;
-    L.faceOmega[j] = _ZGVeN8vv_atan2(num, den) * _mm512_set1_pd(2.0);
+    faceH[j] = h;
+    faceOmega[j] = _ZGVeN8vv_atan2(num, den) * _mm512_set1_pd(2.0);
     if constexpr (Floats) {
-      storeHalf(L.fh + j, half, h);
-      storeHalf(L.fOmega + j, half, L.faceOmega[j]);
+      storeHalf(fh + j, half, h);
+      storeHalf(fOmega + j, half, faceOmega[j]);
     }
   }
-  for (int j = 0; j < nf_; ++j) {
-    const FaceData& f = faces_[j];
+  for (int j = 0; j < nf; ++j) {
+    const FaceData& f = faces[j];
     const int i0 = f.corner[0], i1 = f.corner[1], i2 = f.corner[2];
     const __m512d nx = _mm512_set1_pd(f.n.x), ny = _mm512_set1_pd(f.n.y), nz = _mm512_set1_pd(f.n.z);
-    const __m512d h = L.faceH[j], omega = L.faceOmega[j];
+    const __m512d h = faceH[j], omega = faceOmega[j];
     const __m512d i[3] = {ie[f.edge[0]], ie[f.edge[1]], ie[f.edge[2]]};
     const int ic[3] = {i0, i1, i2};
     __m512d psi = -h * omega;
@@ -612,7 +624,7 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
       psi += d * i[k];
     }
     _mm512_store_pd(lane, psi * inv4Pi);
-    for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + nv_ + j] = lane[l];
+    for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + std::size_t(nv + j)] = lane[l];
     __m512d gamma[3], sum[3];
     for (int k = 0; k < 3; ++k) {
       const int v = ic[(k + 1) % 3];
@@ -639,7 +651,7 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
         qy -= i[e] * _mm512_set1_pd(f.m[e].y);
         qz -= i[e] * _mm512_set1_pd(f.m[e].z);
       }
-      storeGradient(grads, n, first, lanes, std::size_t(nv_) + j, qx * inv4Pi, qy * inv4Pi, qz * inv4Pi);
+      storeGradient(grads, n, first, lanes, std::size_t(nv + j), qx * inv4Pi, qy * inv4Pi, qz * inv4Pi);
       // Corners 0 and 1 in full; corner 2 from them, since the hats sum to 1 (the gamma_k sum
       // to 1, the beta_k, c[k][e] and sum[k] to 0): the face's three gPhi sum to gOmega.
       const int e0 = f.edge[0], e1 = f.edge[1], e2 = f.edge[2];
@@ -665,7 +677,7 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
       gPhiZ[i2] += rz;
     }
   }
-  for (int v = 0; v < nv_; ++v) {
+  for (int v = 0; v < nv; ++v) {
     _mm512_store_pd(lane, phi[v] * inv4Pi);
     for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + v] = lane[l];
     if constexpr (Gradients)
@@ -676,81 +688,101 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
 
 void GreenCoordinates3D::floatGradients16(const BatchLanes& L, float* const* columns, std::size_t stride,
                                           unsigned short mask) const {
+  // (__m512 may alias anything: the sizes, pointers and indices are copied into locals and each
+  // face loads all it needs before it stores, or every store would make them be loaded again.)
+  const int nv = nv_, ne = ne_, nf = nf_;
   const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
   const __m512 inv4Pi = _mm512_set1_ps(float(kInv4Pi));
   // A full tile's column is one cache line: streamed past the cache when aligned (the gradients
   // are not read back during the bind, and a plain store would first read the line from memory).
   bool stream = mask == 0xFFFF && stride == 16;
   for (int k = 0; k < 3; ++k) stream = stream && reinterpret_cast<std::uintptr_t>(columns[k]) % 64 == 0;
+  float* const out[3] = {columns[0], columns[1], columns[2]};
   auto store = [&](std::size_t c, __m512 x, __m512 y, __m512 z) {
     const __m512 v[3] = {x * inv4Pi, y * inv4Pi, z * inv4Pi};
     for (int k = 0; k < 3; ++k)
       if (stream)
-        _mm512_stream_ps(columns[k] + c * stride, v[k]);
+        _mm512_stream_ps(out[k] + c * stride, v[k]);
       else
-        _mm512_mask_storeu_ps(columns[k] + c * stride, mask, v[k]);
+        _mm512_mask_storeu_ps(out[k] + c * stride, mask, v[k]);
   };
-  __m512 *fx = L.fx, *fy = L.fy, *fz = L.fz, *invL = L.fl, *gx = L.fgx, *gy = L.fgy, *gz = L.fgz;
-  for (int v = 0; v < nv_; ++v) {
-    const __mmask16 away = _mm512_cmp_ps_mask(L.fl[v], zero, _CMP_GT_OQ);
-    invL[v] = _mm512_maskz_mov_ps(away, reciprocal(_mm512_mask_mov_ps(one, away, L.fl[v])));  // |A| -> 1 / |A|
+  __m512 *const fx = L.fx, *const fy = L.fy, *const fz = L.fz, *const invL = L.fl;
+  __m512 *const gx = L.fgx, *const gy = L.fgy, *const gz = L.fgz;
+  __m512 *const fq = L.fq, *const fi = L.fi, *const fh = L.fh, *const fOmega = L.fOmega;
+  __m512 *const gI[3] = {L.fIx, L.fIy, L.fIz}, *const gO[3] = {L.fOx, L.fOy, L.fOz};
+  const std::array<int, 2>* const edgeVerts = edgeVerts_.data();
+  const EdgeFloats* const edgesF = edgesF_.data();
+  const FaceData* const faces = faces_.data();
+  const FaceFloats* const facesF = facesF_.data();
+  for (int v = 0; v < nv; ++v) {
+    const __m512 l = invL[v];  // |A| -> 1 / |A|
+    const __mmask16 away = _mm512_cmp_ps_mask(l, zero, _CMP_GT_OQ);
+    invL[v] = _mm512_maskz_mov_ps(away, reciprocal(_mm512_mask_mov_ps(one, away, l)));
   }
-  for (int e = 0; e < ne_; ++e) {
+  for (int e = 0; e < ne; ++e) {
     // As in batch8: grad I_e = (L / q) (A / |A| + B / |B|), grad Omega_e = (1 / |A| + 1 / |B|) / q (A x B).
-    const int a = edgeVerts_[e][0], b = edgeVerts_[e][1];
-    const EdgeFloats& g = edgesF_[e];
-    const __mmask16 ok = _mm512_cmp_ps_mask(L.fq[e], zero, _CMP_GT_OQ);
-    const __m512 invQ = _mm512_maskz_mov_ps(ok, reciprocal(_mm512_mask_mov_ps(one, ok, L.fq[e])));
-    const __m512 sI = _mm512_set1_ps(g.length) * invQ;
-    L.fIx[e] = sI * (fx[a] * invL[a] + fx[b] * invL[b]);
-    L.fIy[e] = sI * (fy[a] * invL[a] + fy[b] * invL[b]);
-    L.fIz[e] = sI * (fz[a] * invL[a] + fz[b] * invL[b]);
-    const __m512 sO = (invL[a] + invL[b]) * invQ;
+    const int a = edgeVerts[e][0], b = edgeVerts[e][1];
+    const EdgeFloats g = edgesF[e];
+    const __m512 q = fq[e], ax = fx[a], ay = fy[a], az = fz[a], ia = invL[a], ib = invL[b];
+    const __m512 ux = ax * ia + fx[b] * ib, uy = ay * ia + fy[b] * ib, uz = az * ia + fz[b] * ib;
+    const __mmask16 ok = _mm512_cmp_ps_mask(q, zero, _CMP_GT_OQ);
+    const __m512 invQ = _mm512_maskz_mov_ps(ok, reciprocal(_mm512_mask_mov_ps(one, ok, q)));
+    const __m512 sI = _mm512_set1_ps(g.length) * invQ, sO = (ia + ib) * invQ;
     const __m512 ex = _mm512_set1_ps(g.vec[0]), ey = _mm512_set1_ps(g.vec[1]), ez = _mm512_set1_ps(g.vec[2]);
-    L.fOx[e] = sO * (fy[a] * ez - fz[a] * ey);
-    L.fOy[e] = sO * (fz[a] * ex - fx[a] * ez);
-    L.fOz[e] = sO * (fx[a] * ey - fy[a] * ex);
+    gI[0][e] = sI * ux;
+    gI[1][e] = sI * uy;
+    gI[2][e] = sI * uz;
+    gO[0][e] = sO * (ay * ez - az * ey);
+    gO[1][e] = sO * (az * ex - ax * ez);
+    gO[2][e] = sO * (ax * ey - ay * ex);
   }
-  for (int j = 0; j < nf_; ++j) {
+  for (int j = 0; j < nf; ++j) {
     // As batch8's double gradients, from float inputs.
-    const FaceData& f = faces_[j];
-    const FaceFloats& c = facesF_[j];
-    const int e0 = f.edge[0], e1 = f.edge[1], e2 = f.edge[2];
-    const __m512 h = L.fh[j], omega = L.fOmega[j];
-    const __m512 i0 = L.fi[e0], i1 = L.fi[e1], i2 = L.fi[e2];
-    const __m512 s0 = _mm512_set1_ps(c.edgeDir[0]), s1 = _mm512_set1_ps(c.edgeDir[1]),
-                 s2 = _mm512_set1_ps(c.edgeDir[2]);
-    const __m512 gox = s0 * L.fOx[e0] + s1 * L.fOx[e1] + s2 * L.fOx[e2];
-    const __m512 goy = s0 * L.fOy[e0] + s1 * L.fOy[e1] + s2 * L.fOy[e2];
-    const __m512 goz = s0 * L.fOz[e0] + s1 * L.fOz[e1] + s2 * L.fOz[e2];
-    const __m512 nx = _mm512_set1_ps(c.n[0]), ny = _mm512_set1_ps(c.n[1]), nz = _mm512_set1_ps(c.n[2]);
-    auto m = [&c](int e, int d) { return _mm512_set1_ps(c.m[e][d]); };
-    store(std::size_t(nv_) + j, nx * omega - (i0 * m(0, 0) + i1 * m(1, 0) + i2 * m(2, 0)),
-          ny * omega - (i0 * m(0, 1) + i1 * m(1, 1) + i2 * m(2, 1)),
-          nz * omega - (i0 * m(0, 2) + i1 * m(1, 2) + i2 * m(2, 2)));
-    __m512 rx = gox, ry = goy, rz = goz;
-    for (int k = 0; k < 2; ++k) {
-      const int corner = f.corner[k], v = f.corner[k + 1];
-      const __m512 bx = _mm512_set1_ps(c.beta[k][0]), by = _mm512_set1_ps(c.beta[k][1]),
-                   bz = _mm512_set1_ps(c.beta[k][2]);
-      const __m512 c0 = _mm512_set1_ps(c.c[k][0]), c1 = _mm512_set1_ps(c.c[k][1]), c2 = _mm512_set1_ps(c.c[k][2]);
-      const __m512 gamma = -(bx * fx[v] + by * fy[v] + bz * fz[v]);
-      const __m512 sum = c0 * i0 + c1 * i1 + c2 * i2;
-      const __m512 tx = bx * omega + gamma * gox + nx * sum - h * (c0 * L.fIx[e0] + c1 * L.fIx[e1] + c2 * L.fIx[e2]);
-      const __m512 ty = by * omega + gamma * goy + ny * sum - h * (c0 * L.fIy[e0] + c1 * L.fIy[e1] + c2 * L.fIy[e2]);
-      const __m512 tz = bz * omega + gamma * goz + nz * sum - h * (c0 * L.fIz[e0] + c1 * L.fIz[e1] + c2 * L.fIz[e2]);
-      gx[corner] += tx;
-      gy[corner] += ty;
-      gz[corner] += tz;
-      rx -= tx;
-      ry -= ty;
-      rz -= tz;
+    const FaceData& f = faces[j];
+    const FaceFloats c = facesF[j];
+    const int edge[3] = {f.edge[0], f.edge[1], f.edge[2]};
+    const int corner[3] = {f.corner[0], f.corner[1], f.corner[2]};
+    const __m512 h = fh[j], omega = fOmega[j];
+    const __m512 i[3] = {fi[edge[0]], fi[edge[1]], fi[edge[2]]};
+    __m512 go[3], psi[3], acc[3][3], vert[2][3];
+    for (int d = 0; d < 3; ++d) {
+      go[d] = _mm512_set1_ps(c.edgeDir[0]) * gO[d][edge[0]] + _mm512_set1_ps(c.edgeDir[1]) * gO[d][edge[1]] +
+              _mm512_set1_ps(c.edgeDir[2]) * gO[d][edge[2]];
+      psi[d] = _mm512_set1_ps(c.n[d]) * omega -
+               (i[0] * _mm512_set1_ps(c.m[0][d]) + i[1] * _mm512_set1_ps(c.m[1][d]) + i[2] * _mm512_set1_ps(c.m[2][d]));
     }
-    gx[f.corner[2]] += rx;
-    gy[f.corner[2]] += ry;
-    gz[f.corner[2]] += rz;
+    for (int k = 0; k < 3; ++k) {
+      acc[k][0] = gx[corner[k]];
+      acc[k][1] = gy[corner[k]];
+      acc[k][2] = gz[corner[k]];
+    }
+    for (int k = 0; k < 2; ++k) {
+      vert[k][0] = fx[corner[k + 1]];
+      vert[k][1] = fy[corner[k + 1]];
+      vert[k][2] = fz[corner[k + 1]];
+    }
+    __m512 r[3] = {go[0], go[1], go[2]};
+    for (int k = 0; k < 2; ++k) {
+      const __m512 c0 = _mm512_set1_ps(c.c[k][0]), c1 = _mm512_set1_ps(c.c[k][1]), c2 = _mm512_set1_ps(c.c[k][2]);
+      const __m512 gamma = -(_mm512_set1_ps(c.beta[k][0]) * vert[k][0] + _mm512_set1_ps(c.beta[k][1]) * vert[k][1] +
+                             _mm512_set1_ps(c.beta[k][2]) * vert[k][2]);
+      const __m512 sum = c0 * i[0] + c1 * i[1] + c2 * i[2];
+      for (int d = 0; d < 3; ++d) {
+        const __m512 t = _mm512_set1_ps(c.beta[k][d]) * omega + gamma * go[d] + _mm512_set1_ps(c.n[d]) * sum -
+                         h * (c0 * gI[d][edge[0]] + c1 * gI[d][edge[1]] + c2 * gI[d][edge[2]]);
+        acc[k][d] += t;
+        r[d] -= t;
+      }
+    }
+    for (int d = 0; d < 3; ++d) acc[2][d] += r[d];
+    for (int k = 0; k < 3; ++k) {
+      gx[corner[k]] = acc[k][0];
+      gy[corner[k]] = acc[k][1];
+      gz[corner[k]] = acc[k][2];
+    }
+    store(std::size_t(nv) + j, psi[0], psi[1], psi[2]);
   }
-  for (int v = 0; v < nv_; ++v) {
+  for (int v = 0; v < nv; ++v) {
     store(std::size_t(v), gx[v], gy[v], gz[v]);
     gx[v] = gy[v] = gz[v] = zero;  // for the next pass (while the lines are at hand)
   }
