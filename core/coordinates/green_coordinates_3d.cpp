@@ -87,6 +87,26 @@ GreenCoordinates3D::GreenCoordinates3D(const Cage3& cage)
     f.edgeDir[half[i].k] = cage.faces[half[i].face][half[i].k] == half[i].lo ? 1.0 : -1.0;
   }
   ne_ = int(edgeVerts_.size());
+  // Edges renumbered in order of first use by the faces: the face loops then find a face's edges
+  // near those of the faces before it (for large cages the per-edge lanes outgrow the cache).
+  std::vector<int> renumber(edgeVerts_.size(), -1);
+  int next = 0;
+  for (FaceData& f : faces_)
+    for (int& e : f.edge) {
+      if (renumber[std::size_t(e)] < 0) renumber[std::size_t(e)] = next++;
+      e = renumber[std::size_t(e)];
+    }
+  std::vector<std::array<int, 2>> verts(edgeVerts_.size());
+  std::vector<glm::dvec3> vecs(edgeVerts_.size());
+  std::vector<double> lens(edgeVerts_.size());
+  for (std::size_t e = 0; e < renumber.size(); ++e) {
+    verts[std::size_t(renumber[e])] = edgeVerts_[e];
+    vecs[std::size_t(renumber[e])] = edgeVec_[e];
+    lens[std::size_t(renumber[e])] = edgeLen_[e];
+  }
+  edgeVerts_ = std::move(verts);
+  edgeVec_ = std::move(vecs);
+  edgeLen_ = std::move(lens);
 
   for (int j = 0; j < nf_; ++j) {
     FaceData& f = faces_[j];
@@ -400,7 +420,8 @@ extern "C" __m512d _ZGVeN8vv_atan2(__m512d, __m512d);
 /// I_e and A.B per edge, h and Omega per face; with double gradients also 1 / |A| and grad phi per
 /// vertex, grad I_e and the Biot-Savart term grad Omega_e per edge. Float, 16 points (two batches
 /// of 8, for the float gradient pass): A and |A| (then 1 / |A|) and grad phi per vertex; q (0 where
-/// I_e is dropped), I_e, grad I_e and grad Omega_e per edge; h and Omega per face.
+/// I_e is dropped; then the z of grad Omega_e), I_e, grad I_e and grad Omega_e per edge; h and
+/// Omega per face.
 struct GreenCoordinates3D::BatchLanes {
   __m512d *ax, *ay, *az, *al, *phi, *invL, *gPhiX, *gPhiY, *gPhiZ;
   __m512d *ie, *de, *gIx, *gIy, *gIz, *gOx, *gOy, *gOz;
@@ -413,7 +434,7 @@ struct GreenCoordinates3D::BatchLanes {
   BatchLanes(BatchMode mode, std::size_t nv, std::size_t ne, std::size_t nf) {
     const bool grads = mode == BatchMode::DoubleGradients, floats = mode == BatchMode::FloatInputs;
     const std::size_t total = (grads ? 9 : 5) * nv + (grads ? 8 : 2) * ne + 2 * nf +
-                              (floats ? 7 * nv + 8 * ne + 2 * nf : 0);
+                              (floats ? 7 * nv + 7 * ne + 2 * nf : 0);
     __m512d* next = reinterpret_cast<__m512d*>(threadLaneBuffer(8 * total));
     auto take = [&next](std::size_t count) {
       __m512d* p = next;
@@ -430,8 +451,9 @@ struct GreenCoordinates3D::BatchLanes {
     const std::size_t fv = floats ? nv : 0, fe = floats ? ne : 0, ff = floats ? nf : 0;
     fx = takeF(fv), fy = takeF(fv), fz = takeF(fv), fl = takeF(fv);
     fgx = takeF(fv), fgy = takeF(fv), fgz = takeF(fv);
-    fq = takeF(fe), fi = takeF(fe), fIx = takeF(fe), fIy = takeF(fe), fIz = takeF(fe);
+    fi = takeF(fe), fIx = takeF(fe), fIy = takeF(fe), fIz = takeF(fe);
     fOx = takeF(fe), fOy = takeF(fe), fOz = takeF(fe);
+    fq = fOz;  // read by the float pass's edge loop before it writes grad Omega_e
     fh = takeF(ff), fOmega = takeF(ff);
   }
 };
