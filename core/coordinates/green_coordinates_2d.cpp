@@ -5,7 +5,15 @@
 #include <cmath>
 #include <type_traits>
 
+#include "core/coordinates/lane_buffer.h"
 #include "core/geometry/cage_2d_topology.h"
+
+#if defined(__x86_64__) && defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__)
+#if __GLIBC_PREREQ(2, 35)
+#define GC_GREEN2D_AVX512 1
+#include <immintrin.h>
+#endif
+#endif
 
 namespace gc {
 
@@ -305,5 +313,239 @@ bool GreenCoordinates2D::evaluate(const Vec& eta, double* coeffs, double* grads)
   const bool wide = wideCage_ || !(std::fabs(eta.x) < wideLimit_ && std::fabs(eta.y) < wideLimit_);
   return wide ? dispatch<long double>(eta, coeffs, grads) : dispatch<double>(eta, coeffs, grads);
 }
+
+namespace {
+#if GC_GREEN2D_AVX512
+bool hasAvx512() {
+  static const bool has = __builtin_cpu_supports("avx512f");
+  return has;
+}
+#endif
+}  // namespace
+
+void GreenCoordinates2D::evaluateMany(const Vec* etas, int count, double* coeffs, double* grads,
+                                      bool* onCage) const {
+  if (count <= 0) return;
+#if GC_GREEN2D_AVX512
+  if (hasAvx512() && !wideCage_ && diameter_ > 0) {
+    if (grads)
+      evaluateManyAvx512<true>(etas, count, coeffs, grads, nullptr, 0, onCage);
+    else
+      evaluateManyAvx512<false>(etas, count, coeffs, nullptr, nullptr, 0, onCage);
+    return;
+  }
+#endif
+  CoordinateKernel<2>::evaluateMany(etas, count, coeffs, grads, onCage);
+}
+
+void GreenCoordinates2D::evaluateManyFloatGradients(const Vec* etas, int count, double* coeffs,
+                                                    std::array<GradientMatrix<float>, 2>& gradients,
+                                                    std::size_t firstRow, bool* onCage) const {
+  if (count <= 0) return;
+#if GC_GREEN2D_AVX512
+  if (hasAvx512() && !wideCage_ && diameter_ > 0 && firstRow % 8 == 0) {
+    evaluateManyAvx512<true>(etas, count, coeffs, nullptr, &gradients, firstRow, onCage);
+    return;
+  }
+#endif
+  CoordinateKernel<2>::evaluateManyFloatGradients(etas, count, coeffs, gradients, firstRow, onCage);
+}
+
+#if GC_GREEN2D_AVX512
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+
+// glibc libmvec (>= 2.35), AVX-512 variants: 8 doubles per call, a few ulp.
+extern "C" __m512d _ZGVeN8v_log(__m512d);
+extern "C" __m512d _ZGVeN8vv_atan2(__m512d, __m512d);
+
+template <bool Gradients>
+void GreenCoordinates2D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads,
+                                            std::array<GradientMatrix<float>, 2>* tiles, std::size_t firstRow,
+                                            bool* onCage) const {
+  // (Sizes and pointers in locals: __m512d may alias anything.)
+  const int nv = numVertices_, nf = numFaces_;
+  const std::size_t nc = std::size_t(nv) + std::size_t(nf), n = std::size_t(count);
+  const Vec* const verts = vertices_.data();
+  const Edge* const edges = edges_.data();
+  const int ne = int(edges_.size());
+  // Per vertex, 8 points wide: p = v - eta (x, y), r^2, log r and phi; with gradients also 1 / r^2
+  // and grad phi (x, y). Per edge theta (the library calls run in loops of their own, so that the
+  // arithmetic keeps its values in registers).
+  const std::size_t perVertex = Gradients ? 8 : 5;
+  __m512d* const px =
+      reinterpret_cast<__m512d*>(threadLaneBuffer(8 * (perVertex * std::size_t(nv) + std::size_t(ne))));
+  __m512d *const py = px + nv, *const r2 = py + nv, *const lr = r2 + nv, *const phi = lr + nv;
+  __m512d* const angle = phi + nv;
+  __m512d *const ir = angle + ne, *const gx = ir + nv, *const gy = gx + nv;  // (with gradients)
+  const double farDistance = kFarDiameters * diameter_, far2 = farDistance * farDistance;
+  const __m512d tol = _mm512_set1_pd(tol_), tol2 = _mm512_set1_pd(tol_ * tol_);
+  const __m512d zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5), inv2Pi = _mm512_set1_pd(kInv2Pi);
+  alignas(64) double lane[8];
+  for (int first = 0; first < count; first += 8) {
+    const int lanes = std::min(8, count - first);
+    const __mmask8 laneMask = __mmask8((1u << lanes) - 1u);
+    // Where the gradients of this batch go: columns of count doubles, or this batch's half of
+    // its float tile.
+    float* tileColumns[2] = {nullptr, nullptr};
+    std::size_t tileStride = 0;
+    if (tiles) {
+      const std::size_t row = firstRow + std::size_t(first), tile = row / 16;
+      tileStride = (*tiles)[0].tileRows(tile);
+      for (int k = 0; k < 2; ++k) tileColumns[k] = (*tiles)[k].tileColumn(tile, 0) + row % 16;
+      // The tile's lines, fetched for writing while the batch computes (its stores, half a line
+      // each, would otherwise wait for them).
+      if (row % 16 == 0)
+        for (std::size_t c = 0; c < nc; ++c)
+          for (int k = 0; k < 2; ++k) _mm_prefetch(reinterpret_cast<const char*>(tileColumns[k] + c * tileStride), _MM_HINT_ET0);
+    }
+    auto storeGradient = [&](std::size_t c, __m512d x, __m512d y) {
+      if (tiles) {
+        _mm512_mask_storeu_ps(tileColumns[0] + c * tileStride, laneMask,
+                              _mm512_castps256_ps512(_mm512_maskz_cvtpd_ps(0xFF, x)));
+        _mm512_mask_storeu_ps(tileColumns[1] + c * tileStride, laneMask,
+                              _mm512_castps256_ps512(_mm512_maskz_cvtpd_ps(0xFF, y)));
+      } else {
+        _mm512_mask_storeu_pd(grads + (2 * c) * n + std::size_t(first), laneMask, x);
+        _mm512_mask_storeu_pd(grads + (2 * c + 1) * n + std::size_t(first), laneMask, y);
+      }
+    };
+    auto storeCoefficient = [&](std::size_t c, __m512d v) {
+      _mm512_store_pd(lane, v);
+      for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + c] = lane[l];
+    };
+    // Lanes far away, beyond the double range or not finite: redone by evaluate() (kept finite
+    // here at the centre).
+    alignas(64) double ex[8], ey[8];
+    unsigned redo = 0;
+    for (int l = 0; l < 8; ++l) {
+      const Vec& p = etas[first + std::min(l, lanes - 1)];
+      const Vec off = p - centre_;
+      const bool inRange = std::fabs(p.x) < wideLimit_ && std::fabs(p.y) < wideLimit_ && glm::dot(off, off) <= far2;
+      ex[l] = inRange ? p.x : centre_.x;
+      ey[l] = inRange ? p.y : centre_.y;
+      redo |= inRange ? 0u : 1u << l;
+    }
+    const __m512d x = _mm512_load_pd(ex), y = _mm512_load_pd(ey);
+    for (int v = 0; v < nv; ++v) {
+      const __m512d pvx = _mm512_set1_pd(verts[v].x) - x, pvy = _mm512_set1_pd(verts[v].y) - y;
+      const __m512d rr = pvx * pvx + pvy * pvy;
+      redo |= _mm512_cmp_pd_mask(rr, tol2, _CMP_LE_OQ);  // at a vertex
+      px[v] = pvx;
+      py[v] = pvy;
+      r2[v] = rr;
+      phi[v] = zero;
+      if constexpr (Gradients) {
+        // (1 / r^2 = inf at a vertex: such lanes are redone.)
+        ir[v] = _mm512_div_pd(_mm512_set1_pd(1.0), rr);
+        gx[v] = gy[v] = zero;
+      }
+    }
+    for (int v = 0; v < nv; ++v) lr[v] = half * _ZGVeN8v_log(r2[v]);
+    for (int k = 0; k < ne; ++k) {
+      // theta from the cross product of the nearer of p_a, p_b with v_b - v_a (as accumulate()).
+      const Edge& e = edges[k];
+      const int a = e.a, b = e.b;
+      const __mmask8 bNearer = _mm512_cmp_pd_mask(r2[b], r2[a], _CMP_LT_OQ);
+      const __m512d qx = _mm512_mask_mov_pd(px[a], bNearer, px[b]), qy = _mm512_mask_mov_pd(py[a], bNearer, py[b]);
+      angle[k] = _ZGVeN8vv_atan2(qx * _mm512_set1_pd(e.dy) - qy * _mm512_set1_pd(e.dx),
+                                 px[a] * px[b] + py[a] * py[b]);
+    }
+    // The share of the chain's current vertex (the last edge's b) is held until the next edge,
+    // whose a it is, adds its own: a vertex's lanes are then loaded and stored once per visit,
+    // not loaded right after the previous edge stored them.
+    int carried = -1;
+    __m512d carryPhi = zero, carryGx = zero, carryGy = zero;
+    auto flush = [&]() {
+      if (carried < 0) return;
+      phi[carried] += carryPhi;
+      if constexpr (Gradients) {
+        gx[carried] += carryGx;
+        gy[carried] += carryGy;
+      }
+    };
+    for (int k = 0; k < ne; ++k) {
+      const Edge e = edges[k];
+      const std::size_t face = std::size_t(nv + e.face);
+      if (!(e.len > 0)) {  // no area to integrate over
+        storeCoefficient(face, zero);
+        if constexpr (Gradients) storeGradient(face, zero, zero);
+        continue;
+      }
+      const int a = e.a, b = e.b;
+      const __m512d pax = px[a], pay = py[a], pbx = px[b], pby = py[b];
+      const __m512d tx = _mm512_set1_pd(e.tx), ty = _mm512_set1_pd(e.ty), l = _mm512_set1_pd(e.len);
+      const __m512d u = -(pax * tx + pay * ty), d = pax * ty - pay * tx;  // as in accumulate()
+      redo |= _mm512_cmp_pd_mask(_mm512_abs_pd(d), tol, _CMP_LE_OQ) & _mm512_cmp_pd_mask(u, -tol, _CMP_GE_OQ) &
+              _mm512_cmp_pd_mask(u, l + tol, _CMP_LE_OQ);  // on the edge
+      const __m512d theta = angle[k];
+      const __m512d lrb = lr[b], lba = lrb - lr[a];
+      const __m512d c = _mm512_set1_pd(kInv2Pi * e.invLen);
+      const __m512d phiB = c * (u * theta + d * lba);
+      __m512d shareA = inv2Pi * theta - phiB, shareAx = zero, shareAy = zero, shareBx = zero, shareBy = zero;
+      storeCoefficient(face, -inv2Pi * (l * lrb - u * lba - l + d * theta));
+      if constexpr (Gradients) {
+        const __m512d ia = ir[a], ib = ir[b];
+        const __m512d gtx = pby * ib - pay * ia, gty = pax * ia - pbx * ib;  // grad theta
+        const __m512d glx = pax * ia - pbx * ib, gly = pay * ia - pby * ib;  // grad L
+        const __m512d nx = ty, ny = -tx;
+        shareBx = c * (tx * theta + u * gtx - nx * lba + d * glx);
+        shareBy = c * (ty * theta + u * gty - ny * lba + d * gly);
+        shareAx = inv2Pi * gtx - shareBx;
+        shareAy = inv2Pi * gty - shareBy;
+        storeGradient(face, inv2Pi * (tx * lba + nx * theta), inv2Pi * (ty * lba + ny * theta));
+      }
+      if (carried == a) {
+        shareA += carryPhi;
+        shareAx += carryGx;
+        shareAy += carryGy;
+      } else {
+        flush();
+      }
+      phi[a] += shareA;
+      if constexpr (Gradients) {
+        gx[a] += shareAx;
+        gy[a] += shareAy;
+      }
+      carried = b;
+      carryPhi = phiB;
+      carryGx = shareBx;
+      carryGy = shareBy;
+    }
+    flush();
+    for (int v = 0; v < nv; ++v) {
+      storeCoefficient(std::size_t(v), phi[v]);
+      if constexpr (Gradients) storeGradient(std::size_t(v), gx[v], gy[v]);
+    }
+    for (int l = 0; l < lanes; ++l) {
+      const int p = first + l;
+      onCage[p] = false;
+      if (!((redo >> l) & 1u)) continue;
+      double* row = coeffs + std::size_t(p) * nc;
+      if constexpr (Gradients) {
+        thread_local std::vector<double> gradRow;
+        gradRow.resize(2 * nc);
+        onCage[p] = evaluate(etas[p], row, gradRow.data());
+        for (std::size_t j = 0; j < 2 * nc; ++j)
+          if (tiles)
+            (*tiles)[j % 2].set(firstRow + std::size_t(p), j / 2, gradRow[j]);
+          else
+            grads[j * n + std::size_t(p)] = gradRow[j];
+      } else {
+        onCage[p] = evaluate(etas[p], row, nullptr);
+      }
+    }
+  }
+}
+
+template void GreenCoordinates2D::evaluateManyAvx512<false>(const Vec*, int, double*, double*,
+                                                            std::array<GradientMatrix<float>, 2>*, std::size_t,
+                                                            bool*) const;
+template void GreenCoordinates2D::evaluateManyAvx512<true>(const Vec*, int, double*, double*,
+                                                           std::array<GradientMatrix<float>, 2>*, std::size_t,
+                                                           bool*) const;
+
+#pragma GCC pop_options
+#endif
 
 }  // namespace gc

@@ -46,6 +46,16 @@ class GreenCoordinates2D final : public CoordinateKernel<2> {
   /// principal value (sum phi = 1/2 on an edge, the interior angle fraction at a vertex).
   bool evaluate(const Vec& eta, double* coeffs, double* grads) const override;
 
+  /// count points at once (CoordinateKernel::evaluateMany's layout): where the CPU has AVX-512, 8
+  /// points per vector over the edges, gradients in the same pass (the same formulas as evaluate(),
+  /// with vectorised logs and angles: agreeing to about 1e-15); points on or near the cage, far
+  /// away or beyond the double range come from evaluate().
+  void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const override;
+  /// evaluateMany() with the gradients rounded to float straight into their tiles.
+  void evaluateManyFloatGradients(const Vec* etas, int count, double* coeffs,
+                                  std::array<GradientMatrix<float>, 2>& gradients, std::size_t firstRow,
+                                  bool* onCage) const override;
+
  private:
   struct Edge {
     int a = 0, b = 0;       // vertex indices
@@ -68,6 +78,11 @@ class GreenCoordinates2D final : public CoordinateKernel<2> {
   /// accumulate).
   template <bool kGrad>
   bool fastPath(const Vec& eta, double* coeffs, double* grads) const;
+  /// The AVX-512 batches of evaluateMany(): gradients (when Gradients) into grads' columns, or
+  /// when tiles is not null rounded to float into rows firstRow.. of *tiles (firstRow a multiple of 8).
+  template <bool Gradients>
+  void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads,
+                          std::array<GradientMatrix<float>, 2>* tiles, std::size_t firstRow, bool* onCage) const;
 
   /// Edges per block of fastPath; the edge arrays below are padded to a multiple of it.
   static constexpr int kBlock = 32;
