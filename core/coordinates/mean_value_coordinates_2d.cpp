@@ -6,7 +6,13 @@
 #include <limits>
 #include <type_traits>
 
+#include "core/coordinates/lane_buffer.h"
 #include "core/geometry/cage_2d_topology.h"
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define GC_MVC2D_AVX512 1
+#include <immintrin.h>
+#endif
 
 namespace gc {
 
@@ -250,5 +256,219 @@ bool MeanValueCoordinates2D::evaluate(const Vec& eta, double* coeffs, double* gr
   boundary(eta, coeffs, grads);
   return onCage;
 }
+
+namespace {
+#if GC_MVC2D_AVX512
+bool hasAvx512() {
+  static const bool has = __builtin_cpu_supports("avx512f");
+  return has;
+}
+#endif
+}  // namespace
+
+void MeanValueCoordinates2D::evaluateMany(const Vec* etas, int count, double* coeffs, double* grads,
+                                          bool* onCage) const {
+  if (count <= 0) return;
+#if GC_MVC2D_AVX512
+  if (hasAvx512() && !wideCage_ && diameter_ > 0 && numVertices_ > 0) {
+    if (grads)
+      evaluateManyAvx512<true>(etas, count, coeffs, grads, nullptr, 0, onCage);
+    else
+      evaluateManyAvx512<false>(etas, count, coeffs, nullptr, nullptr, 0, onCage);
+    return;
+  }
+#endif
+  CoordinateKernel<2>::evaluateMany(etas, count, coeffs, grads, onCage);
+}
+
+void MeanValueCoordinates2D::evaluateManyFloatGradients(const Vec* etas, int count, double* coeffs,
+                                                        std::array<GradientMatrix<float>, 2>& gradients,
+                                                        std::size_t firstRow, bool* onCage) const {
+  if (count <= 0) return;
+#if GC_MVC2D_AVX512
+  if (hasAvx512() && !wideCage_ && diameter_ > 0 && numVertices_ > 0 && firstRow % 8 == 0) {
+    evaluateManyAvx512<true>(etas, count, coeffs, nullptr, &gradients, firstRow, onCage);
+    return;
+  }
+#endif
+  CoordinateKernel<2>::evaluateManyFloatGradients(etas, count, coeffs, gradients, firstRow, onCage);
+}
+
+#if GC_MVC2D_AVX512
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+
+template <bool Gradients>
+void MeanValueCoordinates2D::evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads,
+                                                std::array<GradientMatrix<float>, 2>* tiles, std::size_t firstRow,
+                                                bool* onCage) const {
+  // (Sizes and pointers in locals: __m512d may alias anything.)
+  const int nv = numVertices_;
+  const std::size_t nc = std::size_t(nv), n = std::size_t(count);
+  const Vec* const verts = vertices_.data();
+  const Edge* const edges = edges_.data();
+  const int ne = int(edges_.size());
+  // Per vertex, 8 points wide: p = v - eta (x, y), r^2, r, 1 / r and w; with gradients also grad
+  // w (x, y).
+  const std::size_t perVertex = Gradients ? 8 : 6;
+  __m512d* const px = reinterpret_cast<__m512d*>(threadLaneBuffer(8 * perVertex * nc));
+  __m512d *const py = px + nv, *const r2 = py + nv, *const r = r2 + nv, *const ir = r + nv, *const w = ir + nv;
+  __m512d *const gx = w + nv, *const gy = gx + nv;  // (with gradients)
+  const double farDistance = kFarDiameters * diameter_, far2 = farDistance * farDistance;
+  const __m512d tol2 = _mm512_set1_pd(tol_ * tol_), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const __m512d halfV = _mm512_set1_pd(0.5);
+  alignas(64) double lane[8];
+  for (int first = 0; first < count; first += 8) {
+    const int lanes = std::min(8, count - first);
+    const __mmask8 laneMask = __mmask8((1u << lanes) - 1u);
+    float* tileColumns[2] = {nullptr, nullptr};
+    std::size_t tileStride = 0;
+    if (tiles) {
+      const std::size_t row = firstRow + std::size_t(first), tile = row / 16;
+      tileStride = (*tiles)[0].tileRows(tile);
+      for (int k = 0; k < 2; ++k) tileColumns[k] = (*tiles)[k].tileColumn(tile, 0) + row % 16;
+      // The tile's lines, fetched for writing while the batch computes (its stores, half a line
+      // each, would otherwise wait for them).
+      if (row % 16 == 0)
+        for (std::size_t c = 0; c < nc; ++c)
+          for (int k = 0; k < 2; ++k) _mm_prefetch(reinterpret_cast<const char*>(tileColumns[k] + c * tileStride), _MM_HINT_ET0);
+    }
+    // Lanes far away, beyond the double range or not finite: redone by evaluate() (kept finite
+    // here at the centre).
+    alignas(64) double ex[8], ey[8];
+    unsigned redo = 0;
+    for (int l = 0; l < 8; ++l) {
+      const Vec& p = etas[first + std::min(l, lanes - 1)];
+      const Vec off = p - centre_;
+      const bool inRange = std::fabs(p.x) < wideLimit_ && std::fabs(p.y) < wideLimit_ && glm::dot(off, off) <= far2;
+      ex[l] = inRange ? p.x : centre_.x;
+      ey[l] = inRange ? p.y : centre_.y;
+      redo |= inRange ? 0u : 1u << l;
+    }
+    const __m512d x = _mm512_load_pd(ex), y = _mm512_load_pd(ey);
+    for (int v = 0; v < nv; ++v) {
+      const __m512d pvx = _mm512_set1_pd(verts[v].x) - x, pvy = _mm512_set1_pd(verts[v].y) - y;
+      const __m512d rr = pvx * pvx + pvy * pvy;
+      redo |= _mm512_cmp_pd_mask(rr, tol2, _CMP_LE_OQ);  // at a vertex (1 / r below is then not used)
+      px[v] = pvx;
+      py[v] = pvy;
+      r2[v] = rr;
+      r[v] = _mm512_maskz_sqrt_pd(0xFF, rr);
+      ir[v] = _mm512_div_pd(one, r[v]);
+      w[v] = zero;
+      if constexpr (Gradients) gx[v] = gy[v] = zero;
+    }
+    // As weights(); the share of the chain's current vertex (the last edge's b) is held until the
+    // next edge, whose a it is, adds its own (not loaded right after the previous edge stored it).
+    int carried = -1;
+    __m512d carryW = zero, carryGx = zero, carryGy = zero;
+    auto flush = [&]() {
+      if (carried < 0) return;
+      w[carried] += carryW;
+      if constexpr (Gradients) {
+        gx[carried] += carryGx;
+        gy[carried] += carryGy;
+      }
+    };
+    for (int k = 0; k < ne; ++k) {
+      const Edge e = edges[k];
+      const int a = e.a, b = e.b;
+      const __m512d pax = px[a], pay = py[a], pbx = px[b], pby = py[b], ira = ir[a], irb = ir[b];
+      const __mmask8 bNearer = _mm512_cmp_pd_mask(r2[b], r2[a], _CMP_LT_OQ);
+      const __m512d qx = _mm512_mask_mov_pd(pax, bNearer, pbx), qy = _mm512_mask_mov_pd(pay, bNearer, pby);
+      const __m512d cross = qx * _mm512_set1_pd(e.dy) - qy * _mm512_set1_pd(e.dx), dot = pax * pbx + pay * pby;
+      redo |= _mm512_cmp_pd_mask(_mm512_abs_pd(cross), _mm512_set1_pd(e.tolLen), _CMP_LE_OQ) &
+              _mm512_cmp_pd_mask(dot, tol2, _CMP_LE_OQ);  // on the edge
+      // halfAngleTangent: cross / (rr + dot) in front, (rr - dot) / cross behind.
+      const __m512d rr = r[a] * r[b];
+      const __mmask8 front = _mm512_cmp_pd_mask(dot, zero, _CMP_GE_OQ);
+      const __m512d t = _mm512_div_pd(_mm512_mask_mov_pd(rr - dot, front, cross), _mm512_mask_mov_pd(cross, front, rr + dot));
+      __m512d shareA = t * ira, shareAx = zero, shareAy = zero, shareBx = zero, shareBy = zero;
+      const __m512d shareB = t * irb;
+      if constexpr (Gradients) {
+        const __m512d ia2 = ira * ira, ib2 = irb * irb;
+        const __m512d s = halfV * (one + t * t);
+        const __m512d gtx = s * (pby * ib2 - pay * ia2), gty = s * (pax * ia2 - pbx * ib2);
+        const __m512d ka = t * ia2 * ira, kb = t * ib2 * irb;
+        shareAx = gtx * ira + ka * pax;
+        shareAy = gty * ira + ka * pay;
+        shareBx = gtx * irb + kb * pbx;
+        shareBy = gty * irb + kb * pby;
+      }
+      if (carried == a) {
+        shareA += carryW;
+        shareAx += carryGx;
+        shareAy += carryGy;
+      } else {
+        flush();
+      }
+      w[a] += shareA;
+      if constexpr (Gradients) {
+        gx[a] += shareAx;
+        gy[a] += shareAy;
+      }
+      carried = b;
+      carryW = shareB;
+      carryGx = shareBx;
+      carryGy = shareBy;
+    }
+    flush();
+    __m512d sum = zero, gsx = zero, gsy = zero;
+    for (int v = 0; v < nv; ++v) {
+      sum += w[v];
+      if constexpr (Gradients) {
+        gsx += gx[v];
+        gsy += gy[v];
+      }
+    }
+    const __m512d inv = _mm512_div_pd(one, sum);
+    // An unusable sum (0 or not finite, as normalised() checks): redone.
+    redo |= ~unsigned(_mm512_cmp_pd_mask(_mm512_abs_pd(sum), zero, _CMP_GT_OQ) &
+                      _mm512_cmp_pd_mask(_mm512_abs_pd(sum), _mm512_set1_pd(std::numeric_limits<double>::max()), _CMP_LE_OQ) &
+                      _mm512_cmp_pd_mask(_mm512_abs_pd(inv), _mm512_set1_pd(std::numeric_limits<double>::max()), _CMP_LE_OQ)) & 0xFFu;
+    for (int v = 0; v < nv; ++v) {
+      const __m512d lambda = w[v] * inv;
+      _mm512_store_pd(lane, lambda);
+      for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + std::size_t(v)] = lane[l];
+      if constexpr (Gradients) {
+        const __m512d g[2] = {(gx[v] - lambda * gsx) * inv, (gy[v] - lambda * gsy) * inv};
+        for (int k = 0; k < 2; ++k)
+          if (tiles)
+            _mm512_mask_storeu_ps(tileColumns[k] + std::size_t(v) * tileStride, laneMask,
+                                  _mm512_castps256_ps512(_mm512_maskz_cvtpd_ps(0xFF, g[k])));
+          else
+            _mm512_mask_storeu_pd(grads + (2 * std::size_t(v) + std::size_t(k)) * n + std::size_t(first), laneMask, g[k]);
+      }
+    }
+    for (int l = 0; l < lanes; ++l) {
+      const int p = first + l;
+      onCage[p] = false;
+      if (!((redo >> l) & 1u)) continue;
+      double* row = coeffs + std::size_t(p) * nc;
+      if constexpr (Gradients) {
+        thread_local std::vector<double> gradRow;
+        gradRow.resize(2 * nc);
+        onCage[p] = evaluate(etas[p], row, gradRow.data());
+        for (std::size_t j = 0; j < 2 * nc; ++j)
+          if (tiles)
+            (*tiles)[j % 2].set(firstRow + std::size_t(p), j / 2, gradRow[j]);
+          else
+            grads[j * n + std::size_t(p)] = gradRow[j];
+      } else {
+        onCage[p] = evaluate(etas[p], row, nullptr);
+      }
+    }
+  }
+}
+
+template void MeanValueCoordinates2D::evaluateManyAvx512<false>(const Vec*, int, double*, double*,
+                                                                std::array<GradientMatrix<float>, 2>*, std::size_t,
+                                                                bool*) const;
+template void MeanValueCoordinates2D::evaluateManyAvx512<true>(const Vec*, int, double*, double*,
+                                                               std::array<GradientMatrix<float>, 2>*, std::size_t,
+                                                               bool*) const;
+
+#pragma GCC pop_options
+#endif
 
 }  // namespace gc

@@ -37,6 +37,16 @@ class MeanValueCoordinates2D final : public CoordinateKernel<2> {
   /// vertex).
   bool evaluate(const Vec& eta, double* coeffs, double* grads) const override;
 
+  /// count points at once (CoordinateKernel::evaluateMany's layout): where the CPU has AVX-512, 8
+  /// points per vector over the edges, gradients in the same pass (the same formulas as
+  /// evaluate()); points on or near the cage, far away, beyond the double range or with an
+  /// unusable weight sum come from evaluate().
+  void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const override;
+  /// evaluateMany() with the gradients rounded to float straight into their tiles.
+  void evaluateManyFloatGradients(const Vec* etas, int count, double* coeffs,
+                                  std::array<GradientMatrix<float>, 2>& gradients, std::size_t firstRow,
+                                  bool* onCage) const override;
+
  private:
   struct Edge {
     int a = 0, b = 0;       // vertex indices
@@ -56,6 +66,11 @@ class MeanValueCoordinates2D final : public CoordinateKernel<2> {
   bool normalised(const Vec& eta, double* coeffs, double* grads, bool& onCage) const;
   /// The boundary interpolant of the nearest vertex (within tolerance) or edge.
   void boundary(const Vec& eta, double* coeffs, double* grads) const;
+  /// The AVX-512 batches of evaluateMany(): gradients (when Gradients) into grads' columns, or
+  /// when tiles is not null rounded to float into rows firstRow.. of *tiles (firstRow a multiple of 8).
+  template <bool Gradients>
+  void evaluateManyAvx512(const Vec* etas, int count, double* coeffs, double* grads,
+                          std::array<GradientMatrix<float>, 2>* tiles, std::size_t firstRow, bool* onCage) const;
 
   std::vector<Vec> vertices_;
   std::vector<Edge> edges_;  // in loop order (chained runs)

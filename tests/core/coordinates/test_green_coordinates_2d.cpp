@@ -1,7 +1,5 @@
 // Tests of 2D Green Coordinates: identities, quadrature reference, gradients, conformality, limits.
 #include <algorithm>
-#include <array>
-#include <memory>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include "core/coordinates/green_coordinates_2d.h"
+#include "support/batch_kernel_testing.h"
 #include "support/cage_family.h"
 #include "support/green_quadrature_2d.h"
 #include "support/polygon_kernel_testing.h"
@@ -442,69 +441,8 @@ TEST_CASE("Green 2D: rejects faces that refer to missing vertices", "[green2d]")
 }
 
 TEST_CASE("Green 2D: evaluateMany and float gradients match evaluate point by point", "[green2d]") {
-  // The batched path (8 points per vector where the CPU has AVX-512) against the scalar one, on
-  // random points around several cages, with points on a vertex, on and near an edge, far away
-  // and beyond the double range among them; then the float gradients into tiles, aligned or not.
-  const std::vector<Cage2> cages = {starPolygonCage(3), squareWithHoleCage(), lPolygonCage()};
-  for (const Cage2& cage : cages) {
-    const GreenCoordinates2D g(cage);
-    const std::size_t nc = std::size_t(g.numCoefficients());
-    glm::dvec2 lo = cage.vertices[0], hi = lo;
-    for (const auto& v : cage.vertices) lo = glm::min(lo, v), hi = glm::max(hi, v);
-    std::vector<glm::dvec2> pts = test::randomPointsInBox<2>(7, 45, lo - 0.3 * (hi - lo), hi + 0.3 * (hi - lo));
-    pts[2] = cage.vertices[1];                                                       // on a vertex
-    pts[5] = 0.5 * (cage.vertices[cage.faces[0][0]] + cage.vertices[cage.faces[0][1]]);  // on an edge
-    pts[6] = pts[5] + glm::dvec2(1e-9, -2e-9) * glm::length(hi - lo);                 // near it
-    pts[11] = glm::dvec2(1e7, -3e6) * glm::length(hi - lo);                            // far away
-    pts[12] = glm::dvec2(1e200, 0.0);                                                  // beyond the range
-    for (int count : {1, 8, 13, 45}) {
-      INFO("cage of " << cage.numVertices() << " vertices, " << count << " points");
-      std::vector<double> plain(std::size_t(count) * nc), withGrads(plain.size()), grads(plain.size() * 2);
-      std::unique_ptr<bool[]> on(new bool[std::size_t(count)]), onGrads(new bool[std::size_t(count)]);
-      g.evaluateMany(pts.data(), count, plain.data(), nullptr, on.get());
-      g.evaluateMany(pts.data(), count, withGrads.data(), grads.data(), onGrads.get());
-      double worst = 0, worstGrad = 0;
-      for (int i = 0; i < count; ++i) {
-        std::vector<double> one(nc), oneGrads(2 * nc);
-        const bool onCage = g.evaluate(pts[std::size_t(i)], one.data(), oneGrads.data());
-        CHECK(onCage == on[std::size_t(i)]);
-        CHECK(onCage == onGrads[std::size_t(i)]);
-        double scale = 1;
-        for (double v : oneGrads) scale = std::max(scale, std::abs(v));
-        for (std::size_t c = 0; c < nc; ++c) {
-          const double a = plain[std::size_t(i) * nc + c], b = withGrads[std::size_t(i) * nc + c];
-          CHECK(a == b);  // the same coefficients with or without gradients
-          REQUIRE(std::isfinite(a));
-          worst = std::max(worst, std::abs(a - one[c]) / (1 + std::abs(one[c])));
-          for (int k = 0; k < 2; ++k)
-            worstGrad = std::max(worstGrad, std::abs(grads[(2 * c + std::size_t(k)) * std::size_t(count) + std::size_t(i)] -
-                                                     oneGrads[2 * c + std::size_t(k)]) / scale);
-        }
-      }
-      CHECK(worst <= 1e-13);
-      CHECK(worstGrad <= 1e-12);
-      for (const std::size_t firstRow : {std::size_t(0), std::size_t(8), std::size_t(5)}) {
-        INFO("first row " << firstRow);
-        std::array<GradientMatrix<float>, 2> tiles;
-        for (auto& m : tiles) m = GradientMatrix<float>(firstRow + std::size_t(count) + 3, nc);
-        std::vector<double> coeffs(std::size_t(count) * nc);
-        g.evaluateManyFloatGradients(pts.data(), count, coeffs.data(), tiles, firstRow, on.get());
-        // (A first row inside a tile takes the default path, point by point through evaluate().)
-        double worstFloat = 0, worstCoeff = 0;
-        for (int i = 0; i < count; ++i)
-          for (std::size_t c = 0; c < nc; ++c) {
-            const double a = coeffs[std::size_t(i) * nc + c], b = plain[std::size_t(i) * nc + c];
-            if (firstRow % 8 == 0) CHECK(a == b);
-            worstCoeff = std::max(worstCoeff, std::abs(a - b) / (1 + std::abs(b)));
-            for (int k = 0; k < 2; ++k) {
-              const double want = grads[(2 * c + std::size_t(k)) * std::size_t(count) + std::size_t(i)];
-              worstFloat = std::max(worstFloat, std::abs(double(tiles[std::size_t(k)].get(firstRow + std::size_t(i), c)) - want) /
-                                                    std::max(1.0, std::abs(want)));
-            }
-          }
-        CHECK(worstCoeff <= 1e-13);
-        CHECK(worstFloat <= 1e-7);  // float rounding only (6e-8)
-      }
-    }
+  for (const Cage2& cage : {starPolygonCage(3), squareWithHoleCage(), lPolygonCage()}) {
+    INFO("cage of " << cage.numVertices() << " vertices");
+    checkBatchesMatchEvaluate(GreenCoordinates2D(cage), cage);
   }
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/coordinates/mean_value_coordinates_2d.h"
+#include "support/batch_kernel_testing.h"
 #include "support/cage_family.h"
 #include "support/polygon_kernel_testing.h"
 
@@ -307,4 +308,11 @@ TEST_CASE("MVC 2D: rejects faces that refer to missing vertices", "[mvc2d]") {
   Cage2 cage = test::lPolygonCage();
   cage.faces.push_back({-1, 0});
   CHECK_THROWS(MeanValueCoordinates2D(cage));
+}
+
+TEST_CASE("MVC 2D: evaluateMany and float gradients match evaluate point by point", "[mvc2d]") {
+  for (const Cage2& cage : {starPolygonCage(3), squareWithHoleCage(), lPolygonCage()}) {
+    INFO("cage of " << cage.numVertices() << " vertices");
+    checkBatchesMatchEvaluate(MeanValueCoordinates2D(cage), cage);
+  }
 }
