@@ -697,7 +697,13 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
                                                 double* grads, bool* onCage,
                                                 std::array<GradientMatrix<float>, 3>* tiles,
                                                 std::size_t firstRow) const {
+  // (Sizes and the cage's arrays in locals: __m512d may alias anything, so every lane store would
+  // make the loops load them again.)
   const int nv = nv_, ne = int(edgeVerts_.size());
+  const glm::dvec3* const verts = verts_.data();
+  const std::array<int, 2>* const edgeVerts = edgeVerts_.data();
+  const glm::dvec3* const edgeVec = edgeVec_.data();
+  const FaceData* const faces = faces_.data();
   // Per vertex r (x, y, z), d and w; per edge N (x, y, z) and q; each 8 points wide. With
   // gradients also grad w per vertex, grad q (x, y, z, in normalised units) and |N|^2 per edge, and
   // 1 / h per face.
@@ -741,7 +747,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
     const __m512d x = _mm512_load_pd(px), y = _mm512_load_pd(py), z = _mm512_load_pd(pz);
 
     for (int i = 0; i < nv; ++i) {
-      const glm::dvec3& p = verts_[i];
+      const glm::dvec3& p = verts[i];
       const __m512d ax = _mm512_sub_pd(_mm512_set1_pd(p.x), x);
       const __m512d ay = _mm512_sub_pd(_mm512_set1_pd(p.y), y);
       const __m512d az = _mm512_sub_pd(_mm512_set1_pd(p.z), z);
@@ -753,8 +759,8 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
     }
 
     for (int e = 0; e < ne; ++e) {
-      const int a = edgeVerts_[e][0], b = edgeVerts_[e][1];
-      const glm::dvec3& ev = edgeVec_[e];
+      const int a = edgeVerts[e][0], b = edgeVerts[e][1];
+      const glm::dvec3& ev = edgeVec[e];
       const __m512d ex = _mm512_set1_pd(ev.x), ey = _mm512_set1_pd(ev.y), ez = _mm512_set1_pd(ev.z);
       const __m512d cx = _mm512_fmsub_pd(ry[a], ez, _mm512_mul_pd(rz[a], ey));
       const __m512d cy = _mm512_fmsub_pd(rz[a], ex, _mm512_mul_pd(rx[a], ez));
@@ -800,7 +806,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
     nearPairs.clear();
     // The height h = n . (v_a - eta) of face j and the lanes near its plane (noted in nearPairs).
     auto height = [&](int j, __mmask8& near) {
-      const FaceData& f = faces_[j];
+      const FaceData& f = faces[j];
       const int a = f.corner[0], b = f.corner[1], c = f.corner[2];
       const __m512d h =
           _mm512_fmadd_pd(_mm512_set1_pd(f.n.x), rx[a],
@@ -827,7 +833,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
       }
     }
     for (int j = 0; j < nf; ++j) {
-      const FaceData& f = faces_[j];
+      const FaceData& f = faces[j];
       const int a = f.corner[0], b = f.corner[1], c = f.corner[2];
       const int e0 = f.edge[0], e1 = f.edge[1], e2 = f.edge[2];
       if constexpr (!Gradients) {
@@ -873,7 +879,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
           Ny[k] = _mm512_mul_pd(sign, ny[edge[k]]);
           Nz[k] = _mm512_mul_pd(sign, nz[edge[k]]);
           qk[k] = _mm512_mul_pd(fac, q[edge[k]]);  // q_j fac
-          g[k] = f.edgeSign[k] * edgeVec_[edge[k]];
+          g[k] = f.edgeSign[k] * edgeVec[edge[k]];
         }
         auto combine = [&](const __m512d* s, const __m512d* v) {
           return _mm512_fmadd_pd(s[0], v[0],
@@ -937,7 +943,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
     for (const auto& pair : nearPairs) {
       const int l = pair[0];
       if (special & (1u << l)) continue;
-      const FaceData& f = faces_[pair[1]];
+      const FaceData& f = faces[pair[1]];
       if constexpr (!Gradients) {
         const double xl[3] = {px[l], py[l], pz[l]};
         double out[3];
