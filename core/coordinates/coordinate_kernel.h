@@ -2,12 +2,11 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <array>
 
 #include "core/coordinates/coordinate_matrix.h"
 #include "core/geometry/cage.h"

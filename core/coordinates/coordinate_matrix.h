@@ -37,14 +37,6 @@ class CoordinateMatrix {
 
   Real get(std::size_t p, std::size_t c) const { return data_[index(p, c)]; }
   void set(std::size_t p, std::size_t c, double value) { data_[index(p, c)] = Real(value); }
-  /// Stores row p from cols() doubles.
-  void setRow(std::size_t p, const double* values) { setRowStrided(p, values, 1); }
-  /// Stores row p from values with the given stride between consecutive coefficients.
-  void setRowStrided(std::size_t p, const double* values, std::size_t stride) {
-    const std::size_t t = p / kTile, n = tileRows(t);
-    Real* base = &data_[t * cols_ * kTile + p % kTile];
-    for (std::size_t c = 0; c < cols_; ++c) base[c * n] = Real(values[c * stride]);
-  }
   /// Stores rows [first, first + count) from rows of values: row i at rows[i * rowStride], its
   /// cols() values consecutive. Written column by column in runs (a row at a time would store
   /// every value to a line of its own, cols() lines at a kTile stride that share few cache sets).

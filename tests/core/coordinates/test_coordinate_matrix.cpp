@@ -93,3 +93,26 @@ TEST_CASE("setColumns stores the same values as set, across tiles and a partial 
       for (std::size_t c = 0; c < cols; ++c) REQUIRE(byColumns.get(p, c) == bySet.get(p, c));
   }
 }
+
+TEST_CASE("setRows stores the same values as set, across tiles and a partial last tile", "[matrix]") {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t rows : {7u, 256u, 300u, 600u}) {
+    INFO("rows " << rows);
+    const std::size_t cols = 5, stride = 6;  // a row's values, then one value not stored
+    CoordinateMatrix<float> byRows(rows, cols), bySet(rows, cols);
+    // Chunks of 96 points (not tile-aligned): rows of `stride` values each.
+    for (std::size_t first = 0; first < rows; first += 96) {
+      const std::size_t count = std::min<std::size_t>(96, rows - first);
+      std::vector<double> values(count * stride);
+      for (std::size_t i = 0; i < count; ++i)
+        for (std::size_t c = 0; c < stride; ++c) {
+          values[i * stride + c] = u(rng);
+          if (c < cols) bySet.set(first + i, c, values[i * stride + c]);
+        }
+      byRows.setRows(first, count, values.data(), stride);
+    }
+    for (std::size_t p = 0; p < rows; ++p)
+      for (std::size_t c = 0; c < cols; ++c) REQUIRE(byRows.get(p, c) == bySet.get(p, c));
+  }
+}
