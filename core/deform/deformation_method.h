@@ -13,12 +13,10 @@
 
 namespace gc {
 
-/// A method's bind cost, for estimates before a bind starts: about points x faces x
-/// secondsPerPointFace on one thread, times gradientFactor when the gradients are bound too. The
-/// defaults: Green and MVC bind about 80 million point-face pairs per second and thread on the
-/// reference machine (README), taken at half that since the editor draws meanwhile; gradients,
-/// in the same pass, cost 1.5 to 2 times the coordinates once the pages are there, and more in a
-/// process's first bind (their storage, three times the coordinates', faults in then).
+/// A method's bind cost, for estimates before a bind starts (the editor then learns from its
+/// binds): about points x faces x secondsPerPointFace on one thread, times gradientFactor when the
+/// gradients are bound too. Each method sets its own from the reference machine's figures
+/// (README), a little above them; these defaults are for a method that does not.
 struct BindCost {
   double secondsPerPointFace = 25e-9;
   double gradientFactor = 2.5;

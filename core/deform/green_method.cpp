@@ -30,6 +30,9 @@ const MethodInfo& GreenMethod<D>::staticInfo() {
     i.supportsExitFaces = true;
     i.outsideNeedsExitFaces = true;
     i.outsideNote = "without exit faces Green sends them towards 0";
+    // Measured 5.9 ns per pair and thread in 3D and 4.5 in 2D, gradients 1.4 times that (README).
+    i.cost.secondsPerPointFace = 8e-9;
+    i.cost.gradientFactor = 1.5;
     return i;
   }();
   return info;

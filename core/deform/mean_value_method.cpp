@@ -18,6 +18,10 @@ const MethodInfo& MeanValueMethod<D>::staticInfo() {
         "stays conformal.";
     i.colour = {0.62f, 0.25f, 0.75f};
     i.coordinateColumns = "lambda_0..lambda_{nv-1}";
+    // Measured 4.4 ns per pair and thread in 3D and 2.1 in 2D, gradients 1.4 (2D) to 1.85 (3D)
+    // times that (README).
+    i.cost.secondsPerPointFace = 6e-9;
+    i.cost.gradientFactor = 1.9;
     return i;
   }();
   return info;
