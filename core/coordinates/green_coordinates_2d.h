@@ -48,7 +48,7 @@ class GreenCoordinates2D final : public CoordinateKernel<2> {
 
   /// count points at once (CoordinateKernel::evaluateMany's layout): where the CPU has AVX-512, 8
   /// points per vector over the edges, gradients in the same pass (the same formulas as evaluate(),
-  /// with vectorised logs and angles: agreeing to about 1e-15); points on or near the cage, far
+  /// with vectorised logs and angles: within 1e-13 in the tests); points on or near the cage, far
   /// away or beyond the double range come from evaluate().
   void evaluateMany(const Vec* etas, int count, double* coeffs, double* grads, bool* onCage) const override;
   /// evaluateMany() with the gradients rounded to float straight into their tiles.
