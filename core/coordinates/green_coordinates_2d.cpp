@@ -5,13 +5,13 @@
 #include <cmath>
 #include <type_traits>
 
+#include "core/coordinates/avx512_batch.h"
 #include "core/coordinates/lane_buffer.h"
 #include "core/geometry/cage_2d_topology.h"
 
-#if defined(__x86_64__) && defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__)
+#if GC_AVX512_BATCHES && defined(__GLIBC__)
 #if __GLIBC_PREREQ(2, 35)
-#define GC_GREEN2D_AVX512 1
-#include <immintrin.h>
+#define GC_GREEN2D_AVX512 1  // (libmvec's log and atan2)
 #endif
 #endif
 
@@ -314,15 +314,6 @@ bool GreenCoordinates2D::evaluate(const Vec& eta, double* coeffs, double* grads)
   return wide ? dispatch<long double>(eta, coeffs, grads) : dispatch<double>(eta, coeffs, grads);
 }
 
-namespace {
-#if GC_GREEN2D_AVX512
-bool hasAvx512() {
-  static const bool has = __builtin_cpu_supports("avx512f");
-  return has;
-}
-#endif
-}  // namespace
-
 void GreenCoordinates2D::evaluateMany(const Vec* etas, int count, double* coeffs, double* grads,
                                       bool* onCage) const {
   if (count <= 0) return;
@@ -381,52 +372,14 @@ void GreenCoordinates2D::evaluateManyAvx512(const Vec* etas, int count, double* 
   const double farDistance = kFarDiameters * diameter_, far2 = farDistance * farDistance;
   const __m512d tol = _mm512_set1_pd(tol_), tol2 = _mm512_set1_pd(tol_ * tol_);
   const __m512d zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5), inv2Pi = _mm512_set1_pd(kInv2Pi);
-  alignas(64) double lane[8];
+  BatchGradients<2> out(grads, n, tiles, firstRow);
   for (int first = 0; first < count; first += 8) {
     const int lanes = std::min(8, count - first);
-    const __mmask8 laneMask = __mmask8((1u << lanes) - 1u);
-    // Where the gradients of this batch go: columns of count doubles, or this batch's half of
-    // its float tile.
-    float* tileColumns[2] = {nullptr, nullptr};
-    std::size_t tileStride = 0;
-    if (tiles) {
-      const std::size_t row = firstRow + std::size_t(first), tile = row / 16;
-      tileStride = (*tiles)[0].tileRows(tile);
-      for (int k = 0; k < 2; ++k) tileColumns[k] = (*tiles)[k].tileColumn(tile, 0) + row % 16;
-      // The tile's lines, fetched for writing while the batch computes (its stores, half a line
-      // each, would otherwise wait for them).
-      if (row % 16 == 0)
-        for (std::size_t c = 0; c < nc; ++c)
-          for (int k = 0; k < 2; ++k) _mm_prefetch(reinterpret_cast<const char*>(tileColumns[k] + c * tileStride), _MM_HINT_ET0);
-    }
-    auto storeGradient = [&](std::size_t c, __m512d x, __m512d y) {
-      if (tiles) {
-        _mm512_mask_storeu_ps(tileColumns[0] + c * tileStride, laneMask,
-                              _mm512_castps256_ps512(_mm512_maskz_cvtpd_ps(0xFF, x)));
-        _mm512_mask_storeu_ps(tileColumns[1] + c * tileStride, laneMask,
-                              _mm512_castps256_ps512(_mm512_maskz_cvtpd_ps(0xFF, y)));
-      } else {
-        _mm512_mask_storeu_pd(grads + (2 * c) * n + std::size_t(first), laneMask, x);
-        _mm512_mask_storeu_pd(grads + (2 * c + 1) * n + std::size_t(first), laneMask, y);
-      }
-    };
-    auto storeCoefficient = [&](std::size_t c, __m512d v) {
-      _mm512_store_pd(lane, v);
-      for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + c] = lane[l];
-    };
-    // Lanes far away, beyond the double range or not finite: redone by evaluate() (kept finite
-    // here at the centre).
-    alignas(64) double ex[8], ey[8];
-    unsigned redo = 0;
-    for (int l = 0; l < 8; ++l) {
-      const Vec& p = etas[first + std::min(l, lanes - 1)];
-      const Vec off = p - centre_;
-      const bool inRange = std::fabs(p.x) < wideLimit_ && std::fabs(p.y) < wideLimit_ && glm::dot(off, off) <= far2;
-      ex[l] = inRange ? p.x : centre_.x;
-      ey[l] = inRange ? p.y : centre_.y;
-      redo |= inRange ? 0u : 1u << l;
-    }
-    const __m512d x = _mm512_load_pd(ex), y = _mm512_load_pd(ey);
+    const auto grad = out.batch(first, lanes, Gradients ? nc : 0);
+    auto storeCoefficient = [&](std::size_t c, __m512d v) { storeCoefficientLanes(coeffs, nc, first, lanes, c, v); };
+    // Lanes far away, beyond the double range or not finite: redone by evaluate().
+    __m512d x, y;
+    unsigned redo = loadPointLanes(etas, first, lanes, centre_, wideLimit_, far2, x, y);
     for (int v = 0; v < nv; ++v) {
       const __m512d pvx = _mm512_set1_pd(verts[v].x) - x, pvy = _mm512_set1_pd(verts[v].y) - y;
       const __m512d rr = pvx * pvx + pvy * pvy;
@@ -469,7 +422,7 @@ void GreenCoordinates2D::evaluateManyAvx512(const Vec* etas, int count, double* 
       const std::size_t face = std::size_t(nv + e.face);
       if (!(e.len > 0)) {  // no area to integrate over
         storeCoefficient(face, zero);
-        if constexpr (Gradients) storeGradient(face, zero, zero);
+        if constexpr (Gradients) grad.store(face, zero, zero);
         continue;
       }
       const int a = e.a, b = e.b;
@@ -493,7 +446,7 @@ void GreenCoordinates2D::evaluateManyAvx512(const Vec* etas, int count, double* 
         shareBy = c * (ty * theta + u * gty - ny * lba + d * gly);
         shareAx = inv2Pi * gtx - shareBx;
         shareAy = inv2Pi * gty - shareBy;
-        storeGradient(face, inv2Pi * (tx * lba + nx * theta), inv2Pi * (ty * lba + ny * theta));
+        grad.store(face, inv2Pi * (tx * lba + nx * theta), inv2Pi * (ty * lba + ny * theta));
       }
       if (carried == a) {
         shareA += carryPhi;
@@ -515,7 +468,7 @@ void GreenCoordinates2D::evaluateManyAvx512(const Vec* etas, int count, double* 
     flush();
     for (int v = 0; v < nv; ++v) {
       storeCoefficient(std::size_t(v), phi[v]);
-      if constexpr (Gradients) storeGradient(std::size_t(v), gx[v], gy[v]);
+      if constexpr (Gradients) grad.store(std::size_t(v), gx[v], gy[v]);
     }
     for (int l = 0; l < lanes; ++l) {
       const int p = first + l;
@@ -526,11 +479,7 @@ void GreenCoordinates2D::evaluateManyAvx512(const Vec* etas, int count, double* 
         thread_local std::vector<double> gradRow;
         gradRow.resize(2 * nc);
         onCage[p] = evaluate(etas[p], row, gradRow.data());
-        for (std::size_t j = 0; j < 2 * nc; ++j)
-          if (tiles)
-            (*tiles)[j % 2].set(firstRow + std::size_t(p), j / 2, gradRow[j]);
-          else
-            grads[j * n + std::size_t(p)] = gradRow[j];
+        out.storeRow(p, gradRow.data(), nc);
       } else {
         onCage[p] = evaluate(etas[p], row, nullptr);
       }

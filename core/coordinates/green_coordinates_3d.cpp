@@ -7,12 +7,12 @@
 #include <cstdlib>
 #include <limits>
 
+#include "core/coordinates/avx512_batch.h"
 #include "core/coordinates/lane_buffer.h"
 
-#if defined(__x86_64__) && defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__)
+#if GC_AVX512_BATCHES && defined(__GLIBC__)
 #if __GLIBC_PREREQ(2, 35)
-#define GC_GREEN3D_AVX512 1
-#include <immintrin.h>
+#define GC_GREEN3D_AVX512 1  // (libmvec's log1p and atan2)
 #endif
 #endif
 
@@ -370,15 +370,6 @@ bool GreenCoordinates3D::evaluate(const Vec& etaIn, double* coeffs, double* grad
   return onCage;
 }
 
-#if GC_GREEN3D_AVX512
-namespace {
-bool hasAvx512() {
-  static const bool has = __builtin_cpu_supports("avx512f");
-  return has;
-}
-}  // namespace
-#endif
-
 void GreenCoordinates3D::evaluateMany(const Vec* etas, int count, double* coeffs, double* grads,
                                           bool* onCage) const {
   if (count <= 0) return;
@@ -460,17 +451,6 @@ struct GreenCoordinates3D::BatchLanes {
 
 namespace {
 
-/// Writes the lanes of (x, y, z) as coefficient c's gradient of points first.. of a batch, into
-/// gradient columns of n values (CoordinateKernel::evaluateMany's layout).
-void storeGradient(double* grads, std::size_t n, int first, int lanes, std::size_t c, __m512d x, __m512d y,
-                   __m512d z) {
-  const __mmask8 mask = __mmask8((1u << lanes) - 1u);
-  double* g = grads + 3 * c * n + std::size_t(first);
-  _mm512_mask_storeu_pd(g, mask, x);
-  _mm512_mask_storeu_pd(g + n, mask, y);
-  _mm512_mask_storeu_pd(g + 2 * n, mask, z);
-}
-
 /// 1 / x for positive normal x, to about an ulp, without a division: the 14-bit estimate refined
 /// by two Newton steps (faster than vdivpd, whose throughput bounded the gradient pass).
 __m512d reciprocal(__m512d x) {
@@ -520,9 +500,9 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
   const __m512d tol = _mm512_set1_pd(onCageTol_);
   const __m512d inv4Pi = _mm512_set1_pd(kInv4Pi);
   const __m512d tiny = _mm512_set1_pd(kTinyRatio);
-  alignas(64) double lane[8];
   // lanes real points; the others repeat the last point of the call (keeps every lane finite).
   const int lanes = std::clamp(count - first, 0, 8);
+  const auto grad = BatchGradients<3>(grads, n, nullptr, 0).batch(first, lanes);  // (double gradients)
   alignas(64) double px[8], py[8], pz[8];
   unsigned farMask = 0;
   for (int l = 0; l < 8; ++l) {
@@ -645,8 +625,7 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
                         _mm512_set1_pd(f.m[k].z) * az[v];
       psi += d * i[k];
     }
-    _mm512_store_pd(lane, psi * inv4Pi);
-    for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + std::size_t(nv + j)] = lane[l];
+    storeCoefficientLanes(coeffs, nc, first, lanes, std::size_t(nv + j), psi * inv4Pi);
     __m512d gamma[3], sum[3];
     for (int k = 0; k < 3; ++k) {
       const int v = ic[(k + 1) % 3];
@@ -673,7 +652,7 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
         qy -= i[e] * _mm512_set1_pd(f.m[e].y);
         qz -= i[e] * _mm512_set1_pd(f.m[e].z);
       }
-      storeGradient(grads, n, first, lanes, std::size_t(nv + j), qx * inv4Pi, qy * inv4Pi, qz * inv4Pi);
+      grad.store(std::size_t(nv + j), qx * inv4Pi, qy * inv4Pi, qz * inv4Pi);
       // Corners 0 and 1 in full; corner 2 from them, since the hats sum to 1 (the gamma_k sum
       // to 1, the beta_k, c[k][e] and sum[k] to 0): the face's three gPhi sum to gOmega.
       const int e0 = f.edge[0], e1 = f.edge[1], e2 = f.edge[2];
@@ -700,10 +679,8 @@ unsigned GreenCoordinates3D::batch8(const Vec* etas, int count, int first, doubl
     }
   }
   for (int v = 0; v < nv; ++v) {
-    _mm512_store_pd(lane, phi[v] * inv4Pi);
-    for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + v] = lane[l];
-    if constexpr (Gradients)
-      storeGradient(grads, n, first, lanes, std::size_t(v), gPhiX[v] * inv4Pi, gPhiY[v] * inv4Pi, gPhiZ[v] * inv4Pi);
+    storeCoefficientLanes(coeffs, nc, first, lanes, std::size_t(v), phi[v] * inv4Pi);
+    if constexpr (Gradients) grad.store(std::size_t(v), gPhiX[v] * inv4Pi, gPhiY[v] * inv4Pi, gPhiZ[v] * inv4Pi);
   }
   return (farMask | redoMask) & ((1u << lanes) - 1u);
 }
@@ -816,6 +793,7 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
   constexpr BatchMode mode = Gradients ? BatchMode::DoubleGradients : BatchMode::Coefficients;
   const std::size_t nc = std::size_t(nv_) + std::size_t(nf_), n = std::size_t(count);
   const BatchLanes lanes(mode, std::size_t(nv_), std::size_t(ne_), std::size_t(nf_));
+  const BatchGradients<3> out(grads, n, nullptr, 0);
   for (int first = 0; first < count; first += 8) {
     const unsigned redo = batch8<mode>(etas, count, first, coeffs, grads, lanes, 0);
     for (int l = 0; l < std::min(8, count - first); ++l) {
@@ -827,7 +805,7 @@ void GreenCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, double* 
         thread_local std::vector<double> gradRow;
         gradRow.resize(3 * nc);
         onCage[p] = evaluate(etas[p], row, gradRow.data());
-        for (std::size_t j = 0; j < 3 * nc; ++j) grads[j * n + std::size_t(p)] = gradRow[j];
+        out.storeRow(p, gradRow.data(), nc);
       } else {
         onCage[p] = evaluate(etas[p], row, nullptr);
       }
@@ -840,6 +818,7 @@ void GreenCoordinates3D::evaluateManyFloatAvx512(const Vec* etas, int count, dou
                                                  std::size_t firstRow, bool* onCage) const {
   const std::size_t nc = std::size_t(nv_) + std::size_t(nf_);
   const BatchLanes lanes(BatchMode::FloatInputs, std::size_t(nv_), std::size_t(ne_), std::size_t(nf_));
+  const BatchGradients<3> out(nullptr, std::size_t(count), &gradients, firstRow);  // (rows redone by evaluate())
   for (int v = 0; v < nv_; ++v) lanes.fgx[v] = lanes.fgy[v] = lanes.fgz[v] = _mm512_setzero_ps();  // (each pass zeroes them after)
   for (int first = 0; first < count; first += 16) {
     // Two batches of 8 in double (coefficients and the float pass's inputs), then the 16 points'
@@ -859,8 +838,7 @@ void GreenCoordinates3D::evaluateManyFloatAvx512(const Vec* etas, int count, dou
       thread_local std::vector<double> gradRow;
       gradRow.resize(3 * nc);
       onCage[p] = evaluate(etas[p], coeffs + std::size_t(p) * nc, gradRow.data());
-      for (std::size_t c = 0; c < nc; ++c)
-        for (int k = 0; k < 3; ++k) gradients[k].set(firstRow + std::size_t(p), c, gradRow[c * 3 + k]);
+      out.storeRow(p, gradRow.data(), nc);
     }
   }
   _mm_sfence();  // the streamed stores, visible before the caller hands the rows on

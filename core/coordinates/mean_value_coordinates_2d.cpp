@@ -6,13 +6,9 @@
 #include <limits>
 #include <type_traits>
 
+#include "core/coordinates/avx512_batch.h"
 #include "core/coordinates/lane_buffer.h"
 #include "core/geometry/cage_2d_topology.h"
-
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define GC_MVC2D_AVX512 1
-#include <immintrin.h>
-#endif
 
 namespace gc {
 
@@ -257,19 +253,10 @@ bool MeanValueCoordinates2D::evaluate(const Vec& eta, double* coeffs, double* gr
   return onCage;
 }
 
-namespace {
-#if GC_MVC2D_AVX512
-bool hasAvx512() {
-  static const bool has = __builtin_cpu_supports("avx512f");
-  return has;
-}
-#endif
-}  // namespace
-
 void MeanValueCoordinates2D::evaluateMany(const Vec* etas, int count, double* coeffs, double* grads,
                                           bool* onCage) const {
   if (count <= 0) return;
-#if GC_MVC2D_AVX512
+#if GC_AVX512_BATCHES
   if (hasAvx512() && !wideCage_ && diameter_ > 0 && numVertices_ > 0) {
     if (grads)
       evaluateManyAvx512<true>(etas, count, coeffs, grads, nullptr, 0, onCage);
@@ -285,7 +272,7 @@ void MeanValueCoordinates2D::evaluateManyFloatGradients(const Vec* etas, int cou
                                                         std::array<GradientMatrix<float>, 2>& gradients,
                                                         std::size_t firstRow, bool* onCage) const {
   if (count <= 0) return;
-#if GC_MVC2D_AVX512
+#if GC_AVX512_BATCHES
   if (hasAvx512() && !wideCage_ && diameter_ > 0 && numVertices_ > 0 && firstRow % 8 == 0) {
     evaluateManyAvx512<true>(etas, count, coeffs, nullptr, &gradients, firstRow, onCage);
     return;
@@ -294,7 +281,7 @@ void MeanValueCoordinates2D::evaluateManyFloatGradients(const Vec* etas, int cou
   CoordinateKernel<2>::evaluateManyFloatGradients(etas, count, coeffs, gradients, firstRow, onCage);
 }
 
-#if GC_MVC2D_AVX512
+#if GC_AVX512_BATCHES
 #pragma GCC push_options
 #pragma GCC target("avx512f")
 
@@ -317,35 +304,13 @@ void MeanValueCoordinates2D::evaluateManyAvx512(const Vec* etas, int count, doub
   const double farDistance = kFarDiameters * diameter_, far2 = farDistance * farDistance;
   const __m512d tol2 = _mm512_set1_pd(tol_ * tol_), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
   const __m512d halfV = _mm512_set1_pd(0.5);
-  alignas(64) double lane[8];
+  BatchGradients<2> out(grads, n, tiles, firstRow);
   for (int first = 0; first < count; first += 8) {
     const int lanes = std::min(8, count - first);
-    const __mmask8 laneMask = __mmask8((1u << lanes) - 1u);
-    float* tileColumns[2] = {nullptr, nullptr};
-    std::size_t tileStride = 0;
-    if (tiles) {
-      const std::size_t row = firstRow + std::size_t(first), tile = row / 16;
-      tileStride = (*tiles)[0].tileRows(tile);
-      for (int k = 0; k < 2; ++k) tileColumns[k] = (*tiles)[k].tileColumn(tile, 0) + row % 16;
-      // The tile's lines, fetched for writing while the batch computes (its stores, half a line
-      // each, would otherwise wait for them).
-      if (row % 16 == 0)
-        for (std::size_t c = 0; c < nc; ++c)
-          for (int k = 0; k < 2; ++k) _mm_prefetch(reinterpret_cast<const char*>(tileColumns[k] + c * tileStride), _MM_HINT_ET0);
-    }
-    // Lanes far away, beyond the double range or not finite: redone by evaluate() (kept finite
-    // here at the centre).
-    alignas(64) double ex[8], ey[8];
-    unsigned redo = 0;
-    for (int l = 0; l < 8; ++l) {
-      const Vec& p = etas[first + std::min(l, lanes - 1)];
-      const Vec off = p - centre_;
-      const bool inRange = std::fabs(p.x) < wideLimit_ && std::fabs(p.y) < wideLimit_ && glm::dot(off, off) <= far2;
-      ex[l] = inRange ? p.x : centre_.x;
-      ey[l] = inRange ? p.y : centre_.y;
-      redo |= inRange ? 0u : 1u << l;
-    }
-    const __m512d x = _mm512_load_pd(ex), y = _mm512_load_pd(ey);
+    const auto grad = out.batch(first, lanes, Gradients ? nc : 0);
+    // Lanes far away, beyond the double range or not finite: redone by evaluate().
+    __m512d x, y;
+    unsigned redo = loadPointLanes(etas, first, lanes, centre_, wideLimit_, far2, x, y);
     for (int v = 0; v < nv; ++v) {
       const __m512d pvx = _mm512_set1_pd(verts[v].x) - x, pvy = _mm512_set1_pd(verts[v].y) - y;
       const __m512d rr = pvx * pvx + pvy * pvy;
@@ -428,17 +393,8 @@ void MeanValueCoordinates2D::evaluateManyAvx512(const Vec* etas, int count, doub
                       _mm512_cmp_pd_mask(_mm512_abs_pd(inv), _mm512_set1_pd(std::numeric_limits<double>::max()), _CMP_LE_OQ)) & 0xFFu;
     for (int v = 0; v < nv; ++v) {
       const __m512d lambda = w[v] * inv;
-      _mm512_store_pd(lane, lambda);
-      for (int l = 0; l < lanes; ++l) coeffs[std::size_t(first + l) * nc + std::size_t(v)] = lane[l];
-      if constexpr (Gradients) {
-        const __m512d g[2] = {(gx[v] - lambda * gsx) * inv, (gy[v] - lambda * gsy) * inv};
-        for (int k = 0; k < 2; ++k)
-          if (tiles)
-            _mm512_mask_storeu_ps(tileColumns[k] + std::size_t(v) * tileStride, laneMask,
-                                  _mm512_castps256_ps512(_mm512_maskz_cvtpd_ps(0xFF, g[k])));
-          else
-            _mm512_mask_storeu_pd(grads + (2 * std::size_t(v) + std::size_t(k)) * n + std::size_t(first), laneMask, g[k]);
-      }
+      storeCoefficientLanes(coeffs, nc, first, lanes, std::size_t(v), lambda);
+      if constexpr (Gradients) grad.store(std::size_t(v), (gx[v] - lambda * gsx) * inv, (gy[v] - lambda * gsy) * inv);
     }
     for (int l = 0; l < lanes; ++l) {
       const int p = first + l;
@@ -449,11 +405,7 @@ void MeanValueCoordinates2D::evaluateManyAvx512(const Vec* etas, int count, doub
         thread_local std::vector<double> gradRow;
         gradRow.resize(2 * nc);
         onCage[p] = evaluate(etas[p], row, gradRow.data());
-        for (std::size_t j = 0; j < 2 * nc; ++j)
-          if (tiles)
-            (*tiles)[j % 2].set(firstRow + std::size_t(p), j / 2, gradRow[j]);
-          else
-            grads[j * n + std::size_t(p)] = gradRow[j];
+        out.storeRow(p, gradRow.data(), nc);
       } else {
         onCage[p] = evaluate(etas[p], row, nullptr);
       }

@@ -10,14 +10,14 @@
 #include <type_traits>
 #include <unordered_map>
 
+#include "core/coordinates/avx512_batch.h"
 #include "core/coordinates/dual_number.h"
 #include "core/coordinates/lane_buffer.h"
 #include "core/util/errors.h"
 
-#if defined(__x86_64__) && defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__)
+#if GC_AVX512_BATCHES && defined(__GLIBC__)
 #if __GLIBC_PREREQ(2, 35)
-#define GC_MVC3D_AVX512 1
-#include <immintrin.h>
+#define GC_MVC3D_AVX512 1  // (libmvec's atan2)
 #endif
 #endif
 
@@ -222,8 +222,7 @@ void edgeStates(const VertexState<Real>* vertex, const std::array<int, 2>* edges
                 const glm::dvec3* edgeVec, int count, EdgeState<Real>* out) {
 #if GC_MVC3D_AVX512
   if constexpr (std::is_same_v<Real, double>) {
-    static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
-    if (hasAvx512) {
+    if (hasAvx512()) {
       edgeStatesAvx512(vertex, edges, edgeVec, count, out);
       return;
     }
@@ -531,8 +530,7 @@ void MeanValueCoordinates3D::evaluateMany(const Vec* etas, int count, double* co
                                           bool* onCage) const {
   if (count <= 0) return;
 #if GC_MVC3D_AVX512
-  static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
-  if (hasAvx512 && nv_ > 0) {
+  if (hasAvx512() && nv_ > 0) {
     if (grads)
       evaluateManyAvx512<true>(etas, count, coeffs, grads, onCage);
     else
@@ -560,8 +558,7 @@ void MeanValueCoordinates3D::evaluateManyFloatGradients(const Vec* etas, int cou
                                                         std::size_t firstRow, bool* onCage) const {
   if (count <= 0) return;
 #if GC_MVC3D_AVX512
-  static const bool hasAvx512 = __builtin_cpu_supports("avx512f");
-  if (hasAvx512 && nv_ > 0 && firstRow % 8 == 0) {
+  if (hasAvx512() && nv_ > 0 && firstRow % 8 == 0) {
     evaluateManyAvx512<true>(etas, count, coeffs, nullptr, onCage, &gradients, firstRow);
     return;
   }
@@ -731,6 +728,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
   const __m512d zeroSum = _mm512_set1_pd(kZeroSum), tinyNormal = _mm512_set1_pd(kTinyNormal);
   const std::size_t gradRow = 3 * std::size_t(nv);
   thread_local std::vector<std::array<int, 2>> nearPairs;  // (lane, face) near the face's plane
+  BatchGradients<3> out(grads, std::size_t(count), tiles, firstRow);  // (used with Gradients)
 
   for (int first = 0; first < count; first += 8) {
     const int lanes = std::min(8, count - first);
@@ -990,30 +988,13 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
         sz = _mm512_add_pd(sz, gwz[i]);
       }
       const __m512d invScaled = _mm512_mul_pd(inv, _mm512_set1_pd(1.0 / scale_));
-      // Gradient columns of `count` values (CoordinateKernel::evaluateMany's layout), or floats
-      // into this batch's half of its 16-point tile (firstRow + first is a multiple of 8).
-      const __mmask8 laneMask = __mmask8((1u << lanes) - 1u);
-      double* column = grads + std::size_t(first);
-      const std::size_t n = std::size_t(count);
-      float* tileColumns[3] = {nullptr, nullptr, nullptr};
-      std::size_t tileStride = 0;
-      if (tiles) {
-        const std::size_t row = firstRow + std::size_t(first), tile = row / 16;
-        tileStride = (*tiles)[0].tileRows(tile);
-        for (int k = 0; k < 3; ++k) tileColumns[k] = (*tiles)[k].tileColumn(tile, 0) + row % 16;
-      }
+      const auto grad = out.batch(first, lanes);
       for (int i = 0; i < nv; ++i) {
         const __m512d lambda = _mm512_mul_pd(w[i], inv);
         coeffRows.put(lambda);
-        const __m512d g[3] = {_mm512_mul_pd(_mm512_fnmadd_pd(lambda, sx, gwx[i]), invScaled),
-                              _mm512_mul_pd(_mm512_fnmadd_pd(lambda, sy, gwy[i]), invScaled),
-                              _mm512_mul_pd(_mm512_fnmadd_pd(lambda, sz, gwz[i]), invScaled)};
-        for (int k = 0; k < 3; ++k)
-          if (tiles)
-            _mm512_mask_storeu_ps(tileColumns[k] + std::size_t(i) * tileStride, laneMask,
-                                  _mm512_castps256_ps512(_mm512_maskz_cvtpd_ps(0xFF, g[k])));
-          else
-            _mm512_mask_storeu_pd(column + std::size_t(3 * i + k) * n, laneMask, g[k]);
+        grad.store(std::size_t(i), _mm512_mul_pd(_mm512_fnmadd_pd(lambda, sx, gwx[i]), invScaled),
+                                   _mm512_mul_pd(_mm512_fnmadd_pd(lambda, sy, gwy[i]), invScaled),
+                                   _mm512_mul_pd(_mm512_fnmadd_pd(lambda, sz, gwz[i]), invScaled));
       }
     }
     coeffRows.finish();
@@ -1028,10 +1009,7 @@ void MeanValueCoordinates3D::evaluateManyAvx512(const Vec* etas, int count, doub
           values.resize(std::size_t(nv));
           gradRowValues.resize(gradRow);
           evaluateWith<Dual<3>>(etas[row], values.data(), gradRowValues.data());
-          if (tiles)
-            for (std::size_t j = 0; j < gradRow; ++j) (*tiles)[j % 3].set(firstRow + row, j / 3, gradRowValues[j]);
-          else
-            for (std::size_t j = 0; j < gradRow; ++j) grads[j * std::size_t(count) + row] = gradRowValues[j];
+          out.storeRow(int(row), gradRowValues.data(), std::size_t(nv));
         }
       } else {
         onCage[row] = false;
