@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <exception>
-#include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -76,8 +76,8 @@ void parallelFor(std::size_t count, std::size_t chunk, int threads,
 #endif
   auto worker = [&](int k) {
 #if defined(__linux__)
-    std::unique_ptr<OneCpu> held;
-    if (spread) held = std::make_unique<OneCpu>(allowed, k);
+    std::optional<OneCpu> held;
+    if (spread) held.emplace(allowed, k);
 #else
     (void)k;
 #endif
